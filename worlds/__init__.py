@@ -1,0 +1,1 @@
+"""mjtown worlds: procedurally generated MJCF towns modelled on CARLA's."""
