@@ -1,0 +1,135 @@
+"""Write a picture of what the ego sees: RGB, depth, segmentation and LiDAR BEV.
+
+Usage::
+
+    python -m sim.snapshot --town Town05 --spawn 7 --out out/snapshots
+    python -m sim.snapshot --town Town03 --overview
+
+Writes ``<out>/<town>_spawn<N>.png`` (a 2x2 sheet: RGB, segmentation in CARLA's
+palette, depth, LiDAR bird's-eye view), the four pictures on their own, and with
+``--overview`` a top-down picture of the whole town.
+"""
+
+from __future__ import annotations
+
+import argparse
+import logging
+import sys
+from pathlib import Path
+
+import cv2
+import mujoco
+import numpy as np
+
+from sim import suites
+from sim.semantics import colorize
+from sim.types import Control
+
+log = logging.getLogger(__name__)
+
+
+def depth_image(depth: np.ndarray, far: float = 100.0) -> np.ndarray:
+    """Planar depth [m] ``(H, W)`` to a colour picture ``(H, W, 3)`` uint8 RGB."""
+    d = np.clip(np.log1p(np.minimum(depth, far)) / np.log1p(far), 0.0, 1.0)
+    grey = (255 * (1.0 - d)).astype(np.uint8)
+    return cv2.applyColorMap(grey, cv2.COLORMAP_INFERNO)[..., ::-1]
+
+
+def lidar_bev(points: np.ndarray, size: int = 300, extent: float = 64.0) -> np.ndarray:
+    """LiDAR points ``(N, 4)`` (x fwd, y left, z, class) to a BEV picture.
+
+    The ego is at the centre, forward is up; ``extent`` metres across.
+    """
+    img = np.full((size, size, 3), 20, np.uint8)
+    if len(points):
+        px = size / extent
+        col = (size / 2 - points[:, 1] * px).astype(int)
+        row = (size / 2 - points[:, 0] * px).astype(int)
+        ok = (col >= 0) & (col < size) & (row >= 0) & (row < size)
+        img[row[ok], col[ok]] = colorize(points[ok, 3].astype(int))
+    c = size // 2
+    cv2.rectangle(img, (c - 4, c - 10), (c + 4, c + 10), (255, 255, 255), 1)
+    return img
+
+
+def _label(img: np.ndarray, text: str) -> np.ndarray:
+    out = img.copy()
+    cv2.putText(out, text, (6, 18), cv2.FONT_HERSHEY_SIMPLEX, 0.5, (255, 255, 255), 1)
+    return out
+
+
+def overview(world, size: int = 800) -> np.ndarray:
+    """A top-down picture of the whole town (RGB ``(size, size, 3)`` uint8)."""
+    xmin, ymin, xmax, ymax = world.road_map.bounds
+    model = world.model
+    model.vis.global_.offwidth = max(model.vis.global_.offwidth, size)
+    model.vis.global_.offheight = max(model.vis.global_.offheight, size)
+    cam = mujoco.MjvCamera()
+    cam.lookat[:] = ((xmin + xmax) / 2, (ymin + ymax) / 2, 0.0)
+    span = max(xmax - xmin, ymax - ymin) * 1.1
+    cam.distance = span / (2 * np.tan(np.radians(model.vis.global_.fovy / 2)))
+    cam.elevation = -90.0
+    cam.azimuth = 90.0
+    opt = mujoco.MjvOption()
+    opt.geomgroup[:] = (1, 1, 1, 0, 0, 0)
+    with mujoco.Renderer(model, size, size) as r:
+        r.scene.flags[mujoco.mjtRndFlag.mjRND_SHADOW] = 0
+        r.update_scene(world.data, cam, scene_option=opt)
+        return r.render()
+
+
+def snapshot(town: str, spawn: int, out: Path, with_overview: bool = False) -> Path:
+    """Render the sheet for one spawn point; return its path."""
+    from sim.world import World
+
+    specs = suites.paper_cameras() + suites.lidar64()
+    out.mkdir(parents=True, exist_ok=True)
+    with World(town, sensors=specs) as world:
+        world.reset(seed=0, spawn=spawn)
+        obs = None
+        for _ in range(5):  # let the suspension settle
+            obs = world.step(Control(brake=1.0))
+        s = obs.sensors
+        rgb, seg = s["rgb"], colorize(s["seg"])
+        dep = depth_image(s["depth"])
+        h, w = rgb.shape[:2]
+        bev = cv2.resize(lidar_bev(s["lidar"]), (h, h))
+        bev = np.pad(bev, ((0, 0), (0, w - h), (0, 0)))
+        stem = f"{world.town.lower()}_spawn{spawn}"
+        parts = {"rgb": rgb, "seg": seg, "depth": dep, "lidar": bev}
+        for name, img in parts.items():
+            cv2.imwrite(str(out / f"{stem}_{name}.png"), img[..., ::-1])
+        sheet = np.vstack(
+            [
+                np.hstack([_label(rgb, "RGB"), _label(seg, "segmentation")]),
+                np.hstack([_label(dep, "depth"), _label(bev, "LiDAR BEV")]),
+            ]
+        )
+        path = out / f"{stem}.png"
+        cv2.imwrite(str(path), sheet[..., ::-1])
+        if with_overview:
+            top = overview(world)
+            cv2.imwrite(str(out / f"{world.town.lower()}_overview.png"), top[..., ::-1])
+    return path
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Command-line entry point."""
+    p = argparse.ArgumentParser(prog="python -m sim.snapshot", description=__doc__.split("\n")[0])
+    p.add_argument("--town", default="Town05")
+    p.add_argument("--spawn", type=int, default=0, help="spawn-point index")
+    p.add_argument("--out", type=Path, default=Path("out/snapshots"))
+    p.add_argument("--overview", action="store_true", help="also a top-down picture")
+    args = p.parse_args(argv)
+    logging.basicConfig(level=logging.INFO, format="%(message)s")
+    try:
+        path = snapshot(args.town, args.spawn, args.out, args.overview)
+    except (ValueError, RuntimeError) as exc:
+        print(f"snapshot: {exc}", file=sys.stderr)
+        return 2
+    print(f"wrote {path}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
