@@ -1,0 +1,109 @@
+"""The towns: CARLA-like road networks and their dressing styles.
+
+``generate(name, seed)`` is the public entry point: it builds the town's road graph
+(``worlds.network``), jittered by the seed, into a ``RoadMap`` and returns it with the
+town's ``TownStyle``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+from sim.errors import WorldNotFoundError
+from worlds import net_towns
+from worlds.network import NetworkSpec, build_roadmap
+from worlds.roadmap import RoadMap
+from worlds.scenery import TownStyle
+
+GENERATOR_VERSION = "1"
+
+TOWN_NAMES: tuple[str, ...] = (
+    "Town01",
+    "Town02",
+    "Town03",
+    "Town04",
+    "Town05",
+    "Town06",
+    "Town07",
+    "Town10",
+    "Tiny",
+)
+
+_SPECS: dict[str, Callable[[], NetworkSpec]] = {
+    "Tiny": net_towns.tiny,
+}
+
+_STYLES: dict[str, TownStyle] = {
+    "Town01": TownStyle(building_density=0.6, building_height=(6.0, 14.0)),
+    "Town02": TownStyle(building_density=0.7, building_height=(5.0, 12.0)),
+    "Town03": TownStyle(building_density=0.85, building_height=(8.0, 30.0)),
+    "Town04": TownStyle(building_density=0.4, building_height=(5.0, 12.0), tree_spacing=30.0),
+    "Town05": TownStyle(building_density=0.75, building_height=(8.0, 24.0)),
+    "Town06": TownStyle(
+        building_density=0.2, building_height=(5.0, 10.0), tree_spacing=35.0, lamp_spacing=50.0
+    ),
+    "Town07": TownStyle(
+        building_density=0.2,
+        building_height=(4.0, 9.0),
+        building_depth=(8.0, 14.0),
+        setback=4.0,
+        tree_spacing=15.0,
+        lamp_spacing=0.0,
+        fences=True,
+        rural=True,
+        sidewalk_width=1.5,
+        ground_class=22,
+    ),
+    "Town10": TownStyle(
+        building_density=0.95,
+        building_height=(12.0, 60.0),
+        building_depth=(14.0, 24.0),
+        setback=0.5,
+        tree_spacing=18.0,
+        lamp_spacing=25.0,
+        downtown=True,
+        sidewalk_width=4.0,
+    ),
+    "Tiny": TownStyle(building_density=0.5, building_height=(6.0, 12.0)),
+}
+
+
+def canonical_name(name: str) -> str:
+    """The canonical spelling of a town name (case-insensitive lookup).
+
+    Raises:
+        WorldNotFoundError: if the name is not a known town.
+    """
+    for t in TOWN_NAMES:
+        if t.lower() == str(name).lower() and t in _SPECS:
+            return t
+    raise WorldNotFoundError(
+        f"town: expected one of {', '.join(t for t in TOWN_NAMES if t in _SPECS)}, "
+        f"got {name!r}; to fix, pass one of those names"
+    )
+
+
+def generate(name: str, seed: int = 0) -> tuple[RoadMap, TownStyle]:
+    """Generate a town's road map and style.
+
+    Deterministic: the same ``(name, seed)`` gives a byte-identical
+    ``roadmap.dumps()``; another seed jitters junction positions by a few metres.
+
+    Args:
+        name: town name, case-insensitive (e.g. "Town05", "town05", "Tiny").
+        seed: jitter seed.
+
+    Returns:
+        ``(roadmap, style)``.
+
+    Raises:
+        WorldNotFoundError: for an unknown town name.
+    """
+    town = canonical_name(name)
+    net = _SPECS[town]()
+    style = _STYLES[town]
+    if net.sidewalk_width != style.sidewalk_width:
+        from dataclasses import replace
+
+        net = replace(net, sidewalk_width=style.sidewalk_width)
+    return build_roadmap(net, town, int(seed)), style
