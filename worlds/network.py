@@ -366,7 +366,7 @@ def _lane(lid: int, road_id: int, c: np.ndarray, rs: RoadSpec) -> dict:
         "junction_id": -1,
         "centerline": np.round(c, 3),
         "width": rs.width,
-        "speed_limit": rs.speed,
+        "speed_limit": round(rs.speed, 3),
         "succ": [],
         "pred": [],
         "left": -1,
