@@ -66,6 +66,8 @@ class Prim:
             on it (bridge decks, ramps).
         name: if set, the part stays its own named geom instead of being merged
             (signal lamps, whose colour changes at run time).
+        visual: False for a collision-only part (no render geometry), e.g. the
+            solid box standing in for a see-through fence.
     """
 
     kind: str
@@ -77,6 +79,7 @@ class Prim:
     collide: bool = False
     ground: bool = False
     name: str = ""
+    visual: bool = True
 
 
 @dataclass(frozen=True, eq=False)
