@@ -22,6 +22,7 @@ from sim.sensors.depth import SKY_DEPTH, clip_planes, linearize_depth
 # Byte offsets in mjvGeom (mujoco/mjvisualize.h, MuJoCo 4.0): 10 ints, then floats.
 _OFF_OBJTYPE, _OFF_OBJID, _OFF_SEGID, _OFF_POS = 8, 12, 36, 52
 _GEOM = int(mujoco.mjtObj.mjOBJ_GEOM)
+RENDER_FAR = 1.0e5  # [m] far plane the cameras render with (see Camera.__init__)
 
 
 class _SceneGeomView:
@@ -97,11 +98,13 @@ class Camera:
         self.mjv_camera = mujoco.MjvCamera()
         self.mjv_camera.type = mujoco.mjtCamera.mjCAMERA_FIXED
         self.mjv_camera.fixedcamid = self.camera_id
-        self.znear, self.zfar = clip_planes(model)
-        # Sky: MuJoCo draws the skybox at a finite depth (about 0.6-0.7 zfar), so
-        # anything past half of zfar (at most 150 m) reads as sky.
-        has_sky = bool(np.any(model.tex_type == mujoco.mjtTexture.mjTEXTURE_SKYBOX))
-        self.sky_beyond = min(150.0, 0.5 * self.zfar) if has_sky else 0.999 * self.zfar
+        # MuJoCo draws the skybox as a coarse sphere at 0.7 zfar, whose faces come
+        # as near as ~0.44 zfar (131 m for zfar = 300 m): it would hide far objects
+        # and give the sky a finite, direction-dependent depth. Rendering with a far
+        # plane of RENDER_FAR puts the sky kilometres away, so depth >= SKY_DEPTH is
+        # sky, exactly, in the same single pass (reverse-Z keeps full precision).
+        self.znear, zfar = clip_planes(model)
+        self.zfar = max(zfar, RENDER_FAR)
         self.geom_class = np.asarray(geom_class, dtype=np.int32)
         self.cull_distance = float(cull_distance)
         static = np.flatnonzero(
@@ -135,6 +138,8 @@ class Camera:
                 self.model, self.data, self.option, None, self.mjv_camera,
                 mujoco.mjtCatBit.mjCAT_ALL, self.renderer.scene,
             )  # fmt: skip
+            for cam in self.renderer.scene.camera:
+                cam.frustum_far = self.zfar
         finally:
             self.model.geom_rgba[hide, 3] = alpha  # rays skip alpha-0 geoms too
 
@@ -192,7 +197,7 @@ class Camera:
                 out_rgb = self._rgb[::-1].copy()
             if depth:
                 d = linearize_depth(self._depth[::-1], self.znear, self.zfar)
-                d[d >= self.sky_beyond] = SKY_DEPTH
+                np.minimum(d, SKY_DEPTH, out=d)  # sky and anything past 1 km
                 out_depth = d
         if seg:
             flags = r.scene.flags

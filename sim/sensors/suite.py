@@ -83,8 +83,9 @@ class SensorSuite:
     | sensor.other.imu | float64 | (7,) | accel [m/s^2], gyro [rad/s], compass [rad] |
     | sensor.speedometer | float64 | (1,) | forward speed [m/s] |
 
-    Depth: surfaces farther than ``min(150 m, zfar / 2)`` (with a skybox) read
-    1000 m, the sky value, because MuJoCo draws the skybox at a finite depth.
+    Depth is exact planar depth (one RGB + depth pass; cameras render with a far
+    plane of 100 km so the skybox lies beyond everything), capped at 1000 m, which
+    is also what sky pixels read (CARLA's depth range).
 
     Args:
         model, data: the compiled model and its data (read, never stepped here).
