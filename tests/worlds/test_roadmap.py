@@ -116,6 +116,8 @@ def test_turn_rules(name):
         (src,), (dst,) = ln.predecessors, ln.successors
         src, dst = rm.lanes[src], rm.lanes[dst]
         assert src.road_id != dst.road_id  # no U-turns
+        if rm.junctions[ln.junction_id].kind in ("roundabout", "merge"):
+            continue  # two-lane roundabout entries/exits, lane adds and drops
         if ln.turn == "right":
             assert src.right == -1 and dst.right == -1
         if ln.turn == "left":
