@@ -129,7 +129,7 @@ class Camera:
             v = self._static_pos - cpos  # (S, 3)
             dist = np.sqrt((v * v).sum(1))
             far = dist - self._static_rb > self.cull_distance
-            behind = v @ fwd < -self._static_rb
+            behind = np.einsum("ij,j->i", v, fwd) < -self._static_rb  # no BLAS
             hide = self._static[far | behind]
         alpha = self.model.geom_rgba[hide, 3].copy()
         self.model.geom_rgba[hide, 3] = 0.0

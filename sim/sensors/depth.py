@@ -26,7 +26,8 @@ def linearize_depth(buffer: np.ndarray, znear: float, zfar: float) -> np.ndarray
 
     Args:
         buffer: ``(H, W)`` float32 values from ``mjr_readPixels``.
-        znear, zfar: clip distances [m] (``clip_planes``).
+        znear: near clip distance [m] (``clip_planes``).
+        zfar: far clip distance [m] the frame was rendered with.
 
     Returns:
         ``(H, W)`` float32 planar depth [m] (z along the optical axis); the far plane

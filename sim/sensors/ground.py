@@ -96,7 +96,9 @@ class GroundLabeler:
         p = np.asarray(xy, dtype=np.float64).reshape(-1, np.shape(xy)[-1])[:, :2]
         ij = np.floor((p - self.origin) / self.resolution).astype(np.int64)  # (K, 2)
         rows, cols = self.grid.shape
-        inside = (ij[:, 0] >= 0) & (ij[:, 0] < cols) & (ij[:, 1] >= 0) & (ij[:, 1] < rows)
+        inside = (
+            (ij[:, 0] >= 0) & (ij[:, 0] < cols) & (ij[:, 1] >= 0) & (ij[:, 1] < rows)
+        )
         out = np.full(len(p), self.default, dtype=np.int32)
         out[inside] = self.grid[ij[inside, 1], ij[inside, 0]]
         return out

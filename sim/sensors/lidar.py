@@ -39,7 +39,11 @@ def ray_directions(spec: SensorSpec) -> np.ndarray:
     az = 2.0 * np.pi * np.arange(spec.points_per_channel) / spec.points_per_channel
     ce, se = np.cos(el)[:, None], np.sin(el)[:, None]  # (C, 1)
     d = np.stack(
-        [ce * np.cos(az)[None], ce * np.sin(az)[None], np.broadcast_to(se, (len(el), len(az)))],
+        [
+            ce * np.cos(az)[None],
+            ce * np.sin(az)[None],
+            np.broadcast_to(se, (len(el), len(az))),
+        ],
         axis=-1,
     )  # (C, P, 3)
     return np.ascontiguousarray(d.reshape(-1, 3))
@@ -103,7 +107,10 @@ class Lidar:
         """
         rot = self.data.site_xmat[self.site_id].reshape(3, 3)
         pnt = self.data.site_xpos[self.site_id].copy()
-        np.matmul(self.dirs, rot.T, out=self._world)  # (N, 3) world directions
+        # (N, 3) world directions. einsum, not matmul: a BLAS call here wakes
+        # OpenBLAS's worker threads, whose spin-wait then halves mj_multiRay's speed
+        # on a 2-core machine (measured 92 -> 40 ms for 64 x 938 rays).
+        np.einsum("ij,kj->ik", self.dirs, rot, out=self._world)
         n = len(self.dirs)
         if self._pool is None:
             self._cast(pnt, 0, n)
@@ -116,7 +123,9 @@ class Lidar:
             self._cast(pnt, cuts[0], cuts[1])
             for f in futs:
                 f.result()
-        hit = (self._geomid >= 0) & (self._dist >= 0.0) & (self._dist <= self.spec.range)
+        hit = (
+            (self._geomid >= 0) & (self._dist >= 0.0) & (self._dist <= self.spec.range)
+        )
         dist = self._dist[hit]
         gid = self._geomid[hit]
         if self.rng is not None and self.spec.noise_std > 0.0:

@@ -99,6 +99,11 @@ def _quat(mat: np.ndarray) -> list[float]:
     return [float(v) for v in np.round(q, 12)]
 
 
+def camera_quat(spec: SensorSpec) -> list[float]:
+    """MuJoCo camera quaternion (w, x, y, z) in the mount frame for a camera spec."""
+    return _quat(sensor_rotation(spec) @ _CAM_IN_SENSOR)
+
+
 def mount_sensors(mount_body, specs: Sequence[SensorSpec]) -> None:
     """Add the MJCF elements the specs need to the ego's mount body.
 
@@ -118,7 +123,7 @@ def mount_sensors(mount_body, specs: Sequence[SensorSpec]) -> None:
             "camera",
             name=camera_name(s),
             pos=[s.x, s.y, s.z],
-            quat=_quat(sensor_rotation(s) @ _CAM_IN_SENSOR),
+            quat=camera_quat(s),
             fovy=s.fovy,
         )
     for s in specs:

@@ -49,8 +49,16 @@ class Gnss:
         geo: GeoReference,
         rng: np.random.Generator,
     ) -> None:
-        self.data, self.spec, self.site_id, self.geo, self.rng = data, spec, site_id, geo, rng
-        self._std = np.array([spec.noise_lat_std, spec.noise_lon_std, spec.noise_alt_std])
+        self.data, self.spec, self.site_id, self.geo, self.rng = (
+            data,
+            spec,
+            site_id,
+            geo,
+            rng,
+        )
+        self._std = np.array(
+            [spec.noise_lat_std, spec.noise_lon_std, spec.noise_alt_std]
+        )
 
     def read(self) -> np.ndarray:
         """Latest reading (see the class docstring)."""
@@ -86,8 +94,12 @@ class Imu:
         """Latest reading (see the class docstring)."""
         s = self.spec
         out = np.empty(7)
-        out[0:3] = add_gaussian(self.data.sensordata[self._acc], s.noise_accel_std, self.rng)
-        out[3:6] = add_gaussian(self.data.sensordata[self._gyro], s.noise_gyro_std, self.rng)
+        out[0:3] = add_gaussian(
+            self.data.sensordata[self._acc], s.noise_accel_std, self.rng
+        )
+        out[3:6] = add_gaussian(
+            self.data.sensordata[self._gyro], s.noise_gyro_std, self.rng
+        )
         c = compass(self.data.site_xmat[self.site_id])
         if s.noise_compass_std > 0.0:
             c = (c + self.rng.normal(0.0, s.noise_compass_std)) % (2.0 * math.pi)

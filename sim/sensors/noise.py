@@ -1,4 +1,4 @@
-"""Sensor noise: one Gaussian stream per sensor, seeded from the suite seed and its id."""
+"""Sensor noise: one Gaussian stream per sensor, seeded from the suite seed and id."""
 
 from __future__ import annotations
 
@@ -13,7 +13,9 @@ def sensor_rng(seed: int, sensor_id: str) -> np.random.Generator:
     The id is hashed with CRC-32 (not Python's salted ``hash``), so two sensors of one
     suite draw independent streams, and adding a sensor leaves the others unchanged.
     """
-    return np.random.default_rng([int(seed) & 0xFFFFFFFF, zlib.crc32(sensor_id.encode())])
+    return np.random.default_rng(
+        [int(seed) & 0xFFFFFFFF, zlib.crc32(sensor_id.encode())]
+    )
 
 
 def add_gaussian(

@@ -151,7 +151,7 @@ class SensorSpec:
                 "rename the sensor (ids become MJCF element names)",
             )
         pos = _DEFAULT_POS.get(self.type, (0.0, 0.0, 0.0))
-        for k, default in zip(("x", "y", "z"), pos):
+        for k, default in zip(("x", "y", "z"), pos, strict=True):
             if getattr(self, k) is None:
                 object.__setattr__(self, k, default)
         if self.rate_hz is None:
@@ -314,8 +314,8 @@ def from_carla(d: Mapping[str, Any]) -> SensorSpec:
     Example:
         >>> from_carla({'type': 'sensor.camera.rgb', 'x': 1.3, 'y': 0.0, 'z': 2.3,
         ...             'roll': 0.0, 'pitch': 0.0, 'yaw': 0.0, 'width': 400,
-        ...             'height': 300, 'fov': 100, 'id': 'rgb'}).fovy  # doctest: +ELLIPSIS
-        83.5...
+        ...             'height': 300, 'fov': 100, 'id': 'rgb'}).fovy
+        83.58165703059892
 
     Raises:
         InvalidSensorConfigError: missing type/id or invalid values.
@@ -353,8 +353,10 @@ def from_carla(d: Mapping[str, Any]) -> SensorSpec:
     for src, dst in pairs.items():
         if src in d:
             kw[dst] = _num(d, src)
-    for src, dst in (("noise_accel_stddev", "noise_accel_std"),
-                     ("noise_gyro_stddev", "noise_gyro_std")):
+    for src, dst in (
+        ("noise_accel_stddev", "noise_accel_std"),
+        ("noise_gyro_stddev", "noise_gyro_std"),
+    ):
         axes = [_num(d, f"{src}_{a}") for a in "xyz" if f"{src}_{a}" in d]
         if axes:
             kw[dst] = max(axes)

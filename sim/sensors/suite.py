@@ -15,6 +15,7 @@ from sim.sensors.lidar import DEFAULT_THREADS, Lidar
 from sim.sensors.mount import (
     camera_groups,
     camera_name,
+    camera_quat,
     check_unique_ids,
     sensor_names,
     site_name,
@@ -78,7 +79,7 @@ class SensorSuite:
     | sensor.camera.rgb | uint8 | (H, W, 3) | RGB, top row first |
     | sensor.camera.depth | float32 | (H, W) | planar z-depth [m]; sky 1000 m |
     | sensor.camera.semantic_segmentation | int32 | (H, W) | class ids; sky 13 |
-    | sensor.lidar.ray_cast(_semantic) | float32 | (N, 4) | x, y, z [m] (sensor frame), class |
+    | sensor.lidar.ray_cast(_semantic) | float32 | (N, 4) | x, y, z [m], class |
     | sensor.other.gnss | float64 | (3,) | lat [deg], lon [deg], alt [m] |
     | sensor.other.imu | float64 | (7,) | accel [m/s^2], gyro [rad/s], compass [rad] |
     | sensor.speedometer | float64 | (1,) | forward speed [m/s] |
@@ -133,7 +134,7 @@ class SensorSuite:
             if groups:
                 self._fit_offscreen(groups)
             for group in groups:
-                cid = self._id(mujoco.mjtObj.mjOBJ_CAMERA, camera_name(group[0]))
+                cid = self._camera_id(group)
                 cam = Camera(
                     model, data, cid, group[0].width, group[0].height, geom_class,
                     cull_distance,
@@ -158,7 +159,9 @@ class SensorSuite:
                 else:
                     assert s.type == SPEEDOMETER
                     self._id(mujoco.mjtObj.mjOBJ_SENSOR, sensor_names(s)[0])
-                    reader = Speedometer(model, data, s, prefix + sensor_names(s)[0], rng)
+                    reader = Speedometer(
+                        model, data, s, prefix + sensor_names(s)[0], rng
+                    )
                 self._others.append((s, reader))
         except BaseException:
             self.close()
@@ -171,9 +174,41 @@ class SensorSuite:
             raise InvalidSensorConfigError(
                 f"expected {kind} {self.prefix + name!r} in the model: got none; to "
                 "fix, call mount_sensors(car.mount, specs) with these specs before "
-                f"compiling, and pass the car's namescope as prefix (now {self.prefix!r})"
+                "compiling, and pass the car's namescope as prefix "
+                f"(now {self.prefix!r})"
             )
         return i
+
+    def _camera_id(self, group: list[SensorSpec]) -> int:
+        """The camera ``mount_sensors`` made for this group.
+
+        It is named after the first id of its group in the mounted specs; this
+        suite's specs may be a subset, so try every id, then match by pose.
+        """
+        for s in group:
+            i = mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_CAMERA,
+                                  self.prefix + camera_name(s))  # fmt: skip
+            if i >= 0 and self._camera_matches(i, group[0]):
+                return i
+        for i in range(self.model.ncam):
+            name = mujoco.mj_id2name(self.model, mujoco.mjtObj.mjOBJ_CAMERA, i) or ""
+            if name.startswith(self.prefix + "cam_") and self._camera_matches(
+                i, group[0]
+            ):
+                return i
+        return self._id(mujoco.mjtObj.mjOBJ_CAMERA, camera_name(group[0]))  # raises
+
+    def _camera_matches(self, cam_id: int, spec: SensorSpec) -> bool:
+        m = self.model
+        q = np.array(camera_quat(spec))
+        same_q = min(
+            np.abs(m.cam_quat[cam_id] - q).max(), np.abs(m.cam_quat[cam_id] + q).max()
+        )
+        return bool(
+            np.allclose(m.cam_pos[cam_id], [spec.x, spec.y, spec.z], atol=1e-6)
+            and same_q < 1e-6
+            and abs(m.cam_fovy[cam_id] - spec.fovy) < 1e-6
+        )
 
     def _fit_offscreen(self, groups: list[list[SensorSpec]]) -> None:
         g = self.model.vis.global_
@@ -198,7 +233,9 @@ class SensorSuite:
                 continue
             types = {s.type for s in due}
             rgb, depth, seg = cam.render(
-                rgb=CAMERA_RGB in types, depth=CAMERA_DEPTH in types, seg=CAMERA_SEG in types
+                rgb=CAMERA_RGB in types,
+                depth=CAMERA_DEPTH in types,
+                seg=CAMERA_SEG in types,
             )
             for s in due:
                 rng = self._rngs[s.id]
@@ -236,7 +273,9 @@ class SensorSuite:
                 "pass the id of a camera spec"
             )
         f = s.width / (2.0 * math.tan(math.radians(s.fov) / 2.0))
-        return np.array([[f, 0.0, s.width / 2.0], [0.0, f, s.height / 2.0], [0.0, 0.0, 1.0]])
+        return np.array(
+            [[f, 0.0, s.width / 2.0], [0.0, f, s.height / 2.0], [0.0, 0.0, 1.0]]
+        )
 
     def close(self) -> None:
         """Free renderers, GL contexts and LiDAR threads (idempotent)."""

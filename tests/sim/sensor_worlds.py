@@ -96,7 +96,7 @@ def build(
 
 
 def set_pose(model, data, xyz=(0.0, 0.0, 0.0), yaw: float = 0.0, vel=(0, 0, 0)) -> None:
-    """Place the ego (freejoint) at ``xyz`` with heading ``yaw`` [rad]; ``mj_forward``."""
+    """Place the ego at ``xyz`` with heading ``yaw`` [rad], then ``mj_forward``."""
     data.qpos[0:3] = xyz
     data.qpos[3:7] = [math.cos(yaw / 2), 0.0, 0.0, math.sin(yaw / 2)]
     data.qvel[:] = 0.0

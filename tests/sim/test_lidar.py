@@ -15,7 +15,7 @@ LIDAR = "sensor.lidar.ray_cast"
 
 
 def strip(cls, y0, y1, x0=-60.0, x1=60.0, shape="ribbon"):
-    """A rectangular surface between y0 and y1 (ribbon: left edge, then right reversed)."""
+    """A rectangle between y0 and y1 (ribbon: left edge, then right reversed)."""
     poly = np.array([[x0, y1, 0], [x1, y1, 0], [x1, y0, 0], [x0, y0, 0]], dtype=float)
     return Surface(cls=cls, polygon=poly, shape=shape)
 
@@ -90,7 +90,11 @@ def test_chassis_excluded_and_ground_labelled():
     assert np.allclose(pts[:, 2], -2.5, atol=1e-3)
     y = pts[:, 1]  # world y (no rotation)
     cls = pts[:, 3]
-    road, side, terr = np.abs(y) < 3.2, (np.abs(y) > 3.8) & (np.abs(y) < 5.7), np.abs(y) > 6.3
+    road, side, terr = (
+        np.abs(y) < 3.2,
+        (np.abs(y) > 3.8) & (np.abs(y) < 5.7),
+        np.abs(y) > 6.3,
+    )
     assert road.sum() > 100 and side.sum() > 100 and terr.sum() > 100
     assert np.all(cls[road] == C.ROAD)
     assert np.all(cls[side] == C.SIDEWALK)
@@ -101,8 +105,14 @@ def test_chassis_excluded_and_ground_labelled():
 
 
 def test_lidar_follows_the_vehicle_and_rate():
-    spec = SensorSpec(type=LIDAR, id="lidar", channels=1, upper_fov=0.0, lower_fov=0.0,
-                      points_per_channel=720)  # fmt: skip  (rate = rotation 10 Hz)
+    spec = SensorSpec(
+        type=LIDAR,
+        id="lidar",
+        channels=1,
+        upper_fov=0.0,
+        lower_fov=0.0,
+        points_per_channel=720,
+    )  # fmt: skip  (rate = rotation 10 Hz)
     model, data, chassis = build([spec], wall_x=1.3 + 5.0)
     suite = SensorSuite(model, data, [spec], exclude_body=chassis)
     first = suite.read(0.0)["lidar"]
@@ -125,8 +135,12 @@ def test_lidar_noise_and_threads_agree():
     two.close()
     noisy = SensorSpec(type=LIDAR, id="lidar", channels=8, points_per_channel=180,
                        noise_std=0.05)  # fmt: skip
-    a = SensorSuite(model, data, [noisy], exclude_body=chassis, seed=1).read(0.0)["lidar"]
-    b = SensorSuite(model, data, [noisy], exclude_body=chassis, seed=1).read(0.0)["lidar"]
+    a = SensorSuite(model, data, [noisy], exclude_body=chassis, seed=1).read(0.0)[
+        "lidar"
+    ]
+    b = SensorSuite(model, data, [noisy], exclude_body=chassis, seed=1).read(0.0)[
+        "lidar"
+    ]
     assert np.array_equal(a, b)
     dr = np.linalg.norm(a[:, :3], axis=1) - np.linalg.norm(one[:, :3], axis=1)
     assert dr.std() == pytest.approx(0.05, rel=0.25)

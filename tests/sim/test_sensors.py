@@ -7,9 +7,9 @@ import math
 import mujoco
 import numpy as np
 import pytest
+from sensor_worlds import build, project, set_pose
 
 from sim.errors import InvalidSensorConfigError
-from worlds.roadmap import GeoReference
 from sim.semantics import SemanticClass as C
 from sim.sensors import (
     SensorSpec,
@@ -19,7 +19,7 @@ from sim.sensors import (
     from_carla,
     mount_sensors,
 )
-from sensor_worlds import build, project, set_pose
+from worlds.roadmap import GeoReference
 
 RGB = "sensor.camera.rgb"
 DEPTH = "sensor.camera.depth"
@@ -53,7 +53,12 @@ def test_paper_defaults_and_fovy():
     assert s.fovy == pytest.approx(83.58, abs=0.01)
     lid = SensorSpec(type="sensor.lidar.ray_cast", id="lidar")
     assert (lid.x, lid.y, lid.z) == (1.3, 0.0, 2.5)
-    assert (lid.channels, lid.range, lid.upper_fov, lid.lower_fov) == (64, 85.0, 10.0, -30.0)
+    assert (lid.channels, lid.range, lid.upper_fov, lid.lower_fov) == (
+        64,
+        85.0,
+        10.0,
+        -30.0,
+    )
     assert lid.rate_hz == 10.0 and lid.points_per_channel == 938
     assert SensorSpec(type="sensor.other.gnss", id="g").z == 0.0
 
@@ -87,7 +92,9 @@ def test_from_carla_flips_handedness():
     assert lid.yaw == 90.0 and lid.points_per_channel == 938 and lid.rate_hz == 10.0
     gps = from_carla({"type": "sensor.other.gnss", "id": "gps", "sensor_tick": 0.01})
     assert gps.rate_hz == pytest.approx(100.0)
-    spd = from_carla({"type": "sensor.speedometer", "id": "speed", "reading_frequency": 20})
+    spd = from_carla(
+        {"type": "sensor.speedometer", "id": "speed", "reading_frequency": 20}
+    )
     assert spd.rate_hz == 20.0
 
 
@@ -107,7 +114,9 @@ def test_from_carla_flips_handedness():
         dict(type="sensor.lidar.ray_cast", id="x", channels=0),
         dict(type="sensor.lidar.ray_cast", id="x", range=-5.0),
         dict(type="sensor.lidar.ray_cast", id="x", upper_fov=-40.0),
-        dict(type="sensor.lidar.ray_cast", id="x", channels=4096, points_per_channel=4096),
+        dict(
+            type="sensor.lidar.ray_cast", id="x", channels=4096, points_per_channel=4096
+        ),
     ],
 )
 def test_invalid_specs_raise(kw):
@@ -130,7 +139,9 @@ def test_one_camera_per_distinct_pose():
     assert model.ncam == 2
     names = {mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_CAMERA, i) for i in range(2)}
     assert names == {"ego/cam_rgb", "ego/cam_rgb_left"}
-    assert model.cam_fovy[0] == pytest.approx(SensorSpec(type=RGB, id="r").fovy, abs=1e-9)
+    assert model.cam_fovy[0] == pytest.approx(
+        SensorSpec(type=RGB, id="r").fovy, abs=1e-9
+    )
 
 
 def test_missing_mount_is_an_error():
@@ -179,7 +190,8 @@ def test_gnss_moves_north_by_the_right_amount():
 
 
 @pytest.mark.parametrize(
-    "yaw, expected", [(math.pi / 2, 0.0), (0.0, math.pi / 2), (math.pi, 3 * math.pi / 2)]
+    "yaw, expected",
+    [(math.pi / 2, 0.0), (0.0, math.pi / 2), (math.pi, 3 * math.pi / 2)],
 )
 def test_compass(yaw, expected):
     model, data, _ = build(nav_specs(), wall=False)
@@ -227,7 +239,9 @@ def test_noise_reproducible_and_off_by_default():
 
     def run(specs, seed, n=200):
         s = SensorSuite(model, data, specs, seed=seed)
-        return np.array([np.concatenate(list(s.read(0.05 * k).values())) for k in range(n)])
+        return np.array(
+            [np.concatenate(list(s.read(0.05 * k).values())) for k in range(n)]
+        )
 
     a, b, c = run(noisy, 7), run(noisy, 7), run(noisy, 8)
     assert np.array_equal(a, b)
@@ -261,14 +275,21 @@ def test_depth_wall_and_one_pass_matches_mj_ray():
         K = suite.camera_intrinsics("depth")
         cid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_CAMERA, "ego/cam_rgb")
         pos, rot = data.cam_xpos[cid], data.cam_xmat[cid].reshape(3, 3)
+        groups, gid, errs = (
+            np.array([1, 1, 1, 0, 0, 0], np.uint8),
+            np.zeros(1, np.int32),
+            [],
+        )
         for v, u in [(150, 200), (100, 230), (280, 30), (290, 390), (200, 120)]:
             x = (u + 0.5 - K[0, 2]) / K[0, 0]
             y = (v + 0.5 - K[1, 2]) / K[1, 1]
             ray = rot @ np.array([x, -y, -1.0])  # camera frame: x right, y up, -z fwd
-            dist = mujoco.mj_ray(model, data, pos, ray, np.array([1, 1, 1, 0, 0, 0], np.uint8),
-                                 1, -1, np.zeros(1, np.int32))  # fmt: skip
+            # vec has unit length along the optical axis: mj_ray's t is planar depth
+            dist = mujoco.mj_ray(model, data, pos, ray, groups, 1, -1, gid)
             assert dist > 0
-            assert depth[v, u] == pytest.approx(dist, rel=2e-3), (v, u)
+            errs.append(abs(depth[v, u] - dist))
+        print("depth vs mj_ray, max error [m]:", max(errs))
+        assert max(errs) < 1e-3
         # Sky reads the fixed sky depth.
         assert depth[5, 20] == 1000.0
 
@@ -332,13 +353,19 @@ def test_culling_hides_far_static_geoms_and_restores_alpha():
     with suite_or_skip(model, data, specs, cull_distance=60.0) as suite:
         suite.read(0.0)
         cam = suite._cameras[0][0]
-        shown = {int(cam.renderer.scene.geoms[i].objid) for i in range(cam.renderer.scene.ngeom)}
+        shown = {
+            int(cam.renderer.scene.geoms[i].objid)
+            for i in range(cam.renderer.scene.ngeom)
+        }
         names = {mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_GEOM, g) for g in shown}
         far = {f"far_{i}" for i in range(12)}
         visible_far = names & far
         # Box i (centre (-20 - 10 i, 8, 1), rbound sqrt 3) is hidden when its nearest
         # point is beyond 60 m from the camera at (1.3, 0, 2.3): boxes 0-3 stay.
-        d = [math.dist((1.3, 0, 2.3), (-20 - 10 * i, 8, 1)) - math.sqrt(3) for i in range(12)]
+        d = [
+            math.dist((1.3, 0, 2.3), (-20 - 10 * i, 8, 1)) - math.sqrt(3)
+            for i in range(12)
+        ]
         assert visible_far == {f"far_{i}" for i in range(12) if d[i] <= 60.0}
         assert len(visible_far) == 4
     assert np.array_equal(model.geom_rgba[:, 3], alpha)
