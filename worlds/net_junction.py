@@ -10,7 +10,7 @@ import numpy as np
 from worlds import net_geom as G
 from worlds.roadmap import Crosswalk, Junction, StopLine, StopSign, TrafficLight
 
-MIN_RADIUS = 6.3  # [m] design radius of connectors (the car needs >= 6 m)
+MIN_RADIUS = 6.5  # [m] design radius of connectors (the car needs >= 6 m)
 LIGHT_HEIGHT = 5.0  # [m] signal head above the road
 SIGN_HEIGHT = 2.0  # [m]
 KERB_GAP = 1.0  # [m] signal pole outside the kerb
@@ -144,7 +144,7 @@ def connector_ctrl(p0, h0, p1, h1):
 
 
 def _ctrl_min_radius(ctrl) -> float:
-    _, k = G.bezier_eval(ctrl, np.linspace(0.0, 1.0, 101))
+    _, k = G.bezier_eval(ctrl, np.linspace(0.0, 1.0, 401))
     return 1.0 / max(float(np.abs(k).max()), 1e-9)
 
 

@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
-from worlds.network import AreaSpec, NetworkSpec, NodeSpec, RoadSpec
+import math
+
+from worlds.network import RURAL_SPEED, AreaSpec, NetworkSpec, NodeSpec, RoadSpec
 
 
 def tiny() -> NetworkSpec:
@@ -67,3 +69,43 @@ def town02() -> NetworkSpec:
         r("B", "C"), r("C", "E1"), r("C", "N2"),
     )
     return NetworkSpec(nodes, roads)
+
+
+def town07() -> NetworkSpec:
+    """Town07: rural, ~450 x 450 m: narrow curvy roads (3.0 m lanes), stop signs and
+    one signalised village crossing, fields and a pond."""
+    ctl = {"V1": "signal", "V3": "stop_minor", "V5": "stop_minor"}
+    p = {
+        "V1": (0, 0), "V2": (-150, 60), "V3": (160, 40), "V4": (-40, -150),
+        "V5": (120, -140), "V6": (-200, -120), "V7": (30, 170),
+    }
+    nodes = tuple(
+        NodeSpec(k, float(x), float(y), control=ctl.get(k, "stop"), jitter=2.0)
+        for k, (x, y) in p.items()
+    )
+
+    def r(a, b, *via):
+        return RoadSpec(a, b, width=3.0, speed=RURAL_SPEED, kind="rural", via=via,
+                        radius=30.0)
+
+    roads = (
+        r("V1", "V2", (-60.0, -15.0), (-110.0, 55.0)),
+        r("V1", "V3", (70.0, 25.0), (120.0, 20.0)),
+        r("V1", "V4", (-10.0, -70.0)),
+        r("V1", "V7", (20.0, 80.0), (-10.0, 130.0)),
+        r("V2", "V7", (-140.0, 150.0), (-60.0, 190.0)),
+        r("V3", "V7", (170.0, 130.0), (100.0, 190.0)),
+        r("V3", "V5", (200.0, -50.0)),
+        r("V4", "V5", (40.0, -180.0)),
+        r("V4", "V6", (-120.0, -170.0)),
+        r("V6", "V2", (-220.0, -20.0)),
+        r("V6", "V5", (-195.0, -225.0), (130.0, -230.0)),
+    )
+    ang = [i * math.pi / 4 for i in range(8)]
+    pond = AreaSpec(21, tuple((-70 + 22 * math.cos(a), 115 + 18 * math.sin(a)) for a in ang))
+    fields = (
+        AreaSpec(22, ((50.0, 70.0), (140.0, 70.0), (140.0, 140.0), (50.0, 140.0))),
+        AreaSpec(22, ((-180.0, -110.0), (-60.0, -110.0), (-60.0, -40.0), (-180.0, -40.0))),
+        AreaSpec(22, ((20.0, -120.0), (100.0, -120.0), (100.0, -60.0), (20.0, -60.0))),
+    )
+    return NetworkSpec(nodes, roads, areas=(pond, *fields), crosswalks=False)

@@ -34,6 +34,7 @@ _SPECS: dict[str, Callable[[], NetworkSpec]] = {
     "Town02": net_towns.town02,
     "Town03": net_towns_city.town03,
     "Town05": net_towns_city.town05,
+    "Town07": net_towns.town07,
     "Town10": net_towns_city.town10,
     "Tiny": net_towns.tiny,
 }
