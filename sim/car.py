@@ -45,6 +45,19 @@ SURFACE_CLASSES = frozenset(
     )
 )
 
+# contacts(): geom labels, and which (label of geom1, label of geom2) pairs to keep.
+_OTHER, _SURFACE, _CAR, _WHEEL = 0, 1, 2, 3
+_KEY_WEIGHTS = np.array([4, 1])
+_KEEP = np.zeros(16, dtype=bool)
+_OTHER_SECOND = np.zeros(16, dtype=bool)  # the car's geom is geom1, the other geom2
+for _mine in (_CAR, _WHEEL):
+    for _theirs in (_OTHER, _SURFACE):
+        _keep = not (_mine == _WHEEL and _theirs == _SURFACE)
+        _KEEP[4 * _mine + _theirs] = _KEEP[4 * _theirs + _mine] = _keep
+        _OTHER_SECOND[4 * _mine + _theirs] = True
+_NO_CONTACTS = np.zeros((0, 2), dtype=np.int64)
+_NO_CONTACTS.flags.writeable = False
+
 _GLASS_RGBA = (0.08, 0.1, 0.13, 1.0)
 _TYRE_RGBA = (0.06, 0.06, 0.06, 1.0)
 
@@ -341,11 +354,10 @@ class CarHandle:
                 'nuser_geom=0; to fix, set <size nuser_geom="1"/> on the world'
             )
         self._geom_class = model.geom_user[:, 0].astype(np.int64)
-        self._is_car = np.zeros(model.ngeom, dtype=bool)
-        self._is_car[self.geom_ids] = True
-        self._is_wheel = np.zeros(model.ngeom, dtype=bool)
-        self._is_wheel[self.wheel_geom_ids] = True
-        self._is_surface = np.isin(self._geom_class, sorted(SURFACE_CLASSES))
+        label = np.isin(self._geom_class, sorted(SURFACE_CLASSES)).astype(np.int64)
+        label[self.geom_ids] = _CAR
+        label[self.wheel_geom_ids] = _WHEEL
+        self._label = label
 
         self._half_track = 0.5 * cc.TRACK
         self._rear_brake = cc.BRAKE_DAMPING_REAR / cc.HAND_BRAKE_DAMPING
@@ -411,26 +423,37 @@ class CarHandle:
     # -------------------------------------------------------------------- state
     def state(self) -> VehicleState:
         """Read the car's kinematic state from ``data`` (see ``VehicleState``)."""
-        data = self.data
-        q = data.qpos[self._qadr : self._qadr + 7]
-        v = data.qvel[self._vadr : self._vadr + 6]
-        qw, qx, qy, qz = q[3:7].tolist()
-        rot = np.empty(9)
-        mujoco.mju_quat2Mat(rot, q[3:7])
-        rot = rot.reshape(3, 3)
-        velocity = v[:3].copy()
-        acc_world = data.qacc[self._vadr : self._vadr + 3]
-        steer = 0.5 * (data.qpos[self._steer_qadr[0]] + data.qpos[self._steer_qadr[1]])
+        data, a, d = self.data, self._qadr, self._vadr
+        x, y, z, qw, qx, qy, qz = data.qpos[a : a + 7].tolist()
+        vx, vy, vz, wx, wy, wz = data.qvel[d : d + 6].tolist()
+        ax, ay, az = data.qacc[d : d + 3].tolist()
+        # Rotation matrix (body to world) from the unit quaternion.
+        r00 = 1.0 - 2.0 * (qy * qy + qz * qz)
+        r01 = 2.0 * (qx * qy - qw * qz)
+        r02 = 2.0 * (qx * qz + qw * qy)
+        r10 = 2.0 * (qx * qy + qw * qz)
+        r11 = 1.0 - 2.0 * (qx * qx + qz * qz)
+        r12 = 2.0 * (qy * qz - qw * qx)
+        r20 = 2.0 * (qx * qz - qw * qy)
+        r21 = 2.0 * (qy * qz + qw * qx)
+        r22 = 1.0 - 2.0 * (qx * qx + qy * qy)
+        sl, sr = self._steer_qadr
         return VehicleState(
-            position=q[:3].copy(),
-            yaw=math.atan2(2.0 * (qw * qz + qx * qy), 1.0 - 2.0 * (qy * qy + qz * qz)),
-            pitch=math.asin(max(-1.0, min(1.0, 2.0 * (qw * qy - qz * qx)))),
-            roll=math.atan2(2.0 * (qw * qx + qy * qz), 1.0 - 2.0 * (qx * qx + qy * qy)),
-            velocity=velocity,
-            angular_velocity=v[3:6].copy(),
-            acceleration=rot.T @ acc_world,
-            speed=float(rot[:, 0] @ velocity),
-            steer_angle=float(steer),
+            position=np.array((x, y, z)),
+            yaw=math.atan2(r10, r00),
+            pitch=math.asin(-r20 if -1.0 < -r20 < 1.0 else math.copysign(1.0, -r20)),
+            roll=math.atan2(r21, r22),
+            velocity=np.array((vx, vy, vz)),
+            angular_velocity=np.array((wx, wy, wz)),
+            acceleration=np.array(
+                (
+                    r00 * ax + r10 * ay + r20 * az,
+                    r01 * ax + r11 * ay + r21 * az,
+                    r02 * ax + r12 * ay + r22 * az,
+                )
+            ),
+            speed=r00 * vx + r10 * vy + r20 * vz,
+            steer_angle=0.5 * float(data.qpos[sl] + data.qpos[sr]),
         )
 
     def set_pose(self, pose: Pose2D, speed: float = 0.0) -> None:
@@ -467,12 +490,11 @@ class CarHandle:
             contacts with the ground (a rolled or grounded car) are kept.
         """
         geom = self.data.contact.geom
-        if geom.shape[0] == 0:
-            return np.zeros((0, 2), dtype=np.int64)
-        car = self._is_car[geom]
-        first = car[:, 0]
-        mine = np.where(first, geom[:, 0], geom[:, 1])
-        other = np.where(first, geom[:, 1], geom[:, 0])
-        keep = (first != car[:, 1]) & ~(self._is_wheel[mine] & self._is_surface[other])
-        other = other[keep].astype(np.int64)
+        key = self._label[geom] @ _KEY_WEIGHTS
+        keep = _KEEP[key]
+        if not keep.any():
+            return _NO_CONTACTS
+        rows = geom[keep]
+        other = np.where(_OTHER_SECOND[key[keep]], rows[:, 1], rows[:, 0])
+        other = other.astype(np.int64)
         return np.stack([other, self._geom_class[other]], axis=1)

@@ -52,8 +52,10 @@ ROLLING_DAMPING = 0.5  # front wheel-bearing damping [N m s/rad]
 # --- Steering (CARLA semantics: steer in [-1, 1], positive turns right). ------------
 MAX_STEER_ANGLE = 0.50  # bicycle-model front angle at full steer [rad] (R ~ 5.4 m)
 MAX_WHEEL_ANGLE = 0.60  # ctrlrange of each steering servo (inner wheel reaches 0.57)
-STEER_KP = 800.0  # steering servo stiffness [N m/rad]
-STEER_KV = 60.0  # steering servo damping [N m s/rad]
+# Steering servo. Measured under random controls at dt 0.01: kp 3000 with kv 120 (40 ms
+# lag, underdamped) hops the car 4.6 cm; kv 240 keeps hops under 2 cm.
+STEER_KP = 3000.0  # stiffness [N m/rad]
+STEER_KV = 240.0  # damping [N m s/rad]; overdamped, ramp lag kv / kp = 80 ms
 # Input rate limits in steer units per second, as UE4's vehicle SteeringInputRate:
 # rising (moving away from centre) and falling (towards centre).
 STEER_RISE_RATE = 2.5

@@ -95,9 +95,7 @@ def test_model_layout_and_conventions():
 
 def test_wheels_rest_on_ground_at_pose():
     model, data, car = make(pose=Pose2D(3.0, -4.0, yaw=2.0, z=0.7))
-    # Lift the world: put the plane at z=0 but the pose at z=0.7 means a 0.7 m drop;
-    # instead check the spawn geometry before stepping.
-    for gid in car.wheel_geom_ids:
+    for gid in car.wheel_geom_ids:  # spawn geometry: wheel bottoms at pose.z
         assert data.geom_xpos[gid][2] - cc.WHEEL_RADIUS == pytest.approx(0.7, abs=1e-9)
     model, data, car = make(pose=Pose2D(3.0, -4.0, yaw=2.0))
     drive(model, data, car, Control(brake=1.0), 2.0)
@@ -223,22 +221,33 @@ def test_positive_steer_turns_right():
     assert s.yaw > 0.3 and s.position[1] > 0.5 and s.steer_angle > 0.1
 
 
+def bicycle_angle(left):
+    """Front-axle angle whose Ackermann left-wheel angle is ``left`` [rad]."""
+    t = math.tan(left)
+    return math.atan(cc.WHEELBASE * t / (cc.WHEELBASE + 0.5 * cc.TRACK * t))
+
+
 def test_steering_is_rate_limited_and_ackermann():
     model, data, car = make()
-    drive(model, data, car, Control(), 0.1)
-    drive(model, data, car, Control(steer=-1.0), 0.2)  # 0.2 s at 2.5 /s -> 0.5
-    left, right = (data.ctrl[i] for i in car.actuator_ids[:2])
-    nominal = 0.5 * cc.MAX_STEER_ANGLE
-    # Left turn: the left (inner) wheel turns more than the right (outer) one.
-    assert left > nominal > right > 0
-    drive(model, data, car, Control(steer=-1.0), 1.0)
-    mid = math.atan(0.5 * (math.tan(data.ctrl[0]) + 0 * math.tan(data.ctrl[1])))
-    assert mid > 0
-    s = car.state()
-    assert s.steer_angle == pytest.approx(
-        0.5 * (data.ctrl[car.actuator_ids[0]] + data.ctrl[car.actuator_ids[1]]),
-        abs=0.01,
-    )
+    steer_fl, steer_fr = car.actuator_ids[:2]
+    drive(model, data, car, Control(), 0.1)  # applies at t = 0, 0.05
+    # Four applies 0.05 s apart rise at 2.5 /s: steer input -0.5, i.e. 0.25 rad left.
+    drive(model, data, car, Control(steer=-1.0), 0.2)
+    left, right = data.ctrl[steer_fl], data.ctrl[steer_fr]
+    assert left == pytest.approx(0.2684, abs=1e-4)  # inner wheel
+    assert right == pytest.approx(0.2339, abs=1e-4)  # outer wheel
+    assert bicycle_angle(left) == pytest.approx(0.25, abs=1e-6)
+    drive(model, data, car, Control(steer=-0.5), 0.3)  # hold: the servos settle
+    assert car.state().steer_angle == pytest.approx(0.5 * (left + right), abs=2e-3)
+    # Back towards the centre at the fall rate, 5 /s: -0.5 -> -0.25 in one apply.
+    drive(model, data, car, Control(steer=0.0), 0.05)
+    assert bicycle_angle(data.ctrl[steer_fl]) == pytest.approx(0.125, abs=1e-6)
+    # At speed the steering curve scales the lock: 0.8 at 60 km/h.
+    car.set_pose(ORIGIN, speed=60 / 3.6)
+    mujoco.mj_forward(model, data)
+    car.apply(Control(steer=1.0))  # first apply after set_pose: no rate limit
+    expected = -cc.MAX_STEER_ANGLE * 0.8
+    assert bicycle_angle(data.ctrl[steer_fl]) == pytest.approx(expected, abs=1e-9)
 
 
 # ------------------------------------------------------------------ contacts
