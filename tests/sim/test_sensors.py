@@ -18,6 +18,7 @@ from sim.sensors import (
     carla_depth_encode,
     from_carla,
     mount_sensors,
+    sensor_rotation,
 )
 from worlds.roadmap import GeoReference
 
@@ -385,3 +386,27 @@ def test_rgb_noise_reproducible():
     assert np.array_equal(a, b)
     diff = a.astype(float) - c
     assert 2.0 < diff.std() < 4.0
+
+
+def test_mount_angles_follow_the_convention():
+    def fwd(**kw):
+        return sensor_rotation(SensorSpec(type=RGB, id="c", **kw)) @ [1.0, 0.0, 0.0]
+
+    assert np.allclose(fwd(yaw=90.0), [0, 1, 0])  # yaw turns left
+    assert np.allclose(fwd(pitch=30.0), [math.cos(math.pi / 6), 0, 0.5])  # pitch up
+    left = sensor_rotation(SensorSpec(type=RGB, id="c", roll=90.0)) @ [0.0, 1.0, 0.0]
+    assert np.allclose(left, [0, 0, 1])  # roll right-handed about x
+
+
+@pytest.mark.render
+def test_camera_looking_down_and_left():
+    specs = [
+        SensorSpec(type=DEPTH, id="down", pitch=-90.0),
+        SensorSpec(type=SEG, id="left", yaw=90.0, pitch=-10.0),
+    ]
+    model, data, _ = build(specs)
+    with suite_or_skip(model, data, specs) as suite:
+        r = suite.read(0.0)
+        assert r["down"][150, 200] == pytest.approx(2.3, abs=1e-3)  # mount z
+        # Looking left (+y), the wall (ahead, +x) is out of view: ground and sky only.
+        assert set(np.unique(r["left"]).tolist()) == {C.GROUND, C.SKY}
