@@ -251,6 +251,21 @@ class SensorSuite:
                 self._latest[s.id] = reader.sweep() if s.is_lidar else reader.read()
         return dict(self._latest)
 
+    def reset(self, seed: int | None = None) -> None:
+        """Start a new episode on the same model without rebuilding renderers.
+
+        Clears the latest readings and refresh schedules, and re-seeds every
+        sensor's noise stream (``seed`` or the suite's seed). Cheaper than a new
+        suite, which builds one renderer per camera (about 0.3 s each).
+        """
+        if seed is not None:
+            self.seed = int(seed)
+        self._rngs = {s.id: sensor_rng(self.seed, s.id) for s in self.specs}
+        self._sched = {s.id: _Schedule(s.period) for s in self.specs}
+        self._latest = {}
+        for s, reader in self._others:
+            reader.rng = self._rngs[s.id]
+
     def camera_intrinsics(self, sensor_id: str) -> np.ndarray:
         """Pinhole matrix of a camera sensor.
 

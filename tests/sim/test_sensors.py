@@ -410,3 +410,16 @@ def test_camera_looking_down_and_left():
         assert r["down"][150, 200] == pytest.approx(2.3, abs=1e-3)  # mount z
         # Looking left (+y), the wall (ahead, +x) is out of view: ground and sky only.
         assert set(np.unique(r["left"]).tolist()) == {C.GROUND, C.SKY}
+
+
+def test_reset_reseeds_and_restarts_schedules():
+    specs = [
+        SensorSpec(type="sensor.speedometer", id="speed", noise_std=0.1, rate_hz=10)
+    ]
+    model, data, _ = build(specs, wall=False)
+    suite = SensorSuite(model, data, specs, seed=4)
+    a = [suite.read(0.1 * k)["speed"][0] for k in range(3)]
+    suite.reset(seed=4)
+    assert [suite.read(0.1 * k)["speed"][0] for k in range(3)] == a
+    suite.reset(seed=5)
+    assert suite.read(0.0)["speed"][0] != a[0]
