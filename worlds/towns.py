@@ -10,7 +10,7 @@ from __future__ import annotations
 from collections.abc import Callable
 
 from sim.errors import WorldNotFoundError
-from worlds import net_towns, net_towns_city
+from worlds import net_towns, net_towns_city, net_towns_highway
 from worlds.network import NetworkSpec, build_roadmap
 from worlds.roadmap import RoadMap
 from worlds.scenery import TownStyle
@@ -33,7 +33,9 @@ _SPECS: dict[str, Callable[[], NetworkSpec]] = {
     "Town01": net_towns.town01,
     "Town02": net_towns.town02,
     "Town03": net_towns_city.town03,
+    "Town04": net_towns_highway.town04,
     "Town05": net_towns_city.town05,
+    "Town06": net_towns_highway.town06,
     "Town07": net_towns.town07,
     "Town10": net_towns_city.town10,
     "Tiny": net_towns.tiny,

@@ -79,11 +79,23 @@ def test_validate_and_ids(name):
 
 @pytest.mark.parametrize("name", NAMES)
 def test_strongly_connected(name):
+    """Every lane reaches every other: by successors alone in the towns without
+    highways; with lane changes (left / right neighbours) on highways, whose
+    inner lanes reach the exits only by changing lanes."""
     rm = _rm(name)
     n = len(rm.lanes)
-    assert len(_reach([ln.successors for ln in rm.lanes], 0)) == n
-    assert len(_reach([ln.predecessors for ln in rm.lanes], 0)) == n
     assert all(ln.successors and ln.predecessors for ln in rm.lanes)
+
+    def side(ln):
+        return tuple(x for x in (ln.left, ln.right) if x >= 0)
+
+    fwd = [tuple(ln.successors) + side(ln) for ln in rm.lanes]
+    bwd = [tuple(ln.predecessors) + side(ln) for ln in rm.lanes]
+    assert len(_reach(fwd, 0)) == n
+    assert len(_reach(bwd, 0)) == n
+    if not any(ln.kind == "highway" for ln in rm.lanes) or name == "Town05":
+        assert len(_reach([ln.successors for ln in rm.lanes], 0)) == n
+        assert len(_reach([ln.predecessors for ln in rm.lanes], 0)) == n
 
 
 @pytest.mark.parametrize("name", NAMES)
@@ -273,8 +285,13 @@ def test_surfaces(name):
         zl = max(rm.lanes[i].centerline[:, 2].max() for i in r.lanes)
         assert rib.polygon[:, 2].max() == pytest.approx(zl, abs=0.05)
         assert r.elevated == (zl > 0.5)
-    has_walk = any(s.cls == 8 for s in rm.surfaces)
-    assert has_walk == (name not in ("Town06",)) or name == "Town06"
+    assert any(s.cls == 8 for s in rm.surfaces)
+    for r, rib in zip(rm.roads, road_ribbons):
+        if r.kind == "highway":  # no sidewalk vertex beside a highway ribbon
+            walk = [s for s in rm.surfaces if s.cls == 8]
+            edge = rib.polygon[[0, len(rib.polygon) // 2], :2]
+            for w in walk:
+                assert np.linalg.norm(w.polygon[:, :2] - edge[0], axis=1).min() > 0.5
     x0, y0, x1, y1 = rm.bounds
     allp = np.vstack([ln.centerline[:, :2] for ln in rm.lanes])
     assert allp[:, 0].min() >= x0 and allp[:, 0].max() <= x1
