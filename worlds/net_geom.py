@@ -88,7 +88,9 @@ def fillet_polyline(
     return arr[keep]
 
 
-def arc(center: np.ndarray, p0: np.ndarray, p1: np.ndarray, step: float = 0.5) -> np.ndarray:
+def arc(
+    center: np.ndarray, p0: np.ndarray, p1: np.ndarray, step: float = 0.5
+) -> np.ndarray:
     """Counter-clockwise circular arc around ``center`` from ``p0`` to ``p1``.
 
     The radius varies linearly from ``|p0 - c|`` to ``|p1 - c|``.
@@ -213,7 +215,13 @@ def convex_overlap(a: np.ndarray, b: np.ndarray, tol: float = 0.01) -> bool:
 
 
 def elevation_profile(
-    s: np.ndarray, z0: float, z1: float, deck: float, grade: float, flat0: float, flat1: float
+    s: np.ndarray,
+    z0: float,
+    z1: float,
+    deck: float,
+    grade: float,
+    flat0: float,
+    flat1: float,
 ) -> np.ndarray:
     """Road height along its reference line [m].
 

@@ -128,7 +128,9 @@ def plan_connectors(info: list[dict]) -> list[tuple[int, int, int, int, str]]:
                         best = (i, dl)
             if best is not None:
                 i = best[0]
-                plan.append((i, min(k, len(info[i]["inc"]) - 1), j, k, _turn_name(best[1])))
+                plan.append(
+                    (i, min(k, len(info[i]["inc"]) - 1), j, k, _turn_name(best[1]))
+                )
     return sorted(set(plan))
 
 
@@ -160,7 +162,9 @@ def solve_trim(node, arms: list[Arm], roads) -> float:
     if node.trim > 0:
         trim = node.trim
     else:
-        half = max(max(roads[a.road].spec.w_left, roads[a.road].spec.w_right) for a in arms)
+        half = max(
+            max(roads[a.road].spec.w_left, roads[a.road].spec.w_right) for a in arms
+        )
         urban = any(roads[a.road].spec.kind == "urban" for a in arms)
         trim = half + (7.5 if urban else 6.0)
     for _ in range(30):
@@ -299,7 +303,9 @@ def _controls(node, jid, info, roads, lanes, res: JunctionResult, spec) -> None:
     if ctl == "none":
         return
     stem = _stem_arm(info) if ctl == "stop_minor" and len(info) == 3 else -1
-    order = sorted(range(len(info)), key=lambda i: (info[i]["away"] + 2 * math.pi) % (2 * math.pi))
+    order = sorted(
+        range(len(info)), key=lambda i: (info[i]["away"] + 2 * math.pi) % (2 * math.pi)
+    )
     approach = 0
     for i in order:
         a = info[i]
@@ -389,4 +395,6 @@ def _controls(node, jid, info, roads, lanes, res: JunctionResult, spec) -> None:
                 ]
             )
             quad = G.convex_hull(quad)
-            res.crosswalks.append(Crosswalk(len(res.crosswalks), jid, np.round(quad, 3)))
+            res.crosswalks.append(
+                Crosswalk(len(res.crosswalks), jid, np.round(quad, 3))
+            )

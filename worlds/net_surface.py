@@ -1,5 +1,6 @@
 """Ground surfaces (carriageways, junction areas, sidewalks, water, fields) and
-spawn points of the road network."""
+spawn points of the road network.
+"""
 
 from __future__ import annotations
 
@@ -42,10 +43,14 @@ def build_surfaces(spec, nodes, roads, arms, junctions, junction_z) -> list[Surf
         out.append(Surface(ROAD, _ribbon(left, right), "ribbon", 0.0))
         if rs.has_sidewalk("left"):
             outer = np.column_stack([p + n * (rs.w_left + sw), z])
-            side_pieces.append(Surface(SIDEWALK, _ribbon(outer, left), "ribbon", SIDEWALK_HEIGHT))
+            side_pieces.append(
+                Surface(SIDEWALK, _ribbon(outer, left), "ribbon", SIDEWALK_HEIGHT)
+            )
         if rs.has_sidewalk("right"):
             outer = np.column_stack([p - n * (rs.w_right + sw), z])
-            side_pieces.append(Surface(SIDEWALK, _ribbon(right, outer), "ribbon", SIDEWALK_HEIGHT))
+            side_pieces.append(
+                Surface(SIDEWALK, _ribbon(right, outer), "ribbon", SIDEWALK_HEIGHT)
+            )
     for j, z in zip(junctions, junction_z):
         poly = np.column_stack([j.polygon, np.full(len(j.polygon), z)])
         out.append(Surface(ROAD, np.round(poly, 3), "fan", 0.0))

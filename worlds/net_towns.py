@@ -28,13 +28,25 @@ def tiny() -> NetworkSpec:
 
 def town01() -> NetworkSpec:
     """Town01: a small two-lane town of T junctions with traffic lights, ~400 x 330 m,
-    crossed by a river (three bridges)."""
+    crossed by a river (three bridges).
+    """
     p = {
-        "S1": (-90, -165), "S2": (60, -165), "E1": (200, -40), "E2": (200, 60),
-        "N1": (-90, 165), "W1": (-200, -40), "A": (-90, -100), "B": (-90, -40),
-        "C": (-90, 60), "D": (60, 60), "E": (60, -40), "F": (60, -100),
+        "S1": (-90, -165),
+        "S2": (60, -165),
+        "E1": (200, -40),
+        "E2": (200, 60),
+        "N1": (-90, 165),
+        "W1": (-200, -40),
+        "A": (-90, -100),
+        "B": (-90, -40),
+        "C": (-90, 60),
+        "D": (60, 60),
+        "E": (60, -40),
+        "F": (60, -100),
     }
-    nodes = tuple(NodeSpec(k, float(x), float(y), jitter=1.5) for k, (x, y) in p.items())
+    nodes = tuple(
+        NodeSpec(k, float(x), float(y), jitter=1.5) for k, (x, y) in p.items()
+    )
     r = RoadSpec
     roads = (
         r("S1", "S2"),
@@ -43,21 +55,40 @@ def town01() -> NetworkSpec:
         r("E2", "N1", via=((200.0, 165.0),)),
         r("N1", "W1", via=((-200.0, 165.0),)),
         r("W1", "S1", via=((-200.0, -165.0),)),
-        r("S1", "A"), r("A", "B"), r("B", "C"), r("C", "N1"),
-        r("W1", "B"), r("C", "D"), r("D", "E2"),
-        r("S2", "F"), r("F", "E"), r("E", "D"), r("E", "E1"), r("A", "F"),
+        r("S1", "A"),
+        r("A", "B"),
+        r("B", "C"),
+        r("C", "N1"),
+        r("W1", "B"),
+        r("C", "D"),
+        r("D", "E2"),
+        r("S2", "F"),
+        r("F", "E"),
+        r("E", "D"),
+        r("E", "E1"),
+        r("A", "F"),
     )
-    river = AreaSpec(21, ((-160.0, -220.0), (-142.0, -220.0), (-142.0, 220.0), (-160.0, 220.0)))
+    river = AreaSpec(
+        21, ((-160.0, -220.0), (-142.0, -220.0), (-142.0, 220.0), (-160.0, 220.0))
+    )
     return NetworkSpec(nodes, roads, areas=(river,))
 
 
 def town02() -> NetworkSpec:
     """Town02: a smaller Town01, ~200 x 200 m, T junctions with traffic lights."""
     p = {
-        "S1": (-30, -100), "E1": (100, -40), "N2": (40, 100), "N1": (-30, 100),
-        "W1": (-100, 20), "A": (-30, 20), "B": (-30, -40), "C": (40, -40),
+        "S1": (-30, -100),
+        "E1": (100, -40),
+        "N2": (40, 100),
+        "N1": (-30, 100),
+        "W1": (-100, 20),
+        "A": (-30, 20),
+        "B": (-30, -40),
+        "C": (40, -40),
     }
-    nodes = tuple(NodeSpec(k, float(x), float(y), jitter=1.0) for k, (x, y) in p.items())
+    nodes = tuple(
+        NodeSpec(k, float(x), float(y), jitter=1.0) for k, (x, y) in p.items()
+    )
     r = RoadSpec
     roads = (
         r("S1", "E1", via=((100.0, -100.0),), radius=15.0),
@@ -65,19 +96,30 @@ def town02() -> NetworkSpec:
         r("N2", "N1"),
         r("N1", "W1", via=((-100.0, 100.0),), radius=15.0),
         r("W1", "S1", via=((-100.0, -100.0),), radius=15.0),
-        r("S1", "B"), r("B", "A"), r("A", "N1"), r("W1", "A"),
-        r("B", "C"), r("C", "E1"), r("C", "N2"),
+        r("S1", "B"),
+        r("B", "A"),
+        r("A", "N1"),
+        r("W1", "A"),
+        r("B", "C"),
+        r("C", "E1"),
+        r("C", "N2"),
     )
     return NetworkSpec(nodes, roads)
 
 
 def town07() -> NetworkSpec:
     """Town07: rural, ~450 x 450 m: narrow curvy roads (3.0 m lanes), stop signs and
-    one signalised village crossing, fields and a pond."""
+    one signalised village crossing, fields and a pond.
+    """
     ctl = {"V1": "signal", "V3": "stop_minor", "V5": "stop_minor"}
     p = {
-        "V1": (0, 0), "V2": (-150, 60), "V3": (160, 40), "V4": (-40, -150),
-        "V5": (120, -140), "V6": (-200, -120), "V7": (30, 170),
+        "V1": (0, 0),
+        "V2": (-150, 60),
+        "V3": (160, 40),
+        "V4": (-40, -150),
+        "V5": (120, -140),
+        "V6": (-200, -120),
+        "V7": (30, 170),
     }
     nodes = tuple(
         NodeSpec(k, float(x), float(y), control=ctl.get(k, "stop"), jitter=2.0)
@@ -85,8 +127,9 @@ def town07() -> NetworkSpec:
     )
 
     def r(a, b, *via):
-        return RoadSpec(a, b, width=3.0, speed=RURAL_SPEED, kind="rural", via=via,
-                        radius=30.0)
+        return RoadSpec(
+            a, b, width=3.0, speed=RURAL_SPEED, kind="rural", via=via, radius=30.0
+        )
 
     roads = (
         r("V1", "V2", (-60.0, -15.0), (-110.0, 55.0)),
@@ -102,10 +145,14 @@ def town07() -> NetworkSpec:
         r("V6", "V5", (-195.0, -225.0), (130.0, -230.0)),
     )
     ang = [i * math.pi / 4 for i in range(8)]
-    pond = AreaSpec(21, tuple((-70 + 22 * math.cos(a), 115 + 18 * math.sin(a)) for a in ang))
+    pond = AreaSpec(
+        21, tuple((-70 + 22 * math.cos(a), 115 + 18 * math.sin(a)) for a in ang)
+    )
     fields = (
         AreaSpec(22, ((50.0, 70.0), (140.0, 70.0), (140.0, 140.0), (50.0, 140.0))),
-        AreaSpec(22, ((-180.0, -110.0), (-60.0, -110.0), (-60.0, -40.0), (-180.0, -40.0))),
+        AreaSpec(
+            22, ((-180.0, -110.0), (-60.0, -110.0), (-60.0, -40.0), (-180.0, -40.0))
+        ),
         AreaSpec(22, ((20.0, -120.0), (100.0, -120.0), (100.0, -60.0), (20.0, -60.0))),
     )
     return NetworkSpec(nodes, roads, areas=(pond, *fields), crosswalks=False)

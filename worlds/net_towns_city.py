@@ -10,9 +10,11 @@ from worlds.network import HIGHWAY_SPEED, NetworkSpec, NodeSpec, RoadSpec
 
 def town10() -> NetworkSpec:
     """Town10: downtown, a dense grid of two-lane-each-way avenues, ~350 x 300 m,
-    traffic lights at every junction."""
+    traffic lights at every junction.
+    """
     xs = (-175.0, -90.0, 0.0, 90.0, 175.0)
     ys = (-150.0, -50.0, 50.0, 150.0)
+
     def lanes(axis, k):
         # Perimeter and the two outer columns are one lane each way: they link
         # the left-lane and right-lane classes of the avenues.
@@ -26,7 +28,8 @@ def town10() -> NetworkSpec:
 
 def town05() -> NetworkSpec:
     """Town05: a 5 x 5 block grid (~500 x 520 m) with two-lane avenues, lights at the
-    crossings, and an elevated highway (deck 7 m) crossing it north-south."""
+    crossings, and an elevated highway (deck 7 m) crossing it north-south.
+    """
     xs = (-250.0, -150.0, -50.0, 50.0, 150.0, 250.0)
     ys = (-260.0, -140.0, -45.0, 45.0, 140.0, 260.0)
     avenue_cols, avenue_rows = {2, 3}, {2, 3}
@@ -49,8 +52,16 @@ def town05() -> NetworkSpec:
         hw.append(nm)
     roads.append(
         RoadSpec(
-            "hs", "hn", fwd=2, bwd=2, width=3.75, speed=HIGHWAY_SPEED, kind="highway",
-            deck=7.0, grade=0.055, median=1.0,
+            "hs",
+            "hn",
+            fwd=2,
+            bwd=2,
+            width=3.75,
+            speed=HIGHWAY_SPEED,
+            kind="highway",
+            deck=7.0,
+            grade=0.055,
+            median=1.0,
         )
     )
     return NetworkSpec(tuple(nodes), tuple(roads))
@@ -58,7 +69,8 @@ def town05() -> NetworkSpec:
 
 def town03() -> NetworkSpec:
     """Town03: dense urban grid ~470 x 470 m with two-lane main roads, a central
-    roundabout and an elevated road passing over three streets (an underpass)."""
+    roundabout and an elevated road passing over three streets (an underpass).
+    """
     c = (-235.0, -120.0, 0.0, 120.0, 235.0)
     main = {1, 2, 3}
 
@@ -73,14 +85,26 @@ def town03() -> NetworkSpec:
         ang = q * math.pi / 2
         nm = f"ring{q}"
         nodes.append(
-            NodeSpec(nm, rr * math.cos(ang), rr * math.sin(ang), control="none",
-                     kind="roundabout", trim=9.0)
+            NodeSpec(
+                nm,
+                rr * math.cos(ang),
+                rr * math.sin(ang),
+                control="none",
+                kind="roundabout",
+                trim=9.0,
+            )
         )
         ring.append(nm)
     for q in range(4):
         roads.append(
-            RoadSpec(ring[q], ring[(q + 1) % 4], fwd=2, bwd=0, arc_center=(0.0, 0.0),
-                     sidewalks="right")
+            RoadSpec(
+                ring[q],
+                ring[(q + 1) % 4],
+                fwd=2,
+                bwd=0,
+                arc_center=(0.0, 0.0),
+                sidewalks="right",
+            )
         )
     arms = {0: (3, 2), 1: (2, 3), 2: (1, 2), 3: (2, 1)}
     for q, (i, j) in arms.items():

@@ -169,11 +169,17 @@ class RoadGeom:
         p = np.stack([np.interp(s, self.s, self.ref[:, k]) for k in range(2)], -1)
         e = 0.25
         q0 = np.stack(
-            [np.interp(np.clip(s - e, 0, self.length), self.s, self.ref[:, k]) for k in range(2)],
+            [
+                np.interp(np.clip(s - e, 0, self.length), self.s, self.ref[:, k])
+                for k in range(2)
+            ],
             -1,
         )
         q1 = np.stack(
-            [np.interp(np.clip(s + e, 0, self.length), self.s, self.ref[:, k]) for k in range(2)],
+            [
+                np.interp(np.clip(s + e, 0, self.length), self.s, self.ref[:, k])
+                for k in range(2)
+            ],
             -1,
         )
         d = q1 - q0
@@ -193,7 +199,9 @@ def lane_offsets(spec: RoadSpec) -> tuple[list[float], list[float]]:
     return fwd, bwd
 
 
-def _reference(spec: RoadSpec, pa: np.ndarray, pb: np.ndarray) -> tuple[np.ndarray, bool]:
+def _reference(
+    spec: RoadSpec, pa: np.ndarray, pb: np.ndarray
+) -> tuple[np.ndarray, bool]:
     a = pa + np.asarray(spec.a_off)
     b = pb + np.asarray(spec.b_off)
     if spec.arc_center is not None:

@@ -45,10 +45,15 @@ _STYLES: dict[str, TownStyle] = {
     "Town01": TownStyle(building_density=0.6, building_height=(6.0, 14.0)),
     "Town02": TownStyle(building_density=0.7, building_height=(5.0, 12.0)),
     "Town03": TownStyle(building_density=0.85, building_height=(8.0, 30.0)),
-    "Town04": TownStyle(building_density=0.4, building_height=(5.0, 12.0), tree_spacing=30.0),
+    "Town04": TownStyle(
+        building_density=0.4, building_height=(5.0, 12.0), tree_spacing=30.0
+    ),
     "Town05": TownStyle(building_density=0.75, building_height=(8.0, 24.0)),
     "Town06": TownStyle(
-        building_density=0.2, building_height=(5.0, 10.0), tree_spacing=35.0, lamp_spacing=50.0
+        building_density=0.2,
+        building_height=(5.0, 10.0),
+        tree_spacing=35.0,
+        lamp_spacing=50.0,
     ),
     "Town07": TownStyle(
         building_density=0.2,

@@ -18,7 +18,7 @@ NAMES = towns.TOWN_NAMES
 TOWN05_LONG = (1071, 862, 1018, 1651, 1248, 531, 992, 1272, 2101, 1555)  # [m]
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def _gen(name: str, seed: int = 0):
     return towns.generate(name, seed)
 
@@ -40,7 +40,14 @@ def _reach(adj: list[tuple[int, ...]], start: int) -> set[int]:
 
 def test_names_and_errors():
     assert towns.TOWN_NAMES == (
-        "Town01", "Town02", "Town03", "Town04", "Town05", "Town06", "Town07", "Town10",
+        "Town01",
+        "Town02",
+        "Town03",
+        "Town04",
+        "Town05",
+        "Town06",
+        "Town07",
+        "Town10",
         "Tiny",
     )
     rm, _ = towns.generate("tiny")
@@ -114,7 +121,9 @@ def test_geometry_of_lanes(name):
             grade = np.abs(np.diff(c[:, 2])) / np.maximum(step, 1e-9)
             assert grade.max() <= 0.06 + 1e-3, (ln.id, grade.max())
         for s in ln.successors:
-            worst_gap = max(worst_gap, float(np.linalg.norm(c[-1] - rm.lanes[s].centerline[0])))
+            worst_gap = max(
+                worst_gap, float(np.linalg.norm(c[-1] - rm.lanes[s].centerline[0]))
+            )
     assert worst_gap <= 0.05
     assert worst_r >= 6.0, worst_r
 
@@ -157,9 +166,13 @@ def test_lane_widths_and_speeds(name):
     assert kinds <= {"urban", "highway", "rural", "ramp", "bridge"}
     for ln in rm.lanes:
         if ln.kind == "highway" and ln.junction_id < 0:
-            assert ln.width == pytest.approx(3.75) and ln.speed_limit == pytest.approx(25.0)
+            assert ln.width == pytest.approx(3.75) and ln.speed_limit == pytest.approx(
+                25.0
+            )
         if ln.kind == "urban" and ln.junction_id < 0:
-            assert ln.width == pytest.approx(3.5) and ln.speed_limit == pytest.approx(8.333, abs=0.001)
+            assert ln.width == pytest.approx(3.5) and ln.speed_limit == pytest.approx(
+                8.333, abs=0.001
+            )
 
 
 @pytest.mark.parametrize("name", NAMES)
@@ -170,7 +183,9 @@ def test_signals_and_stop_lines(name):
         ln = rm.lanes[sl.lane_id]
         mid = (np.array(sl.start) + np.array(sl.end)) / 2
         assert np.linalg.norm(mid - ln.centerline[-1, :2]) < 0.01
-        assert np.linalg.norm(np.subtract(sl.end, sl.start)) == pytest.approx(ln.width, abs=0.01)
+        assert np.linalg.norm(np.subtract(sl.end, sl.start)) == pytest.approx(
+            ln.width, abs=0.01
+        )
         assert rm.lanes[ln.successors[0]].junction_id == sl.junction_id
     lit: dict[int, int] = {}
     for tl in rm.traffic_lights:
@@ -190,7 +205,9 @@ def test_signals_and_stop_lines(name):
         if j.signalized:
             assert all(lit.get(lid) == 1 for lid in incoming), j.id
             assert all(lid in by_lane for lid in incoming)
-            appr = sorted(t.approach for t in rm.traffic_lights if t.junction_id == j.id)
+            appr = sorted(
+                t.approach for t in rm.traffic_lights if t.junction_id == j.id
+            )
             assert appr == list(range(len(appr)))
         if j.kind in ("roundabout", "merge"):
             assert not j.signalized
@@ -230,7 +247,9 @@ def test_junction_polygons_do_not_overlap(name):
     for j in js:
         # Counter-clockwise outline containing its connectors.
         p = j.polygon
-        area = 0.5 * np.sum(p[:, 0] * np.roll(p[:, 1], -1) - np.roll(p[:, 0], -1) * p[:, 1])
+        area = 0.5 * np.sum(
+            p[:, 0] * np.roll(p[:, 1], -1) - np.roll(p[:, 0], -1) * p[:, 1]
+        )
         assert area > 20.0
     for a in range(len(js)):
         for b in range(a + 1, len(js)):
@@ -258,8 +277,10 @@ def test_roads_do_not_overlap(name):
                 continue
             pb = pts[b.id]
             if (
-                pa[:, 0].min() > pb[:, 0].max() + 5 or pb[:, 0].min() > pa[:, 0].max() + 5
-                or pa[:, 1].min() > pb[:, 1].max() + 5 or pb[:, 1].min() > pa[:, 1].max() + 5
+                pa[:, 0].min() > pb[:, 0].max() + 5
+                or pb[:, 0].min() > pa[:, 0].max() + 5
+                or pa[:, 1].min() > pb[:, 1].max() + 5
+                or pb[:, 1].min() > pa[:, 1].max() + 5
             ):
                 continue
             d = np.linalg.norm(pa[:, None, :2] - pb[None, :, :2], axis=-1)
@@ -299,8 +320,12 @@ def test_surfaces(name):
 
 
 SIZES = {  # expected drivable extent (x, y) [m], +-30 %
-    "Town01": (400, 330), "Town02": (200, 200), "Town03": (450, 450),
-    "Town05": (500, 500), "Town10": (350, 300), "Tiny": (150, 100),
+    "Town01": (400, 330),
+    "Town02": (200, 200),
+    "Town03": (450, 450),
+    "Town05": (500, 500),
+    "Town10": (350, 300),
+    "Tiny": (150, 100),
 }
 
 
@@ -312,7 +337,9 @@ def test_town_sizes(name):
     assert 0.7 * ey <= y1 - y0 <= 1.3 * ey
 
 
-def _find_route(rm: RoadMap, target: float, rng: np.random.Generator, tries: int = 4000):
+def _find_route(
+    rm: RoadMap, target: float, rng: np.random.Generator, tries: int = 4000
+):
     """A lane path of ~target metres using no road twice (random restarts)."""
     starts = [ln.id for ln in rm.lanes if ln.junction_id < 0]
     lo, hi = 0.85 * target, 1.15 * target
