@@ -54,16 +54,19 @@ class LaneFollower:
     def __call__(self, state: VehicleState) -> Control:
         """Control for the current ego state."""
         xy = state.position[:2]
-        if not self._path or self._path[0] not in self.map.nearest_lanes(xy, 6):
-            lane, _, _ = self.map.locate(xy, state.yaw)
-            self._extend(lane)
+        if not self._path:
+            self._extend(self.map.locate(xy, state.yaw)[0])
         first = self.map.lanes[self._path[0]]
-        s, _ = first.local_coordinates(xy)
-        if s >= first.length - 0.5 and len(self._path) > 1:
+        s, r = first.local_coordinates(xy)
+        while s >= first.length - 0.3 and len(self._path) > 1:
             self._path.pop(0)
             self._extend(self._path[0])
             first = self.map.lanes[self._path[0]]
-            s, _ = first.local_coordinates(xy)
+            s, r = first.local_coordinates(xy)
+        if abs(r) > 4.0:  # pushed off the lane: find where we are again
+            self._extend(self.map.locate(xy, state.yaw)[0])
+            first = self.map.lanes[self._path[0]]
+            s, r = first.local_coordinates(xy)
         target = self._point_ahead(float(s) + self.lookahead)
         dx, dy = target[0] - xy[0], target[1] - xy[1]
         alpha = math.atan2(dy, dx) - state.yaw

@@ -21,7 +21,9 @@ Example::
 from __future__ import annotations
 
 import logging
+import re
 from collections.abc import Sequence
+from pathlib import Path
 from dataclasses import dataclass
 
 import mujoco
@@ -60,6 +62,18 @@ class Observation:
     contacts: np.ndarray
 
 
+def load_town_mjcf(xml_path: Path) -> mjcf.RootElement:
+    """Parse a built town XML into PyMJCF, ready for attaching cars.
+
+    PyMJCF writes its root default class as "/" and unnamed elements as
+    "//unnamed_geom_N", which its own parser refuses; both are renamed here.
+    """
+    text = Path(xml_path).read_text(encoding="utf-8")
+    text = text.replace('class="/"', 'class="town"')
+    text = re.sub(r' name="//unnamed_[a-z]+_\d+"', "", text)
+    return mjcf.from_xml_string(text, model_dir=str(Path(xml_path).parent))
+
+
 def compile_model(root: mjcf.RootElement) -> mujoco.MjModel:
     """Compile a PyMJCF model (with its assets) into an ``MjModel``."""
     try:
@@ -96,7 +110,7 @@ class World:
         xml_path = catalog.ensure_built(town, world_seed)
         self.road_map: RoadMap = catalog.load_roadmap(town, world_seed)
         self.town = self.road_map.town
-        root = mjcf.from_path(str(xml_path))
+        root = load_town_mjcf(xml_path)
         self.car = Car(EGO)
         mount_sensors(self.car.mount, self.specs)
         self.car.attach(root, self._spawn_pose(0))
@@ -202,12 +216,12 @@ class World:
     def warnings(self) -> dict[str, int]:
         """MuJoCo warning counters that are non-zero, by name."""
         out = {}
-        for w in mujoco.mjtWarning:
-            if w.name == "mjNWARNING":
+        for name, w in mujoco.mjtWarning.__members__.items():
+            if name == "mjNWARNING":
                 continue
             n = int(self.data.warning[int(w)].number)
             if n:
-                out[w.name] = n
+                out[name] = n
         return out
 
     def close(self) -> None:

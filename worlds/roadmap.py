@@ -97,6 +97,13 @@ class Lane:
         """Lane width [m] at ``s`` (constant along a lane)."""
         return self.width if np.ndim(s) == 0 else np.full(np.shape(s), self.width)
 
+    @cached_property
+    def _segments(self) -> tuple[np.ndarray, ...]:
+        a = self.centerline[:-1, :2]
+        d = self.centerline[1:, :2] - a
+        dd = np.maximum(d[:, 0] ** 2 + d[:, 1] ** 2, 1e-12)
+        return a[:, 0].copy(), a[:, 1].copy(), d[:, 0].copy(), d[:, 1].copy(), dd
+
     def local_coordinates(self, xy: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Project points onto the centre line.
 
@@ -107,21 +114,21 @@ class Lane:
             ``(s, r)``: arc length along the lane [m] and signed lateral offset [m],
             positive to the left of the driving direction; each ``()`` or ``(K,)``.
         """
-        p = np.atleast_2d(np.asarray(xy, dtype=np.float64)[..., :2])  # (K, 2)
-        a = self.centerline[:-1, :2]  # (M, 2)
-        d = self.centerline[1:, :2] - a  # (M, 2)
-        dd = np.maximum((d * d).sum(1), 1e-12)  # (M,)
-        rel = p[:, None, :] - a[None]  # (K, M, 2)
-        t = np.clip((rel * d[None]).sum(-1) / dd, 0.0, 1.0)  # (K, M)
-        foot = a[None] + t[..., None] * d[None]  # (K, M, 2)
-        dist2 = ((p[:, None, :] - foot) ** 2).sum(-1)  # (K, M)
+        ax, ay, dx, dy, dd = self._segments  # (M,) each
+        p = np.asarray(xy, dtype=np.float64)
+        single = p.ndim == 1
+        p = p.reshape(-1, p.shape[-1])
+        px, py = p[:, :1], p[:, 1:2]  # (K, 1)
+        rx, ry = px - ax, py - ay  # (K, M)
+        t = np.clip((rx * dx + ry * dy) / dd, 0.0, 1.0)
+        ex, ey = rx - t * dx, ry - t * dy  # (K, M) foot-to-point
+        dist2 = ex * ex + ey * ey
         j = dist2.argmin(1)  # (K,)
         k = np.arange(len(p))
         s = self._s[j] + t[k, j] * np.sqrt(dd[j])
-        rel_j = p - foot[k, j]
-        cross = d[j, 0] * rel_j[:, 1] - d[j, 1] * rel_j[:, 0]
-        r = np.sign(cross) * np.sqrt(dist2[k, j])
-        if np.ndim(xy) == 1:
+        cross = dx[j] * ey[k, j] - dy[j] * ex[k, j]
+        r = np.copysign(np.sqrt(dist2[k, j]), cross)
+        if single:
             return s[0], r[0]
         return s, r
 

@@ -1,0 +1,79 @@
+"""World API: every town loads with the ego and steps 10 s with zero MuJoCo warnings."""
+
+import mujoco
+import numpy as np
+import pytest
+
+from sim.config import SimConfig
+from sim.errors import TimestepError, WorldNotFoundError
+from sim.types import Control
+from sim.world import World
+from worlds import catalog
+from worlds.towns import TOWN_NAMES
+
+
+def _random_controls(rng, n):
+    # Quasi-random but drivable: smooth steer, mostly throttle, sometimes brake.
+    steer = np.clip(np.cumsum(rng.normal(0, 0.15, n)), -1, 1)
+    throttle = rng.uniform(0, 1, n)
+    brake = (rng.uniform(0, 1, n) < 0.15).astype(float)
+    return [Control(float(s), float(t), float(b)) for s, t, b in zip(steer, throttle, brake)]
+
+
+@pytest.mark.parametrize("town", TOWN_NAMES)
+def test_town_steps_10s_without_warnings(town):
+    xml = catalog.ensure_built(town)
+    assert mujoco.MjModel.from_xml_path(str(xml)).ngeom > 0
+    world = World(town)
+    rng = np.random.default_rng(0)
+    for spawn in (0, len(world.road_map.spawn_points) // 2):
+        world.reset(seed=0, spawn=spawn)
+        for c in _random_controls(rng, 100):  # 100 x 0.05 s = 5 s
+            world.step_physics(c)
+        assert world.time == pytest.approx(5.0)
+        assert world.warnings() == {}
+        assert np.isfinite(world.data.qpos).all()
+    world.close()
+
+
+def test_same_seed_same_trajectory_bit_for_bit():
+    def trajectory():
+        world = World("Tiny")
+        world.reset(seed=3, spawn=1)
+        rng = np.random.default_rng(3)
+        out = []
+        for c in _random_controls(rng, 80):
+            world.step_physics(c)
+            out.append(world.data.qpos.copy())
+        world.close()
+        return np.array(out)
+
+    a, b = trajectory(), trajectory()
+    assert a.shape[0] == 80
+    assert np.array_equal(a, b)
+
+
+def test_reset_restores_the_spawn_pose():
+    world = World("Tiny")
+    obs0 = world.reset(seed=0, spawn=2)
+    for _ in range(40):
+        world.step_physics(Control(throttle=1.0, steer=0.3))
+    obs1 = world.reset(seed=0, spawn=2)
+    assert np.allclose(obs0.ego.position, obs1.ego.position, atol=1e-9)
+    sp = world.road_map.spawn_points[2]
+    assert obs1.ego.position[0] == pytest.approx(sp.x, abs=0.05)
+    assert obs1.ego.position[1] == pytest.approx(sp.y, abs=0.05)
+    assert obs1.ego.yaw == pytest.approx(sp.yaw, abs=0.01)
+    world.close()
+
+
+def test_control_rate_is_an_integer_number_of_substeps():
+    assert SimConfig(control_dt=0.05, physics_dt=0.01).substeps == 5
+    assert SimConfig(control_dt=0.05, physics_dt=0.005).substeps == 10
+    with pytest.raises(TimestepError, match="control_dt=0.05 s, physics_dt=0.03 s"):
+        SimConfig(control_dt=0.05, physics_dt=0.03)
+
+
+def test_unknown_town_names_the_choices():
+    with pytest.raises(WorldNotFoundError, match="Town05"):
+        World("Town99")
