@@ -150,19 +150,20 @@ class World:
         mujoco.mj_resetData(self.model, self.data)
         self.ego.set_pose(self._spawn_pose(spawn))
         mujoco.mj_forward(self.model, self.data)
-        if self._suite is not None:
-            self._suite.close()
-        self._suite = SensorSuite(
-            self.model,
-            self.data,
-            self.specs,
-            prefix=f"{EGO}/",
-            geo=self.road_map.geo,
-            ground_labeler=self._ground,
-            exclude_body=self.ego.chassis_body_id,
-            seed=self._seed,
-            cull_distance=self._cull,
-        )
+        if self._suite is not None:  # renderers are built once per world
+            self._suite.reset(self._seed)
+        else:
+            self._suite = SensorSuite(
+                self.model,
+                self.data,
+                self.specs,
+                prefix=f"{EGO}/",
+                geo=self.road_map.geo,
+                ground_labeler=self._ground,
+                exclude_body=self.ego.chassis_body_id,
+                seed=self._seed,
+                cull_distance=self._cull,
+            )
         self._done = False
         return self.observe()
 
