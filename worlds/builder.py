@@ -99,7 +99,7 @@ def build_model(
     center = 0.5 * (lo + hi)
     half = 0.5 * (hi - lo)
     extent = float(max(100.0, math.ceil(float(np.hypot(*half)) / 10.0) * 10.0))
-    zfar = max(ZFAR_MIN, 1.2 * 2 * extent)
+    zfar = max(ZFAR_MIN, 2.4 * extent) + 1.0  # +1 m: float32 rounding stays >= 600
 
     root = mjcf.RootElement(model=rm.town.lower())
     root.size.nuser_geom = 1
@@ -114,7 +114,7 @@ def build_model(
     vis.quality.numslices = 8
     vis.quality.numstacks = 3
     vis.quality.shadowsize = 1024
-    vis.map.znear = _fmt(ZNEAR / extent)
+    vis.map.znear = float(np.round(ZNEAR / extent, 10))
     vis.map.zfar = _fmt(zfar / extent)
     vis.map.fogstart = _fmt(FOG[0] / extent)
     vis.map.fogend = _fmt(FOG[1] / extent)
@@ -130,12 +130,10 @@ def build_model(
     )
     root.asset.add("material", name="matte", specular=0.05, shininess=0.1)
 
-    d_vis = root.default.add("default", dclass="static_visual")
-    d_vis.geom.set_attributes(group=S.GROUP_STATIC_VISUAL, contype=0, conaffinity=0,
-                              material="matte")
-    d_col = root.default.add("default", dclass="static_collision")
-    d_col.geom.set_attributes(group=S.GROUP_STATIC_COLLISION, contype=S.OBSTACLE_BIT,
-                              conaffinity=S.OBSTACLE_BIT)
+    # Explicit attributes rather than default classes: PyMJCF resolves class
+    # references with a tree search per geom, which is quadratic in the geom count.
+    vis_kw = dict(group=S.GROUP_STATIC_VISUAL, contype=0, conaffinity=0, material="matte")
+    col_kw = dict(group=S.GROUP_STATIC_COLLISION)
 
     wb = root.worldbody
     wb.add("light", name="sun", directional=True, castshadow=False,
@@ -159,20 +157,22 @@ def build_model(
             "mesh", name=m.name, inertia="shell",
             file=mjcf.Asset(m.msh_bytes(), ".msh", prefix=f"assets/{m.name}"),
         )
-        wb.add("geom", name=m.name, dclass=d_vis, type="mesh", mesh=m.name,
-               rgba=[float(c) for c in m.rgba], user=[m.cls])
+        wb.add("geom", name=m.name, type="mesh", mesh=m.name,
+               rgba=[float(c) for c in m.rgba], user=[m.cls], **vis_kw)
     named = 0
     for p in scenery.prims:
         if p.name:
-            _add_prim_geom(wb, p, name=p.name, dclass=d_vis, rgba=list(p.rgba))
+            _add_prim_geom(wb, p, name=p.name, rgba=list(p.rgba), **vis_kw)
             named += 1
     ncol = 0
     for p in scenery.prims:
         if p.collide:
             bits = S.OBSTACLE_BIT | (S.GROUND_BIT if p.ground else 0)
             rgba = [*p.rgba[:3], 1.0]  # alpha 0 would hide it from rays
-            _add_prim_geom(wb, p, dclass=d_col, contype=bits, conaffinity=bits,
-                           rgba=rgba)
+            # Named, because PyMJCF numbers unnamed elements by a tree search.
+            name = f"col_{CLASS_NAMES.get(int(p.cls), 'c')}_{ncol}"
+            _add_prim_geom(wb, p, name=name, contype=bits, conaffinity=bits, rgba=rgba,
+                           **col_kw)
             ncol += 1
     stats = BuildStats(
         geoms=1 + len(merged) + named + ncol,

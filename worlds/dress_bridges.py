@@ -1,7 +1,7 @@
 """Bridge decks and pillars under elevated roads.
 
-Decks are tilted boxes laid along each elevated lane's simplified centre line, top
-face exactly at the lane height (they carry the ground bit, so wheels drive on
+Decks are tilted boxes laid along each elevated road's longest lane (simplified),
+spanning all its lanes, top face exactly at the lane height (they carry the ground bit, so wheels drive on
 them); pillars stand every ``PILLAR_SPACING`` metres where the deck is high.
 """
 
@@ -27,42 +27,46 @@ def bridges(rm: RoadMap, raster: R.Raster) -> list[Prim]:
     prims: list[Prim] = []
     pillars: list[np.ndarray] = []
     for road in rm.roads:
-        if not road.elevated:
+        if not road.elevated or not road.lanes:
             continue
-        for lid in road.lanes:
-            ln = rm.lanes[lid]
-            c = ln.centerline
-            if c[:, 2].max() < 0.05:
+        lanes = [rm.lanes[i] for i in road.lanes]
+        ref = max(lanes, key=lambda ln: ln.length)
+        c = ref.centerline
+        if c[:, 2].max() < 0.05:
+            continue
+        # the road's cross-section relative to the reference lane (left positive)
+        lo, hi = -ref.width / 2, ref.width / 2
+        for ln in lanes:
+            _, r = ref.local_coordinates(ln.position_at(ln.length / 2)[:2])
+            lo, hi = min(lo, r - ln.width / 2), max(hi, r + ln.width / 2)
+        lo, hi = lo - EDGE, hi + EDGE
+        half_w, shift = (hi - lo) / 2, (hi + lo) / 2
+        keep = g.simplify(c, 0.1, z_weight=20.0)
+        for i, j in zip(keep[:-1], keep[1:]):
+            p0, p1 = c[i], c[j]
+            if max(p0[2], p1[2]) < 0.05:
                 continue
-            keep = g.simplify(c, 0.1, z_weight=20.0)
-            ext_l = EDGE if ln.left < 0 else 0.05
-            ext_r = EDGE if ln.right < 0 else 0.05
-            half_w = ln.width / 2 + (ext_l + ext_r) / 2
-            shift = (ext_l - ext_r) / 2
-            for i, j in zip(keep[:-1], keep[1:]):
-                p0, p1 = c[i], c[j]
-                if max(p0[2], p1[2]) < 0.05:
-                    continue
-                x, y, z = g.segment_frame(p0, p1)
-                length = float(np.linalg.norm(p1 - p0))
-                mid = 0.5 * (p0 + p1) + y * shift - z * (DECK_T / 2)
-                prims.append(
-                    Prim("box", tuple(mid), (length / 2 + 0.05, half_w, DECK_T / 2),
-                         int(C.BRIDGE), CONCRETE, quat=g.quat_from_axes(x, y),
-                         collide=True, ground=True)
-                )
-            s = np.arange(PILLAR_SPACING / 2, ln.length, PILLAR_SPACING)
-            for p in ln.position_at(s):
-                top = p[2] - DECK_T
-                if top < 2.0:
-                    continue
-                if any(np.linalg.norm(q - p[:2]) < 6.0 for q in pillars):
-                    continue
-                if raster.at(p[None])[0] & (R.ROAD | R.WATER):
-                    continue
-                pillars.append(p[:2])
-                prims.append(
-                    Prim("cylinder", (p[0], p[1], top / 2), (PILLAR_R, top / 2),
-                         int(C.BRIDGE), CONCRETE, collide=True)
-                )
+            x, y, z = g.segment_frame(p0, p1)
+            length = float(np.linalg.norm(p1 - p0))
+            mid = 0.5 * (p0 + p1) + y * shift - z * (DECK_T / 2)
+            prims.append(
+                Prim("box", tuple(mid), (length / 2 + 0.05, half_w, DECK_T / 2),
+                     int(C.BRIDGE), CONCRETE, quat=g.quat_from_axes(x, y),
+                     collide=True, ground=True)
+            )
+        s = np.arange(PILLAR_SPACING / 2, ref.length, PILLAR_SPACING)
+        mid_line = g.offset(c, shift)
+        for p in g.interp(mid_line, s):
+            top = p[2] - DECK_T
+            if top < 2.0:
+                continue
+            if any(np.linalg.norm(q - p[:2]) < 6.0 for q in pillars):
+                continue
+            if raster.at(p[None])[0] & (R.ROAD | R.WATER):
+                continue
+            pillars.append(p[:2])
+            prims.append(
+                Prim("cylinder", (p[0], p[1], top / 2), (PILLAR_R, top / 2),
+                     int(C.BRIDGE), CONCRETE, collide=True)
+            )
     return prims

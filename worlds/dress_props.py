@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
@@ -19,13 +20,13 @@ from worlds.scenery import Prim, yaw_quat
 
 POLE_GREY = (0.4, 0.4, 0.42, 1.0)
 TRUNK = (0.36, 0.26, 0.18, 1.0)
-CANOPY = ((0.2, 0.4, 0.15, 1.0), (0.3, 0.46, 0.18, 1.0))
+CANOPY = ((0.22, 0.42, 0.16, 1.0),)  # one colour bin: fewer merged meshes
 HOUSING = (0.12, 0.12, 0.12, 1.0)
 LAMP_DIM = ((0.3, 0.05, 0.05, 1.0), (0.3, 0.25, 0.05, 1.0), (0.05, 0.3, 0.1, 1.0))
 SIGN_RED = (0.75, 0.08, 0.08, 1.0)
 FENCE = (0.45, 0.33, 0.22, 1.0)
 RAIL = (0.7, 0.72, 0.74, 1.0)
-LAMP_HEAD = (0.9, 0.9, 0.8, 1.0)
+LAMP_HEAD = POLE_GREY  # same colour bin as the pole
 
 
 @dataclass(frozen=True, eq=False)
@@ -47,19 +48,26 @@ class Frontage:
     def at(self, s: np.ndarray, out: float) -> tuple[np.ndarray, np.ndarray]:
         """Points ``out`` [m] beyond the kerb at arc lengths ``s``, and the outward
         normals: ``(K, 3)`` and ``(K, 2)``."""
-        s = np.atleast_1d(s)
-        p = g.interp(self.line, s)
-        sp = g.arclength(self.line)
-        n = -g.left_normals(self.line)
+        s = np.clip(np.atleast_1d(s), 0.0, self.length)
+        sp, n = self._s, self._n
+        p = np.stack([np.interp(s, sp, self.line[:, k]) for k in range(3)], axis=-1)
         nk = np.stack([np.interp(s, sp, n[:, 0]), np.interp(s, sp, n[:, 1])], 1)
         nk /= np.maximum(np.linalg.norm(nk, axis=1, keepdims=True), 1e-9)
         p[:, :2] += nk * out
         return p, nk
 
-    @property
+    @cached_property
+    def _s(self) -> np.ndarray:
+        return g.arclength(self.line)
+
+    @cached_property
+    def _n(self) -> np.ndarray:
+        return -g.left_normals(self.line)
+
+    @cached_property
     def length(self) -> float:
         """Kerb length [m]."""
-        return float(g.arclength(self.line)[-1])
+        return float(self._s[-1])
 
 
 def frontages(rm: RoadMap, raster: R.Raster) -> list[Frontage]:
@@ -81,13 +89,16 @@ def frontages(rm: RoadMap, raster: R.Raster) -> list[Frontage]:
         for line in lines:
             f = Frontage(line, ln.kind, ln.road_id in elevated, 0.0)
             s = np.linspace(0.0, f.length, max(3, int(f.length / 4)))
+            d = np.arange(0.25, 8.0, 0.25)
+            p, n = f.at(s, 0.0)
+            q = p[None, :, :2] + d[:, None, None] * n[None]  # (D, K, 2)
+            hit = (raster.at(q.reshape(-1, 2)) & R.SIDEWALK).reshape(len(d), -1) > 0
+            frac = hit.mean(axis=1) > 0.5
             width = 0.0
-            for d in np.arange(0.25, 8.0, 0.25):
-                p, _ = f.at(s, d)
-                if np.mean((raster.at(p) & R.SIDEWALK) > 0) > 0.5:
-                    width = d + 0.125
-                elif d > 1.0:
-                    break
+            if frac[0] or frac[1] or frac[2]:
+                first_gap = np.flatnonzero(~frac[3:])
+                last = 3 + (first_gap[0] if len(first_gap) else len(d) - 3) - 1
+                width = float(d[last] + 0.125)
             out.append(Frontage(line, ln.kind, f.elevated, width))
     return out
 
@@ -185,7 +196,7 @@ def bushes(
                 continue
             prims.append(
                 Prim("sphere", (p[0], p[1], 0.6 * r), (r,), int(C.VEGETATION),
-                     CANOPY[1])
+                     CANOPY[0])
             )
     return prims
 

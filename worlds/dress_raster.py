@@ -43,9 +43,16 @@ class Raster:
 
     def fill(self, polygon: np.ndarray, flag: int) -> None:
         """Mark the cells of a polygon ``(K, 2+)`` with ``flag``."""
-        mask = np.zeros_like(self.grid)
-        cv2.fillPoly(mask, [self._pix(polygon)], 1, lineType=cv2.LINE_8, shift=_SHIFT)
-        self.grid |= mask * np.uint8(flag)
+        pix = self._pix(polygon)
+        h, w = self.grid.shape
+        lo = np.maximum((pix.min(axis=0) >> _SHIFT) - 1, 0)
+        hi = np.minimum((pix.max(axis=0) >> _SHIFT) + 2, (w, h))
+        if np.any(hi <= lo):
+            return
+        sub = self.grid[lo[1] : hi[1], lo[0] : hi[0]]
+        mask = np.zeros_like(sub)
+        cv2.fillPoly(mask, [pix - (lo << _SHIFT)], 1, shift=_SHIFT)
+        sub |= mask * np.uint8(flag)
 
     def fill_many(self, polygons: list[np.ndarray], flag: int) -> None:
         """Mark several polygons at once (each filled separately)."""

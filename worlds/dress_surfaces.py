@@ -162,13 +162,12 @@ def lane_markings(rm: RoadMap) -> list[MeshPart]:
     return out
 
 
-def _z_near(rm: RoadMap, xy: np.ndarray) -> float:
-    lid = rm.nearest_lanes(xy, k=1)
-    if not lid:
+def _z_near(points: np.ndarray, xy: np.ndarray) -> float:
+    """Height [m] of the lane centre-line vertex nearest ``xy``."""
+    if len(points) == 0:
         return 0.0
-    lane = rm.lanes[lid[0]]
-    s, _ = lane.local_coordinates(np.asarray(xy)[:2])
-    return float(lane.position_at(s)[2])
+    i = int(np.argmin(((points[:, :2] - xy[:2]) ** 2).sum(axis=1)))
+    return float(points[i, 2])
 
 
 def stop_and_crosswalks(rm: RoadMap) -> list[MeshPart]:
@@ -183,6 +182,9 @@ def stop_and_crosswalks(rm: RoadMap) -> list[MeshPart]:
         b = np.array([*sl.end, z])
         v = np.stack([a - t, b - t, b, a])
         parts.append((v, g.face_up(v, np.array([[0, 1, 2], [0, 2, 3]]))))
+    lane_pts = (
+        np.concatenate([ln.centerline for ln in rm.lanes]) if rm.lanes else np.zeros((0, 3))
+    )
     for cw in rm.crosswalks:
         p = np.asarray(cw.polygon, dtype=np.float64)[:, :2]
         if len(p) != 4:
@@ -194,7 +196,7 @@ def stop_and_crosswalks(rm: RoadMap) -> list[MeshPart]:
             origin, long_ax, short_ax = p[1], e1, -e0
         length = float(np.linalg.norm(long_ax))
         u = long_ax / max(length, 1e-9)
-        z = _z_near(rm, p.mean(axis=0)) + MARK_Z
+        z = _z_near(lane_pts, p.mean(axis=0)) + MARK_Z
         starts = np.arange(0.25, length - 0.5, 1.0)
         for a in starts:
             q0 = origin + u * a + short_ax * 0.05
