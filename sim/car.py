@@ -5,7 +5,8 @@ steering hinges under position servos, rear-wheel drive whose torque falls linea
 wheel speed, and brakes as damping on every wheel hinge. It follows CARLA's control
 semantics (``sim.types.Control``): steer in [-1, 1] with positive turning right, a
 steering input rate limit and speed-dependent steering curve as CARLA's (UE4) vehicles,
-throttle and brake in [0, 1], a hand brake on the rear wheels and a reverse gear.
+throttle and brake in [0, 1], a hand brake on the rear wheels and a reverse gear. Brake
+damping rises steeply as the car comes to rest, so a braked car holds on slopes.
 
 Geom conventions (``sim.semantics``): every geom carries class 10 (VEHICLE) in ``user``;
 chassis collision boxes are in group 3 with contype = conaffinity = GROUND_BIT |
@@ -242,11 +243,15 @@ class Car:
                 biastype="affine",
                 biasprm=[0, 0, -t0 / w_max],
             )
-        kvs = (cc.BRAKE_DAMPING_FRONT,) * 2 + (cc.HAND_BRAKE_DAMPING,) * 2
-        for name, joint, kv in zip(
-            cc.BRAKE_ACTUATORS, cc.SPIN_JOINTS, kvs, strict=True
-        ):
-            act.add("damper", name=name, joint=joint, kv=kv, ctrlrange=[0, 1])
+        # ctrl scales the damping: kv = ctrl * BRAKE_HOLD_DAMPING (see CarHandle.apply).
+        for name, joint in zip(cc.BRAKE_ACTUATORS, cc.SPIN_JOINTS, strict=True):
+            act.add(
+                "damper",
+                name=name,
+                joint=joint,
+                kv=cc.BRAKE_HOLD_DAMPING,
+                ctrlrange=[0, 1],
+            )
 
     def attach(self, root: mjcf.RootElement, pose: Pose2D) -> mjcf.Element:
         """Attach the car into ``root`` with a free joint, wheels on the ground.
@@ -360,7 +365,10 @@ class CarHandle:
         self._label = label
 
         self._half_track = 0.5 * cc.TRACK
-        self._rear_brake = cc.BRAKE_DAMPING_REAR / cc.HAND_BRAKE_DAMPING
+        hold = cc.BRAKE_HOLD_DAMPING
+        self._brake_front = cc.BRAKE_DAMPING_FRONT / hold
+        self._brake_rear = cc.BRAKE_DAMPING_REAR / hold
+        self._hand_brake = cc.HAND_BRAKE_DAMPING / hold
         self._steer = 0.0  # rate-limited steer input, CARLA units
         self._steer_time: float | None = None
 
@@ -370,8 +378,10 @@ class CarHandle:
 
         Steer is rate-limited against ``data.time`` since the previous call (UE4 rise
         and fall rates), scaled by the speed-dependent steering curve, and split over
-        the two front wheels with Ackermann geometry. Out-of-range values are clipped;
-        NaN counts as 0.
+        the two front wheels with Ackermann geometry. The first call after
+        ``set_pose`` (or after ``data.time`` went back) sets the steer input without a
+        rate limit. Brake damping rises to a hold damping below 1 m/s. Out-of-range
+        values are clipped; NaN counts as 0.
 
         Args:
             control: CARLA-style control; ``steer > 0`` turns right.
@@ -406,19 +416,16 @@ class CarHandle:
         right = math.atan(lt / (cc.WHEELBASE + self._half_track * tan_d))
 
         drive = -cc.REVERSE_THROTTLE_SCALE * throttle if control.reverse else throttle
-        rear = brake * self._rear_brake
+        # Brake damping, raised to the hold damping as the car comes to rest.
+        hold = 1.0 - abs(speed) / cc.BRAKE_HOLD_SPEED
+        hold = 0.0 if hold < 0.0 else hold
+        front = brake * (self._brake_front + hold * (1.0 - self._brake_front))
+        rear = brake * (self._brake_rear + hold * (1.0 - self._brake_rear))
         if control.hand_brake:
-            rear = 1.0
-        data.ctrl[self._ctrl_index] = (
-            left,
-            right,
-            drive,
-            drive,
-            brake,
-            brake,
-            rear,
-            rear,
-        )
+            hand = self._hand_brake + hold * (1.0 - self._hand_brake)
+            rear = hand if hand > rear else rear
+        ctrl = (left, right, drive, drive, front, front, rear, rear)
+        data.ctrl[self._ctrl_index] = ctrl
 
     # -------------------------------------------------------------------- state
     def state(self) -> VehicleState:

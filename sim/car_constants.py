@@ -78,3 +78,9 @@ BRAKE_DAMPING_REAR = 80.0  # per rear wheel at brake = 1 [N m s/rad]
 # solver launch the car: measured at dt 0.01 under random controls, kv 600 hops 5 cm,
 # kv 2,000 lifts it 1.2 m and rolls it 37 deg, kv 20,000 flips it.
 HAND_BRAKE_DAMPING = 300.0
+# Below BRAKE_HOLD_SPEED the damping of every braked wheel rises linearly to
+# BRAKE_HOLD_DAMPING at rest (x the brake input), so that a braked car holds on slopes:
+# measured creep over 10 s at brake = 1 is 3 cm on a 5% grade and 6 cm on 10% (9 and
+# 18 cm with 3,000; at high wheel speed such damping would launch the car, see above).
+BRAKE_HOLD_DAMPING = 10000.0  # [N m s/rad]
+BRAKE_HOLD_SPEED = 1.0  # [m/s]

@@ -129,8 +129,13 @@ def test_full_brake_from_7_mps_stops_within_6_m(dt):
     model, data, car = make(dt=dt)
     car.set_pose(Pose2D(0.0, 0.0, 0.0), speed=7.0)
     mujoco.mj_forward(model, data)
-    states = []
-    drive(model, data, car, Control(brake=1.0), 8.0, states)
+    states, power = [], []
+    for _ in range(160):  # 8 s
+        drive(model, data, car, Control(brake=1.0), 0.05, states)
+        brakes = car.actuator_ids[4:]
+        mujoco.mj_forward(model, data)  # actuator forces at the current velocities
+        power.append(data.actuator_force[brakes] * data.qvel[car._spin_vadr])
+    assert np.max(power) <= 0.0  # brakes only ever oppose the wheel spin (damping)
     speeds = np.array([s.speed for s in states])
     stop = int(np.argmax(speeds < 0.1))
     dist = float(np.linalg.norm(states[-1].position[:2]))
@@ -177,7 +182,29 @@ def test_car_at_rest_stays_put(control):
     start = car.state().position.copy()
     drive(model, data, car, control, 10.0)
     drift = np.linalg.norm(car.state().position - start)
+    print(f"at rest, {control}: drift over 10 s {drift * 1000:.3f} mm")
     assert drift < 0.01
+    assert warnings(data) == [0] * len(data.warning)
+
+
+@pytest.mark.parametrize(
+    ("grade", "control", "limit"),
+    [
+        (0.05, Control(brake=1.0), 0.05),
+        (0.10, Control(brake=1.0), 0.10),
+        (0.05, Control(hand_brake=True), 0.10),
+    ],
+)
+def test_braked_car_holds_on_a_slope(grade, control, limit):
+    model, data, car = make()
+    slope = math.atan(grade)  # tilt gravity: downhill is -x
+    model.opt.gravity[:] = [-9.81 * math.sin(slope), 0.0, -9.81 * math.cos(slope)]
+    drive(model, data, car, control, 1.0)
+    start = car.state().position.copy()
+    drive(model, data, car, control, 10.0)
+    drift = float(np.linalg.norm(car.state().position - start))
+    print(f"{grade:.0%} grade, {control}: drift over 10 s {drift:.3f} m")
+    assert drift < limit
     assert warnings(data) == [0] * len(data.warning)
 
 
