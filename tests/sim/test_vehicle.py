@@ -381,3 +381,20 @@ def test_state_and_set_pose_round_trip():
     # Accelerating forward: body-frame acceleration is positive in x.
     drive(model, data, car, Control(throttle=1.0), 0.5)
     assert car.state().acceleration[0] > 1.0
+
+
+def test_apply_clips_and_ignores_nan():
+    model, data, car = make()
+    car.apply(Control(steer=float("nan"), throttle=5.0, brake=float("nan")))
+    ctrl = data.ctrl[car.actuator_ids]
+    np.testing.assert_allclose(ctrl, [0, 0, 1, 1, 0, 0, 0, 0], atol=1e-12)
+    car.apply(Control(steer=-7.0, throttle=1.0, reverse=True, brake=-1.0))
+    lo, hi = model.actuator_ctrlrange[car.actuator_ids].T
+    ctrl = data.ctrl[car.actuator_ids]
+    assert np.all((lo <= ctrl) & (ctrl <= hi))
+    assert ctrl[2] == pytest.approx(-cc.REVERSE_THROTTLE_SCALE)
+
+
+def test_flat_world_rejects_malformed_wall():
+    with pytest.raises(ValueError, match="expected a wall"):
+        flat_world(walls=[(1.0, 2.0, 3.0)])
