@@ -40,8 +40,10 @@ def _exists(town: str) -> bool:
 
 def _row(town: str, counts: dict, seconds: float) -> str:
     return (
-        f"{town:8s} geoms={counts['geoms']:5d} merged_meshes={counts['merged_meshes']:4d} "
-        f"triangles={counts['triangles']:7d} collision_prims={counts['collision_prims']:5d} "
+        f"{town:8s} geoms={counts['geoms']:5d} "
+        f"merged_meshes={counts['merged_meshes']:4d} "
+        f"triangles={counts['triangles']:7d} "
+        f"collision_prims={counts['collision_prims']:5d} "
         f"build_s={seconds:6.2f}"
     )
 
@@ -93,12 +95,16 @@ def _check(ns: argparse.Namespace) -> int:
 
 def main(argv: list[str] | None = None) -> int:
     """Run the CLI; returns the exit status."""
-    p = argparse.ArgumentParser(prog="python -m worlds", description=__doc__.split("\n")[0])
+    p = argparse.ArgumentParser(
+        prog="python -m worlds", description=__doc__.split("\n")[0]
+    )
     sub = p.add_subparsers(dest="cmd", required=True)
     b = sub.add_parser("build", help="build worlds (cached)")
     b.add_argument("towns", nargs="*", help="town names or 'all' (default all)")
     b.add_argument("--seed", type=int, default=0)
-    b.add_argument("--out", type=str, default=None, help="output root instead of the cache")
+    b.add_argument(
+        "--out", type=str, default=None, help="output root instead of the cache"
+    )
     b.add_argument("--force", action="store_true", help="rebuild even if current")
     sub.add_parser("list", help="list towns and their build state")
     c = sub.add_parser("check", help="rebuild to a temp dir and compare hashes")

@@ -30,7 +30,7 @@ from worlds.meshmerge import MergedMesh, merge
 from worlds.roadmap import RoadMap
 from worlds.scenery import Prim, Scenery, TownStyle
 
-BUILDER_VERSION = "1"
+BUILDER_VERSION = "2"  # bump whenever dressing or building output changes
 ZNEAR = 0.1  # [m]
 ZFAR_MIN = 600.0  # [m]
 FOG = (30.0, 120.0)  # [m] fog start / end (drawn only when fog is enabled)
@@ -125,28 +125,48 @@ def build_model(
     vis.rgba.haze = [0.8, 0.85, 0.9, 1.0]
 
     root.asset.add(
-        "texture", name="sky", type="skybox", builtin="gradient",
-        rgb1=[0.42, 0.62, 0.88], rgb2=[0.88, 0.92, 0.96], width=256, height=256,
+        "texture",
+        name="sky",
+        type="skybox",
+        builtin="gradient",
+        rgb1=[0.42, 0.62, 0.88],
+        rgb2=[0.88, 0.92, 0.96],
+        width=256,
+        height=256,
     )
     root.asset.add("material", name="matte", specular=0.05, shininess=0.1)
 
     # Explicit attributes rather than default classes: PyMJCF resolves class
     # references with a tree search per geom, which is quadratic in the geom count.
-    vis_kw = dict(group=S.GROUP_STATIC_VISUAL, contype=0, conaffinity=0, material="matte")
+    vis_kw = dict(
+        group=S.GROUP_STATIC_VISUAL, contype=0, conaffinity=0, material="matte"
+    )
     col_kw = dict(group=S.GROUP_STATIC_COLLISION)
 
     wb = root.worldbody
-    wb.add("light", name="sun", directional=True, castshadow=False,
-           pos=[_fmt(center[0]), _fmt(center[1]), 300.0], dir=[0.3, 0.2, -1.0],
-           diffuse=[0.55, 0.55, 0.52], specular=[0.1, 0.1, 0.1])
+    wb.add(
+        "light",
+        name="sun",
+        directional=True,
+        castshadow=False,
+        pos=[_fmt(center[0]), _fmt(center[1]), 300.0],
+        dir=[0.3, 0.2, -1.0],
+        diffuse=[0.55, 0.55, 0.52],
+        specular=[0.1, 0.1, 0.1],
+    )
     gcls = int(style.ground_class)
     wb.add(
-        "geom", name="ground", type="plane",
+        "geom",
+        name="ground",
+        type="plane",
         pos=[_fmt(center[0]), _fmt(center[1]), 0.0],
         size=[_fmt(half[0] + 60.0), _fmt(half[1] + 60.0), 50.0],
         rgba=list(GROUND_RGBA.get(gcls, (0.45, 0.5, 0.35, 1.0))),
-        contype=S.GROUND_BIT, conaffinity=S.GROUND_BIT, group=S.GROUP_DYNAMIC,
-        material="matte", user=[gcls],
+        contype=S.GROUND_BIT,
+        conaffinity=S.GROUND_BIT,
+        group=S.GROUP_DYNAMIC,
+        material="matte",
+        user=[gcls],
     )
 
     visual = [p for p in scenery.prims if p.visual and not p.name]
@@ -154,11 +174,20 @@ def build_model(
     merged: list[MergedMesh] = merge(scenery.meshes, visual, origin, CLASS_NAMES)
     for m in merged:
         root.asset.add(
-            "mesh", name=m.name, inertia="shell",
+            "mesh",
+            name=m.name,
+            inertia="shell",
             file=mjcf.Asset(m.msh_bytes(), ".msh", prefix=f"assets/{m.name}"),
         )
-        wb.add("geom", name=m.name, type="mesh", mesh=m.name,
-               rgba=[float(c) for c in m.rgba], user=[m.cls], **vis_kw)
+        wb.add(
+            "geom",
+            name=m.name,
+            type="mesh",
+            mesh=m.name,
+            rgba=[float(c) for c in m.rgba],
+            user=[m.cls],
+            **vis_kw,
+        )
     named = 0
     for p in scenery.prims:
         if p.name:
@@ -171,8 +200,9 @@ def build_model(
             rgba = [*p.rgba[:3], 1.0]  # alpha 0 would hide it from rays
             # Named, because PyMJCF numbers unnamed elements by a tree search.
             name = f"col_{CLASS_NAMES.get(int(p.cls), 'c')}_{ncol}"
-            _add_prim_geom(wb, p, name=name, contype=bits, conaffinity=bits, rgba=rgba,
-                           **col_kw)
+            _add_prim_geom(
+                wb, p, name=name, contype=bits, conaffinity=bits, rgba=rgba, **col_kw
+            )
             ncol += 1
     stats = BuildStats(
         geoms=1 + len(merged) + named + ncol,

@@ -82,8 +82,9 @@ def build(name: str, seed: int, out_dir: Path) -> tuple[Path, builder.BuildStats
     rm = dressing.with_lamp_names(rm)
     scenery = dressing.dress(rm, style, int(seed))
     root, stats = builder.build_model(scenery, rm, style)
-    xml = builder.write_world(Path(out_dir), root, rm, stats, version=version(),
-                              seed=int(seed))
+    xml = builder.write_world(
+        Path(out_dir), root, rm, stats, version=version(), seed=int(seed)
+    )
     return xml, stats
 
 

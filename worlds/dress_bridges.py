@@ -1,8 +1,9 @@
 """Bridge decks and pillars under elevated roads.
 
 Decks are tilted boxes laid along each elevated road's longest lane (simplified),
-spanning all its lanes, top face exactly at the lane height (they carry the ground bit, so wheels drive on
-them); pillars stand every ``PILLAR_SPACING`` metres where the deck is high.
+spanning all its lanes, top face exactly at the lane height (they carry the ground
+bit, so wheels drive on them); pillars stand every ``PILLAR_SPACING`` metres where
+the deck is high.
 """
 
 from __future__ import annotations
@@ -42,7 +43,7 @@ def bridges(rm: RoadMap, raster: R.Raster) -> list[Prim]:
         lo, hi = lo - EDGE, hi + EDGE
         half_w, shift = (hi - lo) / 2, (hi + lo) / 2
         keep = g.simplify(c, 0.1, z_weight=20.0)
-        for i, j in zip(keep[:-1], keep[1:]):
+        for i, j in zip(keep[:-1], keep[1:], strict=False):
             p0, p1 = c[i], c[j]
             if max(p0[2], p1[2]) < 0.05:
                 continue
@@ -50,9 +51,16 @@ def bridges(rm: RoadMap, raster: R.Raster) -> list[Prim]:
             length = float(np.linalg.norm(p1 - p0))
             mid = 0.5 * (p0 + p1) + y * shift - z * (DECK_T / 2)
             prims.append(
-                Prim("box", tuple(mid), (length / 2 + 0.05, half_w, DECK_T / 2),
-                     int(C.BRIDGE), CONCRETE, quat=g.quat_from_axes(x, y),
-                     collide=True, ground=True)
+                Prim(
+                    "box",
+                    tuple(mid),
+                    (length / 2 + 0.05, half_w, DECK_T / 2),
+                    int(C.BRIDGE),
+                    CONCRETE,
+                    quat=g.quat_from_axes(x, y),
+                    collide=True,
+                    ground=True,
+                )
             )
         s = np.arange(PILLAR_SPACING / 2, ref.length, PILLAR_SPACING)
         mid_line = g.offset(c, shift)
@@ -66,7 +74,13 @@ def bridges(rm: RoadMap, raster: R.Raster) -> list[Prim]:
                 continue
             pillars.append(p[:2])
             prims.append(
-                Prim("cylinder", (p[0], p[1], top / 2), (PILLAR_R, top / 2),
-                     int(C.BRIDGE), CONCRETE, collide=True)
+                Prim(
+                    "cylinder",
+                    (p[0], p[1], top / 2),
+                    (PILLAR_R, top / 2),
+                    int(C.BRIDGE),
+                    CONCRETE,
+                    collide=True,
+                )
             )
     return prims

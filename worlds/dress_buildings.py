@@ -99,8 +99,15 @@ def buildings(
                 raster.fill(g.rect(c, yaw, (width / 2, d / 2)), R.BUILDING)
                 rgba = palette[int(rng.integers(len(palette)))]
                 prims.append(
-                    Prim("box", (c[0], c[1], h / 2), (width / 2, d / 2, h / 2),
-                         int(C.BUILDING), rgba, quat=yaw_quat(yaw), collide=True)
+                    Prim(
+                        "box",
+                        (c[0], c[1], h / 2),
+                        (width / 2, d / 2, h / 2),
+                        int(C.BUILDING),
+                        rgba,
+                        quat=yaw_quat(yaw),
+                        collide=True,
+                    )
                 )
                 placed = True
                 break

@@ -46,8 +46,11 @@ class Frontage:
     sidewalk: float
 
     def at(self, s: np.ndarray, out: float) -> tuple[np.ndarray, np.ndarray]:
-        """Points ``out`` [m] beyond the kerb at arc lengths ``s``, and the outward
-        normals: ``(K, 3)`` and ``(K, 2)``."""
+        """Points ``out`` [m] beyond the kerb at arc lengths ``s``, and normals.
+
+        Returns:
+            ``(K, 3)`` points and ``(K, 2)`` unit outward normals.
+        """
         s = np.clip(np.atleast_1d(s), 0.0, self.length)
         sp, n = self._s, self._n
         p = np.stack([np.interp(s, sp, self.line[:, k]) for k in range(3)], axis=-1)
@@ -132,19 +135,37 @@ def trees_and_lamps(
                 raster.fill(g.rect(p, 0.0, (1.0, 1.0)), R.PROP)
                 h = 7.5
                 prims.append(
-                    Prim("cylinder", (p[0], p[1], h / 2), (0.09, h / 2), int(C.POLE),
-                         POLE_GREY, collide=True)
+                    Prim(
+                        "cylinder",
+                        (p[0], p[1], h / 2),
+                        (0.09, h / 2),
+                        int(C.POLE),
+                        POLE_GREY,
+                        collide=True,
+                    )
                 )
                 tip = p[:2] - n * 1.6
                 mid = 0.5 * (p[:2] + tip)
                 yaw = math.atan2(n[1], n[0])
                 prims.append(
-                    Prim("box", (mid[0], mid[1], h - 0.1), (0.8, 0.05, 0.05),
-                         int(C.POLE), POLE_GREY, quat=yaw_quat(yaw))
+                    Prim(
+                        "box",
+                        (mid[0], mid[1], h - 0.1),
+                        (0.8, 0.05, 0.05),
+                        int(C.POLE),
+                        POLE_GREY,
+                        quat=yaw_quat(yaw),
+                    )
                 )
                 prims.append(
-                    Prim("box", (tip[0], tip[1], h - 0.2), (0.3, 0.15, 0.08),
-                         int(C.POLE), LAMP_HEAD, quat=yaw_quat(yaw))
+                    Prim(
+                        "box",
+                        (tip[0], tip[1], h - 0.2),
+                        (0.3, 0.15, 0.08),
+                        int(C.POLE),
+                        LAMP_HEAD,
+                        quat=yaw_quat(yaw),
+                    )
                 )
         if tree_spacing <= 0 or highway:
             continue
@@ -153,25 +174,36 @@ def trees_and_lamps(
             s = s + rng.uniform(-0.2, 0.2) * spacing
             if rng.random() < 0.2:
                 continue
-            if f.sidewalk > 0:
-                out = min(1.0, 0.4 * f.sidewalk)
+            if f.sidewalk >= 2.5 and not rural:
+                out = min(1.0, 0.4 * f.sidewalk)  # street tree on the sidewalk
             else:
-                out = rng.uniform(2.5, 6.0)
+                out = f.sidewalk + rng.uniform(2.5, 6.0)  # beyond a narrow one
             p, _ = f.at(np.clip(s, 0, f.length), out)
             p = p[0]
             if not _free(raster, p, 0.6, block):
                 continue
             raster.fill(g.rect(p, 0.0, (1.5, 1.5)), R.PROP)
             th = rng.uniform(2.4, 3.6)
-            r = rng.uniform(1.5, 2.5) if f.sidewalk > 0 else rng.uniform(2.0, 3.2)
+            r = rng.uniform(1.5, 2.5) if out < 2.0 else rng.uniform(2.0, 3.2)
             prims.append(
-                Prim("cylinder", (p[0], p[1], th / 2), (rng.uniform(0.14, 0.22), th / 2),
-                     int(C.VEGETATION), TRUNK, collide=True)
+                Prim(
+                    "cylinder",
+                    (p[0], p[1], th / 2),
+                    (rng.uniform(0.14, 0.22), th / 2),
+                    int(C.VEGETATION),
+                    TRUNK,
+                    collide=True,
+                )
             )
             canopy = CANOPY[int(rng.integers(len(CANOPY)))]
             prims.append(
-                Prim("sphere", (p[0], p[1], th + 0.7 * r), (r,), int(C.VEGETATION),
-                     canopy)
+                Prim(
+                    "sphere",
+                    (p[0], p[1], th + 0.7 * r),
+                    (r,),
+                    int(C.VEGETATION),
+                    canopy,
+                )
             )
     return prims
 
@@ -195,13 +227,16 @@ def bushes(
             if not _free(raster, p, r, block):
                 continue
             prims.append(
-                Prim("sphere", (p[0], p[1], 0.6 * r), (r,), int(C.VEGETATION),
-                     CANOPY[0])
+                Prim(
+                    "sphere", (p[0], p[1], 0.6 * r), (r,), int(C.VEGETATION), CANOPY[0]
+                )
             )
     return prims
 
 
-def traffic_light(rm: RoadMap, tl: TrafficLight, names: tuple[str, str, str]) -> list[Prim]:
+def traffic_light(
+    rm: RoadMap, tl: TrafficLight, names: tuple[str, str, str]
+) -> list[Prim]:
     """Pole (collides), arm, housing and three named lamps for one signal head."""
     lanes = [rm.lanes[i] for i in tl.lanes] or [rm.lanes[0]]
     lane = next((ln for ln in lanes if ln.right < 0), lanes[0])
@@ -218,32 +253,61 @@ def traffic_light(rm: RoadMap, tl: TrafficLight, names: tuple[str, str, str]) ->
         base = head[:2] - fwd * 0.25
         top = hz - 0.55
         prims.append(
-            Prim("cylinder", (base[0], base[1], ground + (top - ground) / 2),
-                 (0.1, (top - ground) / 2), int(C.POLE), POLE_GREY, collide=True)
+            Prim(
+                "cylinder",
+                (base[0], base[1], ground + (top - ground) / 2),
+                (0.1, (top - ground) / 2),
+                int(C.POLE),
+                POLE_GREY,
+                collide=True,
+            )
         )
     else:
         top = hz + 0.5
         prims.append(
-            Prim("cylinder", (kerb[0], kerb[1], ground + (top - ground) / 2),
-                 (0.12, (top - ground) / 2), int(C.POLE), POLE_GREY, collide=True)
+            Prim(
+                "cylinder",
+                (kerb[0], kerb[1], ground + (top - ground) / 2),
+                (0.12, (top - ground) / 2),
+                int(C.POLE),
+                POLE_GREY,
+                collide=True,
+            )
         )
         d = head[:2] - kerb
         mid = kerb + d / 2
         prims.append(
-            Prim("box", (mid[0], mid[1], top - 0.05),
-                 (np.linalg.norm(d) / 2 + 0.1, 0.06, 0.06), int(C.POLE), POLE_GREY,
-                 quat=yaw_quat(math.atan2(d[1], d[0])))
+            Prim(
+                "box",
+                (mid[0], mid[1], top - 0.05),
+                (np.linalg.norm(d) / 2 + 0.1, 0.06, 0.06),
+                int(C.POLE),
+                POLE_GREY,
+                quat=yaw_quat(math.atan2(d[1], d[0])),
+            )
         )
     q = yaw_quat(tl.yaw)
     prims.append(
-        Prim("box", (head[0], head[1], hz), (0.15, 0.22, 0.55), int(C.TRAFFIC_LIGHT),
-             HOUSING, quat=q)
+        Prim(
+            "box",
+            (head[0], head[1], hz),
+            (0.15, 0.22, 0.55),
+            int(C.TRAFFIC_LIGHT),
+            HOUSING,
+            quat=q,
+        )
     )
-    for k, (name, rgba) in enumerate(zip(names, LAMP_DIM)):
+    for k, (name, rgba) in enumerate(zip(names, LAMP_DIM, strict=False)):
         c = head[:2] + fwd * 0.14
         prims.append(
-            Prim("sphere", (c[0], c[1], hz + 0.32 - 0.32 * k), (0.12,),
-                 int(C.TRAFFIC_LIGHT), rgba, name=name)
+            Prim(
+                "sphere",
+                (c[0], c[1], hz + 0.32 - 0.32 * k),
+                (0.12,),
+                int(C.TRAFFIC_LIGHT),
+                rgba,
+                name=name,
+            )
         )
     return prims
 
@@ -253,13 +317,27 @@ def stop_sign(ss: StopSign) -> list[Prim]:
     x, y, z = (float(c) for c in ss.position)
     z = z if z > 0.5 else 0.0
     fwd = np.array([math.cos(ss.yaw), math.sin(ss.yaw)])
-    q = g.quat_mul(yaw_quat(ss.yaw), (math.cos(math.pi / 4), 0.0, math.sin(math.pi / 4), 0.0))
+    q = g.quat_mul(
+        yaw_quat(ss.yaw), (math.cos(math.pi / 4), 0.0, math.sin(math.pi / 4), 0.0)
+    )
     plate = np.array([x, y]) + fwd * 0.06
     return [
-        Prim("cylinder", (x, y, z + 1.25), (0.04, 1.25), int(C.POLE), POLE_GREY,
-             collide=True),
-        Prim("cylinder", (plate[0], plate[1], z + 2.3), (0.38, 0.015),
-             int(C.TRAFFIC_SIGN), SIGN_RED, quat=q),
+        Prim(
+            "cylinder",
+            (x, y, z + 1.25),
+            (0.04, 1.25),
+            int(C.POLE),
+            POLE_GREY,
+            collide=True,
+        ),
+        Prim(
+            "cylinder",
+            (plate[0], plate[1], z + 2.3),
+            (0.38, 0.015),
+            int(C.TRAFFIC_SIGN),
+            SIGN_RED,
+            quat=q,
+        ),
     ]
 
 
@@ -268,14 +346,21 @@ def _segment_box(p0, p1, half_w, half_h, lift, cls, rgba, **kw) -> Prim:
     x, y, z = g.segment_frame(p0, p1)
     length = float(np.linalg.norm(np.asarray(p1) - np.asarray(p0)))
     c = 0.5 * (np.asarray(p0) + np.asarray(p1)) + z * (lift + half_h)
-    return Prim("box", tuple(c), (length / 2, half_w, half_h), cls, rgba,
-                quat=g.quat_from_axes(x, y), **kw)
+    return Prim(
+        "box",
+        tuple(c),
+        (length / 2, half_w, half_h),
+        cls,
+        rgba,
+        quat=g.quat_from_axes(x, y),
+        **kw,
+    )
 
 
 def _runs(ok: np.ndarray) -> list[tuple[int, int]]:
     """``[(start, stop), ...]`` index ranges of True runs."""
     d = np.diff(np.concatenate([[0], ok.astype(np.int8), [0]]))
-    return list(zip(np.flatnonzero(d == 1), np.flatnonzero(d == -1)))
+    return list(zip(np.flatnonzero(d == 1), np.flatnonzero(d == -1), strict=False))
 
 
 def fences_and_rails(
@@ -285,9 +370,9 @@ def fences_and_rails(
     prims: list[Prim] = []
     for f in fronts:
         rail = f.kind in ("highway", "ramp") or f.elevated
-        if not rail and not (fences and f.sidewalk == 0):
+        if not rail and not (fences and (f.kind == "rural" or f.sidewalk == 0)):
             continue
-        out = 0.6 if rail else 2.2
+        out = 0.6 if rail else f.sidewalk + 1.6
         s = np.arange(0.0, f.length, 1.0)
         if len(s) < 6:
             continue
@@ -301,17 +386,34 @@ def fences_and_rails(
                 continue
             run = p[a:b]
             keep = g.simplify(run, 0.25, z_weight=5.0)
-            for i, j in zip(keep[:-1], keep[1:]):
+            for i, j in zip(keep[:-1], keep[1:], strict=False):
                 p0, p1 = run[i], run[j]
                 if rail:
                     prims.append(
-                        _segment_box(p0, p1, 0.06, 0.4, 0.0, int(C.GUARD_RAIL), RAIL,
-                                     collide=True)
+                        _segment_box(
+                            p0,
+                            p1,
+                            0.06,
+                            0.4,
+                            0.0,
+                            int(C.GUARD_RAIL),
+                            RAIL,
+                            collide=True,
+                        )
                     )
                     continue
                 prims.append(
-                    _segment_box(p0, p1, 0.05, 0.55, 0.0, int(C.FENCE), FENCE,
-                                 collide=True, visual=False)
+                    _segment_box(
+                        p0,
+                        p1,
+                        0.05,
+                        0.55,
+                        0.0,
+                        int(C.FENCE),
+                        FENCE,
+                        collide=True,
+                        visual=False,
+                    )
                 )
                 for lift in (0.45, 0.9):
                     prims.append(
@@ -321,7 +423,12 @@ def fences_and_rails(
                 for t in np.arange(0.0, 1.0 + 1e-9, 3.0 / max(seg, 3.0)):
                     q = p0 + (p1 - p0) * t
                     prims.append(
-                        Prim("box", (q[0], q[1], q[2] + 0.55), (0.05, 0.05, 0.55),
-                             int(C.FENCE), FENCE)
+                        Prim(
+                            "box",
+                            (q[0], q[1], q[2] + 0.55),
+                            (0.05, 0.05, 0.55),
+                            int(C.FENCE),
+                            FENCE,
+                        )
                     )
     return prims

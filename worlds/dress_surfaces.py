@@ -183,7 +183,9 @@ def stop_and_crosswalks(rm: RoadMap) -> list[MeshPart]:
         v = np.stack([a - t, b - t, b, a])
         parts.append((v, g.face_up(v, np.array([[0, 1, 2], [0, 2, 3]]))))
     lane_pts = (
-        np.concatenate([ln.centerline for ln in rm.lanes]) if rm.lanes else np.zeros((0, 3))
+        np.concatenate([ln.centerline for ln in rm.lanes])
+        if rm.lanes
+        else np.zeros((0, 3))
     )
     for cw in rm.crosswalks:
         p = np.asarray(cw.polygon, dtype=np.float64)[:, :2]

@@ -26,9 +26,9 @@ from worlds import dress_raster as R
 from worlds.dress_bridges import bridges
 from worlds.dress_buildings import buildings
 from worlds.dress_props import (
+    bushes,
     fences_and_rails,
     frontages,
-    bushes,
     stop_sign,
     traffic_light,
     trees_and_lamps,

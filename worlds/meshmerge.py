@@ -42,7 +42,9 @@ class MergedMesh:
 
     def msh_bytes(self) -> bytes:
         """MuJoCo's binary ``.msh`` encoding (little-endian, deterministic)."""
-        head = struct.pack("<4i", len(self.vertices), len(self.normals), 0, len(self.faces))
+        head = struct.pack(
+            "<4i", len(self.vertices), len(self.normals), 0, len(self.faces)
+        )
         return (
             head
             + self.vertices.astype("<f4").tobytes()
@@ -100,7 +102,9 @@ def _unit_cylinder(k: int = 8) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     side_n = np.concatenate([np.c_[ring, np.zeros(k)]] * 2)
     i = np.arange(k)
     j = (i + 1) % k
-    side_f = np.concatenate([np.stack([i, j, k + j], 1), np.stack([i, k + j, k + i], 1)])
+    side_f = np.concatenate(
+        [np.stack([i, j, k + j], 1), np.stack([i, k + j, k + i], 1)]
+    )
     cap_v, cap_n, cap_f = [], [], []
     base = 2 * k
     for sign in (-1.0, 1.0):
@@ -120,16 +124,46 @@ def _unit_cylinder(k: int = 8) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
 def _unit_sphere() -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     t = (1 + math.sqrt(5)) / 2
     v = np.array(
-        [[-1, t, 0], [1, t, 0], [-1, -t, 0], [1, -t, 0], [0, -1, t], [0, 1, t],
-         [0, -1, -t], [0, 1, -t], [t, 0, -1], [t, 0, 1], [-t, 0, -1], [-t, 0, 1]],
+        [
+            [-1, t, 0],
+            [1, t, 0],
+            [-1, -t, 0],
+            [1, -t, 0],
+            [0, -1, t],
+            [0, 1, t],
+            [0, -1, -t],
+            [0, 1, -t],
+            [t, 0, -1],
+            [t, 0, 1],
+            [-t, 0, -1],
+            [-t, 0, 1],
+        ],
         dtype=np.float64,
     )
     v /= np.linalg.norm(v, axis=1, keepdims=True)
     f = np.array(
-        [[0, 11, 5], [0, 5, 1], [0, 1, 7], [0, 7, 10], [0, 10, 11], [1, 5, 9],
-         [5, 11, 4], [11, 10, 2], [10, 7, 6], [7, 1, 8], [3, 9, 4], [3, 4, 2],
-         [3, 2, 6], [3, 6, 8], [3, 8, 9], [4, 9, 5], [2, 4, 11], [6, 2, 10],
-         [8, 6, 7], [9, 8, 1]]
+        [
+            [0, 11, 5],
+            [0, 5, 1],
+            [0, 1, 7],
+            [0, 7, 10],
+            [0, 10, 11],
+            [1, 5, 9],
+            [5, 11, 4],
+            [11, 10, 2],
+            [10, 7, 6],
+            [7, 1, 8],
+            [3, 9, 4],
+            [3, 4, 2],
+            [3, 2, 6],
+            [3, 6, 8],
+            [3, 8, 9],
+            [4, 9, 5],
+            [2, 4, 11],
+            [6, 2, 10],
+            [8, 6, 7],
+            [9, 8, 1],
+        ]
     )
     return v, v.copy(), f
 
@@ -220,7 +254,9 @@ def merge(
         if rgba not in bins.setdefault(cls, []):
             bins[cls].append(rgba)
     out = []
-    for key in sorted(buckets, key=lambda k: (k[0], sorted(bins[k[0]]).index(k[1]), k[2], k[3])):
+    for key in sorted(
+        buckets, key=lambda k: (k[0], sorted(bins[k[0]]).index(k[1]), k[2], k[3])
+    ):
         cls, rgba, tx, ty = key
         vs, ns, fs, off = [], [], [], 0
         for v, n, f in buckets[key]:
@@ -237,7 +273,13 @@ def merge(
         b = sorted(bins[cls]).index(rgba)
         name = f"{class_names.get(cls, f'c{cls}')}_c{b}_t{tx}_{ty}"
         out.append(
-            MergedMesh(name, cls, rgba, v.astype(np.float32), n.astype(np.float32),
-                       f.astype(np.int32))
+            MergedMesh(
+                name,
+                cls,
+                rgba,
+                v.astype(np.float32),
+                n.astype(np.float32),
+                f.astype(np.int32),
+            )
         )
     return out

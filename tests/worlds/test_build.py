@@ -7,7 +7,6 @@ hand-built road map (a signalised cross junction and an elevated road).
 from __future__ import annotations
 
 import math
-import os
 
 import mujoco
 import numpy as np
@@ -96,11 +95,20 @@ def cross_roadmap(town: str = "Handmade") -> RoadMap:
         lanes.append(
             Lane(i, meta[i][0], -1, c, W, 13.9, tuple(succ[i]), tuple(pred[i]))
         )
-    for ci, (a, b, turn) in enumerate(conn):
+    for ci, (_, _, turn) in enumerate(conn):
         lid = 8 + ci
         lanes.append(
-            Lane(lid, -1, 0, conn_lines[ci], W, 8.0, tuple(succ[lid]), tuple(pred[lid]),
-                 turn=turn)
+            Lane(
+                lid,
+                -1,
+                0,
+                conn_lines[ci],
+                W,
+                8.0,
+                tuple(succ[lid]),
+                tuple(pred[lid]),
+                turn=turn,
+            )
         )
     n0 = len(lanes)
     xs = np.linspace(-200, -100, 51)
@@ -120,33 +128,63 @@ def cross_roadmap(town: str = "Handmade") -> RoadMap:
         surfaces.append(Surface(int(C.ROAD), _rot(_ribbon(J, ARM, -W, W), k), "ribbon"))
         for y0, y1 in ((W, W + SW), (-W - SW, -W)):
             surfaces.append(
-                Surface(int(C.SIDEWALK), _rot(_ribbon(J, ARM, y0, y1), k), "ribbon", 0.15)
+                Surface(
+                    int(C.SIDEWALK), _rot(_ribbon(J, ARM, y0, y1), k), "ribbon", 0.15
+                )
             )
         inc = 2 * k + 1
         a = _rot(np.array([[J, W, 0.0], [J, 0.0, 0.0]]), k)
         stop_lines.append(StopLine(k, inc, 0, tuple(a[0, :2]), tuple(a[1, :2])))
-        cw = _rot(np.array([[J - 3.5, -W, 0], [J - 0.5, -W, 0], [J - 0.5, W, 0],
-                            [J - 3.5, W, 0]], float), k)[:, :2]
+        cw = _rot(
+            np.array(
+                [[J - 3.5, -W, 0], [J - 0.5, -W, 0], [J - 0.5, W, 0], [J - 3.5, W, 0]],
+                float,
+            ),
+            k,
+        )[:, :2]
         crosswalks.append(Crosswalk(k, 0, cw))
         head = _rot(np.array([[J + 0.5, W / 2, 5.2]]), k)[0]
         lights.append(
-            TrafficLight(k, 0, k, (inc,), (k,), tuple(head), k * math.pi / 2,
-                         (f"tl{k}_red", f"tl{k}_yellow", f"tl{k}_green"))
+            TrafficLight(
+                k,
+                0,
+                k,
+                (inc,),
+                (k,),
+                tuple(head),
+                k * math.pi / 2,
+                (f"tl{k}_red", f"tl{k}_yellow", f"tl{k}_green"),
+            )
         )
         c0 = centers[inc][0]
-        spawns.append(SpawnPoint(float(c0[0]), float(c0[1]), 0.0, (k + 2) * math.pi / 2,
-                                 inc, 0.0))
+        spawns.append(
+            SpawnPoint(float(c0[0]), float(c0[1]), 0.0, (k + 2) * math.pi / 2, inc, 0.0)
+        )
     dz = deck_z(xs)
     surfaces.append(
-        Surface(int(C.ROAD), np.concatenate([
-            np.stack([xs, np.full_like(xs, DECK_Y + W), dz], 1),
-            np.stack([xs, np.full_like(xs, DECK_Y - W), dz], 1)[::-1]]), "ribbon")
+        Surface(
+            int(C.ROAD),
+            np.concatenate(
+                [
+                    np.stack([xs, np.full_like(xs, DECK_Y + W), dz], 1),
+                    np.stack([xs, np.full_like(xs, DECK_Y - W), dz], 1)[::-1],
+                ]
+            ),
+            "ribbon",
+        )
     )
     rm = RoadMap(
-        town=town, seed=0, bounds=(-210.0, -90.0, 90.0, 110.0), lanes=tuple(lanes),
-        roads=roads, junctions=(junction,), stop_lines=tuple(stop_lines),
-        crosswalks=tuple(crosswalks), traffic_lights=tuple(lights),
-        spawn_points=tuple(spawns), surfaces=tuple(surfaces),
+        town=town,
+        seed=0,
+        bounds=(-210.0, -90.0, 90.0, 110.0),
+        lanes=tuple(lanes),
+        roads=roads,
+        junctions=(junction,),
+        stop_lines=tuple(stop_lines),
+        crosswalks=tuple(crosswalks),
+        traffic_lights=tuple(lights),
+        spawn_points=tuple(spawns),
+        surfaces=tuple(surfaces),
     )
     rm.validate()
     return rm
@@ -166,7 +204,9 @@ TOWNS = [pytest.param(t, marks=()) for t in towns.TOWN_NAMES]
 
 def _read_all(d) -> dict[str, bytes]:
     return {
-        str(p.relative_to(d)): p.read_bytes() for p in sorted(d.rglob("*")) if p.is_file()
+        str(p.relative_to(d)): p.read_bytes()
+        for p in sorted(d.rglob("*"))
+        if p.is_file()
     }
 
 
@@ -290,7 +330,7 @@ def test_dressing_is_deterministic_per_seed():
     c = dressing.dress(rm, TownStyle(), 4)
     assert a.prims == b.prims
     assert len(a.meshes) == len(b.meshes)
-    for ma, mb in zip(a.meshes, b.meshes):
+    for ma, mb in zip(a.meshes, b.meshes, strict=False):
         np.testing.assert_array_equal(ma.vertices, mb.vertices)
     assert a.prims != c.prims
 
@@ -299,8 +339,16 @@ def _ray(model, data, origin, direction, group):
     geomgroup = np.zeros(6, dtype=np.uint8)
     geomgroup[list(group)] = 1
     gid = np.zeros(1, dtype=np.int32)
-    d = mujoco.mj_ray(model, data, np.asarray(origin, float), np.asarray(direction, float),
-                      geomgroup, 1, -1, gid)
+    d = mujoco.mj_ray(
+        model,
+        data,
+        np.asarray(origin, float),
+        np.asarray(direction, float),
+        geomgroup,
+        1,
+        -1,
+        gid,
+    )
     return d, int(gid[0])
 
 
