@@ -115,7 +115,7 @@ def ensure_built(name: str, seed: int = 0, force: bool = False) -> Path:
     if not force and is_current(final, seed):
         return xml
     root = final.parent
-    with _lock(root / f".{final.name}.lock"):
+    with _lock(root / ".locks" / f"{final.name}.lock"):  # a dir: gitignored
         if not force and is_current(final, seed):
             return xml  # another process built it while we waited
         tmp = Path(tempfile.mkdtemp(prefix=f".{final.name}.tmp-", dir=root))
