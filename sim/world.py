@@ -53,7 +53,7 @@ class Observation:
         sensors: latest reading of every sensor, by sensor id (dtypes and shapes as
             documented in ``sim.sensors``).
         contacts: ``(K, 2)`` int, (other geom id, its semantic class) for every
-            contact of the ego with a non-ground object at this step.
+            contact of the ego at this step, except wheels on drivable surfaces.
     """
 
     time: float
