@@ -41,6 +41,7 @@ from worlds.roadmap import RoadMap
 log = logging.getLogger(__name__)
 
 EGO = "ego"
+EGO_COLOURS = ((0.15, 0.3, 0.8, 1.0), (0.8, 0.2, 0.15, 1.0), (0.15, 0.6, 0.25, 1.0))
 
 
 @dataclass(frozen=True)
@@ -83,14 +84,17 @@ def compile_model(root: mjcf.RootElement) -> mujoco.MjModel:
 
 
 class World:
-    """A town with one ego car and its sensor suite.
+    """A town with one or more ego cars, their sensors, and optional traffic.
 
     Args:
         town: town name (``worlds.towns.TOWN_NAMES``), case-insensitive.
-        sensors: sensor specs mounted on the ego.
+        sensors: sensor specs mounted on every ego.
         config: control and physics rates.
         world_seed: seed of the town generator (the layout); 0 is the canonical town.
         cull_distance: cameras skip static geometry beyond this distance [m].
+        n_egos: number of ego cars, named ``ego_0`` ... ``ego_{n-1}``.
+        traffic: NPC vehicles, pedestrians and signals (``sim.traffic``); None for
+            an empty town with no signal cycling.
 
     Raises:
         WorldNotFoundError: unknown town.
@@ -104,24 +108,42 @@ class World:
         config: SimConfig = SimConfig(),
         world_seed: int = 0,
         cull_distance: float = 120.0,
+        n_egos: int = 1,
+        traffic=None,
     ) -> None:
+        if n_egos < 1:
+            raise SimError(f"expected n_egos >= 1: got {n_egos!r}")
         self.config = config
         self.specs = tuple(sensors)
         xml_path = catalog.ensure_built(town, world_seed)
         self.road_map: RoadMap = catalog.load_roadmap(town, world_seed)
         self.town = self.road_map.town
         root = load_town_mjcf(xml_path)
-        self.car = Car(EGO)
-        mount_sensors(self.car.mount, self.specs)
-        self.car.attach(root, self._spawn_pose(0))
+        self.ego_names = [f"{EGO}_{i}" for i in range(n_egos)]
+        for i, name in enumerate(self.ego_names):
+            car = Car(name, rgba=EGO_COLOURS[i % len(EGO_COLOURS)])
+            mount_sensors(car.mount, self.specs)
+            car.attach(root, self._spawn_pose(i))
+        self._traffic_config = traffic
+        layout = None
+        if traffic is not None:
+            from sim.traffic import add_actors
+
+            layout = add_actors(root, self.road_map, traffic)
         self.mjcf_root = root
         self.model = compile_model(root)
         self.model.opt.timestep = config.physics_dt
         self.data = mujoco.MjData(self.model)
-        self.ego = CarHandle(self.model, self.data, EGO)
+        self.egos = [CarHandle(self.model, self.data, n) for n in self.ego_names]
+        self.ego = self.egos[0]
+        self.traffic = None
+        if traffic is not None:
+            from sim.traffic import Traffic
+
+            self.traffic = Traffic(self.model, self.data, self.road_map, layout, traffic)
         self._ground = GroundLabeler(self.road_map.surfaces)
         self._cull = cull_distance
-        self._suite: SensorSuite | None = None
+        self._suites: list[SensorSuite] = []
         self._seed = 0
         self._done = False
         self.reset(seed=0)
@@ -136,34 +158,59 @@ class World:
         p = points[int(spawn) % len(points)]
         return Pose2D(p.x, p.y, p.yaw, p.z)
 
-    def reset(self, seed: int = 0, spawn: int | Pose2D = 0) -> Observation:
+    def reset(
+        self, seed: int = 0, spawn: int | Pose2D | Sequence[int | Pose2D] = 0
+    ) -> Observation:
         """Start a new episode.
 
         Args:
-            seed: episode seed; sensor noise and everything random derive from it.
-            spawn: a spawn-point index of the road map, or a pose.
+            seed: episode seed; traffic, sensor noise and everything random derive
+                from it.
+            spawn: a spawn-point index of the road map or a pose, for ``ego_0``
+                (the other egos take the next spawn points); or one per ego.
 
         Returns:
-            The first observation.
+            The first observation of ``ego_0`` (``observe_all`` gives every ego's).
         """
         self._seed = int(seed)
         mujoco.mj_resetData(self.model, self.data)
-        self.ego.set_pose(self._spawn_pose(spawn))
-        mujoco.mj_forward(self.model, self.data)
-        if self._suite is not None:  # renderers are built once per world
-            self._suite.reset(self._seed)
+        if isinstance(spawn, (int, np.integer, Pose2D)):
+            first = spawn
+            spawns = [first] + [
+                (int(first) + 7 * i) if not isinstance(first, Pose2D) else i
+                for i in range(1, len(self.egos))
+            ]
         else:
-            self._suite = SensorSuite(
-                self.model,
-                self.data,
-                self.specs,
-                prefix=f"{EGO}/",
-                geo=self.road_map.geo,
-                ground_labeler=self._ground,
-                exclude_body=self.ego.chassis_body_id,
-                seed=self._seed,
-                cull_distance=self._cull,
-            )
+            spawns = list(spawn)
+            if len(spawns) != len(self.egos):
+                raise SimError(
+                    f"expected one spawn per ego ({len(self.egos)}): got {len(spawns)}"
+                )
+        for ego, sp in zip(self.egos, spawns):
+            ego.set_pose(self._spawn_pose(sp))
+        mujoco.mj_forward(self.model, self.data)
+        rng = np.random.default_rng(self._seed)
+        if self.traffic is not None:
+            self.traffic.reset(rng, [e.state() for e in self.egos])
+            mujoco.mj_forward(self.model, self.data)
+        if self._suites:  # renderers are built once per world
+            for suite in self._suites:
+                suite.reset(self._seed)
+        else:
+            self._suites = [
+                SensorSuite(
+                    self.model,
+                    self.data,
+                    self.specs,
+                    prefix=f"{ego.name}/",
+                    geo=self.road_map.geo,
+                    ground_labeler=self._ground,
+                    exclude_body=ego.chassis_body_id,
+                    seed=self._seed * 1000 + i,
+                    cull_distance=self._cull,
+                )
+                for i, ego in enumerate(self.egos)
+            ]
         self._done = False
         return self.observe()
 
@@ -173,25 +220,42 @@ class World:
         return float(self.data.time)
 
     def step(self, control: Control) -> Observation:
-        """Apply a control for one control period and return the new observation.
+        """Apply a control to ``ego_0`` for one control period; return its observation.
 
         Raises:
             EpisodeFinishedError: the physics diverged earlier; call ``reset``.
             PhysicsDivergedError: MuJoCo reported an unstable state this step.
+        """
+        self.advance([control])
+        return self.observe()
+
+    def step_physics(self, control: Control) -> None:
+        """Like ``step`` but without reading sensors (for physics-only loops)."""
+        self.advance([control])
+
+    def advance(self, controls: Sequence[Control], npc_actions=None) -> None:
+        """Advance one control period: egos, traffic, then the physics substeps.
+
+        Args:
+            controls: one control per ego.
+            npc_actions: optional overrides for scripted actors, passed to
+                ``Traffic.step`` (by actor index, see ``sim.traffic``).
         """
         if self._done:
             raise EpisodeFinishedError(
                 "expected a live episode: got a step after physics diverged; "
                 "to fix, call reset()"
             )
-        self.ego.apply(control)
-        mujoco.mj_step(self.model, self.data, nstep=self.config.substeps)
-        self._check_divergence()
-        return self.observe()
-
-    def step_physics(self, control: Control) -> None:
-        """Like ``step`` but without reading sensors (for physics-only loops)."""
-        self.ego.apply(control)
+        if len(controls) != len(self.egos):
+            raise SimError(
+                f"expected {len(self.egos)} controls (one per ego): got {len(controls)}"
+            )
+        for ego, c in zip(self.egos, controls):
+            ego.apply(c)
+        if self.traffic is not None:
+            self.traffic.step(
+                self.time, self.config.control_dt, self.egos, npc_actions
+            )
         mujoco.mj_step(self.model, self.data, nstep=self.config.substeps)
         self._check_divergence()
 
@@ -204,15 +268,20 @@ class World:
                 f"{self.data.time:.2f} s in {self.town}; to fix, reset the episode"
             )
 
-    def observe(self) -> Observation:
-        """Read the ego state, contacts and every sensor (at their rates)."""
-        readings = self._suite.read(self.time) if self._suite is not None else {}
+    def observe(self, index: int = 0) -> Observation:
+        """Read one ego's state, contacts and sensors (each sensor at its rate)."""
+        ego = self.egos[index]
+        suite = self._suites[index] if self._suites else None
         return Observation(
             time=self.time,
-            ego=self.ego.state(),
-            sensors=readings,
-            contacts=self.ego.contacts(),
+            ego=ego.state(),
+            sensors=suite.read(self.time) if suite is not None else {},
+            contacts=ego.contacts(),
         )
+
+    def observe_all(self) -> list[Observation]:
+        """Observations of every ego, in ``ego_names`` order."""
+        return [self.observe(i) for i in range(len(self.egos))]
 
     def warnings(self) -> dict[str, int]:
         """MuJoCo warning counters that are non-zero, by name."""
@@ -227,9 +296,9 @@ class World:
 
     def close(self) -> None:
         """Release renderers and GL contexts."""
-        if self._suite is not None:
-            self._suite.close()
-            self._suite = None
+        for suite in self._suites:
+            suite.close()
+        self._suites = []
 
     def __enter__(self) -> World:
         return self

@@ -360,7 +360,35 @@ class Surface:
     height: float = 0.0
 
 
-_ARRAY_FIELDS = {"polygon", "trigger"}
+@dataclass(frozen=True)
+class Walkway:
+    """A pedestrian path: along a sidewalk, or across a road on a crosswalk.
+
+    Walkways form a directed graph in both directions (every walkway has its
+    reverse twin, so pedestrians can walk either way).
+
+    Attributes:
+        id: walkway id.
+        polyline: ``(N, 3)`` [m], N >= 2, in walking direction, on the walking
+            surface (sidewalk top at +0.15 m, crosswalk on the road).
+        kind: "sidewalk" or "crosswalk".
+        successors: walkway ids that continue from the last point.
+        crosswalk_id: the ``Crosswalk`` it crosses (-1 for sidewalks).
+        junction_id: junction of that crosswalk (-1 for sidewalks and mid-block).
+        lanes: ids of the lanes the crosswalk crosses (empty for sidewalks); a
+            pedestrian must not step onto it while a vehicle on them is close.
+    """
+
+    id: int
+    polyline: np.ndarray
+    kind: str
+    successors: tuple[int, ...] = ()
+    crosswalk_id: int = -1
+    junction_id: int = -1
+    lanes: tuple[int, ...] = ()
+
+
+_ARRAY_FIELDS = {"polygon", "trigger", "polyline"}
 
 
 def _dc_to_json(obj) -> dict:
@@ -403,6 +431,7 @@ class RoadMap:
         stop_lines, crosswalks, traffic_lights, stop_signs: as their classes say.
         spawn_points: vehicle start poses, spread over the town.
         surfaces: ground regions with classes (road, sidewalk, ...), for labelling.
+        walkways: the pedestrian path graph (sidewalks and crosswalks).
         geo: GNSS geo-reference.
     """
 
@@ -418,6 +447,7 @@ class RoadMap:
     stop_signs: tuple[StopSign, ...] = ()
     spawn_points: tuple[SpawnPoint, ...] = ()
     surfaces: tuple[Surface, ...] = ()
+    walkways: tuple[Walkway, ...] = ()
     geo: GeoReference = field(default_factory=GeoReference)
 
     def validate(self) -> None:
@@ -430,6 +460,7 @@ class RoadMap:
             ("crosswalks", self.crosswalks),
             ("traffic_lights", self.traffic_lights),
             ("stop_signs", self.stop_signs),
+            ("walkways", self.walkways),
         ):
             for i, it in enumerate(items):
                 if it.id != i:
@@ -513,6 +544,7 @@ class RoadMap:
             "stop_signs": [_dc_to_json(s) for s in self.stop_signs],
             "spawn_points": [_dc_to_json(p) for p in self.spawn_points],
             "surfaces": [_dc_to_json(s) for s in self.surfaces],
+            "walkways": [_dc_to_json(w) for w in self.walkways],
         }
 
     def dumps(self) -> str:
@@ -545,6 +577,7 @@ class RoadMap:
             stop_signs=many(StopSign, "stop_signs"),
             spawn_points=many(SpawnPoint, "spawn_points"),
             surfaces=many(Surface, "surfaces"),
+            walkways=many(Walkway, "walkways") if "walkways" in d else (),
         )
 
     @classmethod
