@@ -254,7 +254,10 @@ class World:
             ego.apply(c)
         if self.traffic is not None:
             self.traffic.step(
-                self.time, self.config.control_dt, self.egos, npc_actions
+                self.time,
+                self.config.control_dt,
+                [e.state() for e in self.egos],
+                npc_actions,
             )
         mujoco.mj_step(self.model, self.data, nstep=self.config.substeps)
         self._check_divergence()
