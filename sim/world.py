@@ -34,6 +34,7 @@ from sim.car import Car, CarHandle
 from sim.config import SimConfig
 from sim.errors import EpisodeFinishedError, PhysicsDivergedError, SimError
 from sim.sensors import GroundLabeler, SensorSpec, SensorSuite, mount_sensors
+from sim.sensors.rayscene import RayScene
 from sim.types import Control, Pose2D, VehicleState
 from worlds import catalog
 from worlds.roadmap import RoadMap
@@ -142,6 +143,11 @@ class World:
 
             self.traffic = Traffic(self.model, self.data, self.road_map, layout, traffic)
         self._ground = GroundLabeler(self.road_map.surfaces)
+        self._ray_scene = None
+        if any(s.type.startswith("sensor.lidar") for s in self.specs):
+            self._ray_scene = RayScene(
+                self.model, root.to_xml_string(), root.get_assets()
+            )
         self._cull = cull_distance
         self._suites: list[SensorSuite] = []
         self._seed = 0
@@ -208,6 +214,7 @@ class World:
                     exclude_body=ego.chassis_body_id,
                     seed=self._seed * 1000 + i,
                     cull_distance=self._cull,
+                    ray_scene=self._ray_scene,
                 )
                 for i, ego in enumerate(self.egos)
             ]

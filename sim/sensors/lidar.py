@@ -17,6 +17,7 @@ import numpy as np
 from sim.semantics import LIDAR_GEOMGROUP
 from sim.sensors.ground import GroundLabeler
 from sim.sensors.noise import add_gaussian
+from sim.sensors.rayscene import RayScene
 from sim.sensors.specs import SensorSpec
 
 DEFAULT_THREADS = 1  # one env per core; mj_multiRay releases the GIL if you want 2
@@ -62,6 +63,8 @@ class Lidar:
         rng: noise generator.
         threads: split the rays over this many threads (``mj_multiRay`` releases
             the GIL).
+        scene: cast against this LiDAR-only copy of the model (synced before each
+            sweep) instead of the full model: rays then cost about half in a town.
     """
 
     def __init__(
@@ -75,14 +78,19 @@ class Lidar:
         ground_labeler: GroundLabeler | None = None,
         rng: np.random.Generator | None = None,
         threads: int = DEFAULT_THREADS,
+        scene: RayScene | None = None,
     ) -> None:
         self.model, self.data, self.spec = model, data, spec
+        self.scene = scene
+        if scene is not None:
+            geom_class = scene.geom_class
         self.site_id = site_id
         self.exclude_body = int(exclude_body)
         self.labeler = ground_labeler
         self.rng = rng
         self.geom_class = geom_class
-        self.is_plane = model.geom_type == mujoco.mjtGeom.mjGEOM_PLANE
+        ray_model = scene.model if scene is not None else model
+        self.is_plane = ray_model.geom_type == mujoco.mjtGeom.mjGEOM_PLANE
         self.dirs = ray_directions(spec)  # (N, 3) sensor frame
         n = len(self.dirs)
         self._world = np.empty((n, 3))
@@ -93,8 +101,13 @@ class Lidar:
         self._pool = ThreadPoolExecutor(self.threads - 1) if self.threads > 1 else None
 
     def _cast(self, pnt: np.ndarray, lo: int, hi: int) -> None:
+        m, d = (
+            (self.scene.model, self.scene.data)
+            if self.scene is not None
+            else (self.model, self.data)
+        )
         mujoco.mj_multiRay(
-            self.model, self.data, pnt, self._world[lo:hi].ravel(), self._group, 1,
+            m, d, pnt, self._world[lo:hi].ravel(), self._group, 1,
             self.exclude_body, self._geomid[lo:hi], self._dist[lo:hi], None, hi - lo,
             self.spec.range,
         )  # fmt: skip
@@ -105,6 +118,8 @@ class Lidar:
         Returns:
             ``(K, 4)`` float32 hits: x, y, z [m] in the sensor frame, class id.
         """
+        if self.scene is not None:
+            self.scene.sync(self.data)
         rot = self.data.site_xmat[self.site_id].reshape(3, 3)
         pnt = self.data.site_xpos[self.site_id].copy()
         # (N, 3) world directions. einsum, not matmul: a BLAS call here wakes

@@ -98,6 +98,7 @@ class SensorSuite:
         exclude_body: body the LiDAR rays ignore (the ego chassis); -1 none.
         seed: noise seed; each sensor draws from ``sensor_rng(seed, id)``.
         cull_distance: camera culling distance for static visual geoms [m].
+        ray_scene: a ``RayScene`` (LiDAR-only copy of the model) for LiDAR rays.
 
     Raises:
         InvalidSensorConfigError: duplicate ids, or a spec whose elements are not in
@@ -115,6 +116,7 @@ class SensorSuite:
         exclude_body: int = -1,
         seed: int = 0,
         cull_distance: float = 120.0,
+        ray_scene=None,
     ) -> None:
         self.model, self.data = model, data
         self.specs = tuple(specs)
@@ -148,7 +150,7 @@ class SensorSuite:
                 if s.is_lidar:
                     reader = Lidar(
                         model, data, s, site, geom_class, exclude_body,
-                        ground_labeler, rng, DEFAULT_THREADS,
+                        ground_labeler, rng, DEFAULT_THREADS, ray_scene,
                     )  # fmt: skip
                 elif s.type == GNSS:
                     reader = Gnss(data, s, site, self.geo, rng)
