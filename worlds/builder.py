@@ -30,13 +30,13 @@ from worlds.meshmerge import MergedMesh, merge
 from worlds.roadmap import RoadMap
 from worlds.scenery import Prim, Scenery, TownStyle
 
-BUILDER_VERSION = "2"  # bump whenever dressing or building output changes
+BUILDER_VERSION = "3"  # bump whenever dressing or building output changes
 ZNEAR = 0.1  # [m]
 ZFAR_MIN = 600.0  # [m]
 FOG = (30.0, 120.0)  # [m] fog start / end (drawn only when fog is enabled)
 GROUND_RGBA = {
     int(S.SemanticClass.TERRAIN): (0.42, 0.52, 0.3, 1.0),
-    int(S.SemanticClass.GROUND): (0.5, 0.44, 0.36, 1.0),
+    int(S.SemanticClass.GROUND): (0.52, 0.52, 0.5, 1.0),  # paved open ground
 }
 CLASS_NAMES = {int(c): c.name.lower() for c in S.SemanticClass}
 

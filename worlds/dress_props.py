@@ -117,8 +117,13 @@ def trees_and_lamps(
     tree_spacing: float,
     lamp_spacing: float,
     rural: bool,
+    regular: bool = False,
 ) -> list[Prim]:
-    """Street trees (trunk collides, canopy visual) and lamp posts along kerbs."""
+    """Street trees (trunk collides, canopy visual) and lamp posts along kerbs.
+
+    With ``regular``, trees stand at a fixed rhythm (no jitter, none skipped),
+    a quarter spacing out of step with the lamps.
+    """
     prims: list[Prim] = []
     block = R.ROAD | R.ELEVATED | R.WATER | R.BUILDING | R.PROP | R.JUNCTION
     for f in fronts:
@@ -170,10 +175,12 @@ def trees_and_lamps(
         if tree_spacing <= 0 or highway:
             continue
         spacing = tree_spacing * (2.0 if rural else 1.0)
-        for s in np.arange(spacing / 3, f.length, spacing):
-            s = s + rng.uniform(-0.2, 0.2) * spacing
-            if rng.random() < 0.2:
-                continue
+        first = spacing / 4 if regular else spacing / 3
+        for s in np.arange(first, f.length, spacing):
+            if not regular:
+                s = s + rng.uniform(-0.2, 0.2) * spacing
+                if rng.random() < 0.2:
+                    continue
             if f.sidewalk >= 2.5 and not rural:
                 out = min(1.0, 0.4 * f.sidewalk)  # street tree on the sidewalk
             else:

@@ -23,6 +23,7 @@ import numpy as np
 from sim.semantics import SemanticClass as C
 from worlds import dress_geom as g
 from worlds import dress_raster as R
+from worlds.dress_blocks import block_rows, find_blocks, paving
 from worlds.dress_bridges import bridges
 from worlds.dress_buildings import buildings
 from worlds.dress_props import (
@@ -149,7 +150,18 @@ def dress(rm: RoadMap, style: TownStyle, seed: int = 0) -> Scenery:
     lamps = style.lamp_spacing
     if lamps > 0:
         lamps = max(lamps, sum(f.length for f in fronts if not f.elevated) / MAX_LAMPS)
-    sc.prims += trees_and_lamps(fronts, ras, rng, trees, lamps, style.rural)
+    sc.prims += trees_and_lamps(
+        fronts, ras, rng, trees, lamps, style.rural, regular=style.regular_trees
+    )
+    center = np.array([(bounds[0] + bounds[2]) / 2, (bounds[1] + bounds[3]) / 2])
+    radius = 0.5 * float(np.hypot(bounds[2] - bounds[0], bounds[3] - bounds[1]))
+    if style.frontage > 0 and not style.rural:
+        blocks = find_blocks(ras)
+        if style.paved_blocks:
+            sc.meshes += paving(blocks)
+        rows, windows = block_rows(blocks, ras, style, rng, center, radius)
+        sc.prims += rows
+        sc.meshes += windows
     mean_w = 30.0 if style.rural else 14.0
     expected = total * style.building_density / mean_w
     if style.rural:
@@ -160,8 +172,8 @@ def dress(rm: RoadMap, style: TownStyle, seed: int = 0) -> Scenery:
         ras,
         style,
         rng,
-        center=np.array([(bounds[0] + bounds[2]) / 2, (bounds[1] + bounds[3]) / 2]),
-        radius=0.5 * float(np.hypot(bounds[2] - bounds[0], bounds[3] - bounds[1])),
+        center=center,
+        radius=radius,
         width_scale=scale,
     )
     sc.prims += bushes(fronts, ras, rng, style.setback)

@@ -34,6 +34,13 @@ class TownStyle:
         downtown: tall towers near the centre.
         sidewalk_width: [m].
         ground_class: semantic class of the open ground (TERRAIN or GROUND).
+        frontage: share of each enclosed block's perimeter lined with a
+            continuous row of buildings (perimeter blocks), 0..1; 0 keeps the
+            scattered frontage buildings only.
+        row_width: (min, max) width [m] of one row building along the street.
+        paved_blocks: block interiors are paved (class GROUND, grey), not grass.
+        windows: window quads on the street facades of row buildings.
+        regular_trees: street trees and lamps at a fixed rhythm (no jitter).
     """
 
     building_density: float = 0.7
@@ -47,6 +54,11 @@ class TownStyle:
     downtown: bool = False
     sidewalk_width: float = 3.0
     ground_class: int = 22
+    frontage: float = 0.0
+    row_width: tuple[float, float] = (10.0, 22.0)
+    paved_blocks: bool = False
+    windows: bool = False
+    regular_trees: bool = False
 
 
 @dataclass(frozen=True)

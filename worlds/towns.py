@@ -15,7 +15,7 @@ from worlds.network import NetworkSpec, build_roadmap
 from worlds.roadmap import RoadMap
 from worlds.scenery import TownStyle
 
-GENERATOR_VERSION = "1"
+GENERATOR_VERSION = "2"
 
 TOWN_NAMES: tuple[str, ...] = (
     "Town01",
@@ -44,7 +44,19 @@ _SPECS: dict[str, Callable[[], NetworkSpec]] = {
 _STYLES: dict[str, TownStyle] = {
     "Town01": TownStyle(building_density=0.6, building_height=(6.0, 14.0)),
     "Town02": TownStyle(building_density=0.7, building_height=(5.0, 12.0)),
-    "Town03": TownStyle(building_density=0.85, building_height=(8.0, 30.0)),
+    "Town03": TownStyle(
+        building_density=0.85,
+        building_height=(8.0, 30.0),
+        building_depth=(12.0, 22.0),
+        setback=0.5,
+        tree_spacing=16.0,
+        lamp_spacing=32.0,
+        frontage=0.95,
+        row_width=(10.0, 24.0),
+        paved_blocks=True,
+        windows=True,
+        regular_trees=True,
+    ),
     "Town04": TownStyle(
         building_density=0.4, building_height=(5.0, 12.0), tree_spacing=30.0
     ),
@@ -72,10 +84,16 @@ _STYLES: dict[str, TownStyle] = {
         building_height=(12.0, 60.0),
         building_depth=(14.0, 24.0),
         setback=0.5,
-        tree_spacing=18.0,
+        tree_spacing=12.5,
         lamp_spacing=25.0,
         downtown=True,
         sidewalk_width=4.0,
+        ground_class=14,
+        frontage=1.0,
+        row_width=(12.0, 26.0),
+        paved_blocks=True,
+        windows=True,
+        regular_trees=True,
     ),
     "Tiny": TownStyle(building_density=0.5, building_height=(6.0, 12.0)),
 }
