@@ -68,6 +68,9 @@ class Camera:
         geom_class: ``(ngeom,)`` int32 class of every geom.
         cull_distance: hide static visual geoms (group 1, world body) farther than
             this [m] from the camera or entirely behind it; 0 disables.
+        fog: draw the model's fog (``model.vis.map.fogstart/fogend``, copied into
+            the GL context when the renderer is built) in RGB; never in
+            segmentation, and depth is unaffected.
 
     Raises:
         mujoco.FatalError, RuntimeError: no GL context (set ``MUJOCO_GL=egl``).
@@ -82,6 +85,7 @@ class Camera:
         height: int,
         geom_class: np.ndarray,
         cull_distance: float = 120.0,
+        fog: bool = False,
     ) -> None:
         self.model, self.data = model, data
         self.camera_id = int(camera_id)
@@ -92,6 +96,8 @@ class Camera:
         scene = self.renderer.scene
         scene.flags[mujoco.mjtRndFlag.mjRND_SHADOW] = 0
         scene.flags[mujoco.mjtRndFlag.mjRND_REFLECTION] = 0
+        scene.flags[mujoco.mjtRndFlag.mjRND_FOG] = int(bool(fog))
+        self.fog = bool(fog)
         self.option = mujoco.MjvOption()
         self.option.geomgroup[:] = RENDER_GEOMGROUP
         self.option.sitegroup[:] = 0
@@ -203,12 +209,14 @@ class Camera:
             flags = r.scene.flags
             flags[mujoco.mjtRndFlag.mjRND_SEGMENT] = 1
             flags[mujoco.mjtRndFlag.mjRND_IDCOLOR] = 1
+            flags[mujoco.mjtRndFlag.mjRND_FOG] = 0
             try:
                 mujoco.mjr_render(r._rect, r.scene, ctx)
                 mujoco.mjr_readPixels(self._idc, None, r._rect, ctx)
             finally:
                 flags[mujoco.mjtRndFlag.mjRND_SEGMENT] = 0
                 flags[mujoco.mjtRndFlag.mjRND_IDCOLOR] = 0
+                flags[mujoco.mjtRndFlag.mjRND_FOG] = int(self.fog)
             lut = self._class_lut()
             img = self._idc[::-1]
             code = img[..., 0].astype(np.int32)

@@ -99,6 +99,11 @@ class SensorSuite:
         seed: noise seed; each sensor draws from ``sensor_rng(seed, id)``.
         cull_distance: camera culling distance for static visual geoms [m].
         ray_scene: a ``RayScene`` (LiDAR-only copy of the model) for LiDAR rays.
+        fog: cameras draw the model's fog in RGB (weather; see
+            ``scenarios.weather``); depth and segmentation are unaffected.
+        rgb_filter: ``f(rgb, rng) -> rgb`` applied to every fresh RGB frame before
+            its noise (e.g. ``sim.sensors.rain.RainOverlay``), drawing from the RGB
+            sensor's noise generator; None for none.
 
     Raises:
         InvalidSensorConfigError: duplicate ids, or a spec whose elements are not in
@@ -117,8 +122,11 @@ class SensorSuite:
         seed: int = 0,
         cull_distance: float = 120.0,
         ray_scene=None,
+        fog: bool = False,
+        rgb_filter=None,
     ) -> None:
         self.model, self.data = model, data
+        self.rgb_filter = rgb_filter
         self.specs = tuple(specs)
         check_unique_ids(self.specs)
         self.prefix = prefix
@@ -139,7 +147,7 @@ class SensorSuite:
                 cid = self._camera_id(group)
                 cam = Camera(
                     model, data, cid, group[0].width, group[0].height, geom_class,
-                    cull_distance,
+                    cull_distance, fog,
                 )  # fmt: skip
                 self._cameras.append((cam, group))
             for s in self.specs:
@@ -242,7 +250,8 @@ class SensorSuite:
             for s in due:
                 rng = self._rngs[s.id]
                 if s.type == CAMERA_RGB:
-                    self._latest[s.id] = add_gaussian(rgb, s.noise_std, rng)
+                    img = rgb if self.rgb_filter is None else self.rgb_filter(rgb, rng)
+                    self._latest[s.id] = add_gaussian(img, s.noise_std, rng)
                 elif s.type == CAMERA_DEPTH:
                     d = add_gaussian(depth, s.noise_std, rng)
                     self._latest[s.id] = np.maximum(d, 0.0) if s.noise_std else d
