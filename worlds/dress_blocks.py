@@ -95,7 +95,7 @@ def find_blocks(ras: R.Raster, tol: float = 1.0) -> list[Block]:
         ring = cv2.dilate(near, np.ones((9, 9), np.uint8)) > near
         if ((ras.grid[y0:y1, x0:x1][ring] & R.SIDEWALK) > 0).mean() < MIN_KERB:
             continue
-        inr = float(cv2.distanceTransform(sub, cv2.DIST_L2, 3).max()) * res
+        inr = float(cv2.distanceTransform(sub, cv2.DIST_L2, 5).max()) * res
         if inr < MIN_INRADIUS:
             continue
         cs, _ = cv2.findContours(sub, cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_NONE)
@@ -314,7 +314,7 @@ def block_rows(
                 for a0, a1 in _tries(s, s + w, corner):
                     c = p[i] + u * (0.5 * (a0 + a1)) + nl * (sb + d / 2)
                     half = (0.5 * (a1 - a0), d / 2)
-                    test = g.rect(c, yaw, (half[0] - 0.3, half[1] - 0.1))
+                    test = g.rect(c, yaw, (half[0] - 0.6, half[1] - 0.1))
                     if raster.hits(test, BLOCKED):
                         continue
                     raster.fill(g.rect(c, yaw, half), R.BUILDING)
@@ -327,13 +327,13 @@ def block_rows(
                     if b.s1 - b.s0 < 3.0:
                         continue
                     c = p[i] + u * (0.5 * (b.s0 + b.s1)) + nl * (sb + b.depth / 2)
-                    faces = (0,)
+                    faces = (0, 1)  # the street front and the courtyard back
                     if b.rgba in TOWERS:
                         faces = (0, 1, 2, 3)
                     elif n == 0 and b.s0 <= start + 1e-6:
-                        faces = (0, 3)  # the corner building's side street
+                        faces = (0, 1, 3)  # the corner building's side street
                     elif n == len(row) - 1 and b.s1 >= s_end - 1e-6:
-                        faces = (0, 2)
+                        faces = (0, 1, 2)
                     windows.append(
                         facade_windows(
                             c,

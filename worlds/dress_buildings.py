@@ -24,6 +24,12 @@ URBAN = (
     (0.5, 0.54, 0.6, 1.0),
 )
 TOWER = ((0.36, 0.44, 0.52, 1.0), (0.3, 0.3, 0.32, 1.0), (0.56, 0.62, 0.68, 1.0))
+HOUSE = (
+    (0.86, 0.82, 0.72, 1.0),
+    (0.72, 0.66, 0.56, 1.0),
+    (0.62, 0.36, 0.28, 1.0),
+    (0.9, 0.88, 0.82, 1.0),
+)
 BARN = ((0.56, 0.16, 0.12, 1.0), (0.44, 0.32, 0.22, 1.0))
 FARMHOUSE = ((0.9, 0.88, 0.82, 1.0), (0.82, 0.76, 0.56, 1.0))
 
@@ -38,6 +44,8 @@ def _kind(style: TownStyle, centrality: float, rng: np.random.Generator):
         return (8, 12), (8, 10), (5, 8), FARMHOUSE, (15, 60)
     if style.downtown and centrality < 0.35:
         return (16, 30), (16, 28), (30, 80), TOWER, (0.5, 2.0)
+    if style.frontage > 0 and not style.downtown:  # houses and gardens at the edges
+        return (8, 12), (8, 11), (5.0, 8.0), HOUSE, (3.0, 12.0)
     return (8, 20), style.building_depth, style.building_height, URBAN, (0.0, 1.5)
 
 

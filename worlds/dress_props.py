@@ -26,6 +26,7 @@ LAMP_DIM = ((0.3, 0.05, 0.05, 1.0), (0.3, 0.25, 0.05, 1.0), (0.05, 0.3, 0.1, 1.0
 SIGN_RED = (0.75, 0.08, 0.08, 1.0)
 FENCE = (0.45, 0.33, 0.22, 1.0)
 RAIL = (0.7, 0.72, 0.74, 1.0)
+RAIL_POST = (0.5, 0.5, 0.52, 1.0)
 LAMP_HEAD = POLE_GREY  # same colour bin as the pole
 
 
@@ -172,7 +173,36 @@ def trees_and_lamps(
                         quat=yaw_quat(yaw),
                     )
                 )
-        if tree_spacing <= 0 or highway:
+        if tree_spacing <= 0:
+            continue
+        if highway:  # loose rows of trees well off the verge
+            for s in np.arange(tree_spacing / 2, f.length, tree_spacing * 1.5):
+                s = s + rng.uniform(-0.4, 0.4) * tree_spacing
+                p, _ = f.at(np.clip(s, 0, f.length), rng.uniform(9.0, 18.0))
+                p = p[0]
+                if rng.random() < 0.3 or not _free(raster, p, 0.8, block | R.SIDEWALK):
+                    continue
+                raster.fill(g.rect(p, 0.0, (1.5, 1.5)), R.PROP)
+                th, r = rng.uniform(2.6, 3.8), rng.uniform(2.2, 3.4)
+                prims.append(
+                    Prim(
+                        "cylinder",
+                        (p[0], p[1], th / 2),
+                        (0.2, th / 2),
+                        int(C.VEGETATION),
+                        TRUNK,
+                        collide=True,
+                    )
+                )
+                prims.append(
+                    Prim(
+                        "sphere",
+                        (p[0], p[1], th + 0.7 * r),
+                        (r,),
+                        int(C.VEGETATION),
+                        CANOPY[0],
+                    )
+                )
             continue
         spacing = tree_spacing * (2.0 if rural else 1.0)
         first = spacing / 4 if regular else spacing / 3
@@ -395,19 +425,27 @@ def fences_and_rails(
             keep = g.simplify(run, 0.25, z_weight=5.0)
             for i, j in zip(keep[:-1], keep[1:], strict=False):
                 p0, p1 = run[i], run[j]
-                if rail:
+                if rail:  # solid collision box; a beam on posts to look at
+                    cls = int(C.GUARD_RAIL)
                     prims.append(
                         _segment_box(
-                            p0,
-                            p1,
-                            0.06,
-                            0.4,
-                            0.0,
-                            int(C.GUARD_RAIL),
-                            RAIL,
-                            collide=True,
+                            p0, p1, 0.06, 0.4, 0.0, cls, RAIL, collide=True,
+                            visual=False,
                         )
-                    )
+                    )  # fmt: skip
+                    prims.append(_segment_box(p0, p1, 0.05, 0.16, 0.45, cls, RAIL))
+                    seg = np.linalg.norm(p1[:2] - p0[:2])
+                    for t in np.arange(0.0, 1.0 + 1e-9, 4.0 / max(seg, 4.0)):
+                        q = p0 + (p1 - p0) * t
+                        prims.append(
+                            Prim(
+                                "box",
+                                (q[0], q[1], q[2] + 0.375),
+                                (0.06, 0.06, 0.375),
+                                cls,
+                                RAIL_POST,
+                            )
+                        )
                     continue
                 prims.append(
                     _segment_box(

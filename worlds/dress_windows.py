@@ -19,10 +19,19 @@ TOWER_FLOOR = 3.6  # [m]
 BAY = 3.0  # [m]
 
 
-def _grid(width: float, height: float, tower: bool) -> np.ndarray:
+def _grid(width: float, height: float, tower: bool, house: bool = False) -> np.ndarray:
     """``(Q, 4)`` windows as (t0, t1, z0, z1) [m] on a facade of that size."""
     rows = []
-    if tower:
+    if house:
+        nb = int((width - 1.0) // BAY)
+        z = np.arange(0.9, height - 1.9, FLOOR)
+        if nb > 0 and len(z):
+            bw = (width - 1.0) / nb
+            t = 0.5 + bw * (np.arange(nb) + 0.5)
+            tt, zz = np.meshgrid(t, z)
+            tt, zz = tt.ravel(), zz.ravel()
+            rows.append(np.stack([tt - 0.55, tt + 0.55, zz, zz + 1.3], 1))
+    elif tower:
         z = np.arange(0.9, height - 2.4, TOWER_FLOOR)
         if width > 2.0:
             rows = [
@@ -52,6 +61,7 @@ def facade_windows(
     height: float,
     faces: tuple[int, ...] = (0,),
     tower: bool = False,
+    house: bool = False,
 ) -> tuple[np.ndarray, np.ndarray]:
     """Window quads of a box building standing on the ground.
 
@@ -63,6 +73,7 @@ def facade_windows(
         height: [m].
         faces: which walls: 0 local -y (the street front), 1 +y, 2 +x, 3 -x.
         tower: glass bands per floor instead of punched windows.
+        house: punched windows from the ground floor up (no shop front).
 
     Returns:
         ``(V, 3)`` vertices and ``(F, 3)`` int32 faces, counter-clockwise seen
@@ -82,7 +93,7 @@ def facade_windows(
     up = np.array([0.0, 0.0, 1.0])
     for k in faces:
         o, t, ext, width = spec[k]
-        q = _grid(width, height, tower)
+        q = _grid(width, height, tower, house)
         if not len(q):
             continue
         origin = c + o * (ext + PROUD) - t * (width / 2)
@@ -101,3 +112,31 @@ def facade_windows(
     if not vs:
         return np.zeros((0, 3)), np.zeros((0, 3), dtype=np.int32)
     return np.concatenate(vs), np.concatenate(fs).astype(np.int32)
+
+
+def house_windows(prims: list, max_height: float = 12.0) -> list:
+    """Window mesh parts for the street fronts (local -y) of low box buildings."""
+    from sim.semantics import SemanticClass as C
+    from worlds.scenery import MeshPart
+
+    parts = []
+    for p in prims:
+        if p.kind != "box" or p.cls != C.BUILDING or not p.visual:
+            continue
+        if 2 * p.size[2] > max_height:
+            continue
+        yaw = 2.0 * math.atan2(p.quat[3], p.quat[0])
+        parts.append(
+            facade_windows(
+                p.pos[:2], yaw, p.size[0], p.size[1], 2 * p.size[2], (0,), house=True
+            )
+        )
+    vs, fs, n = [], [], 0
+    for v, f in parts:
+        if len(f):
+            vs.append(v)
+            fs.append(f + n)
+            n += len(v)
+    if not vs:
+        return []
+    return [MeshPart(np.concatenate(vs), np.concatenate(fs), int(C.BUILDING), GLASS)]

@@ -34,7 +34,9 @@ from worlds.dress_props import (
     traffic_light,
     trees_and_lamps,
 )
+from worlds.dress_rural import gable_roofs, hay_bales
 from worlds.dress_surfaces import lane_markings, stop_and_crosswalks, surface_meshes
+from worlds.dress_windows import house_windows
 from worlds.roadmap import RoadMap
 from worlds.scenery import Scenery, TownStyle
 
@@ -167,7 +169,7 @@ def dress(rm: RoadMap, style: TownStyle, seed: int = 0) -> Scenery:
     if style.rural:
         expected *= 0.4
     scale = max(1.0, expected / MAX_BUILDINGS)
-    sc.prims += buildings(
+    houses = buildings(
         fronts,
         ras,
         style,
@@ -176,6 +178,13 @@ def dress(rm: RoadMap, style: TownStyle, seed: int = 0) -> Scenery:
         radius=radius,
         width_scale=scale,
     )
+    sc.prims += houses
+    if not style.downtown:
+        sc.meshes += gable_roofs(houses, 11.0 if style.rural else 9.0)
+    if style.windows:
+        sc.meshes += house_windows(houses)
+    if style.rural:
+        sc.prims += hay_bales(ras, rng)
     sc.prims += bushes(fronts, ras, rng, style.setback)
     sc.prims += fences_and_rails(fronts, ras, style.fences)
     return sc

@@ -42,8 +42,24 @@ _SPECS: dict[str, Callable[[], NetworkSpec]] = {
 }
 
 _STYLES: dict[str, TownStyle] = {
-    "Town01": TownStyle(building_density=0.6, building_height=(6.0, 14.0)),
-    "Town02": TownStyle(building_density=0.7, building_height=(5.0, 12.0)),
+    "Town01": TownStyle(
+        building_density=0.6,
+        building_height=(6.5, 14.0),
+        building_depth=(10.0, 18.0),
+        frontage=0.75,
+        row_width=(8.0, 18.0),
+        windows=True,
+        regular_trees=True,
+    ),
+    "Town02": TownStyle(
+        building_density=0.7,
+        building_height=(6.5, 13.0),
+        building_depth=(10.0, 16.0),
+        frontage=0.8,
+        row_width=(8.0, 16.0),
+        windows=True,
+        regular_trees=True,
+    ),
     "Town03": TownStyle(
         building_density=0.85,
         building_height=(8.0, 30.0),
@@ -60,7 +76,18 @@ _STYLES: dict[str, TownStyle] = {
     "Town04": TownStyle(
         building_density=0.4, building_height=(5.0, 12.0), tree_spacing=30.0
     ),
-    "Town05": TownStyle(building_density=0.75, building_height=(8.0, 24.0)),
+    "Town05": TownStyle(
+        building_density=0.75,
+        building_height=(7.0, 17.0),
+        building_depth=(12.0, 20.0),
+        setback=0.5,
+        tree_spacing=20.0,
+        frontage=0.85,
+        row_width=(10.0, 22.0),
+        paved_blocks=True,
+        windows=True,
+        regular_trees=True,
+    ),
     "Town06": TownStyle(
         building_density=0.2,
         building_height=(5.0, 10.0),

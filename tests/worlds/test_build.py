@@ -29,7 +29,7 @@ from worlds.roadmap import (
 )
 from worlds.scenery import TownStyle
 
-GEOM_BUDGET = 1500
+GEOM_BUDGET = 1800  # physics cost follows the geom count
 
 J = 12.0  # junction half size [m]
 ARM = 80.0  # arm length from the centre [m]
@@ -514,3 +514,119 @@ def test_tiny_render_shows_road_under_a_camera_above_the_road(town_builds):
         assert c[1] > c[0] + 10 and c[1] > c[2] + 10
     finally:
         r.close()
+
+
+# ------------------------------------------------------------------- perimeter blocks
+def _ring_raster(inner: float = 40.0, walk: float = 3.0, road: float = 7.0):
+    """A raster of one square block (half size ``inner``) ringed by sidewalk + road."""
+    from worlds import dress_raster as R
+
+    def layer(h: float) -> np.ndarray:
+        r = R.Raster((-100.0, -100.0, 100.0, 100.0), 0.5)
+        r.fill(np.array([[-h, -h], [h, -h], [h, h], [-h, h]], float), 1)
+        return r.grid > 0
+
+    ras = R.Raster((-100.0, -100.0, 100.0, 100.0), 0.5)
+    ras.grid[layer(inner + walk + road)] = R.ROAD
+    ras.grid[layer(inner + walk)] = R.SIDEWALK
+    ras.grid[layer(inner)] = 0
+    return ras
+
+
+def test_find_blocks_outlines_the_enclosed_block():
+    from worlds import dress_blocks as B
+
+    ras = _ring_raster()
+    blocks = B.find_blocks(ras)
+    assert len(blocks) == 1
+    b = blocks[0]
+    assert b.area == pytest.approx(80.0 * 80.0, rel=0.03)
+    assert b.inradius == pytest.approx(40.0, abs=1.0)
+    xy = b.polygon
+    assert B._signed_area(xy) > 0  # counter-clockwise
+    assert np.abs(xy).max() == pytest.approx(40.0, abs=0.6)
+
+
+def test_block_rows_line_the_perimeter_without_touching_the_sidewalk():
+    from worlds import dress_blocks as B
+    from worlds import dress_raster as R
+
+    ras = _ring_raster()
+    blocks = B.find_blocks(ras)
+    walk = ras.grid.copy()
+    style = TownStyle(
+        frontage=1.0, setback=0.5, building_depth=(12.0, 16.0), windows=True
+    )
+    prims, meshes = B.block_rows(
+        blocks, ras, style, np.random.default_rng(0), np.zeros(2), 200.0
+    )
+    vis = [p for p in prims if p.cls == C.BUILDING and p.visual and not p.collide]
+    col = [p for p in prims if p.collide]
+    assert len(vis) >= 12
+    assert 4 <= len(col) <= 8  # one box per contiguous run: about one per edge
+    assert all(not p.visual for p in col)
+    # street frontage: the fronts cover >= 75 % of the 4 x 80 m outline (each
+    # corner building's side covers the rest)
+    assert sum(2 * p.size[0] for p in vis if p.size[2] < 40) >= 0.75 * 320.0
+    probe = R.Raster((-100.0, -100.0, 100.0, 100.0), 0.5)
+    probe.grid = walk
+    for p in vis:
+        yaw = 2 * math.atan2(p.quat[3], p.quat[0])
+        fp = dressing.g.rect(p.pos, yaw, (p.size[0] - 0.3, p.size[1] - 0.1))
+        assert not probe.hits(fp, R.ROAD | R.SIDEWALK), p
+    # windows: quads facing outwards, 4 cm proud of a facade
+    (win,) = meshes
+    v, f = win.vertices, win.faces
+    n = np.cross(v[f[:, 1]] - v[f[:, 0]], v[f[:, 2]] - v[f[:, 0]])
+    assert np.allclose(n[:, 2], 0.0, atol=1e-9)
+    assert len(f) % 2 == 0 and len(f) > 100
+
+
+def test_triangulate_concave_polygon_keeps_its_area():
+    from worlds import dress_blocks as B
+
+    ell = np.array([[0, 0], [30, 0], [30, 10], [10, 10], [10, 30], [0, 30]], float)
+    t = B.triangulate(ell)
+    assert t.shape == (4, 3)
+    a = ell[t]
+    d1, d2 = a[:, 1] - a[:, 0], a[:, 2] - a[:, 0]
+    area = 0.5 * (d1[:, 0] * d2[:, 1] - d1[:, 1] * d2[:, 0])
+    assert np.all(area > 0)
+    assert area.sum() == pytest.approx(500.0)
+
+
+def test_gable_roof_ridge_and_triangles():
+    from sim.semantics import SemanticClass as SC
+    from worlds.dress_rural import gable_roofs
+    from worlds.scenery import Prim
+
+    house = Prim("box", (5.0, 2.0, 3.0), (6.0, 4.0, 3.0), int(SC.BUILDING))
+    tall = Prim("box", (50.0, 2.0, 10.0), (6.0, 4.0, 10.0), int(SC.BUILDING))
+    (roof,) = gable_roofs([house, tall], max_height=9.0)
+    assert roof.faces.shape == (6, 3)
+    assert roof.vertices[:, 2].max() == pytest.approx(6.0 + 0.7 * 4.0)
+    assert roof.vertices[:, 2].min() == pytest.approx(6.0)
+
+
+@pytest.mark.parametrize("town", ["Town10", "Town05"])
+def test_city_buildings_stay_off_roads_and_sidewalks(town):
+    """Every building footprint (visual and collision) misses road and sidewalk."""
+    from worlds import dress_raster as R
+
+    rm, style = towns.generate(town)
+    rm = dressing.with_lamp_names(rm)
+    sc = dressing.dress(rm, style, 0)
+    ras = R.Raster(dressing.scenery_bounds(rm), 0.5)
+    ras.fill_many(
+        [np.asarray(s.polygon)[:, :2] for s in rm.surfaces if s.cls == C.ROAD], R.ROAD
+    )
+    ras.fill_many(
+        [np.asarray(s.polygon)[:, :2] for s in rm.surfaces if s.cls == C.SIDEWALK],
+        R.SIDEWALK,
+    )
+    blds = [p for p in sc.prims if p.cls == C.BUILDING and p.kind == "box"]
+    assert len(blds) > 200
+    for b in blds:
+        yaw = 2 * math.atan2(b.quat[3], b.quat[0])
+        fp = dressing.g.rect(b.pos, yaw, (b.size[0] - 0.3, b.size[1] - 0.3))
+        assert not ras.hits(fp, R.ROAD | R.SIDEWALK), b
