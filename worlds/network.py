@@ -252,7 +252,7 @@ def build_roadmap(
     Returns:
         The road map (``validate()`` passes).
     """
-    from worlds import net_junction, net_surface
+    from worlds import net_junction, net_surface, net_walkways
 
     rng = np.random.default_rng([seed, zlib.crc32(town.encode())])
     nodes = jittered_nodes(spec, rng)
@@ -338,6 +338,9 @@ def build_roadmap(
         spec, nodes, roads, arms, jres.junctions, jres.z
     )
     spawns = net_surface.spawn_points(lane_objs)
+    walkways = net_walkways.build_walkways(
+        surfaces, jres.crosswalks, jres.junctions, lane_objs
+    )
     allp = np.vstack(
         [s.polygon[:, :2] for s in surfaces if s.cls == 7]
         + [j.polygon for j in jres.junctions]
@@ -361,6 +364,7 @@ def build_roadmap(
         stop_signs=tuple(jres.stop_signs),
         spawn_points=tuple(spawns),
         surfaces=tuple(surfaces),
+        walkways=walkways,
         geo=geo or GeoReference(),
     )
     rm.validate()
