@@ -1,0 +1,161 @@
+"""Packed lane arrays for vectorised traffic: poses by (lane, s), successors, conflicts.
+
+``LaneGraph`` turns a ``RoadMap``'s lanes into flat numpy arrays so that the pose of
+every vehicle (or of any ``(K,)`` batch of lane positions) is one ``searchsorted``
+and one interpolation, and precomputes the junction-conflict relation between
+connector lanes.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from worlds.roadmap import RoadMap
+
+_STEP = 1.0  # centre-line resampling step [m]
+_SAMPLE = 0.5  # connector sampling step for the conflict test [m]
+_MAX_DZ = 2.0  # connectors further apart in height never conflict (flyovers) [m]
+
+
+def _pad(rows: list[tuple[int, ...]]) -> tuple[np.ndarray, np.ndarray]:
+    width = max(1, max((len(r) for r in rows), default=1))
+    out = np.full((len(rows), width), -1, dtype=np.int64)
+    for i, r in enumerate(rows):
+        out[i, : len(r)] = r
+    return out, np.array([len(r) for r in rows], dtype=np.int64)
+
+
+class LaneGraph:
+    """Flat arrays describing the lanes of a road map.
+
+    Args:
+        road_map: the town.
+        conflict_distance: connectors whose centre lines come this close conflict [m].
+
+    Attributes:
+        n: number of lanes.
+        length, speed_limit, width: ``(n,)`` per lane [m], [m/s], [m].
+        is_conn: ``(n,)`` bool, lane is a junction connector.
+        junction: ``(n,)`` junction id, -1 outside junctions.
+        succ, pred: ``(n, S)`` successor / predecessor ids padded with -1;
+            ``n_succ``, ``n_pred``: ``(n,)`` counts.
+        stop_sign: ``(n,)`` id of the stop sign at the lane's end, -1 if none.
+        conflict: ``(n, n)`` bool, connectors that cross or come within
+            ``conflict_distance`` (diverging connectors from one lane excluded).
+        siblings, split: ``(n, K)`` connectors leaving the same lane and the arc
+            length [m] at which they separate by ``conflict_distance``.
+    """
+
+    def __init__(self, road_map: RoadMap, conflict_distance: float = 3.0) -> None:
+        lanes = road_map.lanes
+        self.n = n = len(lanes)
+        self.length = np.array([ln.length for ln in lanes])
+        self.speed_limit = np.array([ln.speed_limit for ln in lanes])
+        self.width = np.array([ln.width for ln in lanes])
+        self.junction = np.array([ln.junction_id for ln in lanes], dtype=np.int64)
+        self.is_conn = self.junction >= 0
+        self.succ, self.n_succ = _pad([ln.successors for ln in lanes])
+        self.pred, self.n_pred = _pad([ln.predecessors for ln in lanes])
+        if (self.n_succ == 0).any():
+            bad = int(np.argmax(self.n_succ == 0))
+            raise ValueError(
+                f"expected every lane to have a successor: got lane {bad} without; "
+                "to fix, rebuild the town (its lane graph has a dead end)"
+            )
+        # Centre lines resampled at a uniform arc-length step per lane (<= _STEP),
+        # packed: lane l's points are pts[start[l] : start[l] + count[l]].
+        counts = np.maximum(2, np.ceil(self.length / _STEP).astype(np.int64) + 1)
+        self.step = np.maximum(self.length, 1e-6) / (counts - 1)
+        self.inv_step = 1.0 / self.step
+        self.start = np.concatenate([[0], np.cumsum(counts)[:-1]])
+        self.last = counts - 2  # last segment index within each lane
+        self.pts = np.concatenate(
+            [
+                ln.position_at(np.linspace(0.0, ln.length, c))
+                for ln, c in zip(lanes, counts)
+            ]
+        )
+        self._dp = np.concatenate([np.diff(self.pts, axis=0), np.zeros((1, 3))])
+        # Unit tangents at the points (central differences inside each lane).
+        tan = np.zeros_like(self.pts)
+        for a, c in zip(self.start, counts):
+            p = self.pts[a : a + c]
+            d = np.empty_like(p)
+            d[1:-1] = p[2:] - p[:-2]
+            d[0], d[-1] = p[1] - p[0], p[-1] - p[-2]
+            tan[a : a + c] = d / np.maximum(
+                np.linalg.norm(d, axis=1, keepdims=True), 1e-9
+            )
+        self.tan = tan
+        self._dt = np.concatenate([np.diff(tan, axis=0), np.zeros((1, 3))])
+        self.stop_sign = np.full(n, -1, dtype=np.int64)
+        for ss in road_map.stop_signs:
+            self.stop_sign[list(ss.lanes)] = ss.id
+        self.conflict = np.zeros((n, n), dtype=bool)
+        sib: list[list[tuple[int, float]]] = [[] for _ in range(n)]
+        self._build_conflicts(road_map, conflict_distance, sib)
+        self.siblings, _ = _pad([tuple(b for b, _ in row) for row in sib])
+        self.split = np.zeros(self.siblings.shape)
+        for a, row in enumerate(sib):
+            for k, (_, d) in enumerate(row):
+                self.split[a, k] = d
+
+    def _build_conflicts(self, road_map, dist, sib) -> None:
+        lanes = road_map.lanes
+        samples = {}
+        for ln in lanes:
+            if ln.junction_id >= 0:
+                k = max(2, int(np.ceil(ln.length / _SAMPLE)) + 1)
+                samples[ln.id] = ln.position_at(np.linspace(0.0, ln.length, k))
+        for j in road_map.junctions:
+            conns = [c for c in j.lanes if c in samples]
+            for ia, a in enumerate(conns):
+                for b in conns[ia + 1 :]:
+                    pa, pb = samples[a], samples[b]
+                    d = np.linalg.norm(pa[:, None, :2] - pb[None, :, :2], axis=-1)
+                    d = np.where(
+                        np.abs(pa[:, None, 2] - pb[None, :, 2]) < _MAX_DZ, d, 1e9
+                    )
+                    if set(lanes[a].predecessors) & set(lanes[b].predecessors):
+                        # Diverging: followed as siblings until they separate.
+                        for x, y, m in ((a, b, d.min(1)), (b, a, d.min(0))):
+                            far = np.nonzero(m > dist)[0]
+                            k = far[0] if len(far) else len(m) - 1
+                            sib[x].append((y, lanes[x].length * k / (len(m) - 1)))
+                        continue
+                    if d.min() < dist:
+                        self.conflict[a, b] = self.conflict[b, a] = True
+
+    def xyz(self, lane: np.ndarray, s: np.ndarray) -> np.ndarray:
+        """Centre-line points at arc length ``s`` [m] of ``lane``; any shape ``S``.
+
+        The lane is linear between points resampled every <= 1 m of arc (chord
+        error under 2 cm for a 6 m radius).
+
+        Returns:
+            ``S + (3,)`` positions [m] (``s`` is clipped to the lane).
+        """
+        u = np.maximum(s, 0.0) * self.inv_step[lane]
+        k = np.minimum(u.astype(np.int64), self.last[lane])
+        w = np.minimum(u - k, 1.0)
+        j = self.start[lane] + k
+        return self.pts[j] + w[..., None] * self._dp[j]
+
+    def pose(self, lane: np.ndarray, s: np.ndarray):
+        """Position and smoothly interpolated heading at ``(lane, s)``.
+
+        Args:
+            lane, s: ``(N,)`` lane ids and arc lengths [m].
+
+        Returns:
+            ``(xyz (N, 3) [m], yaw (N,) [rad], pitch (N,) [rad])``; the heading
+            interpolates the tangents at the resampled points.
+        """
+        u = np.maximum(s, 0.0) * self.inv_step[lane]
+        k = np.minimum(u.astype(np.int64), self.last[lane])
+        w = np.minimum(u - k, 1.0)[:, None]
+        j = self.start[lane] + k
+        d = self.tan[j] + w * self._dt[j]
+        yaw = np.arctan2(d[:, 1], d[:, 0])
+        pitch = np.arctan2(d[:, 2], np.hypot(d[:, 0], d[:, 1]))
+        return self.pts[j] + w * self._dp[j], yaw, pitch
