@@ -11,8 +11,9 @@ Two entry points (both idempotent for the same weather):
 * ``apply_to_model(weather, model, data=None, previous=None)``: after compiling and
   before building renderers (``mujoco.Renderer`` copies fog and textures into its
   GL context when built). Sets ``model.vis`` fog / haze / headlight, the sun light,
-  the skybox texels, and the wet look of road geoms (material and darker rgba).
-  Returns the ``WeatherState`` the cameras need.
+  the skybox texels, the wet look of road geoms (material and darker rgba), and
+  shows or hides (alpha 0) the puddles. Returns the ``WeatherState`` the cameras
+  need.
 
 Road geoms are the geoms of class ROAD (7) or ROAD_LINE (6) in
 ``model.geom_user[:, 0]`` (merged static meshes in group 1; puddles excluded).
@@ -211,6 +212,15 @@ def find_road_geoms(model: mujoco.MjModel, classes=ROAD_CLASSES) -> np.ndarray:
     return ids[[not n.startswith(PUDDLE_PREFIX) for n in names]].astype(np.int64)
 
 
+def puddle_geoms(model: mujoco.MjModel) -> np.ndarray:
+    """Ids of the puddle geoms ``apply_to_mjcf`` added."""
+    names = (mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_GEOM, i) or ""
+             for i in range(model.ngeom))  # fmt: skip
+    return np.array(
+        [i for i, n in enumerate(names) if n.startswith(PUDDLE_PREFIX)], dtype=np.int64
+    )
+
+
 def _sky_texture(model: mujoco.MjModel, top, horizon) -> None:
     """Recolour a gradient skybox texture in place, keeping its blend weights."""
     for t in range(model.ntex):
@@ -300,6 +310,8 @@ def apply_to_model(
             model.mat_specular[wet_mat] = look.wet_specular
             model.mat_shininess[wet_mat] = look.wet_shininess
             model.mat_reflectance[wet_mat] = look.wet_reflectance
+    puddles = puddle_geoms(model)
+    model.geom_rgba[puddles, 3] = PUDDLE_RGBA[3] if look.puddle_density > 0 else 0.0
     if data is not None:
         mujoco.mj_kinematics(model, data)
     tone = tone_lut(look)

@@ -139,18 +139,20 @@ def test_no_rain_at_zero_precipitation():
 
 def test_rain_streaks_tilt_with_wind():
     for tilt in (0.0, 15.0):
-        img = _grey(1200, 1600, 0)  # streaks scale with height: ~20 px long
+        img = _grey(900, 1200, 0)  # streaks scale with height: ~16 px long
         out = RainOverlay(0.02, np.random.default_rng(1), tilt_deg=tilt)(img)
         # median x(y) slope of the streaks is their angle from vertical
-        n, lab = cv2.connectedComponents((out[..., 0] > 0).astype(np.uint8))
+        n, lab, stats, _ = cv2.connectedComponentsWithStats(
+            (out[..., 0] > 0).astype(np.uint8)
+        )
         slopes = []
         for k in range(1, n):
-            ys, xs = np.nonzero(lab == k)
-            if np.ptp(ys) >= 8:
+            x, y, w, h, _ = stats[k]
+            if h >= 8:
+                ys, xs = np.nonzero(lab[y : y + h, x : x + w] == k)
                 slopes.append(np.polyfit(ys.astype(float), xs.astype(float), 1)[0])
-        assert len(slopes) >= 5
-        slope = np.median(slopes)
-        assert np.degrees(np.arctan(slope)) == pytest.approx(tilt, abs=6.0)
+        assert len(slopes) >= 20
+        assert np.degrees(np.arctan(np.median(slopes))) == pytest.approx(tilt, abs=3.0)
 
 
 # ------------------------------------------------------------------- puddles
@@ -186,8 +188,11 @@ def test_apply_to_model_switches_and_restores_road_colours():
     road = roads[cls == C.ROAD]
     assert model.geom_rgba[road, :3] == pytest.approx(dry[road, :3] * 0.6, abs=1e-6)
     s2 = apply_to_model(load("ClearNoon"), model, previous=s1)
-    assert np.array_equal(model.geom_rgba, dry)
+    assert np.array_equal(model.geom_rgba[roads], dry[roads])
     assert not s2.fog and s2.rgb_filter() is None
+    assert (model.geom_rgba[puddles, 3] == 0).all()  # hidden in dry weather
+    apply_to_model(load("WetNoon"), model, previous=s2)
+    assert np.allclose(model.geom_rgba[puddles, 3], 0.55)
     assert model.vis.map.fogend * model.stat.extent > 1e5
 
 
