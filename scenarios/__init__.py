@@ -1,0 +1,1 @@
+"""Routes and suites: the global route planner, CARLA routes XML, route sets, suites."""

@@ -1,0 +1,125 @@
+"""Command line: ``python -m scenarios <command>``.
+
+Usage::
+
+    python -m scenarios list [--planned]          # suites, route counts, total km
+    python -m scenarios routes                    # per-file statistics (planned)
+    python -m scenarios routes --regenerate [--town T ...]
+    python -m scenarios routes --check [--town T ...]   # exit 1 if files differ
+
+Commands are registered in ``COMMANDS`` (name -> (add_arguments, run)); add a new
+one with ``command(name, help)``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from collections.abc import Callable
+
+import numpy as np
+
+from scenarios import route_sets, routes, suites
+from scenarios.planner import plan_route, planner_for
+
+Adder = Callable[[argparse.ArgumentParser], None]
+Runner = Callable[[argparse.Namespace], int]
+COMMANDS: dict[str, tuple[str, Adder, Runner]] = {}
+
+
+def command(name: str, help: str, add: Adder | None = None):
+    """Decorator registering ``run(ns) -> exit code`` as sub-command ``name``."""
+
+    def deco(run: Runner) -> Runner:
+        if name in COMMANDS:
+            raise ValueError(f"command {name!r} is already registered")
+        COMMANDS[name] = (help, add or (lambda p: None), run)
+        return run
+
+    return deco
+
+
+def _add_list(p: argparse.ArgumentParser) -> None:
+    p.add_argument(
+        "--planned",
+        action="store_true",
+        help="total the planned (dense) lengths, not the keypoint polylines",
+    )
+
+
+@command("list", "list the suites with route counts and total km", _add_list)
+def _list(ns: argparse.Namespace) -> int:
+    kind = "planned" if ns.planned else "keypoint"
+    print(f"{'suite':16s} {'routes':>6s} {kind + ' km':>12s}  tags")
+    for name in suites.names():
+        s = suites.load(name)
+        if ns.planned:
+            km = sum(plan_route(r).length for r in s.routes) / 1000.0
+        else:
+            km = s.keypoint_km
+        tags = ",".join(sorted(s.tags))
+        print(f"{name:16s} {len(s.routes):6d} {km:12.2f}  {tags}")
+    return 0
+
+
+def _add_routes(p: argparse.ArgumentParser) -> None:
+    g = p.add_mutually_exclusive_group()
+    g.add_argument("--regenerate", action="store_true", help="rewrite the files")
+    g.add_argument(
+        "--check", action="store_true", help="regenerate in memory and compare"
+    )
+    p.add_argument("--town", nargs="*", default=None, help="only these towns")
+
+
+def _selected(ns: argparse.Namespace) -> list[tuple[str, str, str]]:
+    files = route_sets.all_files()
+    if ns.town:
+        want = {t.lower() for t in ns.town}
+        files = [f for f in files if f[0].lower() in want]
+    return files
+
+
+@command("routes", "regenerate, check or summarise the routes files", _add_routes)
+def _routes(ns: argparse.Namespace) -> int:
+    bad = 0
+    for town, set_name, fname in _selected(ns):
+        path = route_sets.DATA_DIR / fname
+        if ns.regenerate or ns.check:
+            t0 = time.perf_counter()
+            got = route_sets.generate(town, set_name, planner_for(town))
+            dt = time.perf_counter() - t0
+            if ns.regenerate:
+                routes.write_routes(path, got)
+                print(f"wrote {fname:20s} {len(got):4d} routes in {dt:5.1f} s")
+                continue
+            same = path.is_file() and path.read_text("utf-8") == routes.dumps(got)
+            bad += not same
+            print(f"{fname:20s} {'ok' if same else 'DIFFERS'}")
+            continue
+        rs = routes.read_routes(path)
+        planner = planner_for(town)
+        dense = [plan_route(r) for r in rs]
+        lens = np.array([d.length for d in dense])
+        junc = [route_sets._junctions(planner, d) for d in dense]
+        kps = [len(r.waypoints) for r in rs]
+        print(
+            f"{fname:20s} routes={len(rs):4d} km={lens.sum() / 1000:6.2f} "
+            f"len=[{lens.min():5.0f},{lens.mean():5.0f},{lens.max():5.0f}] m "
+            f"junctions={np.mean(junc):4.1f} keypoints={np.mean(kps):4.1f}"
+        )
+    return 1 if bad else 0
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Parse ``argv`` and run the sub-command; returns the exit code."""
+    parser = argparse.ArgumentParser(prog="python -m scenarios", description=__doc__)
+    sub = parser.add_subparsers(dest="command", required=True)
+    for name, (help_, add, _) in COMMANDS.items():
+        add(sub.add_parser(name, help=help_))
+    ns = parser.parse_args(argv)
+    return COMMANDS[ns.command][2](ns)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
