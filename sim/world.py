@@ -96,6 +96,8 @@ class World:
         n_egos: number of ego cars, named ``ego_0`` ... ``ego_{n-1}``.
         traffic: NPC vehicles, pedestrians and signals (``sim.traffic``); None for
             an empty town with no signal cycling.
+        weather: a CARLA weather preset name or ``scenarios.weather.Weather``;
+            None is ClearNoon without puddles (the town as built).
 
     Raises:
         WorldNotFoundError: unknown town.
@@ -111,6 +113,7 @@ class World:
         cull_distance: float = 120.0,
         n_egos: int = 1,
         traffic=None,
+        weather=None,
     ) -> None:
         if n_egos < 1:
             raise SimError(f"expected n_egos >= 1: got {n_egos!r}")
@@ -131,10 +134,19 @@ class World:
             from sim.traffic import add_actors
 
             layout = add_actors(root, self.road_map, traffic)
+        self.weather = None
+        if weather is not None:
+            from scenarios import weather as wx
+
+            self.weather = wx.load(weather) if isinstance(weather, str) else weather
+            wx.apply_to_mjcf(self.weather, root, self.road_map, seed=world_seed)
         self.mjcf_root = root
         self.model = compile_model(root)
         self.model.opt.timestep = config.physics_dt
         self.data = mujoco.MjData(self.model)
+        self.weather_state = None
+        if self.weather is not None:
+            self.weather_state = wx.apply_to_model(self.weather, self.model)
         self.egos = [CarHandle(self.model, self.data, n) for n in self.ego_names]
         self.ego = self.egos[0]
         self.traffic = None
@@ -215,11 +227,18 @@ class World:
                     seed=self._seed * 1000 + i,
                     cull_distance=self._cull,
                     ray_scene=self._ray_scene,
+                    **self._weather_kwargs(),
                 )
                 for i, ego in enumerate(self.egos)
             ]
         self._done = False
         return self.observe()
+
+    def _weather_kwargs(self) -> dict:
+        st = self.weather_state
+        if st is None:
+            return {}
+        return {"fog": st.fog, "rgb_filter": st.rgb_filter()}
 
     @property
     def time(self) -> float:

@@ -77,3 +77,19 @@ def test_control_rate_is_an_integer_number_of_substeps():
 def test_unknown_town_names_the_choices():
     with pytest.raises(WorldNotFoundError, match="Town05"):
         World("Town99")
+
+
+@pytest.mark.render
+def test_world_weather_changes_rgb_but_not_segmentation():
+    from sim import suites
+
+    frames = {}
+    for name in ("ClearNoon", "HardRainNoon"):
+        world = World("Tiny", sensors=suites.paper_cameras(), weather=name)
+        obs = world.reset(seed=0, spawn=8)
+        frames[name] = obs.sensors
+        world.close()
+    clear, rain = frames["ClearNoon"], frames["HardRainNoon"]
+    assert np.array_equal(clear["seg"], rain["seg"])
+    assert np.array_equal(clear["depth"], rain["depth"])
+    assert rain["rgb"].std() < 0.8 * clear["rgb"].std()  # rain and fog flatten it
