@@ -15,6 +15,39 @@ from worlds.roadmap import RoadMap
 _STEP = 1.0  # centre-line resampling step [m]
 _SAMPLE = 0.5  # connector sampling step for the conflict test [m]
 _MAX_DZ = 2.0  # connectors further apart in height never conflict (flyovers) [m]
+_MAX_SETBACK = 3.0  # most a stop point moves back from a lane end [m]
+
+
+def _setbacks(road_map: RoadMap, margin: float, clearance: float) -> np.ndarray:
+    lanes = road_map.lanes
+    out = np.full(len(lanes), margin)
+    conns: dict[int, list[np.ndarray]] = {}
+    for ln in lanes:
+        if ln.junction_id >= 0:
+            k = max(2, int(np.ceil(ln.length / _SAMPLE)) + 1)
+            pts = ln.position_at(np.linspace(0.0, ln.length, k))[:, :2]
+            conns.setdefault(ln.junction_id, []).append((ln.predecessors, pts))
+    for ln in lanes:
+        if ln.junction_id >= 0 or ln.length < 2 * _MAX_SETBACK:
+            continue
+        j = {lanes[c].junction_id for c in ln.successors} - {-1}
+        others = [
+            pts for jid in j for preds, pts in conns.get(jid, ()) if ln.id not in preds
+        ]
+        if not others:
+            continue
+        other = np.concatenate(others)
+        for back in np.arange(margin, _MAX_SETBACK + 1e-9, 0.25):
+            s = ln.length - back
+            p = ln.position_at(s)[:2]
+            h = ln.heading_at(s)
+            nrm = np.array([-np.sin(h), np.cos(h)])
+            corners = np.stack([p + 1.0 * nrm, p - 1.0 * nrm])
+            d = np.linalg.norm(other[None] - corners[:, None], axis=-1).min()
+            if d >= clearance:
+                break
+        out[ln.id] = back
+    return out
 
 
 def _pad(rows: list[tuple[int, ...]]) -> tuple[np.ndarray, np.ndarray]:
@@ -31,6 +64,9 @@ class LaneGraph:
     Args:
         road_map: the town.
         conflict_distance: connectors whose centre lines come this close conflict [m].
+        stop_margin: default stop distance before a lane end [m].
+        clearance: least distance from a stopped front corner to crossing
+            connectors' centre lines [m] (a truck's half width plus off-tracking).
 
     Attributes:
         n: number of lanes.
@@ -44,9 +80,19 @@ class LaneGraph:
             ``conflict_distance`` (diverging connectors from one lane excluded).
         siblings, split: ``(n, K)`` connectors leaving the same lane and the arc
             length [m] at which they separate by ``conflict_distance``.
+        setback: ``(n,)`` where a vehicle's front stops before the lane's end [m]:
+            ``stop_margin``, or more (up to ``_MAX_SETBACK``) so that the front
+            corners of a 2 m wide vehicle stay ``clearance`` from every connector
+            of the junction that does not leave this lane.
     """
 
-    def __init__(self, road_map: RoadMap, conflict_distance: float = 3.0) -> None:
+    def __init__(
+        self,
+        road_map: RoadMap,
+        conflict_distance: float = 3.0,
+        stop_margin: float = 0.5,
+        clearance: float = 2.2,
+    ) -> None:
         lanes = road_map.lanes
         self.n = n = len(lanes)
         self.length = np.array([ln.length for ln in lanes])
@@ -91,6 +137,7 @@ class LaneGraph:
         self.stop_sign = np.full(n, -1, dtype=np.int64)
         for ss in road_map.stop_signs:
             self.stop_sign[list(ss.lanes)] = ss.id
+        self.setback = _setbacks(road_map, stop_margin, clearance)
         self.conflict = np.zeros((n, n), dtype=bool)
         sib: list[list[tuple[int, float]]] = [[] for _ in range(n)]
         self._build_conflicts(road_map, conflict_distance, sib)

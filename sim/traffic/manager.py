@@ -54,11 +54,14 @@ class Traffic:
         self.vehicles = Vehicles(model, data, road_map, layout, config)
         self.pedestrians = None
         if layout.pedestrian_names:
-            from sim.traffic.pedestrians import Pedestrians
-
-            self.pedestrians = Pedestrians(
-                model, data, road_map, layout.pedestrian_names, config
-            )
+            try:
+                from sim.traffic.pedestrians import Pedestrians
+            except ImportError:
+                log.warning("sim.traffic.pedestrians.Pedestrians missing: parked")
+            else:
+                self.pedestrians = Pedestrians(
+                    model, data, road_map, layout.pedestrian_names, config
+                )
         self.vehicle_names = tuple(layout.vehicle_names)
         self.pedestrian_names = tuple(layout.pedestrian_names)
 

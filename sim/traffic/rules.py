@@ -91,24 +91,30 @@ def apply(veh, t: float, signals, d: np.ndarray, gap_lead, v_lead) -> np.ndarray
     lane, v, nxt = veh.lane, veh.speed, veh.path[:, 1]
     at_app = veh.active & ~g.is_conn[lane] & g.is_conn[nxt]
     law = veh.law_abiding
-    need = v * v / (2.0 * np.maximum(d, 0.05))  # deceleration to stop at the line
+    v2 = 0.5 * v * v
+    need_line = v2 / np.maximum(d, 0.05)  # deceleration to stop at the line
+    setback = g.setback[lane]  # where the front stops before the line [m]
+    need = v2 / np.maximum(d - setback, 0.05)  # ... to stop there
     light = signals.lane_light[lane]
     has_light = light >= 0
-    ls = np.where(has_light, signals.states[np.maximum(light, 0)], GREEN)
+    if signals.n_lights:
+        ls = np.where(has_light, signals.states[np.maximum(light, 0)], GREEN)
+    else:
+        ls = np.full(veh.n, GREEN)
     st.red = has_light & (ls != GREEN)
     ruled = at_app & has_light & law & (d > 0.0)
     yl = ruled & (ls == YELLOW)
     undecided = yl & (st.yellow == 0)
     if undecided.any():
         ttc = signals.times_to_change()[np.maximum(light, 0)]
-        go = (need > p.comfort_decel) & ((d < v * ttc) | (need > p.max_decel))
+        go = (need > p.comfort_decel) & ((d < v * ttc) | (need_line > p.max_decel))
         st.yellow[undecided] = np.where(go[undecided], _GO, _STOP)
     st.yellow[~yl] = 0
     light_stop = ruled & (
-        ((ls == RED) & (need <= p.max_decel)) | (yl & (st.yellow == _STOP))
+        ((ls == RED) & (need_line <= p.max_decel)) | (yl & (st.yellow == _STOP))
     )
     sign = at_app & (g.stop_sign[lane] >= 0) & law & ~st.stop_done & (d > -0.1)
-    done = sign & (v < 0.05) & (d < STOP_SIGN_REACH)
+    done = sign & (v < 0.05) & (d < setback + STOP_SIGN_REACH)
     st.stop_done |= done
     rule_stop = light_stop | (sign & ~done)
     # Revoke grants the light now forbids, and stale ones (anti-deadlock timeout).
@@ -140,7 +146,10 @@ def apply(veh, t: float, signals, d: np.ndarray, gap_lead, v_lead) -> np.ndarray
     st.claim[past] = nxt[past]
     st.grant_t[past] = t
     hold = at_app & (st.claim < 0) & ((d < d_req) | rule_stop)
-    return np.where(hold, d, np.inf)
+    # Stop `setback` before the lane end (more where crossing traffic passes
+    # close), or right at the line when braking that early is impossible.
+    at = np.where(need <= p.max_decel, d - setback + p.stop_margin, d)
+    return np.where(hold, at, np.inf)
 
 
 def entered_lane(veh, i: np.ndarray) -> None:

@@ -107,7 +107,9 @@ class Vehicles:
         self.model, self.data = model, data
         self.road_map = road_map
         self.config = config
-        self.graph = LaneGraph(road_map, config.conflict_distance)
+        self.graph = LaneGraph(
+            road_map, config.conflict_distance, config.idm.stop_margin
+        )
         self.curve_speed = _curve_speed(road_map)
         self.names = tuple(layout.vehicle_names)
         self.name_index = {n: i for i, n in enumerate(self.names)}
@@ -170,13 +172,43 @@ class Vehicles:
                 self._place(i, lane, s)
         self._write_poses()
 
-    def _place(self, i: int, lane: int, s: float) -> None:
-        """Put vehicle ``i`` at ``(lane, s)`` at rest with a fresh random path."""
+    def place(
+        self,
+        i: int,
+        lane: int,
+        s: float,
+        speed: float = 0.0,
+        path: tuple[int, ...] | None = None,
+    ) -> None:
+        """Put vehicle ``i`` at ``(lane, s)`` (scenarios, adversarial events).
+
+        Args:
+            i: vehicle index.
+            lane: lane id; ``s``: arc length on it [m].
+            speed: initial speed [m/s].
+            path: the lanes ahead to follow (after ``lane``, each a successor of
+                the one before); random successors complete it.
+
+        Raises:
+            ValueError: a path lane that does not follow its predecessor.
+        """
+        self._place(i, lane, s, speed, tuple(path or ()))
+        self._write_poses()
+
+    def _place(self, i: int, lane: int, s: float, speed=0.0, ahead=()) -> None:
+        """Put vehicle ``i`` at ``(lane, s)`` with a fresh random path."""
         g = self.graph
         self.active[i] = True
-        self.lane[i], self.s[i], self.speed[i] = lane, s, 0.0
-        path = [lane]
-        for _ in range(PATH_LANES - 1):
+        self.lane[i], self.s[i], self.speed[i] = lane, s, speed
+        path = [int(lane)]
+        for nxt in ahead[: PATH_LANES - 1]:
+            if nxt not in g.succ[path[-1], : g.n_succ[path[-1]]]:
+                raise ValueError(
+                    f"expected lane {nxt} to be a successor of lane {path[-1]}: got "
+                    f"successors {tuple(g.succ[path[-1], : g.n_succ[path[-1]]])}"
+                )
+            path.append(int(nxt))
+        while len(path) < PATH_LANES:
             last = path[-1]
             path.append(int(g.succ[last, self.rng.integers(g.n_succ[last])]))
         self.path[i] = path
@@ -334,7 +366,8 @@ class Vehicles:
                 smp = xyz[ri]  # (Q, K, 3)
                 hit = np.zeros(smp.shape[:2], dtype=bool)
                 r = 0.5 * self.width[rows[ri], None] + PED_RADIUS + 0.3
-                for qp in (pp[pi, :2], pp[pi, :2] + pv[pi, :2] * 1.0):  # now, in 1 s
+                for dt_ in (0.0, 1.0, 2.0):  # where it is, in 1 s and in 2 s
+                    qp = pp[pi, :2] + pv[pi, :2] * dt_
                     d2 = ((smp[..., :2] - qp[:, None]) ** 2).sum(-1)
                     hit |= d2 < r**2
                 hit &= np.abs(smp[..., 2] - pp[pi, 2:3]) < 2.0

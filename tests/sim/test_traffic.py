@@ -1,0 +1,294 @@
+"""NPC traffic: densities, MJCF actors, a 5-minute Town05 run, braking, stop signs."""
+
+import mujoco
+import numpy as np
+import pytest
+
+from sim import semantics
+from sim.traffic import TrafficConfig, vehicle_count
+from sim.traffic.geometry import box_corners, boxes_overlap, overlapping_pairs
+from sim.traffic.signals import RED
+from sim.traffic.spawning import _visible
+from sim.types import Control
+from sim.world import World
+from worlds import catalog
+
+DT = 0.05
+
+
+@pytest.fixture(scope="module")
+def town05():
+    w = World("Town05", traffic=TrafficConfig(n_pedestrians=0))
+    yield w
+    w.close()
+
+
+def _egos(world):
+    return [e.state() for e in world.egos]
+
+
+def _simulate(world, seconds, seed, checks=False):
+    """Drive the world's Traffic directly (the ego stays parked at its spawn)."""
+    tr = world.traffic
+    v, g, sig = tr.vehicles, tr.vehicles.graph, tr.signals
+    egos = _egos(world)
+    tr.reset(np.random.default_rng(seed), egos)
+    n_steps = int(round(seconds / DT))
+    pos = np.zeros((n_steps, v.n, 3))
+    out = dict(red_cross=0, green_cross=0, overlaps=0, max_r=0.0, red_stops=0)
+    speeds = []
+    front = g.length[v.lane] - v.s - 0.5 * v.length
+    lane = v.lane.copy()
+    waiting = np.zeros(v.n, dtype=bool)
+    for k in range(n_steps):
+        tr.step(k * DT, DT, egos)
+        pos[k] = v.pos
+        speeds.append(v.speed[v.active].mean())
+        if not checks:
+            continue
+        # Stop lines: the front passes the lane end while the light is red.
+        d = g.length[v.lane] - v.s - 0.5 * v.length
+        light = sig.lane_light[v.lane]
+        crossed = (v.lane == lane) & (front > 0) & (d <= 0) & (light >= 0)
+        red = crossed & (sig.states[np.maximum(light, 0)] == RED)
+        out["red_cross"] += int(red.sum())
+        out["green_cross"] += int((crossed & ~red).sum())
+        now_wait = (light >= 0) & (v.speed < 0.1) & (d < 3.0)
+        now_wait &= sig.states[np.maximum(light, 0)] == RED
+        out["red_stops"] += int((now_wait & ~waiting).sum())
+        waiting, front, lane = now_wait, d, v.lane.copy()
+        # No two NPCs overlap (oriented boxes, same level: not under a bridge).
+        pairs = overlapping_pairs(v.corners(), v.active)
+        if len(pairs):
+            dz = np.abs(v.pos[pairs[:, 0], 2] - v.pos[pairs[:, 1], 2])
+            out["overlaps"] += int((dz < 2.0).sum())
+        if k % 20 == 0:  # on their lanes: lateral offset from the centre line
+            for i in np.nonzero(v.active)[0]:
+                lane_i = world.road_map.lanes[v.lane[i]]
+                _, r = lane_i.local_coordinates(v.pos[i, :2])
+                out["max_r"] = max(out["max_r"], abs(float(r)))
+    out["mean_speed"] = float(np.mean(speeds))
+    out["pos"] = pos
+    return out
+
+
+@pytest.fixture(scope="module")
+def run5(town05):
+    return _simulate(town05, 300.0, seed=0, checks=True)
+
+
+def test_default_densities():
+    want = {"Tiny": 6, "Town01": 117, "Town02": 53, "Town03": 120, "Town04": 200,
+            "Town05": 120, "Town06": 150, "Town07": 107, "Town10": 120}
+    for town, n in want.items():
+        rm = catalog.load_roadmap(town)
+        got = vehicle_count(rm, TrafficConfig())
+        assert got == n, town
+        assert got <= rm.total_lane_length / 37.5 + 1e-9
+    rm = catalog.load_roadmap("Tiny")
+    assert vehicle_count(rm, TrafficConfig(n_vehicles=3)) == 3
+
+
+def test_mjcf_actors(town05):
+    m = town05.model
+    v = town05.traffic.vehicles
+    assert v.n == 120 and v.names[7] == "npc_7"
+    assert len(set(v.kind.tolist())) == 5  # car, van, truck, motorbike, bicycle
+    for name in v.names:
+        b = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, name)
+        assert m.body_mocapid[b] >= 0
+        geoms = np.nonzero(m.geom_bodyid == b)[0]
+        assert 2 <= len(geoms) <= 3
+        assert (m.geom_user[geoms, 0] == semantics.SemanticClass.VEHICLE).all()
+        assert (m.geom_group[geoms] == semantics.GROUP_DYNAMIC).all()
+        assert (m.geom_contype[geoms] == semantics.OBSTACLE_BIT).all()
+        assert (m.geom_conaffinity[geoms] == semantics.OBSTACLE_BIT).all()
+    # Sizes by kind: car 4.5 m, truck 8 m, bicycle 1.8 m long.
+    np.testing.assert_allclose(v.length[v.kind == 0], 4.5)
+    np.testing.assert_allclose(v.length[v.kind == 2], 8.0)
+    np.testing.assert_allclose(v.length[v.kind == 4], 1.8)
+
+
+def test_spawn_keeps_clear_of_the_ego(town05):
+    v = town05.traffic.vehicles
+    town05.traffic.reset(np.random.default_rng(4), _egos(town05))
+    ego = town05.ego.state().position
+    assert v.active.all()
+    d = np.linalg.norm(v.pos[:, :2] - ego[:2], axis=1)
+    assert d.min() > 15.0
+    assert len(overlapping_pairs(v.corners(), v.active)) == 0
+    # Mocap bodies sit where the vehicles are.
+    np.testing.assert_allclose(town05.data.mocap_pos[v.mocap], v.pos)
+
+
+def test_five_minutes_of_town05(run5):
+    assert run5["red_cross"] == 0
+    assert run5["green_cross"] > 300  # traffic flows through the junctions
+    assert run5["red_stops"] > 100  # ...and stops at red lights
+    assert run5["overlaps"] == 0
+    assert run5["max_r"] < 0.5
+    assert run5["max_r"] < 0.05  # on the centre line (1 m resampling chords)
+    assert run5["mean_speed"] > 2.0
+
+
+def test_same_seed_same_trajectories(town05, run5):
+    again = _simulate(town05, 60.0, seed=0)
+    n = len(again["pos"])
+    assert np.array_equal(again["pos"], run5["pos"][:n])  # bit for bit
+    other = _simulate(town05, 60.0, seed=1)
+    assert not np.array_equal(other["pos"], again["pos"])
+    assert np.abs(other["pos"][-1] - again["pos"][-1]).max() > 10.0
+
+
+def _tiny(n=1):
+    return World("Tiny", traffic=TrafficConfig(n_vehicles=n, n_pedestrians=0))
+
+
+def test_npc_brakes_for_the_ego_in_its_lane():
+    w = _tiny(1)
+    rm = w.road_map
+    spawn = max(range(len(rm.spawn_points)), key=lambda i: rm.spawn_points[i].s)
+    w.reset(seed=0, spawn=spawn)
+    sp = rm.spawn_points[spawn]
+    v = w.traffic.vehicles
+    v.place(0, sp.lane_id, sp.s - 40.0, speed=8.0)
+    brake = Control(brake=1.0)
+    body = mujoco.mj_name2id(w.model, mujoco.mjtObj.mjOBJ_BODY, v.names[0])
+    npc_geoms = set(np.nonzero(w.model.geom_bodyid == body)[0].tolist())
+    touched = 0
+    for _ in range(int(15.0 / DT)):
+        w.step_physics(brake)
+        c = w.ego.contacts()
+        touched += sum(int(g) in npc_geoms for g in c[:, 0])
+    ego = w.ego.state()
+    gap = np.hypot(*(ego.position[:2] - v.pos[0, :2])) - 0.5 * (4.9 + v.length[0])
+    assert touched == 0
+    assert v.speed[0] < 0.05
+    assert 1.0 < gap < 4.0  # stopped right behind the ego (IDM gap 2 m)
+    w.close()
+
+
+def _inside(poly, p):
+    e = np.roll(poly, -1, axis=0) - poly
+    c = e[:, 0] * (p[1] - poly[:, 1]) - e[:, 1] * (p[0] - poly[:, 0])
+    return bool((c >= 0).all() or (c <= 0).all())
+
+
+def test_stop_sign_full_stop_then_go():
+    w = _tiny(1)
+    rm = w.road_map
+    tr, v, g = w.traffic, w.traffic.vehicles, w.traffic.vehicles.graph
+    sign = rm.stop_signs[0]
+    lane = sign.lanes[0]
+    tr.reset(np.random.default_rng(0), [])
+    v.place(0, lane, g.length[lane] - 40.0, speed=8.0)
+    inside_speeds, entered_at, t = [], None, 0.0
+    for _ in range(int(30.0 / DT)):
+        tr.step(t, DT, [])
+        t += DT
+        if v.lane[0] != lane:
+            entered_at = t
+            assert g.is_conn[v.lane[0]]
+            break
+        c, s = np.cos(v.yaw[0]), np.sin(v.yaw[0])
+        front = v.pos[0, :2] + 0.5 * v.length[0] * np.array([c, s])
+        if _inside(sign.trigger, front) or _inside(sign.trigger, v.pos[0, :2]):
+            inside_speeds.append(v.speed[0])
+    assert inside_speeds and min(inside_speeds) < 0.1  # a full stop in the area
+    assert entered_at is not None and entered_at < 25.0  # then it goes
+    w.close()
+
+
+def test_driven_npc_follows_its_action(town05):
+    tr = town05.traffic
+    tr.reset(np.random.default_rng(0), _egos(town05))
+    v = tr.vehicles
+    for _ in range(100):
+        tr.step(0.0, DT, _egos(town05))
+    i = int(np.argmax(v.speed))
+    v0 = v.speed[i]
+    assert v0 > 1.0
+    tr.step(5.0, DT, _egos(town05), {v.names[i]: np.array([-20.0])})  # clipped to -8
+    assert v.speed[i] == pytest.approx(max(v0 - 8.0 * DT, 0.0))
+
+
+def test_stuck_vehicles_respawn_only_out_of_view(town05):
+    tr = town05.traffic
+    egos = _egos(town05)
+    tr.reset(np.random.default_rng(2), egos)
+    v = tr.vehicles
+    vis = _visible(v, v.pos[:, :2], egos)
+    far, near = np.nonzero(~vis)[0][0], np.nonzero(vis)[0][0]
+    v.stuck[[far, near]] = 61.0
+    before = v.pos.copy()
+    tr.step(1.0, DT, egos)
+    assert v.respawns == 1
+    assert np.linalg.norm(v.pos[far, :2] - before[far, :2]) > 5.0
+    assert not _visible(v, v.pos[far : far + 1, :2], egos)[0]
+    assert np.linalg.norm(v.pos[far, :2] - egos[0].position[:2]) > 80.0
+    assert np.linalg.norm(v.pos[near, :2] - before[near, :2]) < 1.0  # left alone
+
+
+def test_world_steps_traffic_with_physics():
+    w = _tiny(None)
+    v = w.traffic.vehicles
+    assert v.n == 6
+    start = v.pos.copy()
+    lamps = w.traffic.signals._lamp_ids
+    colours = set()
+    for _ in range(int(20.0 / DT)):
+        w.step_physics(Control(brake=1.0))
+        colours.add(tuple(np.round(w.model.geom_rgba[lamps[0, 0]], 2)))
+    np.testing.assert_allclose(w.data.mocap_pos[v.mocap], v.pos)
+    assert np.linalg.norm(v.pos - start, axis=1).max() > 20.0
+    assert len(colours) == 2  # the red lamp went on and off
+    w.close()
+
+
+def test_npc_overlapping_the_ego_makes_a_contact():
+    w = _tiny(1)
+    ego = w.ego.state()
+    lane, s, _ = w.road_map.locate(ego.position[:2], ego.yaw)
+    v = w.traffic.vehicles
+    v.place(0, lane, s + 0.5 * (4.9 + v.length[0]) - 0.3)  # 0.3 m into the nose
+    mujoco.mj_forward(w.model, w.data)
+    classes = w.ego.contacts()[:, 1]
+    assert (classes == semantics.SemanticClass.VEHICLE).any()
+    w.close()
+
+
+def test_box_overlap_geometry():
+    xy = np.array([[0.0, 0.0], [4.0, 0.0], [4.6, 0.0], [0.0, 1.95]])
+    c = box_corners(xy, np.zeros(4), np.full(4, 4.5), np.full(4, 1.9))
+    hit = boxes_overlap(c[[0, 0, 0]], c[[1, 2, 3]])
+    assert hit.tolist() == [True, False, False]
+    rot = box_corners(np.array([[3.5, 2.0]]), np.array([np.pi / 4]), [4.5], [1.9])
+    assert boxes_overlap(c[:1], rot)[0]
+
+
+@pytest.mark.parametrize("lateral, vy, stops", [(0.0, 0.0, True), (2.6, -1.5, True),
+                                                (2.6, 1.5, False)])
+def test_npc_yields_to_pedestrians_on_or_stepping_onto_its_path(lateral, vy, stops):
+    from types import SimpleNamespace
+
+    w = _tiny(1)
+    tr, v, g = w.traffic, w.traffic.vehicles, w.traffic.vehicles.graph
+    tr.reset(np.random.default_rng(0), [])
+    lane = int(np.argmax(np.where(g.is_conn, 0.0, g.length)))  # longest road lane
+    v.place(0, lane, 10.0, speed=8.0)
+    ln = w.road_map.lanes[lane]
+    h = ln.heading_at(60.0)
+    left = np.array([-np.sin(h), np.cos(h)])
+    p = ln.position_at(60.0)
+    p[:2] += lateral * left
+    vel = (vy * left)[None]  # towards the lane centre when vy < 0 (from the left)
+    peds = SimpleNamespace(pos=p[None], vel=vel)
+    for k in range(int(12.0 / DT)):
+        v.step(k * DT, DT, tr.signals, [], peds)
+    front = v.s[0] + 0.5 * v.length[0]
+    if stops:
+        assert v.speed[0] < 0.05
+        assert 1.0 < 60.0 - front < 6.0
+    else:
+        assert v.lane[0] != lane or v.s[0] > 60.0  # drove past
+    w.close()
