@@ -2,7 +2,7 @@
 
 Usage::
 
-    python -m scenarios list [--planned]          # suites, route counts, total km
+    python -m scenarios list [--keypoint]         # suites, route counts, total km
     python -m scenarios routes                    # per-file statistics (planned)
     python -m scenarios routes --regenerate [--town T ...]
     python -m scenarios routes --check [--town T ...]   # exit 1 if files differ
@@ -42,22 +42,27 @@ def command(name: str, help: str, add: Adder | None = None):
 
 def _add_list(p: argparse.ArgumentParser) -> None:
     p.add_argument(
-        "--planned",
+        "--keypoint",
         action="store_true",
-        help="total the planned (dense) lengths, not the keypoint polylines",
+        help="total the keypoint polylines (fast), not the planned dense routes",
     )
 
 
 @command("list", "list the suites with route counts and total km", _add_list)
 def _list(ns: argparse.Namespace) -> int:
-    kind = "planned" if ns.planned else "keypoint"
+    kind = "keypoint" if ns.keypoint else "planned"
     print(f"{'suite':16s} {'routes':>6s} {kind + ' km':>12s}  tags")
+    lengths: dict[tuple[str, int], float] = {}  # (file stem, id) -> length [m]
     for name in suites.names():
         s = suites.load(name)
-        if ns.planned:
-            km = sum(plan_route(r).length for r in s.routes) / 1000.0
-        else:
-            km = s.keypoint_km
+        km = 0.0
+        for r, origin in zip(s.routes, s.origins, strict=True):
+            if ns.keypoint:
+                km += r.keypoint_length / 1000.0
+                continue
+            if (origin, r.id) not in lengths:
+                lengths[origin, r.id] = plan_route(r).length
+            km += lengths[origin, r.id] / 1000.0
         tags = ",".join(sorted(s.tags))
         print(f"{name:16s} {len(s.routes):6d} {km:12.2f}  {tags}")
     return 0

@@ -333,6 +333,8 @@ class GlobalRoutePlanner:
             i = np.lexsort((lane, dist, against, ~ok))[0]
             best = (int(lane[i]), float(sl[i]))
         if best[0] < 0:
+            if not math.isfinite(nearest):  # nothing in the grid: ask the map
+                nearest = abs(self.road_map.locate(xy)[2])
             raise RoutePlanningError(
                 f"keypoint {index} at ({xy[0]:.2f}, {xy[1]:.2f}): expected a lane "
                 f"within {MAX_SNAP_DISTANCE:.0f} m: got the nearest "
@@ -391,7 +393,7 @@ class GlobalRoutePlanner:
                     parent[v] = (u, opt)
                     heapq.heappush(heap, (nv + h(v), counter, v))
                     counter += 1
-        if best_direct <= found:
+        if best_direct < math.inf and best_direct <= found:
             return [Piece(la, sa, sb)]
         if found == math.inf:
             return None

@@ -59,6 +59,7 @@ TOWN05_LONG_CARLA: dict[int, float] = {
 
 KEYPOINT_MIN_GAP = 50.0  # [m] along the route between sparse keypoints
 KEYPOINT_MAX_GAP = 100.0  # [m]
+CANDIDATE_SPACING = 25.0  # [m] between keypoint candidates along a lane
 END_MARGIN = 5.0  # [m] keypoints stay this far from lane ends (junction overlap)
 
 
@@ -201,7 +202,7 @@ def _candidates(planner: GlobalRoutePlanner, pieces: Sequence[Piece]) -> list[tu
         ln = lanes[p.lane]
         lo, hi = max(p.s0, END_MARGIN), min(p.s1, ln.length - END_MARGIN)
         if ln.junction_id < 0 and hi > lo:
-            n = max(1, int(np.ceil((hi - lo) / KEYPOINT_MIN_GAP)))
+            n = max(1, int(np.ceil((hi - lo) / CANDIDATE_SPACING)))
             for k in range(n):
                 s = lo + (hi - lo) * (k + 0.5) / n
                 if _snaps(planner, p.lane, s):
