@@ -26,7 +26,7 @@ LAMP_DIM = ((0.3, 0.05, 0.05, 1.0), (0.3, 0.25, 0.05, 1.0), (0.05, 0.3, 0.1, 1.0
 SIGN_RED = (0.75, 0.08, 0.08, 1.0)
 FENCE = (0.45, 0.33, 0.22, 1.0)
 RAIL = (0.7, 0.72, 0.74, 1.0)
-RAIL_POST = (0.5, 0.5, 0.52, 1.0)
+RAIL_POST = RAIL  # same colour bin as the beam: no extra draw calls
 LAMP_HEAD = POLE_GREY  # same colour bin as the pole
 
 
@@ -435,7 +435,7 @@ def fences_and_rails(
                     )  # fmt: skip
                     prims.append(_segment_box(p0, p1, 0.05, 0.16, 0.45, cls, RAIL))
                     seg = np.linalg.norm(p1[:2] - p0[:2])
-                    for t in np.arange(0.0, 1.0 + 1e-9, 4.0 / max(seg, 4.0)):
+                    for t in np.arange(0.0, 1.0 + 1e-9, 6.0 / max(seg, 6.0)):
                         q = p0 + (p1 - p0) * t
                         prims.append(
                             Prim(

@@ -114,8 +114,12 @@ def facade_windows(
     return np.concatenate(vs), np.concatenate(fs).astype(np.int32)
 
 
-def house_windows(prims: list, max_height: float = 12.0) -> list:
-    """Window mesh parts for the street fronts (local -y) of low box buildings."""
+def house_windows(prims: list, house_height: float = 9.0) -> list:
+    """Window mesh parts for the street fronts (local -y) of box buildings.
+
+    Buildings up to ``house_height`` [m] get house windows from the ground floor
+    up; taller ones a shop front and punched windows above.
+    """
     from sim.semantics import SemanticClass as C
     from worlds.scenery import MeshPart
 
@@ -123,12 +127,11 @@ def house_windows(prims: list, max_height: float = 12.0) -> list:
     for p in prims:
         if p.kind != "box" or p.cls != C.BUILDING or not p.visual:
             continue
-        if 2 * p.size[2] > max_height:
-            continue
         yaw = 2.0 * math.atan2(p.quat[3], p.quat[0])
+        h = 2 * p.size[2]
         parts.append(
             facade_windows(
-                p.pos[:2], yaw, p.size[0], p.size[1], 2 * p.size[2], (0,), house=True
+                p.pos[:2], yaw, p.size[0], p.size[1], h, (0,), house=h <= house_height
             )
         )
     vs, fs, n = [], [], 0
