@@ -42,7 +42,9 @@ def _dist_to_convex(pts: np.ndarray, poly: np.ndarray) -> np.ndarray:
 
 
 def _dense(line: np.ndarray, step: float = 0.05) -> np.ndarray:
-    s = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(line[:, :2], axis=0), axis=1))])
+    s = np.concatenate(
+        [[0.0], np.cumsum(np.linalg.norm(np.diff(line[:, :2], axis=0), axis=1))]
+    )
     t = np.linspace(0.0, s[-1], max(2, int(s[-1] / step) + 1))
     return np.stack([np.interp(t, s, line[:, k]) for k in range(line.shape[1])], 1)
 
@@ -148,7 +150,9 @@ def test_crossing_lanes(name):
             s, _ = ln.local_coordinates(0.5 * (a + b))
             h = ln.heading_at(s)
             assert abs(np.cos(h) * u[0] + np.sin(h) * u[1]) < 0.5
-    assert n_cross == 2 * len({w.crosswalk_id for w in rm.walkways if w.crosswalk_id >= 0})
+    assert n_cross == 2 * len(
+        {w.crosswalk_id for w in rm.walkways if w.crosswalk_id >= 0}
+    )
 
 
 @pytest.mark.parametrize("name", towns.TOWN_NAMES)
