@@ -231,9 +231,13 @@ class GlobalRoutePlanner:
                 adj[f + k].append((f + k + 1, float(ss[k + 1] - ss[k]), 0))
             for succ in ln.successors:
                 adj[f + len(ss) - 1].append((self._first[succ], 0.0, 0))
+        self._changes: dict[int, list[tuple[float, int, float, RoadOption]]] = {}
         for a, sa, b, sb, jump, opt in changes:
             u, v = self._node(a, sa), self._node(b, sb)
             adj[u].append((v, jump + self.lane_change_cost, int(opt)))
+            self._changes.setdefault(a, []).append(
+                (float(self._node_s[u]), b, float(self._node_s[v]), opt)
+            )
         self._adj = adj
         self._build_grid()
 
@@ -293,6 +297,15 @@ class GlobalRoutePlanner:
         ss = self._station_s[lane]
         k = int(np.argmin(np.abs(ss - s)))
         return self._first[lane] + k
+
+    def lane_changes(self, lane: int) -> list[tuple[float, int, float, RoadOption]]:
+        """Where the planner may change lanes from ``lane``.
+
+        Returns:
+            ``[(s_from [m], to_lane, s_to [m], RoadOption.CHANGELANE*), ...]``
+            sorted by ``s_from`` (left before right at the same station).
+        """
+        return sorted(self._changes.get(lane, ()), key=lambda e: e[0])
 
     # -- matching ------------------------------------------------------------------
 

@@ -79,19 +79,6 @@ class _Walker:
     def __init__(self, planner: GlobalRoutePlanner, rng: np.random.Generator):
         self.grp, self.rng = planner, rng
         self.lanes = planner.road_map.lanes
-        self.changes: dict[int, list[tuple[float, int, float, int]]] = {}
-        for u, edges in enumerate(planner._adj):
-            for v, _, opt in edges:
-                if opt:
-                    a = int(planner._node_lane[u])
-                    self.changes.setdefault(a, []).append(
-                        (
-                            float(planner._node_s[u]),
-                            int(planner._node_lane[v]),
-                            float(planner._node_s[v]),
-                            opt,
-                        )
-                    )
 
     def moves(self, lane: int, s: float, changed: bool) -> list[_Move]:
         ln = self.lanes[lane]
@@ -104,7 +91,7 @@ class _Walker:
                     pieces.append(Piece(c, 0.0, con.length))
                 out.append(_Move(tuple(pieces), q, 0.0, self.lanes[q].road_id))
         if not changed:
-            opts = [e for e in self.changes.get(lane, []) if e[0] > s + 5.0]
+            opts = [e for e in self.grp.lane_changes(lane) if e[0] > s + 5.0]
             if opts:
                 sa, b, sb, opt = opts[int(self.rng.integers(len(opts)))]
                 out.append(
