@@ -7,7 +7,7 @@ Importing ``sim`` registers the Gymnasium environments ``mjtown/<Town>-v0``.
 def _register_envs() -> None:
     from gymnasium.envs.registration import register, registry
 
-    from worlds.towns import TOWN_NAMES
+    from worlds import TOWN_NAMES
 
     for town in TOWN_NAMES:
         env_id = f"mjtown/{town}-v0"
