@@ -15,6 +15,7 @@ from worlds.roadmap import RoadMap
 _STEP = 1.0  # centre-line resampling step [m]
 _SAMPLE = 0.5  # connector sampling step for the conflict test [m]
 _MAX_DZ = 2.0  # connectors further apart in height never conflict (flyovers) [m]
+_ADJACENT = 4.0  # connectors starting this close come from neighbouring lanes [m]
 _MAX_SETBACK = 3.0  # most a stop point moves back from a lane end [m]
 
 
@@ -72,12 +73,15 @@ class LaneGraph:
         n: number of lanes.
         length, speed_limit, width: ``(n,)`` per lane [m], [m/s], [m].
         is_conn: ``(n,)`` bool, lane is a junction connector.
+        enters_junction: ``(n,)`` bool, a road lane whose successors are connectors.
         junction: ``(n,)`` junction id, -1 outside junctions.
         succ, pred: ``(n, S)`` successor / predecessor ids padded with -1;
             ``n_succ``, ``n_pred``: ``(n,)`` counts.
         stop_sign: ``(n,)`` id of the stop sign at the lane's end, -1 if none.
         conflict: ``(n, n)`` bool, connectors that cross or come within
             ``conflict_distance`` (diverging connectors from one lane excluded).
+        swing: ``(n, n)`` bool, connectors from neighbouring lanes that turn
+            differently: they conflict only for long vehicles (tail swing).
         siblings, split: ``(n, K)`` connectors leaving the same lane and the arc
             length [m] at which they separate by ``conflict_distance``.
         setback: ``(n,)`` where a vehicle's front stops before the lane's end [m]:
@@ -102,6 +106,8 @@ class LaneGraph:
         self.is_conn = self.junction >= 0
         self.succ, self.n_succ = _pad([ln.successors for ln in lanes])
         self.pred, self.n_pred = _pad([ln.predecessors for ln in lanes])
+        first = self.succ[:, 0]
+        self.enters_junction = ~self.is_conn & self.is_conn[np.maximum(first, 0)]
         if (self.n_succ == 0).any():
             bad = int(np.argmax(self.n_succ == 0))
             raise ValueError(
@@ -139,6 +145,7 @@ class LaneGraph:
             self.stop_sign[list(ss.lanes)] = ss.id
         self.setback = _setbacks(road_map, stop_margin, clearance)
         self.conflict = np.zeros((n, n), dtype=bool)
+        self.swing = np.zeros((n, n), dtype=bool)
         sib: list[list[tuple[int, float]]] = [[] for _ in range(n)]
         self._build_conflicts(road_map, conflict_distance, sib)
         self.siblings, _ = _pad([tuple(b for b, _ in row) for row in sib])
@@ -170,8 +177,12 @@ class LaneGraph:
                             k = far[0] if len(far) else len(m) - 1
                             sib[x].append((y, lanes[x].length * k / (len(m) - 1)))
                         continue
+                    # Side by side at the entry but turning differently: long
+                    # vehicles swing their tails into each other.
                     if d.min() < dist:
                         self.conflict[a, b] = self.conflict[b, a] = True
+                    elif d[0, 0] < _ADJACENT and lanes[a].turn != lanes[b].turn:
+                        self.swing[a, b] = self.swing[b, a] = True
 
     def xyz(self, lane: np.ndarray, s: np.ndarray) -> np.ndarray:
         """Centre-line points at arc length ``s`` [m] of ``lane``; any shape ``S``.

@@ -10,7 +10,8 @@ opens within ``max(20 m, v^2 / (2 b) + 15 m)`` of the line; it is granted when
 * a stop sign (if any) has been obeyed: the vehicle stood still (< 0.05 m/s) with
   its front within 3 m of the line;
 * no other vehicle occupies or holds a grant for a conflicting connector
-  (``LaneGraph.conflict``);
+  (``LaneGraph.conflict``; for trucks also ``LaneGraph.swing``: neighbouring
+  lanes turning differently);
 * no eligible vehicle that arrived earlier (first come, first served; ties by
   index) wants a conflicting connector;
 * there is room beyond the connector (do not block the box), or the leader moves.
@@ -26,8 +27,10 @@ import numpy as np
 
 from sim.traffic.signals import GREEN, RED, YELLOW
 
-_GO, _STOP = 1, 2
+GO, STOP = 1, 2  # yellow decisions
 GRANT_TIMEOUT = 8.0  # [s]
+LONG_VEHICLE = 6.0  # vehicles longer than this swing their tails in turns [m]
+YELLOW_MARGIN = 0.5  # go on yellow only if the line is reached this long before red [s]
 STOP_SIGN_REACH = 3.0  # the front must be this close to the line when stopped [m]
 
 
@@ -82,74 +85,93 @@ def apply(veh, t: float, signals, d: np.ndarray, gap_lead, v_lead) -> np.ndarray
         t: time [s].
         signals: the ``SignalController``.
         d: ``(N,)`` distance from each front to its lane end [m].
-        gap_lead, v_lead: ``(N,)`` gap [m] and speed [m/s] of the leader.
+        gap_lead: ``(N,)`` gap to the nearest leader or obstacle ahead [m].
+        v_lead: ``(N,)`` its speed [m/s].
 
     Returns:
         ``(N,)`` distance [m] from the front to a line it must stop at (inf: none).
     """
     g, st, p = veh.graph, veh.state, veh.config.idm
-    lane, v, nxt = veh.lane, veh.speed, veh.path[:, 1]
-    at_app = veh.active & ~g.is_conn[lane] & g.is_conn[nxt]
-    law = veh.law_abiding
+    ls_all = signals.lane_state[veh.lane]
+    st.red = ls_all != GREEN
+    out = np.full(veh.n, np.inf)
+    a = np.nonzero(veh.active & g.enters_junction[veh.lane])[0]  # approaching
+    if len(a) == 0:
+        return out
+    la, v, da, c = veh.lane[a], veh.speed[a], d[a], veh.path[a, 1]
+    law = veh.law_abiding[a]
     v2 = 0.5 * v * v
-    need_line = v2 / np.maximum(d, 0.05)  # deceleration to stop at the line
-    setback = g.setback[lane]  # where the front stops before the line [m]
-    need = v2 / np.maximum(d - setback, 0.05)  # ... to stop there
-    light = signals.lane_light[lane]
-    has_light = light >= 0
-    if signals.n_lights:
-        ls = np.where(has_light, signals.states[np.maximum(light, 0)], GREEN)
+    setback = g.setback[la]  # where the front stops before the line [m]
+    need_line = v2 / np.maximum(da, 0.05)  # deceleration to stop at the line
+    need = v2 / np.maximum(da - setback, 0.05)  # ... to stop at the setback
+    ls = ls_all[a]
+    lit = (ls != GREEN) & (da > 0.0) & law
+    yd = st.yellow[a]
+    rule_stop = np.zeros(len(a), dtype=bool)
+    if lit.any():
+        yl = lit & (ls == YELLOW)
+        undecided = yl & (yd == 0)
+        if undecided.any():
+            ttc = signals.times_to_change()[signals.lane_light[la]]
+            reach = da < v * (ttc - YELLOW_MARGIN)
+            go = (need > p.comfort_decel) & (reach | (need_line > p.max_decel))
+            yd[undecided] = np.where(go[undecided], GO, STOP)
+        red = ls == RED
+        rule_stop = lit & ((red & (need_line <= p.max_decel)) | (yl & (yd == STOP)))
+        yd[~lit] = 0  # a go decision holds into red until the line
     else:
-        ls = np.full(veh.n, GREEN)
-    st.red = has_light & (ls != GREEN)
-    ruled = at_app & has_light & law & (d > 0.0)
-    yl = ruled & (ls == YELLOW)
-    undecided = yl & (st.yellow == 0)
-    if undecided.any():
-        ttc = signals.times_to_change()[np.maximum(light, 0)]
-        go = (need > p.comfort_decel) & ((d < v * ttc) | (need_line > p.max_decel))
-        st.yellow[undecided] = np.where(go[undecided], _GO, _STOP)
-    st.yellow[~yl] = 0
-    light_stop = ruled & (
-        ((ls == RED) & (need_line <= p.max_decel)) | (yl & (st.yellow == _STOP))
-    )
-    sign = at_app & (g.stop_sign[lane] >= 0) & law & ~st.stop_done & (d > -0.1)
-    done = sign & (v < 0.05) & (d < setback + STOP_SIGN_REACH)
-    st.stop_done |= done
-    rule_stop = light_stop | (sign & ~done)
+        yd[:] = 0
+    st.yellow[a] = yd
+    signed = g.stop_sign[la] >= 0
+    if signed.any():
+        sign = signed & law & ~st.stop_done[a] & (da > -0.1)
+        done = sign & (v < 0.05) & (da < setback + STOP_SIGN_REACH)
+        st.stop_done[a[done]] = True
+        rule_stop |= sign & ~done
     # Revoke grants the light now forbids, and stale ones (anti-deadlock timeout).
-    held = (st.claim >= 0) & at_app
-    stale = held & (t - st.grant_t > GRANT_TIMEOUT) & (v < 0.5) & (d > 0.5)
-    st.claim[(held & rule_stop) | stale] = -1
-    d_req = np.maximum(20.0, v * v / (2.0 * p.comfort_decel) + 15.0)
-    want = at_app & (st.claim < 0) & (d < d_req)
-    st.arrival[want & ~np.isfinite(st.arrival)] = t
-    e = np.nonzero(want & ~rule_stop)[0]
-    if len(e):
-        ce = nxt[e]
+    cl = st.claim[a]
+    stale = (t - st.grant_t[a] > GRANT_TIMEOUT) & (v < 0.5) & (da > 0.5)
+    cl[(cl >= 0) & (rule_stop | stale)] = -1
+    d_req = np.maximum(20.0, v2 / p.comfort_decel + 15.0)
+    want = (cl < 0) & (da < d_req)
+    arr = st.arrival[a]
+    arr[want & (arr == np.inf)] = t
+    st.arrival[a] = arr
+    st.claim[a] = cl
+    el = np.nonzero(want & ~rule_stop)[0]
+    if len(el):
+        e, ce = a[el], c[el]
         cl_lane, cl_own = claims(veh)
-        conf = g.conflict[ce]  # (E, n)
-        blocked = (conf[:, cl_lane] & (cl_own[None, :] != e[:, None])).any(1)
-        room = (gap_lead[e] >= d[e] + g.length[ce] + veh.length[e] + 1.0) | (
-            v_lead[e] > 1.0
+        long_e = veh.length[e] > LONG_VEHICLE
+        conf = g.conflict[ce]  # (E, n_lanes)
+        sw = g.swing[ce]
+        c_cl = conf[:, cl_lane] | (
+            sw[:, cl_lane] & (long_e[:, None] | (veh.length[cl_own] > LONG_VEHICLE))
         )
-        arr = st.arrival[e]
-        earlier = (arr[None, :] < arr[:, None]) | (
-            (arr[None, :] == arr[:, None]) & (e[None, :] < e[:, None])
+        blocked = (c_cl & (cl_own[None, :] != e[:, None])).any(1)
+        room = gap_lead[e] >= da[el] + g.length[ce] + veh.length[e] + 1.0
+        room |= v_lead[e] > 1.0
+        ae = arr[el]
+        earlier = (ae[None, :] < ae[:, None]) | (
+            (ae[None, :] == ae[:, None]) & (e[None, :] < e[:, None])
         )
-        outranked = (conf[:, ce] & earlier).any(1)
-        won = e[~blocked & room & ~outranked]
-        st.claim[won] = nxt[won]
-        st.grant_t[won] = t
+        c_e = conf[:, ce] | (sw[:, ce] & (long_e[:, None] | long_e[None, :]))
+        outranked = (c_e & earlier).any(1)
+        won = el[~blocked & room & ~outranked]
+        cl[won] = c[won]
+        st.grant_t[a[won]] = t
     # A front already past the line without a grant (spawned there) just goes.
-    past = at_app & (st.claim < 0) & (d <= 0.0)
-    st.claim[past] = nxt[past]
-    st.grant_t[past] = t
-    hold = at_app & (st.claim < 0) & ((d < d_req) | rule_stop)
+    past = (cl < 0) & (da <= 0.0)
+    if past.any():
+        cl[past] = c[past]
+        st.grant_t[a[past]] = t
+    st.claim[a] = cl
+    hold = (cl < 0) & ((da < d_req) | rule_stop)
     # Stop `setback` before the lane end (more where crossing traffic passes
     # close), or right at the line when braking that early is impossible.
-    at = np.where(need <= p.max_decel, d - setback + p.stop_margin, d)
-    return np.where(hold, at, np.inf)
+    at = np.where(need <= p.max_decel, da - setback + p.stop_margin, da)
+    out[a] = np.where(hold, at, np.inf)
+    return out
 
 
 def entered_lane(veh, i: np.ndarray) -> None:

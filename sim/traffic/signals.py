@@ -49,6 +49,8 @@ class SignalController:
         states: ``(L,)`` int8 ``LightState`` per ``road_map.traffic_lights`` id.
         walk_open: ``(J,)`` bool per junction: pedestrians may cross (the walk phase
             of a signalised junction; always True at unsignalised junctions).
+        lane_state: ``(n_lanes,)`` int8 state of the light controlling each lane
+            (GREEN where no light does).
         offsets: ``(J,)`` cycle offset of each junction [s].
         cycle: ``(J,)`` cycle length of each junction [s] (0 if unsignalised).
     """
@@ -89,6 +91,8 @@ class SignalController:
         self._lane_light = np.full(len(road_map.lanes), -1, dtype=np.int64)
         for t in lights:
             self._lane_light[list(t.lanes)] = t.id
+        self._ext = np.full(len(lights) + 1, GREEN, dtype=np.int8)  # [-1]: no light
+        self.lane_state = np.full(len(road_map.lanes), GREEN, dtype=np.int8)
         self._lamp_ids = self._resolve_lamps(model, lights)
         self._shown: np.ndarray | None = None
         self._t = 0.0
@@ -137,6 +141,8 @@ class SignalController:
             st[ovr] = self._ovr_state[ovr]
             self._any_override = bool(ovr.any())
         self.states = st
+        self._ext[:-1] = st
+        self.lane_state = self._ext[self._lane_light]
         nj = len(self.cycle)
         tau_j = np.mod(t + self.offsets, np.where(self.cycle > 0, self.cycle, 1.0))
         walk = (tau_j >= self._veh_phase) & (tau_j < self._veh_phase + tm.walk)

@@ -111,6 +111,10 @@ class Vehicles:
             road_map, config.conflict_distance, config.idm.stop_margin
         )
         self.curve_speed = _curve_speed(road_map)
+        # Desired speed per lane before the per-vehicle factor [m/s].
+        self.v0_lane = np.minimum(self.graph.speed_limit, self.curve_speed)
+        p = config.idm
+        self._inv_sq = 1.0 / (2.0 * np.sqrt(p.accel * p.comfort_decel))
         self.names = tuple(layout.vehicle_names)
         self.name_index = {n: i for i, n in enumerate(self.names)}
         self.n = n = len(self.names)
@@ -408,21 +412,22 @@ class Vehicles:
         v_any = np.where(obs_first, v_obs, v_lead)
         stop = rules.apply(self, t, signals, d_line, gap_any, v_any)
         # IDM: free-road term with the speed limits of this and the next lane.
-        v0 = g.speed_limit[self.lane] * self.factor
-        near_end = g.length[self.lane] - self.s < 25.0
-        nxt = self.path[:, 1]
-        v0 = np.where(near_end, np.minimum(v0, g.speed_limit[nxt] * self.factor), v0)
-        v0 = np.minimum(v0, self.curve_speed[self.lane])
-        v0 = np.where(near_end, np.minimum(v0, self.curve_speed[nxt]), v0)
-        v0 = np.maximum(np.minimum(v0, self.max_speed), 0.5)
+        v0 = self.v0_lane[self.lane]
+        near_end = d_line < 25.0
+        v0 = np.where(near_end, np.minimum(v0, self.v0_lane[self.path[:, 1]]), v0)
+        v0 = np.maximum(np.minimum(v0 * self.factor, self.max_speed), 0.5)
         a_free = np.maximum(p.accel * (1.0 - (v / v0) ** p.delta), -p.comfort_decel)
-        sq = 2.0 * np.sqrt(p.accel * p.comfort_decel)
-        stop_gap = stop + p.min_gap - p.stop_margin  # stop `stop_margin` before it
-        a_int = np.zeros(self.n)
-        for gp, vl in ((gap_lead, v_lead), (stop_gap, 0.0), (gap_obs, v_obs)):
-            star = p.min_gap + np.maximum(0.0, v * p.headway + v * (v - vl) / sq)
-            a_int = np.minimum(a_int, -p.accel * (star / np.maximum(gp, 0.05)) ** 2)
-        acc = np.clip(a_free + a_int, -p.max_decel, p.accel)
+        # Going through on yellow: no slowing for the turn before the line.
+        a_free = np.where(
+            self.state.yellow == rules.GO, np.maximum(a_free, 0.0), a_free
+        )
+        # Interaction with the leader, the stop line (stop `stop_margin` before it)
+        # and the nearest obstacle, as one (3, N) pass.
+        gaps = np.stack([gap_lead, stop + (p.min_gap - p.stop_margin), gap_obs])
+        dv = v - np.stack([v_lead, np.zeros(self.n), v_obs])
+        star = p.min_gap + np.maximum(0.0, v * (p.headway + dv * self._inv_sq))
+        a_int = (star / np.maximum(gaps, 0.05)).max(0)
+        acc = np.clip(a_free - p.accel * a_int * a_int, -p.max_decel, p.accel)
         driven = np.zeros(self.n, dtype=bool)
         if actions:
             for name, a in actions.items():
@@ -440,10 +445,10 @@ class Vehicles:
         # Settle at a stop line: a creeping stop becomes a full stop.
         settle = np.isfinite(stop) & (stop - p.stop_margin < 0.3) & (v_new < 0.5)
         v_new = np.where(settle & ~driven, 0.0, v_new)
-        dist = np.where(self.active, dist, 0.0)
-        self.speed = np.where(self.active, v_new, 0.0)
-        self.accel = np.where(self.active, acc, 0.0)
-        self.s = self.s + dist
+        act = self.active
+        self.speed = v_new * act
+        self.accel = acc * act
+        self.s = self.s + dist * act
         self._advance_lanes()
         rules.after_move(self, dt, signals)
         spawning.maybe_respawn(self, t + dt, egos)
@@ -467,12 +472,29 @@ class Vehicles:
             rules.entered_lane(self, i)
 
     def _write_poses(self) -> None:
-        """Poses from the lane positions to the mocap bodies (heading and pitch
-        interpolated from the centre-line tangents)."""
+        """Poses from the lane positions to the mocap bodies.
+
+        The heading (and pitch) is the chord between the path points ``0.3 L``
+        ahead and behind, as a car's body spans its axles: entering a curve the
+        rear still follows the lane behind.
+        """
         if self.n == 0:
             return
-        xyz, self.yaw, self.pitch = self.graph.pose(self.lane, self.s)
-        self.pos = np.where(self.active[:, None], xyz, _PARKED)
+        g, s, lane = self.graph, self.s, self.lane
+        dw = np.maximum(0.3 * self.length, 0.5)
+        sf, sr = s + dw, s - dw
+        ahead = sf > g.length[lane]
+        behind = sr < 0.0
+        lf = np.where(ahead, self.path[:, 1], lane)
+        sf = np.where(ahead, sf - g.length[lane], sf)
+        lr = np.where(behind, self.prev, lane)
+        sr = np.where(behind, sr + g.length[self.prev], sr)
+        xyz = g.xyz(np.concatenate([lane, lf, lr]), np.concatenate([s, sf, sr]))
+        n = self.n
+        centre, d = xyz[:n], xyz[n : 2 * n] - xyz[2 * n :]
+        self.yaw = np.arctan2(d[:, 1], d[:, 0])
+        self.pitch = np.arctan2(d[:, 2], np.hypot(d[:, 0], d[:, 1]))
+        self.pos = np.where(self.active[:, None], centre, _PARKED)
         hy, hp = 0.5 * self.yaw, -0.5 * self.pitch
         cy, sy, cp, sp = np.cos(hy), np.sin(hy), np.cos(hp), np.sin(hp)
         quat = np.stack([cy * cp, -sy * sp, cy * sp, sy * cp], axis=1)
