@@ -32,7 +32,10 @@ from dm_control import mjcf
 
 from sim import car_constants as cc
 from sim import semantics
+from sim.traffic.walkgraph import WalkGraph
 from worlds.roadmap import RoadMap
+
+__all__ = ["Pedestrians", "WalkGraph", "add_pedestrian_bodies"]
 
 PARK_Z = -50.0  # [m]
 RADIUS = 0.3  # [m] footprint radius other actors keep clear of
@@ -49,8 +52,6 @@ SAME_LANE = 0.45  # [m] lateral distance under which two pedestrians queue
 GAP_TIME = 4.0  # [s] gap acceptance: look this long ahead of moving vehicles
 GAP_MARGIN = 5.0  # [m] plus this much
 OFFSET_RAMP = 1.5  # [m]
-SIDEWALK_MARGIN = 0.45  # [m] keep this far inside the sidewalk edges
-CROSSWALK_MARGIN = 0.3  # [m] and inside the crosswalk's edges
 P_UTURN = 0.05  # chance to turn back at a walkway end with other ways on
 TURN_RATE = 6.0  # [rad/s] yaw follows the walking direction this fast
 REJOIN_TOL = 0.1  # [m]
@@ -125,133 +126,6 @@ def add_pedestrian_bodies(
     return tuple(names)
 
 
-class WalkGraph:
-    """The walkway graph as flat arrays, for vectorised lookups.
-
-    Attributes:
-        n: number of walkways W.
-        length: ``(W,)`` [m].
-        start, count: ``(W,)`` first vertex and vertex count of each walkway.
-        xyz: ``(P, 3)`` all vertices; cum: ``(P,)`` arc length within the walkway.
-        succ: ``(W, K)`` successor ids padded with -1; n_succ: ``(W,)``.
-        is_cross: ``(W,)`` crossing walkways; junction: ``(W,)`` their junction.
-        signalised: ``(W,)`` crossing of a signalised junction.
-        s_wait, s_exit: ``(W,)`` arc length of the kerb points (on the sidewalk)
-            before and after the road part of a crossing.
-        room: ``(W,)`` lateral offset [m] available to the right of the line.
-    """
-
-    def __init__(self, road_map: RoadMap) -> None:
-        ws = road_map.walkways
-        self.n = n = len(ws)
-        lens = [np.linalg.norm(np.diff(w.polyline[:, :2], axis=0), axis=1) for w in ws]
-        self.count = np.array([len(w.polyline) for w in ws], dtype=np.int64)
-        self.start = np.concatenate([[0], np.cumsum(self.count)[:-1]]).astype(np.int64)
-        self.xyz = (
-            np.vstack([w.polyline for w in ws]) if n else np.zeros((0, 3))
-        ).astype(np.float64)
-        self.cum = (
-            np.concatenate([np.concatenate([[0.0], np.cumsum(d)]) for d in lens])
-            if n
-            else np.zeros(0)
-        )
-        self.length = np.array([d.sum() for d in lens]) if n else np.zeros(0)
-        self.base = np.concatenate([[0.0], np.cumsum(self.length + 1.0)[:-1]])
-        owner = np.repeat(np.arange(n), self.count)
-        self.glob = self.base[owner] + self.cum  # increasing over all vertices
-        d = np.diff(self.xyz[:, :2], axis=0)
-        d = np.vstack([d, d[-1:]]) if len(d) else np.zeros((len(self.xyz), 2))
-        last = self.start + self.count - 1
-        d[last] = d[last - 1]  # the last vertex keeps its segment's direction
-        d /= np.maximum(np.linalg.norm(d, axis=1, keepdims=True), 1e-12)
-        self.dir = d  # (P, 2) direction of the segment leaving each vertex
-        right = np.stack([d[:, 1], -d[:, 0]], axis=1)
-        prev = right.copy()
-        prev[1:] = right[:-1]
-        prev[self.start] = right[self.start]
-        vr = prev + right
-        vr[last] = right[last - 1]
-        self.vright = vr / np.maximum(np.linalg.norm(vr, axis=1, keepdims=True), 1e-9)
-        k = max([len(w.successors) for w in ws], default=1)
-        self.succ = np.full((n, k), -1, dtype=np.int64)
-        for w in ws:
-            self.succ[w.id, : len(w.successors)] = w.successors
-        self.n_succ = (self.succ >= 0).sum(1)
-        self.twin = np.arange(n) ^ 1
-        self.is_cross = np.array([w.kind == "crosswalk" for w in ws], dtype=bool)
-        self.junction = np.array([w.junction_id for w in ws], dtype=np.int64)
-        sig = np.array([j.signalized for j in road_map.junctions] + [False])
-        self.signalised = self.is_cross & sig[self.junction]
-        self.s_wait = np.zeros(n)
-        self.s_exit = self.length.copy()
-        self.off_a = np.zeros(n)
-        self.off_b = self.length.copy()
-        self.room = np.full(n, self._sidewalk_room(road_map))
-        self.cw_origin = np.zeros((n, 2))
-        self.cw_u = np.zeros((n, 2))
-        self.cw_box = np.zeros((n, 4))  # along u (lo, hi), along v (lo, hi)
-        for w in ws:
-            if w.kind != "crosswalk":
-                continue
-            c = self.cum[self.start[w.id] : self.start[w.id] + self.count[w.id]]
-            self.s_wait[w.id], self.s_exit[w.id] = c[1], c[4]
-            self.off_a[w.id], self.off_b[w.id] = c[2], c[3]
-            e1, e2 = w.polyline[2, :2], w.polyline[3, :2]
-            u = (e2 - e1) / max(float(np.linalg.norm(e2 - e1)), 1e-9)
-            v = np.array([u[1], -u[0]])  # right of the walking direction
-            poly = np.asarray(road_map.crosswalks[w.crosswalk_id].polygon)[:, :2]
-            pu, pv = (poly - e1) @ u, (poly - e1) @ v
-            self.cw_origin[w.id], self.cw_u[w.id] = e1, u
-            self.cw_box[w.id] = (pu.min(), pu.max(), pv.min(), pv.max())
-            self.room[w.id] = float(np.clip(pv.max() - CROSSWALK_MARGIN, 0.0, 1.2))
-        self.sidewalk_ids = np.flatnonzero(~self.is_cross)
-
-    @staticmethod
-    def _sidewalk_room(road_map: RoadMap) -> float:
-        widths = []
-        for srf in road_map.surfaces:
-            if srf.cls == semantics.SemanticClass.SIDEWALK and srf.shape == "ribbon":
-                p = np.asarray(srf.polygon)[:, :2]
-                m = len(p) // 2
-                widths.append(np.linalg.norm(p[:m] - p[m:][::-1], axis=1))
-        if not widths:
-            return 0.0
-        half = 0.5 * float(np.median(np.concatenate(widths)))
-        return float(np.clip(half - SIDEWALK_MARGIN, 0.0, 1.2))
-
-    def locate(self, w: np.ndarray, s: np.ndarray) -> tuple[np.ndarray, ...]:
-        """Points on walkways: ``(vertex index, fraction, xyz (K,3), dir (K,2))``."""
-        g = self.base[w] + s
-        i = np.searchsorted(self.glob, g, side="right") - 1
-        i = np.minimum(np.maximum(i, self.start[w]), self.start[w] + self.count[w] - 2)
-        seg = self.cum[i + 1] - self.cum[i] + 1e-12
-        f = np.minimum(np.maximum((s - self.cum[i]) / seg, 0.0), 1.0)
-        f1 = f[:, None]
-        xyz = self.xyz[i] * (1.0 - f1) + self.xyz[i + 1] * f1
-        return i, f, xyz, self.dir[i]
-
-    def nearest_sidewalk(self, xy: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Nearest sidewalk walkway point to each of ``(K, 2)`` points: ``(w, s)``."""
-        if not hasattr(self, "_sw_seg"):
-            last = np.zeros(len(self.xyz), dtype=bool)
-            last[self.start + self.count - 1] = True
-            owner = np.repeat(np.arange(self.n), self.count)
-            keep = ~last & ~self.is_cross[owner]
-            idx = np.flatnonzero(keep)
-            self._sw_seg = (idx, owner[idx])
-        idx, own = self._sw_seg
-        a = self.xyz[idx, :2]
-        d = self.xyz[idx + 1, :2] - a
-        dd = np.maximum((d**2).sum(1), 1e-12)
-        rel = xy[:, None, :] - a[None]
-        t = np.clip((rel * d[None]).sum(2) / dd[None], 0.0, 1.0)
-        e = rel - t[..., None] * d[None]
-        j = (e**2).sum(2).argmin(1)
-        k = np.arange(len(xy))
-        s = self.cum[idx[j]] + t[k, j] * np.sqrt(dd[j])
-        return own[j], s
-
-
 def _wrap(a: np.ndarray) -> np.ndarray:
     return (a + np.pi) % (2.0 * np.pi) - np.pi
 
@@ -283,6 +157,8 @@ def _obstacle_boxes(vehicles, egos) -> tuple[np.ndarray, ...]:
     if not xy:
         e0 = np.zeros(0)
         return np.zeros((0, 2)), e0, e0, e0, e0, e0
+    if len(xy) == 1:
+        return xy[0], yaw[0], hl[0], hw[0], v[0], z[0]
     return tuple(np.concatenate(a) for a in (xy, yaw, hl, hw, v, z))
 
 
@@ -363,7 +239,6 @@ class Pedestrians:
         self._tw = np.zeros(m, dtype=np.int64)  # walkway and s to rejoin at
         self._ts = np.zeros(m)
         self._dir = np.tile([1.0, 0.0], (m, 1))  # walking direction (K, 2)
-        self._side = None
         self._rng = np.random.default_rng(0)
         self._write()
 
@@ -492,23 +367,30 @@ class Pedestrians:
         (within the pedestrian's width) or overlaps the point.
         """
         xy, yaw, hl, hw, _, z = boxes
+        out = np.zeros(len(p), dtype=bool)
         if len(xy) == 0:
-            return np.zeros(len(p), dtype=bool)
-        c, s = np.cos(yaw)[None], np.sin(yaw)[None]
-        dx = p[:, None, 0] - xy[None, :, 0]
+            return out
+        dx = p[:, None, 0] - xy[None, :, 0]  # (K, N)
         dy = p[:, None, 1] - xy[None, :, 1]
-        lx, ly = c * dx + s * dy, -s * dx + c * dy  # (K, N) in the box frame
-        ex = np.clip(lx, -hl[None], hl[None]) - lx
-        ey = np.clip(ly, -hw[None], hw[None]) - ly
+        reach = hl + hw + STOP_DISTANCE
+        ii, jj = np.nonzero(dx * dx + dy * dy < (reach * reach)[None])
+        if len(ii) == 0:
+            return out
+        dx, dy = dx[ii, jj], dy[ii, jj]
+        c, s = np.cos(yaw[jj]), np.sin(yaw[jj])
+        lx, ly = c * dx + s * dy, c * dy - s * dx  # in the box frame
+        ex = np.minimum(np.maximum(lx, -hl[jj]), hl[jj]) - lx
+        ey = np.minimum(np.maximum(ly, -hw[jj]), hw[jj]) - ly
         wx, wy = c * ex - s * ey, s * ex + c * ey  # to the nearest box point, world
-        along = wx * d[:, None, 0] + wy * d[:, None, 1]
-        lat = np.abs(wy * d[:, None, 0] - wx * d[:, None, 1])
-        dist2 = wx * wx + wy * wy
-        level = np.abs(p[:, None, 2] - z[None]) < 2.5
+        dd = d[ii]
+        along = wx * dd[:, 0] + wy * dd[:, 1]
+        lat = np.abs(wy * dd[:, 0] - wx * dd[:, 1])
         hit = ((along > 0.0) & (along < STOP_DISTANCE) & (lat < RADIUS + 0.2)) | (
-            dist2 < 1e-6
+            wx * wx + wy * wy < 1e-6
         )
-        return (hit & level).any(1)
+        hit &= np.abs(p[ii, 2] - z[jj]) < 2.5
+        out[ii[hit]] = True
+        return out
 
     def _gap_ok(self, w: np.ndarray, boxes) -> np.ndarray:
         """Gap acceptance at the crossings ``w (K,)``: True where it is clear.
@@ -599,9 +481,9 @@ class Pedestrians:
             return ds
         ii, jj, along = ii[lead], jj[lead], along[lead]
         # two converging walkers that both see the other ahead: the lower index goes
-        k = len(rows)
-        mutual = np.isin(jj * k + ii, ii * k + jj)
-        keep = ~(mutual & (ii < jj))
+        mat = np.zeros((len(rows), len(rows)), dtype=bool)
+        mat[ii, jj] = True
+        keep = ~(mat[jj, ii] & (ii < jj))
         ii, jj, along = ii[keep], jj[keep], along[keep]
         vj = np.hypot(self.vel[rows[jj], 0], self.vel[rows[jj], 1])
         cap = np.full(len(rows), np.inf)
@@ -697,50 +579,15 @@ class Pedestrians:
     # ------------------------------------------------------------------ jaywalk
     def _start_jaywalk(self, rows: np.ndarray, w: np.ndarray) -> np.ndarray:
         """Send pedestrians straight across the road; ``(K,)`` True where started."""
-        g = self.graph
-        ok = np.zeros(len(rows), dtype=bool)
-        if len(rows) == 0:
-            return ok
-        side = self._kerb_side()
-        end = g.start[w] + g.count[w] - 1
-        p = g.xyz[end]
-        d = g.dir[end - 1]
-        jd = np.stack([d[:, 1], -d[:, 0]], 1) * side[w][:, None]  # towards the road
-        cand = g.xyz[self._sw_vertices]
-        rel = cand[None, :, :2] - p[:, None, :2]
-        along = (rel * jd[:, None]).sum(-1)
-        lat = np.abs(rel[..., 0] * jd[:, None, 1] - rel[..., 1] * jd[:, None, 0])
-        fit = (along > 3.0) & (along < 40.0) & (lat < 1.5)
-        fit &= np.abs(cand[None, :, 2] - p[:, None, 2]) < 1.0
-        best = np.where(fit, along, np.inf).argmin(1)
-        ok = fit[np.arange(len(rows)), best]
+        target, ok = self.graph.across(w, self.road_map)
         r = rows[ok]
         self.free[r] = True
         self._jay[r] = True
         self._has_target[r] = True
-        self.target[r] = cand[best[ok]]
+        self.target[r] = target[ok]
         self.walkway[r] = -1
         self.on_crosswalk[r] = False
         return ok
-
-    def _kerb_side(self) -> np.ndarray:
-        """``(W,)`` +1 where the road is right of a sidewalk walkway, else -1."""
-        if getattr(self, "_side", None) is None:
-            g = self.graph
-            lane_xy = np.vstack([ln.centerline[:, :2] for ln in self.road_map.lanes])
-            mid = g.start + g.count // 2 - 1
-            p, d = g.xyz[mid, :2], g.dir[mid]
-            side = np.ones(g.n)
-            for k in range(0, g.n, 256):  # chunks bound the (k, lanes) matrix
-                sl = slice(k, k + 256)
-                q = lane_xy[((p[sl, None] - lane_xy[None]) ** 2).sum(-1).argmin(1)]
-                rel = q - p[sl]
-                right = rel[:, 0] * d[sl, 1] - rel[:, 1] * d[sl, 0]
-                side[sl] = np.where(right >= 0.0, 1.0, -1.0)
-            owner = np.repeat(np.arange(g.n), g.count)
-            self._sw_vertices = np.flatnonzero(~g.is_cross[owner])
-            self._side = side
-        return self._side
 
     # ------------------------------------------------------------------ mocap
     def _write(self) -> None:
