@@ -1,4 +1,6 @@
-"""Traffic: traffic lights, NPC vehicles and pedestrians (see /work/notes/traffic_api.md).
+"""Traffic: traffic lights, NPC vehicles and pedestrians.
+
+The API contract is /work/notes/traffic_api.md.
 
 Example::
 

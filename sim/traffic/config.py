@@ -174,7 +174,7 @@ def vehicle_count(road_map: RoadMap, config: TrafficConfig) -> int:
 
 
 def pedestrian_count(road_map: RoadMap, config: TrafficConfig) -> int:
-    """Number of pedestrians: the config's, else 0 without walkways, else the default."""
+    """Number of pedestrians: the config's, else 0 without walkways, else default."""
     if config.n_pedestrians is not None:
         return config.n_pedestrians
     if not road_map.walkways:

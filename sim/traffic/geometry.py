@@ -13,7 +13,8 @@ def box_corners(
     Args:
         xy: ``(N, 2)`` centres [m].
         yaw: ``(N,)`` headings [rad].
-        length, width: ``(N,)`` box sizes [m].
+        length: ``(N,)`` box lengths along the heading [m].
+        width: ``(N,)`` box widths [m].
 
     Returns:
         ``(N, 4, 2)`` corners [m], counter-clockwise from front-left.
@@ -32,7 +33,8 @@ def boxes_overlap(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """Separating-axis test between pairs of convex quadrilaterals.
 
     Args:
-        a, b: ``(K, 4, 2)`` corners of the two boxes of each pair [m].
+        a: ``(K, 4, 2)`` corners of the first box of each pair [m].
+        b: ``(K, 4, 2)`` corners of the second box [m].
 
     Returns:
         ``(K,)`` bool, True where the pair's boxes overlap (touching counts as not).

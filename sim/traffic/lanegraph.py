@@ -124,26 +124,15 @@ class LaneGraph:
         self.pts = np.concatenate(
             [
                 ln.position_at(np.linspace(0.0, ln.length, c))
-                for ln, c in zip(lanes, counts)
+                for ln, c in zip(lanes, counts, strict=True)
             ]
         )
         self._dp = np.concatenate([np.diff(self.pts, axis=0), np.zeros((1, 3))])
-        # Unit tangents at the points (central differences inside each lane).
-        tan = np.zeros_like(self.pts)
-        for a, c in zip(self.start, counts):
-            p = self.pts[a : a + c]
-            d = np.empty_like(p)
-            d[1:-1] = p[2:] - p[:-2]
-            d[0], d[-1] = p[1] - p[0], p[-1] - p[-2]
-            tan[a : a + c] = d / np.maximum(
-                np.linalg.norm(d, axis=1, keepdims=True), 1e-9
-            )
-        self.tan = tan
-        self._dt = np.concatenate([np.diff(tan, axis=0), np.zeros((1, 3))])
         self.stop_sign = np.full(n, -1, dtype=np.int64)
         for ss in road_map.stop_signs:
             self.stop_sign[list(ss.lanes)] = ss.id
         self.setback = _setbacks(road_map, stop_margin, clearance)
+        self._road = None
         self.conflict = np.zeros((n, n), dtype=bool)
         self.swing = np.zeros((n, n), dtype=bool)
         sib: list[list[tuple[int, float]]] = [[] for _ in range(n)]
@@ -184,6 +173,36 @@ class LaneGraph:
                     elif d[0, 0] < _ADJACENT and lanes[a].turn != lanes[b].turn:
                         self.swing[a, b] = self.swing[b, a] = True
 
+    def on_road(self, xy: np.ndarray) -> np.ndarray:
+        """``(K,)`` bool: points within half a lane width + 0.5 m of a centre line.
+
+        A 0.5 m raster of the lanes, built on first use.
+        """
+        if self._road is None:
+            self._build_road_raster()
+        lo, res, grid = self._road
+        ij = np.floor((np.asarray(xy)[:, :2] - lo) / res).astype(np.int64)
+        ok = (ij >= 0).all(1) & (ij[:, 0] < grid.shape[0]) & (ij[:, 1] < grid.shape[1])
+        out = np.zeros(len(ij), dtype=bool)
+        out[ok] = grid[ij[ok, 0], ij[ok, 1]]
+        return out
+
+    def _build_road_raster(self, res: float = 0.5) -> None:
+        lane_of = np.repeat(np.arange(self.n), self.last + 2)
+        radius = 0.5 * self.width[lane_of] + 0.5
+        pts = self.pts[:, :2]
+        lo = pts.min(0) - 5.0
+        shape = np.ceil((pts.max(0) + 5.0 - lo) / res).astype(np.int64) + 1
+        grid = np.zeros(shape, dtype=bool)
+        r = int(np.ceil(radius.max() / res))
+        centre = np.floor((pts - lo) / res).astype(np.int64)
+        for di in range(-r, r + 1):
+            for dj in range(-r, r + 1):
+                keep = (di * di + dj * dj) * res * res <= radius**2
+                c = centre[keep] + (di, dj)
+                grid[c[:, 0], c[:, 1]] = True
+        self._road = (lo, res, grid)
+
     def xyz(self, lane: np.ndarray, s: np.ndarray) -> np.ndarray:
         """Centre-line points at arc length ``s`` [m] of ``lane``; any shape ``S``.
 
@@ -198,22 +217,3 @@ class LaneGraph:
         w = np.minimum(u - k, 1.0)
         j = self.start[lane] + k
         return self.pts[j] + w[..., None] * self._dp[j]
-
-    def pose(self, lane: np.ndarray, s: np.ndarray):
-        """Position and smoothly interpolated heading at ``(lane, s)``.
-
-        Args:
-            lane, s: ``(N,)`` lane ids and arc lengths [m].
-
-        Returns:
-            ``(xyz (N, 3) [m], yaw (N,) [rad], pitch (N,) [rad])``; the heading
-            interpolates the tangents at the resampled points.
-        """
-        u = np.maximum(s, 0.0) * self.inv_step[lane]
-        k = np.minimum(u.astype(np.int64), self.last[lane])
-        w = np.minimum(u - k, 1.0)[:, None]
-        j = self.start[lane] + k
-        d = self.tan[j] + w * self._dt[j]
-        yaw = np.arctan2(d[:, 1], d[:, 0])
-        pitch = np.arctan2(d[:, 2], np.hypot(d[:, 0], d[:, 1]))
-        return self.pts[j] + w * self._dp[j], yaw, pitch

@@ -59,8 +59,9 @@ class SignalController:
         self,
         model: mujoco.MjModel | None,
         road_map: RoadMap,
-        timing: SignalTiming = SignalTiming(),
+        timing: SignalTiming | None = None,
     ) -> None:
+        timing = SignalTiming() if timing is None else timing
         self.model = model
         self.timing = timing
         lights = road_map.traffic_lights
@@ -200,8 +201,10 @@ class SignalController:
         return self._lane_light
 
     def time_to_change(self, light_id: int) -> float:
-        """Seconds until the light's state next changes [s] (inf while overridden
-        without an end)."""
+        """Seconds until the light's state next changes [s].
+
+        Inf while the light is overridden without an end.
+        """
         return float(self.times_to_change()[light_id])
 
     def times_to_change(self) -> np.ndarray:

@@ -188,7 +188,8 @@ class Vehicles:
 
         Args:
             i: vehicle index.
-            lane: lane id; ``s``: arc length on it [m].
+            lane: lane id.
+            s: arc length on it [m].
             speed: initial speed [m/s].
             path: the lanes ahead to follow (after ``lane``, each a successor of
                 the one before); random successors complete it.
@@ -231,8 +232,10 @@ class Vehicles:
 
     # ------------------------------------------------------------------ geometry
     def _cum(self) -> tuple[np.ndarray, np.ndarray]:
-        """Start and end arc length [m] of each path lane from the current lane's
-        start: ``(N, P)`` each (cached until a path changes)."""
+        """Start and end arc length [m] of each path lane, ``(N, P)`` each.
+
+        Measured from the current lane's start; cached until a path changes.
+        """
         if self._cum_cache is None:
             plen = self.graph.length[self.path]  # (N, P)
             cum = np.zeros_like(plen)
@@ -241,8 +244,10 @@ class Vehicles:
         return self._cum_cache
 
     def _resolve(self, ds, cum, cum_end, rows=None):
-        """Lane and local arc length of points ``ds`` [m] ahead (negative: behind)
-        of vehicles ``rows`` (default all) along their paths; ``ds`` is ``(R, K)``.
+        """Lane and local arc length of points along the paths.
+
+        ``ds`` ``(R, K)`` [m] ahead (negative: behind) of vehicles ``rows``
+        (default all).
         """
         if rows is None:
             rows = self._ar
@@ -311,8 +316,9 @@ class Vehicles:
 
     # ------------------------------------------------------------------ obstacles
     def _obstacles(self, egos, peds, cum, cum_end) -> tuple[np.ndarray, np.ndarray]:
-        """Gap [m] from the front to the first ego or pedestrian on the path ahead,
-        and that obstacle's speed along our heading [m/s].
+        """Gap [m] and speed [m/s] of the first ego or pedestrian on the path.
+
+        The gap is from the front; the speed is along our heading.
 
         Only vehicles with an ego or a pedestrian within reach get look-ahead
         samples (at ``OBSTACLE_OFFSETS`` from the front along the path).
@@ -327,7 +333,15 @@ class Vehicles:
         if peds is not None and len(getattr(peds, "pos", ())):
             pp = np.asarray(peds.pos, dtype=np.float64)
             pv = np.asarray(getattr(peds, "vel", np.zeros((len(pp), 2))), float)
-            pts.extend(pp[:, :2])
+            # Only pedestrians on a lane now or within 2 s can be in the way.
+            m = len(pp)
+            q3 = np.concatenate([pp[:, :2], pp[:, :2] + pv, pp[:, :2] + 2.0 * pv])
+            on = self.graph.on_road(q3).reshape(3, m).any(0)
+            pp, pv = pp[on], pv[on]
+            if len(pp) == 0:
+                pp = pv = None
+            else:
+                pts.extend(pp[:, :2])
         if not pts:
             return gap, vobs
         q = np.asarray(pts)

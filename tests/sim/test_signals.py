@@ -61,8 +61,12 @@ def test_cycle_timing_per_approach(town05_map):
     np.testing.assert_allclose(greens, 10.0, atol=DT + 1e-9)
     np.testing.assert_allclose(yellows, 3.0, atol=DT + 1e-9)
     # A 3-approach junction cycles in 3 x (10 + 3 + 1) + 6 + 1 = 49 s.
-    j3 = [j.id for j in town05_map.junctions if j.signalized and
-          len({t.approach for t in town05_map.traffic_lights if t.junction_id == j.id}) == 3]
+    lights = town05_map.traffic_lights
+    n_app = {
+        j.id: len({t.approach for t in lights if t.junction_id == j.id})
+        for j in town05_map.junctions
+    }
+    j3 = [j for j, n in n_app.items() if n == 3]
     assert j3 and np.allclose(ctrl.cycle[j3], 49.0)
 
 

@@ -78,8 +78,17 @@ def run5(town05):
 
 
 def test_default_densities():
-    want = {"Tiny": 6, "Town01": 117, "Town02": 53, "Town03": 120, "Town04": 200,
-            "Town05": 120, "Town06": 150, "Town07": 107, "Town10": 120}
+    want = {
+        "Tiny": 6,
+        "Town01": 117,
+        "Town02": 53,
+        "Town03": 120,
+        "Town04": 200,
+        "Town05": 120,
+        "Town06": 150,
+        "Town07": 107,
+        "Town10": 120,
+    }
     for town, n in want.items():
         rm = catalog.load_roadmap(town)
         got = vehicle_count(rm, TrafficConfig())
@@ -266,8 +275,9 @@ def test_box_overlap_geometry():
     assert boxes_overlap(c[:1], rot)[0]
 
 
-@pytest.mark.parametrize("lateral, vy, stops", [(0.0, 0.0, True), (2.6, -1.5, True),
-                                                (2.6, 1.5, False)])
+@pytest.mark.parametrize(
+    "lateral, vy, stops", [(0.0, 0.0, True), (2.6, -1.5, True), (2.6, 1.5, False)]
+)
 def test_npc_yields_to_pedestrians_on_or_stepping_onto_its_path(lateral, vy, stops):
     from types import SimpleNamespace
 
