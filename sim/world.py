@@ -68,11 +68,13 @@ def load_town_mjcf(xml_path: Path) -> mjcf.RootElement:
     """Parse a built town XML into PyMJCF, ready for attaching cars.
 
     PyMJCF writes its root default class as "/" and unnamed elements as
-    "//unnamed_geom_N", which its own parser refuses; both are renamed here.
+    "//unnamed_geom_N", which its own parser refuses; both are renamed here. The
+    elements keep a name: PyMJCF names unnamed elements at export with a tree search
+    each, which is quadratic in the element count.
     """
     text = Path(xml_path).read_text(encoding="utf-8")
     text = text.replace('class="/"', 'class="town"')
-    text = re.sub(r' name="//unnamed_[a-z]+_\d+"', "", text)
+    text = re.sub(r' name="//unnamed_([a-z]+)_(\d+)"', r' name="town_\1_\2"', text)
     return mjcf.from_xml_string(text, model_dir=str(Path(xml_path).parent))
 
 

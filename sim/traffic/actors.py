@@ -68,8 +68,10 @@ class ActorLayout:
 
 
 def _box(body, size, pos, rgba) -> None:
+    # Named: PyMJCF names unnamed elements at export with a tree search each.
     body.add(
         "geom",
+        name=f"{body.name}_g{len(body.geom)}",
         type="box",
         size=[0.5 * size[0], 0.5 * size[1], 0.5 * size[2]],
         pos=pos,

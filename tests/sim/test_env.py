@@ -68,12 +68,12 @@ def test_ego_reward_is_metres_driven_forward():
     env.reset(seed=0, options={"spawn": 3})
     total = 0.0
     x0 = env.world.ego.state().position.copy()
-    for _ in range(40):
-        _, r, *_ = env.step({"ego_0": np.array([0.0, 0.6, 0.0], np.float32)})
+    for _ in range(80):  # 4 s at full throttle: 0 -> 7 m/s takes about 3 s
+        _, r, *_ = env.step({"ego_0": np.array([0.0, 1.0, 0.0], np.float32)})
         total += r["ego_0"]
     x1 = env.world.ego.state().position
     assert total == pytest.approx(np.linalg.norm(x1[:2] - x0[:2]), rel=0.05)
-    assert total > 5.0
+    assert total > 8.0
     env.close()
 
 
