@@ -103,7 +103,7 @@ def test_points_on_sidewalks_or_crosswalks(name):
 def test_heights(name):
     rm = _rm(name)
     lane_pts = np.vstack([ln.centerline for ln in rm.lanes])
-    for w in rm.walkways:
+    for w in rm.walkways[::2]:  # the twins are the same points
         if w.kind == "sidewalk":
             p = w.polyline
             d = np.linalg.norm(p[:, None, :2] - lane_pts[None, :, :2], axis=2)
@@ -128,17 +128,18 @@ def test_heights(name):
 @pytest.mark.parametrize("name", ("Tiny", "Town05"))
 def test_crossing_lanes(name):
     rm = _rm(name)
+    dense = [_dense(ln.centerline, 0.05)[:, :2] for ln in rm.lanes]
+    pts = np.vstack(dense)
+    owner = np.repeat(np.arange(len(rm.lanes)), [len(d) for d in dense])
     n_cross = 0
     for w in rm.walkways:
         if w.kind != "crosswalk":
             continue
         n_cross += 1
         poly = np.asarray(rm.crosswalks[w.crosswalk_id].polygon)[:, :2]
-        expect = []
-        for ln in rm.lanes:
-            dense = _dense(ln.centerline, 0.05)
-            if (_dist_to_convex(dense[:, :2], poly) == 0.0).any():
-                expect.append(ln.id)
+        near = ((pts >= poly.min(0) - 0.1) & (pts <= poly.max(0) + 0.1)).all(1)
+        inside = _dist_to_convex(pts[near], poly) == 0.0
+        expect = sorted(set(owner[near][inside].tolist()))
         assert w.lanes == tuple(expect), (w.id, w.lanes, expect)
         assert len(w.lanes) >= 2
         for lid in w.lanes:
