@@ -100,6 +100,8 @@ class World:
             an empty town with no signal cycling.
         weather: a CARLA weather preset name or ``scenarios.weather.Weather``;
             None is ClearNoon without puddles (the town as built).
+        mjcf_hooks: callables ``hook(root, road_map)`` run on the PyMJCF model
+            before it compiles (scenario props, authored MJCF fragments, ...).
 
     Raises:
         WorldNotFoundError: unknown town.
@@ -116,6 +118,7 @@ class World:
         n_egos: int = 1,
         traffic=None,
         weather=None,
+        mjcf_hooks: Sequence = (),
     ) -> None:
         if n_egos < 1:
             raise SimError(f"expected n_egos >= 1: got {n_egos!r}")
@@ -136,6 +139,8 @@ class World:
             from sim.traffic import add_actors
 
             layout = add_actors(root, self.road_map, traffic)
+        for hook in mjcf_hooks:
+            hook(root, self.road_map)
         self.weather = None
         if weather is not None:
             from scenarios import weather as wx
