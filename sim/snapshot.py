@@ -78,17 +78,61 @@ def overview(world, size: int = 800) -> np.ndarray:
         return r.render()
 
 
-def snapshot(town: str, spawn: int, out: Path, with_overview: bool = False) -> Path:
-    """Render the sheet for one spawn point; return its path."""
+def _behind_busiest_npc(world, gap: float = 12.0) -> None:
+    """Put the ego ``gap`` m behind the NPC with the most actors ahead of it."""
+    from sim.types import Pose2D
+
+    v, p = world.traffic.vehicles, world.traffic.pedestrians
+    # Follow a car (kind 0), not a truck that would fill the view.
+    act = np.flatnonzero(v.active & (v.pos[:, 2] > -1.0) & (v.kind == 0))
+    if not len(act):
+        return
+    heading = np.stack([np.cos(v.yaw[act]), np.sin(v.yaw[act])], 1)  # (K, 2)
+    focus = v.pos[act, :2] + 20.0 * heading  # a point 20 m ahead of each
+    near = lambda pts: (np.linalg.norm(focus[:, None] - pts[None], axis=-1) < 30.0)  # noqa: E731
+    busy = near(v.pos[v.active, :2]).sum(1).astype(float)
+    if p is not None and len(p.pos):  # pedestrians are rarer: weigh them more
+        busy += 3.0 * near(p.pos[p.pos[:, 2] > -1.0, :2]).sum(1)
+    i = act[int(np.argmax(busy))]
+    lane = world.road_map.lanes[int(v.lane[i])]
+    s = max(float(v.s[i]) - gap - 0.5 * float(v.length[i]), 0.0)
+    x, y, z = lane.position_at(s)
+    world.ego.set_pose(Pose2D(float(x), float(y), float(lane.heading_at(s)), float(z)))
+    mujoco.mj_forward(world.model, world.data)
+
+
+def snapshot(
+    town: str,
+    spawn: int,
+    out: Path,
+    with_overview: bool = False,
+    traffic: bool = True,
+    weather: str | None = None,
+    seconds: float = 3.0,
+) -> Path:
+    """Render the sheet for one spawn point; return its path.
+
+    With ``traffic``, the town's default NPC vehicles and pedestrians run for
+    ``seconds`` before the picture, so they are spread out and moving.
+    """
     from sim.world import World
 
+    config = None
+    if traffic:
+        from sim.traffic import TrafficConfig
+
+        config = TrafficConfig()
     specs = suites.paper_cameras() + suites.lidar64()
     out.mkdir(parents=True, exist_ok=True)
-    with World(town, sensors=specs) as world:
+    with World(town, sensors=specs, traffic=config, weather=weather) as world:
         world.reset(seed=0, spawn=spawn)
         obs = None
-        for _ in range(5):  # let the suspension settle
+        for _ in range(max(1, round(seconds / world.config.control_dt))):
             obs = world.step(Control(brake=1.0))
+        if traffic and world.traffic is not None and world.traffic.n_vehicles:
+            _behind_busiest_npc(world)
+            for _ in range(3):  # every sensor refreshes after the move (LiDAR 10 Hz)
+                obs = world.step(Control(brake=1.0))
         s = obs.sensors
         rgb, seg = s["rgb"], colorize(s["seg"])
         dep = depth_image(s["depth"])
@@ -120,10 +164,16 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--spawn", type=int, default=0, help="spawn-point index")
     p.add_argument("--out", type=Path, default=Path("out/snapshots"))
     p.add_argument("--overview", action="store_true", help="also a top-down picture")
+    p.add_argument("--no-traffic", action="store_true", help="an empty town")
+    p.add_argument("--weather", default=None, help="a CARLA weather preset name")
+    p.add_argument("--seconds", type=float, default=3.0, help="traffic run-in time [s]")
     args = p.parse_args(argv)
     logging.basicConfig(level=logging.INFO, format="%(message)s")
     try:
-        path = snapshot(args.town, args.spawn, args.out, args.overview)
+        path = snapshot(
+            args.town, args.spawn, args.out, args.overview,
+            traffic=not args.no_traffic, weather=args.weather, seconds=args.seconds,
+        )
     except (ValueError, RuntimeError) as exc:
         print(f"snapshot: {exc}", file=sys.stderr)
         return 2
