@@ -69,9 +69,41 @@ class TopDown:
         self.renderer.update_scene(self.data, self.cam, scene_option=self.opt)
         return self.renderer.render()
 
+    def project(self, points: np.ndarray) -> np.ndarray:
+        """World points ``(K, 3)`` to pixel (col, row) ``(K, 2)`` of the last frame."""
+        cam = self.renderer.scene.camera[0]
+        pos, fwd, up = np.array(cam.pos), np.array(cam.forward), np.array(cam.up)
+        right = np.cross(fwd, up)
+        rel = np.asarray(points, dtype=np.float64) - pos
+        z = rel @ fwd
+        half_h = 0.5 * (cam.frustum_top - cam.frustum_bottom)
+        size = self.renderer.height
+        u = (rel @ right) / z * cam.frustum_near / half_h  # [-1, 1]
+        v = ((rel @ up) / z * cam.frustum_near - cam.frustum_center) / half_h
+        return np.stack([(u + 1) * 0.5 * size, (1 - v) * 0.5 * size], axis=1)
+
     def close(self) -> None:
         """Release the GL context."""
         self.renderer.close()
+
+
+_LIGHT_BGR = {0: (0, 0, 255), 1: (0, 200, 255), 2: (0, 255, 0)}
+
+
+def _draw_lights(img: np.ndarray, top: TopDown, world, junction: int) -> None:
+    """Mark each stop line of the junction with its light's colour (BGR image)."""
+    rm, states = world.road_map, world.traffic.signals.states
+    for tl in rm.traffic_lights:
+        if tl.junction_id != junction:
+            continue
+        for sl in tl.stop_lines:
+            line = rm.stop_lines[sl]
+            ends = np.array([[*line.start, 0.2], [*line.end, 0.2]])
+            (c0, r0), (c1, r1) = top.project(ends).astype(int)
+            cv2.line(img, (c0, r0), (c1, r1), _LIGHT_BGR[int(states[tl.id])], 4)
+    walk = bool(world.traffic.signals.walk_open[junction])
+    cv2.putText(img, f"t={world.time:5.1f}s  walk={'on' if walk else 'off'}", (8, 20),
+                cv2.FONT_HERSHEY_SIMPLEX, 0.5, (255, 255, 255), 1)
 
 
 def _writer(path: Path, fps: int, w: int, h: int) -> cv2.VideoWriter:
@@ -114,7 +146,9 @@ def record(
                 s = obs.sensors
                 ego_w.write(np.hstack([s["rgb"], colorize(s["seg"])])[..., ::-1])
                 if k % 2 == 0:
-                    top_w.write(np.ascontiguousarray(top.frame()[..., ::-1]))
+                    img = np.ascontiguousarray(top.frame()[..., ::-1])
+                    _draw_lights(img, top, world, j)
+                    top_w.write(img)
         finally:
             ego_w.release()
             top_w.release()
