@@ -6,6 +6,7 @@ Usage::
     python -m scenarios routes                    # per-file statistics (planned)
     python -m scenarios routes --regenerate [--town T ...]
     python -m scenarios routes --check [--town T ...]   # exit 1 if files differ
+    python -m scenarios check FILE [FILE ...]     # lint routes XML, scenario JSON, MJCF
 
 Commands are registered in ``COMMANDS`` (name -> (add_arguments, run)); add a new
 one with ``command(name, help)``.
@@ -114,6 +115,21 @@ def _routes(ns: argparse.Namespace) -> int:
             f"junctions={np.mean(junc):4.1f} keypoints={np.mean(kps):4.1f}"
         )
     return 1 if bad else 0
+
+
+def _add_check(p: argparse.ArgumentParser) -> None:
+    p.add_argument("files", nargs="+", help="routes XML, scenario JSON or MJCF files")
+
+
+@command(
+    "check",
+    "lint routes XML, scenario JSON and MJCF scenario files (exit 1 on problems)",
+    _add_check,
+)
+def _check(ns: argparse.Namespace) -> int:
+    from scenarios import lint
+
+    return lint.run(ns.files)
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -1,0 +1,181 @@
+"""Resolve a scenario placement on a town's road map into a world pose."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+
+from scenarios.authoring_meta import Placement
+from scenarios.lint import Problem
+from worlds.roadmap import RoadMap
+
+MAX_NEAREST = 10.0  # [m] a "nearest" point farther than this from any lane fails
+ROUTES_DIR = Path(__file__).resolve().parent / "data" / "routes"
+
+
+class PlacementError(ValueError):
+    """A placement that does not land on the road map; carries a ``Problem``."""
+
+    def __init__(self, problem: Problem) -> None:
+        super().__init__(str(problem))
+        self.problem = problem
+
+
+def _fail(file: str, p: Placement, key: str, message: str, fix: str) -> PlacementError:
+    return PlacementError(
+        Problem(file, p.line, f"metadata placement.{key}", message, fix)
+    )
+
+
+def _on_lane(road_map: RoadMap, lane_id: int, s: float, p: Placement, file: str):
+    """Walk ``s`` metres along the lane (into first successors past its end)."""
+    lane = road_map.lanes[lane_id]
+    hops = 0
+    while s > lane.length and lane.successors and hops < 20:
+        s -= lane.length
+        lane = road_map.lanes[lane.successors[0]]
+        hops += 1
+    if s < 0.0 or s > lane.length + 1e-6:
+        raise _fail(
+            file,
+            p,
+            "s",
+            f"s = {p.s:g} m leaves lane {lane_id} (length {road_map.lanes[lane_id].length:.1f} m"
+            f" in {road_map.town}) with no lane to continue on",
+            f"give s between 0 and {lane.length:.1f}",
+        )
+    return lane, s
+
+
+def resolve(
+    p: Placement,
+    road_map: RoadMap,
+    file: str = "<scenario>",
+    base_dir: Path | None = None,
+) -> tuple[tuple[float, float, float, float], int]:
+    """World pose of the placement frame.
+
+    Args:
+        p: the placement.
+        road_map: the town.
+        file: scenario file name, for messages.
+        base_dir: directory of the scenario file (routes files may be relative).
+
+    Returns:
+        ``((x, y, z, yaw), lane_id)``: metres and radians; the lane the frame
+        origin was placed on (-1 for a pose).
+
+    Raises:
+        PlacementError: the placement does not land on this road map.
+    """
+    if p.kind == "pose":
+        lane_id, s, r = road_map.locate((p.x, p.y))
+        z = p.z
+        if z is None:
+            z = (
+                float(road_map.lanes[lane_id].position_at(s)[2])
+                if lane_id >= 0 and abs(r) < MAX_NEAREST
+                else 0.0
+            )
+        return (p.x, p.y, float(z), math.radians(p.yaw)), -1
+    if p.kind == "route":
+        return _resolve_route(p, road_map, file, base_dir)
+    if p.kind == "lane":
+        if not 0 <= p.lane < len(road_map.lanes):
+            raise _fail(
+                file,
+                p,
+                "lane",
+                f"expected a lane id below {len(road_map.lanes)} in {road_map.town}: got {p.lane}",
+                '"lane": "nearest" with x, y finds a lane by position',
+            )
+        lane, s = _on_lane(road_map, p.lane, p.s, p, file)
+    else:
+        heading = None if p.heading is None else math.radians(p.heading)
+        lane_id, s0, r = road_map.locate((p.x, p.y), heading)
+        if lane_id < 0 or abs(r) > MAX_NEAREST:
+            raise _fail(
+                file,
+                p,
+                "x",
+                f"expected a lane within {MAX_NEAREST:.0f} m of ({p.x:.2f}, {p.y:.2f}) in {road_map.town}: got none",
+                "move x, y onto a road",
+            )
+        lane, s = _on_lane(road_map, lane_id, s0 + p.s, p, file)
+    return _frame(lane.position_at(s), float(lane.heading_at(s)), p), lane.id
+
+
+def _frame(
+    xyz: np.ndarray, heading: float, p: Placement
+) -> tuple[float, float, float, float]:
+    x = float(xyz[0]) - math.sin(heading) * p.offset
+    y = float(xyz[1]) + math.cos(heading) * p.offset
+    return (x, y, float(xyz[2]), heading + math.radians(p.yaw))
+
+
+def _resolve_route(p: Placement, road_map: RoadMap, file: str, base_dir: Path | None):
+    from scenarios.planner import GlobalRoutePlanner, RoutePlanningError
+    from scenarios.routes import RouteFileError, read_routes
+
+    cands = [Path(p.route)] if Path(p.route).is_absolute() else []
+    if base_dir is not None:
+        cands.append(base_dir / p.route)
+    cands.append(ROUTES_DIR / p.route)
+    path = next((c for c in cands if c.is_file()), None)
+    if path is None:
+        raise _fail(
+            file,
+            p,
+            "route",
+            f"no routes file {p.route!r} (looked in {', '.join(str(c.parent) for c in cands)})",
+            "name a file of scenarios/data/routes or one beside the scenario",
+        )
+    try:
+        routes = {r.id: r for r in read_routes(path)}
+    except RouteFileError as exc:
+        raise _fail(
+            file,
+            p,
+            "route",
+            f"unreadable routes file: {exc}",
+            "lint it with python -m scenarios check",
+        ) from exc
+    route = routes.get(p.route_id)
+    if route is None:
+        raise _fail(
+            file,
+            p,
+            "id",
+            f"no route {p.route_id} in {path.name}: expected one of {sorted(routes)[:10]}",
+            "give an id of that file",
+        )
+    if route.town != road_map.town:
+        raise _fail(
+            file,
+            p,
+            "route",
+            f"route {p.route_id} is in {route.town}: the world is {road_map.town}",
+            "use a route of this town",
+        )
+    try:
+        dense = GlobalRoutePlanner(road_map).plan(route.waypoints, route.yaw)
+    except RoutePlanningError as exc:
+        raise _fail(
+            file,
+            p,
+            "route",
+            f"route {p.route_id} cannot be planned: {exc}",
+            "fix the routes file",
+        ) from exc
+    if not 0.0 <= p.s <= dense.length:
+        raise _fail(
+            file,
+            p,
+            "s",
+            f"expected s within the route's {dense.length:.1f} m: got {p.s:g}",
+            f"give s between 0 and {dense.length:.0f}",
+        )
+    i = int(np.clip(np.searchsorted(dense.s_cum, p.s), 0, len(dense) - 1))
+    return _frame(dense.points[i], float(dense.yaw[i]), p), int(dense.lanes[i])
