@@ -6,6 +6,7 @@ Usage::
     python -m scenarios routes                    # per-file statistics (planned)
     python -m scenarios routes --regenerate [--town T ...]
     python -m scenarios routes --check [--town T ...]   # exit 1 if files differ
+    python -m scenarios generate-scenarios [--town T ...] [--check]
     python -m scenarios check FILE [FILE ...]     # lint routes XML, scenario JSON, MJCF
 
 Commands are registered in ``COMMANDS`` (name -> (add_arguments, run)); add a new
@@ -130,6 +131,39 @@ def _check(ns: argparse.Namespace) -> int:
     from scenarios import lint
 
     return lint.run(ns.files)
+
+
+def _add_generate(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--town", nargs="*", default=None, help="only these towns")
+    p.add_argument(
+        "--check", action="store_true", help="regenerate in memory and compare"
+    )
+
+
+@command(
+    "generate-scenarios",
+    "regenerate data/scenarios/<town>_all_scenarios.json (event triggers)",
+    _add_generate,
+)
+def _generate_scenarios(ns: argparse.Namespace) -> int:
+    from scenarios import scenario_file, scenario_gen
+
+    towns = ns.town or scenario_gen.towns_with_routes()
+    bad = 0
+    for town, configs in scenario_gen.generate(towns, write=not ns.check).items():
+        path = scenario_file.all_file(town)
+        kinds = {}
+        for c in configs:
+            kinds[c.type] = kinds.get(c.type, 0) + 1
+        if ns.check:
+            same = path.is_file() and path.read_text("utf-8") == scenario_file.dumps(
+                configs
+            )
+            bad += not same
+            print(f"{path.name:28s} {'ok' if same else 'DIFFERS'}")
+            continue
+        print(f"wrote {path.name:28s} {len(configs):4d} configurations {kinds}")
+    return 1 if bad else 0
 
 
 def main(argv: list[str] | None = None) -> int:
