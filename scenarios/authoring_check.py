@@ -390,7 +390,26 @@ def check_text(
     from scenarios.authoring_build import compile_check
 
     problems = compile_check(parsed)
+    if not problems and meta.town:
+        problems = _placement_problems(parsed)
     return (None if problems else parsed), problems
+
+
+def _placement_problems(parsed: Parsed) -> list[Problem]:
+    """Resolve the placement on its town's road map (the file names the town)."""
+    from scenarios.authoring_place import PlacementError, resolve
+    from scenarios.planner import road_map_for
+
+    try:
+        resolve(
+            parsed.meta.placement,
+            road_map_for(parsed.meta.town),
+            str(parsed.path),
+            parsed.path.parent,
+        )
+    except PlacementError as exc:
+        return [exc.problem]
+    return []
 
 
 def check_file(path: str | os.PathLike) -> tuple[Parsed | None, list[Problem]]:
