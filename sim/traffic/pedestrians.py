@@ -32,7 +32,25 @@ from dm_control import mjcf
 
 from sim import car_constants as cc
 from sim import semantics
-from sim.traffic.walkgraph import WalkGraph
+from sim.traffic.walkgraph import (
+    SEG_CUM,
+    SEG_DIR,
+    SEG_HEADING,
+    SEG_LEN,
+    SEG_P0,
+    SEG_P1,
+    SEG_R0,
+    SEG_R1,
+    WALK_BASE,
+    WALK_GATE_LO,
+    WALK_LENGTH,
+    WALK_OFF_A,
+    WALK_OFF_B,
+    WALK_ROOM,
+    WALK_S_EXIT,
+    WALK_S_WAIT,
+    WalkGraph,
+)
 from worlds.roadmap import RoadMap
 
 __all__ = ["Pedestrians", "WalkGraph", "add_pedestrian_bodies"]
@@ -55,6 +73,12 @@ OFFSET_RAMP = 1.5  # [m]
 P_UTURN = 0.05  # chance to turn back at a walkway end with other ways on
 TURN_RATE = 6.0  # [rad/s] yaw follows the walking direction this fast
 REJOIN_TOL = 0.1  # [m]
+# Interaction candidates are recomputed once a pedestrian moved this much or an
+# obstacle (vehicle, ego) this much (see ``_Candidates``).
+PED_MARGIN = 0.5  # [m]
+OBSTACLE_MARGIN = 3.0  # [m]
+_PED_INF = PED_MARGIN / np.sqrt(2.0)
+_OBSTACLE_INF = OBSTACLE_MARGIN / np.sqrt(2.0)
 
 _PED = int(semantics.SemanticClass.PEDESTRIAN)
 _BITS = semantics.OBSTACLE_BIT
@@ -108,6 +132,7 @@ def add_pedestrian_bodies(
         r = BODY_RADIUS
         body.add(
             "geom",
+            name=f"ped_{i}_torso",  # named: PyMJCF names unnamed ones quadratically
             type="capsule",
             fromto=[0.0, 0.0, r, 0.0, 0.0, BODY_HEIGHT - r],
             size=[r],
@@ -116,6 +141,7 @@ def add_pedestrian_bodies(
         )
         body.add(
             "geom",
+            name=f"ped_{i}_head",
             type="sphere",
             pos=[0.0, 0.0, BODY_HEIGHT + HEAD_RADIUS * 0.9],
             size=[HEAD_RADIUS],
@@ -128,6 +154,14 @@ def add_pedestrian_bodies(
 
 def _wrap(a: np.ndarray) -> np.ndarray:
     return (a + np.pi) % (2.0 * np.pi) - np.pi
+
+
+def _wrap_(a: np.ndarray) -> np.ndarray:
+    """``_wrap`` in place (``a`` is a float array)."""
+    a += np.pi
+    np.remainder(a, 2.0 * np.pi, out=a)
+    a -= np.pi
+    return a
 
 
 def _obstacle_boxes(vehicles, egos) -> tuple[np.ndarray, ...]:
@@ -160,6 +194,135 @@ def _obstacle_boxes(vehicles, egos) -> tuple[np.ndarray, ...]:
     if len(xy) == 1:
         return xy[0], yaw[0], hl[0], hw[0], v[0], z[0]
     return tuple(np.concatenate(a) for a in (xy, yaw, hl, hw, v, z))
+
+
+class _Obstacles:
+    """This step's vehicles then egos: ``pos (Q, 3)``, ``yaw``, ``active`` (Q,).
+
+    Views of the vehicle arrays when there is no ego; the footprints of the active
+    ones (``_obstacle_boxes``) only on demand.
+    """
+
+    __slots__ = ("vehicles", "egos", "n", "pos", "yaw", "active", "_boxes")
+
+    def __init__(self, vehicles, egos, buf: dict) -> None:
+        self.vehicles, self.egos, self._boxes = vehicles, egos, None
+        vp = getattr(vehicles, "pos", None) if vehicles is not None else None
+        nv = 0 if vp is None else len(vp)
+        ne = len(egos) if egos else 0
+        self.n = q = nv + ne
+        if nv:
+            vp = np.asarray(vp, dtype=np.float64)
+            yaw = np.asarray(vehicles.yaw, dtype=np.float64)
+            act = getattr(vehicles, "active", None)
+            act = vp[:, 2] > PARK_Z + 10.0 if act is None else np.asarray(act, bool)
+        if not ne:
+            if nv:
+                self.pos, self.yaw, self.active = vp, yaw, act
+            else:
+                self.pos, self.yaw, self.active = np.zeros((0, 3)), np.zeros(0), None
+            return
+        if buf.get("q") != q:
+            buf.update(q=q, pos=np.zeros((q, 3)), yaw=np.zeros(q), act=np.ones(q, bool))
+        self.pos, self.yaw, self.active = buf["pos"], buf["yaw"], buf["act"]
+        if nv:
+            self.pos[:nv], self.yaw[:nv], self.active[:nv] = vp, yaw, act
+        for k, e in enumerate(egos):
+            self.pos[nv + k] = e.position
+            self.yaw[nv + k] = e.yaw
+        self.active[nv:] = True
+
+    def boxes(self) -> tuple[np.ndarray, ...]:
+        if self._boxes is None:
+            self._boxes = _obstacle_boxes(self.vehicles, self.egos)
+        return self._boxes
+
+
+class _Candidates:
+    """Pairs that may interact before anybody moves more than the margins.
+
+    Pedestrian pairs closer than ``FOLLOW_GAP + 2 PED_MARGIN`` and pedestrian -
+    obstacle pairs closer than the stop reach ``+ PED_MARGIN + OBSTACLE_MARGIN``
+    when computed: a superset of the pairs within ``FOLLOW_GAP`` / the stop reach
+    while no pedestrian moved more than ``PED_MARGIN`` and no obstacle more than
+    ``OBSTACLE_MARGIN`` (checked every step, in the inf-norm / sqrt(2)). Inactive
+    obstacles are kept (they may come back where they are).
+    """
+
+    __slots__ = (
+        "vehicles", "length", "width", "q", "hl", "hw", "reach2", "thr2",
+        "snap_p", "snap_o", "dp", "do", "pi", "pj", "vi", "vj", "vreach2",
+    )  # fmt: skip
+
+    def __init__(self, peds: Pedestrians, ob: _Obstacles) -> None:
+        v = ob.vehicles
+        self.vehicles = v
+        self.length = getattr(v, "length", None)
+        self.width = getattr(v, "width", None)
+        self.q = q = ob.n
+        nv = q - (len(ob.egos) if ob.egos else 0)
+        hl, hw = np.full(q, 0.5 * cc.LENGTH), np.full(q, 0.5 * cc.WIDTH)
+        if nv:
+            hl[:nv] = 0.5 * np.broadcast_to(
+                np.asarray(4.5 if self.length is None else self.length), (nv,)
+            )
+            hw[:nv] = 0.5 * np.broadcast_to(
+                np.asarray(1.9 if self.width is None else self.width), (nv,)
+            )
+        self.hl, self.hw = hl, hw
+        reach = hl + hw + STOP_DISTANCE
+        self.reach2 = reach * reach
+        m = peds.n
+        self.thr2 = np.concatenate(
+            [
+                np.full(m, (FOLLOW_GAP + 2.0 * PED_MARGIN) ** 2),
+                (reach + PED_MARGIN + OBSTACLE_MARGIN) ** 2,
+            ]
+        )
+        self.dp, self.do = np.zeros((m, 2)), np.zeros((q, 2))
+        self.refresh(peds, ob)
+
+    def same_obstacles(self, ob: _Obstacles) -> bool:
+        """The same obstacle set (object, count, sizes) as at construction."""
+        v = ob.vehicles
+        return (
+            v is self.vehicles
+            and ob.n == self.q
+            and getattr(v, "length", None) is self.length
+            and getattr(v, "width", None) is self.width
+        )
+
+    def valid(self, peds: Pedestrians, ob: _Obstacles) -> bool:
+        """Still a superset for this step: nobody moved too far since ``refresh``."""
+        dp = np.subtract(peds.pos[:, :2], self.snap_p, out=self.dp)
+        if np.abs(dp, out=dp).max(initial=0.0) > _PED_INF:
+            return False
+        if self.q:
+            do = np.subtract(ob.pos[:, :2], self.snap_o, out=self.do)
+            if np.abs(do, out=do).max() > _OBSTACLE_INF:
+                return False
+        return True
+
+    def refresh(self, peds: Pedestrians, ob: _Obstacles) -> None:
+        """Recompute the pairs from the current positions (one distance matrix)."""
+        m = peds.n
+        self.snap_p = peds.pos[:, :2].copy()
+        self.snap_o = ob.pos[:, :2].copy()
+        allxy = np.concatenate([self.snap_p, self.snap_o])  # (M + Q, 2)
+        d2 = np.subtract.outer(self.snap_p[:, 0], allxy[:, 0])
+        d2 *= d2
+        dy = np.subtract.outer(self.snap_p[:, 1], allxy[:, 1])
+        dy *= dy
+        d2 += dy
+        k = (d2 < self.thr2).ravel().nonzero()[0]
+        ii = k // (m + self.q)
+        jj = k - ii * (m + self.q)
+        ped = jj < m
+        sel = ped & (ii != jj)
+        self.pi, self.pj = ii[sel], jj[sel]
+        sel = ~ped
+        self.vi, self.vj = ii[sel], jj[sel] - m
+        self.vreach2 = self.reach2[self.vj]
 
 
 class Pedestrians:
@@ -240,6 +403,16 @@ class Pedestrians:
         self._ts = np.zeros(m)
         self._dir = np.tile([1.0, 0.0], (m, 1))  # walking direction (K, 2)
         self._rng = np.random.default_rng(0)
+        # step buffers
+        self._old = np.zeros((m, 3))
+        self._quat = np.zeros((m, 4))
+        self._mat = np.zeros((m, m), dtype=bool)
+        self._cand: _Candidates | None = None
+        self._obuf: dict = {}
+        ok = m > 0 and bool(np.all(np.diff(self._mocap) == 1))
+        a = int(self._mocap[0]) if m else 0
+        self._mpos = data.mocap_pos[a : a + m] if ok else None
+        self._mquat = data.mocap_quat[a : a + m] if ok else None
         self._write()
 
     # ------------------------------------------------------------------ episode
@@ -256,6 +429,7 @@ class Pedestrians:
         self._jay[:] = False
         self._has_target[:] = False
         self.waiting[:] = False
+        self._cand = None
         self.vel[:] = 0.0
         if g is None or m == 0 or len(g.sidewalk_ids) == 0:
             self.active[:] = False
@@ -285,6 +459,7 @@ class Pedestrians:
                 f"expected a walkway id in [0, {0 if g is None else g.n}): got "
                 f"{walkway!r}"
             )
+        self._cand = None
         self.walkway[i] = walkway
         self.s[i] = float(np.clip(s, 0.0, g.length[walkway]))
         self.free[i] = False
@@ -296,6 +471,7 @@ class Pedestrians:
 
     def park(self, i: int) -> None:
         """Take pedestrian ``i`` out of the town (parked at z = -50)."""
+        self._cand = None
         self.active[i] = False
         self.walkway[i] = -1
         self.on_crosswalk[i] = False
@@ -318,29 +494,214 @@ class Pedestrians:
             actions: ``{"ped_i": (vx, vy)}`` world-frame velocities [m/s] that
                 override the script for this step (clipped to 2.5 m/s).
         """
-        g = self.graph
-        if g is None or not self.active.any():
-            return
         m = self.n
-        old = self.pos.copy()
-        drive, vact = self._actions(actions)
-        boxes = _obstacle_boxes(vehicles, egos)
-        walk_open = None if signals is None else np.asarray(signals.walk_open)
+        n_act = np.count_nonzero(self.active)
+        if self.graph is None or n_act == 0:
+            return
+        np.copyto(self._old, self.pos)
+        drive, vact = self._actions(actions) if actions else (None, None)
+        ob = _Obstacles(vehicles, egos, self._obuf)
+        c = self._cand
+        if c is None or not c.same_obstacles(ob):
+            self._cand = _Candidates(self, ob)
+        elif not c.valid(self, ob):
+            c.refresh(self, ob)
         u = self._rng.random((m, 3))
-
-        # Scripted pedestrians on the graph.
-        rows = np.flatnonzero(self.active & ~self.free & ~drive)
         self.waiting[:] = False
-        if len(rows):
-            self._walk(rows, dt, boxes, walk_open, u[rows])
-        # Off the graph: driven by an action, walking back, or jaywalking.
-        free = np.flatnonzero(self.active & (self.free | drive))
-        if len(free):
-            self._free_step(free, drive[free], vact[free], dt, boxes)
-        self.vel = np.where(self.active[:, None], (self.pos - old)[:, :2] / dt, 0.0)
-        self._write()
+        # Scripted pedestrians on the graph (a slice when that is all of them).
+        n_free = np.count_nonzero(self.free)
+        if n_act == m and n_free == 0 and drive is None:
+            self._walk(slice(None), None, dt, ob, signals, u)
+        else:
+            mask = self.active & ~self.free
+            if drive is not None:
+                mask &= ~drive
+            rows = mask.nonzero()[0]
+            if len(rows):
+                self._walk(rows, mask, dt, ob, signals, u[rows])
+            # Off the graph: driven by an action, walking back, or jaywalking.
+            fm = self.active & ~mask
+            free = fm.nonzero()[0]
+            if len(free):
+                if drive is None:
+                    drive, vact = np.zeros(m, dtype=bool), np.zeros((m, 2))
+                self._free_step(free, drive[free], vact[free], dt, ob.boxes())
+        vel = np.subtract(self.pos[:, :2], self._old[:, :2], out=self.vel)
+        vel /= dt
+        if n_act < m:
+            vel[~self.active] = 0.0
+        self._write(n_act == m)
 
-    def _actions(self, actions) -> tuple[np.ndarray, np.ndarray]:
+    def _walk(self, rows, mask, dt: float, ob: _Obstacles, signals, u) -> None:
+        """Scripted pedestrians ``rows`` (slice or indices; ``mask (M,)`` or None)."""
+        g = self.graph
+        w = self.walkway[rows].copy()
+        s = self.s[rows]
+        wt = g.walk_tab.take(w, 0)
+        ds = self.speed[rows] * dt
+        blk = self._blocked_pairs(ob)
+        if blk is not None:
+            ds[blk[rows]] = 0.0
+        cap = self._follow_cap(mask, dt)
+        if cap is not None:
+            ds = np.minimum(ds, cap[rows])
+        s_new = s + ds
+        gate = s <= wt[:, WALK_GATE_LO]
+        gate &= s_new > wt[:, WALK_S_WAIT]
+        if np.count_nonzero(gate):
+            gi = gate.nonzero()[0]
+            wg = w[gi]
+            ok = np.ones(len(gi), dtype=bool)
+            sig = g.signalised[wg]
+            if signals is not None and sig.any():
+                ok[sig] = np.asarray(signals.walk_open)[g.junction[wg[sig]]]
+            if (~sig).any():
+                ok[~sig] = self._gap_ok(wg[~sig], ob.boxes())
+            hold = gi[~ok]
+            if len(hold):
+                ds[hold] = np.maximum(g.s_wait[w[hold]] - s[hold], 0.0)
+                self.waiting[self._idx(rows)[hold]] = True
+                s_new = s + ds
+        s = s_new
+        jay = None
+        if np.count_nonzero(s > wt[:, WALK_LENGTH]):
+            jay = np.zeros(len(s), dtype=bool)
+            idx = self._idx(rows)
+            for it in range(4):
+                over = (s > g.length[w]).nonzero()[0]
+                if len(over) == 0:
+                    break
+                rem = s[over] - g.length[w[over]]
+                if self.allow_jaywalk > 0.0 and it == 0:
+                    cross = g.is_cross[w[over]]
+                    jw = over[~cross & (u[over, 2] < self.allow_jaywalk)]
+                    jay[jw] = self._start_jaywalk(idx[jw], w[jw])
+                pick = self._rng.random((len(over), 2)) if it else u[over, :2]
+                w[over] = self._choose(w[over], pick)
+                s[over] = rem
+            wt = None
+            self.walkway[rows] = w
+        self.s[rows] = s
+        if jay is not None and jay.any():
+            self.walkway[idx[jay]] = -1  # jaywalkers are off the graph
+            self._pose(idx[~jay], dt)
+        else:
+            self._pose(rows, dt, w=w, s=s, wt=wt)
+
+    def _idx(self, rows) -> np.ndarray:
+        """Indices of ``rows`` (a slice of everybody or indices)."""
+        return np.arange(self.n) if isinstance(rows, slice) else rows
+
+    def _blocked_pairs(self, ob: _Obstacles) -> np.ndarray | None:
+        """Who must stop for a vehicle or ego: ``(M,)`` bool, or None for nobody.
+
+        True where a footprint is less than ``STOP_DISTANCE`` ahead (within the
+        pedestrian's width) or overlaps the feet; only candidate pairs are tested.
+        """
+        c = self._cand
+        if len(c.vi) == 0:
+            return None
+        rel = self.pos.take(c.vi, 0)
+        rel -= ob.pos.take(c.vj, 0)  # (K, 3) from the obstacle
+        dx, dy = rel[:, 0], rel[:, 1]
+        d2 = dx * dx
+        d2 += dy * dy
+        k = (d2 < c.vreach2).nonzero()[0]
+        if len(k) == 0:
+            return None
+        ii, jj = c.vi.take(k), c.vj.take(k)
+        dx, dy = dx.take(k), dy.take(k)
+        yaw, hl, hw = ob.yaw.take(jj), c.hl.take(jj), c.hw.take(jj)
+        co, si = np.cos(yaw), np.sin(yaw)
+        lx = co * dx
+        lx += si * dy  # in the box frame
+        ly = co * dy
+        ly -= si * dx
+        ex = np.minimum(np.maximum(lx, -hl), hl)
+        ex -= lx
+        ey = np.minimum(np.maximum(ly, -hw), hw)
+        ey -= ly
+        wx = co * ex
+        wx -= si * ey  # to the nearest box point, world frame
+        wy = si * ex
+        wy += co * ey
+        d = self._dir.take(ii, 0)
+        d0, d1 = d[:, 0], d[:, 1]
+        along = wx * d0
+        along += wy * d1
+        lat = wy * d0
+        lat -= wx * d1
+        hit = along > 0.0
+        hit &= along < STOP_DISTANCE
+        hit &= np.abs(lat, out=lat) < RADIUS + 0.2
+        wx *= wx
+        wy *= wy
+        wx += wy
+        hit |= wx < 1e-6
+        hit &= np.abs(rel[:, 2].take(k)) < 2.5
+        if ob.active is not None:
+            hit &= ob.active.take(jj)
+        if not np.count_nonzero(hit):
+            return None
+        out = np.zeros(self.n, dtype=bool)
+        out[ii[hit]] = True
+        return out
+
+    def _follow_cap(self, mask, dt: float) -> np.ndarray | None:
+        """Largest step [m] behind a pedestrian walking the same way just ahead.
+
+        ``(M,)``, inf where free, or None for nobody; among the scripted ``mask``
+        (None: everybody).
+        """
+        c = self._cand
+        if len(c.pi) == 0:
+            return None
+        p = self.pos
+        rel = p.take(c.pj, 0)
+        rel -= p.take(c.pi, 0)  # (K, 3) from i to j
+        dx, dy = rel[:, 0], rel[:, 1]
+        d2 = dx * dx
+        d2 += dy * dy
+        near = d2 < FOLLOW_GAP * FOLLOW_GAP
+        if mask is not None:
+            near &= mask.take(c.pi)
+            near &= mask.take(c.pj)
+        k = near.nonzero()[0]
+        if len(k) == 0:
+            return None
+        ii, jj = c.pi.take(k), c.pj.take(k)
+        dx, dy = dx.take(k), dy.take(k)
+        di, dj = self._dir.take(ii, 0), self._dir.take(jj, 0)
+        along = dx * di[:, 0]
+        along += dy * di[:, 1]
+        lat = di[:, 0] * dy
+        lat -= di[:, 1] * dx
+        same = di[:, 0] * dj[:, 0]
+        same += di[:, 1] * dj[:, 1]
+        lead = along > 1e-3
+        lead &= np.abs(lat, out=lat) < SAME_LANE
+        lead &= same > 0.5
+        lead &= np.abs(rel[:, 2].take(k)) < 1.0
+        k = lead.nonzero()[0]
+        if len(k) == 0:
+            return None
+        ii, jj, along = ii.take(k), jj.take(k), along.take(k)
+        # two converging walkers that both see the other ahead: the lower index goes
+        mat = self._mat
+        mat[ii, jj] = True
+        keep = ~(mat[jj, ii] & (ii < jj))
+        mat[ii, jj] = False
+        ii, jj, along = ii[keep], jj[keep], along[keep]
+        v = self.vel.take(jj, 0)
+        vj = np.hypot(v[:, 0], v[:, 1])
+        vj *= dt
+        vj[along < STOP_GAP] = 0.0
+        cap = np.full(self.n, np.inf)
+        np.minimum.at(cap, ii, vj)
+        return cap
+
+    def _actions(self, actions) -> tuple[np.ndarray | None, np.ndarray | None]:
+        """Drive mask ``(M,)`` and velocities ``(M, 2)``; None, None: no action."""
         drive = np.zeros(self.n, dtype=bool)
         vact = np.zeros((self.n, 2))
         for name, a in (actions or {}).items():
@@ -353,11 +714,12 @@ class Pedestrians:
             if sp > MAX_ACTION_SPEED:
                 v = v * (MAX_ACTION_SPEED / sp)
             vact[i], drive[i] = v, True
-        if drive.any():
-            self.free |= drive
-            self._jay &= ~drive
-            self.walkway[drive] = -1
-            self.on_crosswalk[drive] = False
+        if not drive.any():
+            return None, None
+        self.free |= drive
+        self._jay &= ~drive
+        self.walkway[drive] = -1
+        self.on_crosswalk[drive] = False
         return drive, vact
 
     def _blocked(self, p: np.ndarray, d: np.ndarray, boxes) -> np.ndarray:
@@ -424,72 +786,6 @@ class Pedestrians:
         hit &= np.abs(z[None] - ze[:, None]) < 3.0
         return ~hit.any(1)
 
-    def _walk(self, rows, dt, boxes, walk_open, u) -> None:
-        g = self.graph
-        w, s = self.walkway[rows].copy(), self.s[rows].copy()
-        p, d = self.pos[rows], self._dir[rows]
-        ds = self.speed[rows] * dt
-        ds = np.where(self._blocked(p, d, boxes), 0.0, ds)
-        ds = self._follow(rows, ds, dt)
-        gate = g.is_cross[w] & (s <= g.s_wait[w] + 1e-9) & (s + ds > g.s_wait[w])
-        if gate.any():
-            gi = np.flatnonzero(gate)
-            wg = w[gi]
-            ok = np.ones(len(gi), dtype=bool)
-            sig = g.signalised[wg]
-            if walk_open is not None and sig.any():
-                ok[sig] = walk_open[g.junction[wg[sig]]]
-            if (~sig).any():
-                ok[~sig] = self._gap_ok(wg[~sig], boxes)
-            hold = gi[~ok]
-            ds[hold] = np.maximum(g.s_wait[w[hold]] - s[hold], 0.0)
-            self.waiting[rows[hold]] = True
-        s = s + ds
-        jay = np.zeros(len(rows), dtype=bool)
-        for it in range(4):
-            over = np.flatnonzero(s > g.length[w])
-            if len(over) == 0:
-                break
-            rem = s[over] - g.length[w[over]]
-            if self.allow_jaywalk > 0.0 and it == 0:
-                jw = over[(~g.is_cross[w[over]]) & (u[over, 2] < self.allow_jaywalk)]
-                jay[jw] = self._start_jaywalk(rows[jw], w[jw])
-            pick = self._rng.random((len(over), 2)) if it else u[over, :2]
-            w[over] = self._choose(w[over], pick)
-            s[over] = rem
-        self.walkway[rows], self.s[rows] = w, s
-        self._pose(rows[~jay], dt)
-
-    def _follow(self, rows, ds, dt) -> np.ndarray:
-        """Slow or stop behind a pedestrian walking the same way just ahead."""
-        if len(rows) < 2:
-            return ds
-        p, d = self.pos[rows], self._dir[rows]
-        dx = p[None, :, 0] - p[:, None, 0]  # (K, K) from i to j
-        dy = p[None, :, 1] - p[:, None, 1]
-        near = (dx * dx + dy * dy) < FOLLOW_GAP * FOLLOW_GAP
-        np.fill_diagonal(near, False)
-        ii, jj = np.nonzero(near)
-        if len(ii) == 0:
-            return ds
-        along = dx[ii, jj] * d[ii, 0] + dy[ii, jj] * d[ii, 1]
-        lat = np.abs(d[ii, 0] * dy[ii, jj] - d[ii, 1] * dx[ii, jj])
-        same = d[ii, 0] * d[jj, 0] + d[ii, 1] * d[jj, 1] > 0.5
-        lead = (along > 1e-3) & (lat < SAME_LANE) & same
-        lead &= np.abs(p[jj, 2] - p[ii, 2]) < 1.0
-        if not lead.any():
-            return ds
-        ii, jj, along = ii[lead], jj[lead], along[lead]
-        # two converging walkers that both see the other ahead: the lower index goes
-        mat = np.zeros((len(rows), len(rows)), dtype=bool)
-        mat[ii, jj] = True
-        keep = ~(mat[jj, ii] & (ii < jj))
-        ii, jj, along = ii[keep], jj[keep], along[keep]
-        vj = np.hypot(self.vel[rows[jj], 0], self.vel[rows[jj], 1])
-        cap = np.full(len(rows), np.inf)
-        np.minimum.at(cap, ii, np.where(along < STOP_GAP, 0.0, vj * dt))
-        return np.minimum(ds, cap)
-
     def _choose(self, w: np.ndarray, u: np.ndarray) -> np.ndarray:
         """Random successors of walkways ``w`` (``u``: ``(K, 2)`` uniforms)."""
         g = self.graph
@@ -501,29 +797,61 @@ class Pedestrians:
         back = (n_o == 0) | (u[:, 0] < P_UTURN)
         return np.where(back, g.twin[w], succ[np.arange(len(w)), col])
 
-    def _pose(self, rows, dt: float | None = None, init: bool = False) -> None:
-        """Positions and headings of scripted pedestrians from (walkway, s)."""
-        if len(rows) == 0:
+    def _pose(self, rows, dt=None, init=False, w=None, s=None, wt=None) -> None:
+        """Positions and headings of scripted pedestrians from (walkway, s).
+
+        ``rows``: a slice or indices; ``w``, ``s``, ``wt`` (their walkways, arc
+        lengths and ``walk_tab`` rows) when the caller has them. One column at a
+        time: 1-D numpy calls are the cheapest at a few dozen rows.
+        """
+        if not isinstance(rows, slice) and len(rows) == 0:
             return
         g = self.graph
-        w, s = self.walkway[rows], self.s[rows]
-        i, f, xyz, d = g.locate(w, s)
-        f1 = f[:, None]
-        r = g.vright[i] * (1.0 - f1) + g.vright[i + 1] * f1
-        r /= np.sqrt((r * r).sum(1, keepdims=True)) + 1e-12
-        ramp = np.minimum(s - g.off_a[w], g.off_b[w] - s) * (1.0 / OFFSET_RAMP)
-        ramp = np.minimum(np.maximum(ramp, 0.0), 1.0)
-        xyz[:, :2] += r * (g.room[w] * self.lateral[rows] * ramp)[:, None]
-        h = np.arctan2(d[:, 1], d[:, 0])
+        if w is None:
+            w, s = self.walkway[rows], self.s[rows]
+        if wt is None:
+            wt = g.walk_tab.take(w, 0)
+        k = g.seg_glob.searchsorted(wt[:, WALK_BASE] + s, side="right")
+        seg = g.seg_tab.take(k, 0)
+        f = s - seg[:, SEG_CUM]
+        f /= seg[:, SEG_LEN]
+        np.minimum(np.maximum(f, 0.0, out=f), 1.0, out=f)
+        h = 1.0 - f
+        rx = seg[:, SEG_R0] * h
+        rx += seg[:, SEG_R1] * f
+        ry = seg[:, SEG_R0 + 1] * h
+        ry += seg[:, SEG_R1 + 1] * f
+        n = np.sqrt(rx * rx + ry * ry)
+        n += 1e-12
+        ramp = np.minimum(s - wt[:, WALK_OFF_A], wt[:, WALK_OFF_B] - s)
+        ramp *= 1.0 / OFFSET_RAMP
+        np.minimum(np.maximum(ramp, 0.0, out=ramp), 1.0, out=ramp)
+        off = wt[:, WALK_ROOM] * self.lateral[rows]
+        off *= ramp
+        pos = self.pos
+        for c, r in ((0, rx), (1, ry), (2, None)):
+            x = seg[:, SEG_P0 + c] * h
+            x += seg[:, SEG_P1 + c] * f
+            if r is not None:
+                r /= n
+                r *= off
+                x += r
+            pos[rows, c] = x
+        hd = seg[:, SEG_HEADING]
         if init or dt is None:
-            self.yaw[rows] = h
+            self.yaw[rows] = hd
         else:
             lim = TURN_RATE * dt
-            turn = np.minimum(np.maximum(_wrap(h - self.yaw[rows]), -lim), lim)
-            self.yaw[rows] = _wrap(self.yaw[rows] + turn)
-        self.pos[rows] = xyz
-        self._dir[rows] = d
-        self.on_crosswalk[rows] = g.is_cross[w] & (s > g.s_wait[w]) & (s < g.s_exit[w])
+            yaw = self.yaw[rows]
+            turn = _wrap_(hd - yaw)
+            np.minimum(np.maximum(turn, -lim, out=turn), lim, out=turn)
+            turn += yaw
+            self.yaw[rows] = _wrap_(turn)
+        self._dir[rows, 0] = seg[:, SEG_DIR]
+        self._dir[rows, 1] = seg[:, SEG_DIR + 1]
+        oc = s > wt[:, WALK_S_WAIT]
+        oc &= s < wt[:, WALK_S_EXIT]
+        self.on_crosswalk[rows] = oc
 
     def _free_step(self, rows, drive, vact, dt, boxes) -> None:
         """Pedestrians off the graph: follow actions, else walk back (or across)."""
@@ -576,7 +904,6 @@ class Pedestrians:
             self.walkway[rejoin] = self._tw[rejoin]
             self.s[rejoin] = self._ts[rejoin]
 
-    # ------------------------------------------------------------------ jaywalk
     def _start_jaywalk(self, rows: np.ndarray, w: np.ndarray) -> np.ndarray:
         """Send pedestrians straight across the road; ``(K,)`` True where started."""
         target, ok = self.graph.across(w, self.road_map)
@@ -590,13 +917,18 @@ class Pedestrians:
         return ok
 
     # ------------------------------------------------------------------ mocap
-    def _write(self) -> None:
-        pos = self.pos.copy()
-        pos[~self.active, 2] = PARK_Z
-        if not self.active.all():
+    def _write(self, all_active: bool = False) -> None:
+        """Write ``pos`` and ``yaw`` (parked ones at z = -50) to the mocap bodies."""
+        if not all_active:
             self.pos[~self.active, 2] = PARK_Z
-        self.data.mocap_pos[self._mocap] = pos
-        half = 0.5 * self.yaw
-        q = np.zeros((self.n, 4))
-        q[:, 0], q[:, 3] = np.cos(half), np.sin(half)
-        self.data.mocap_quat[self._mocap] = q
+        q = self._quat
+        half = np.multiply(self.yaw, 0.5, out=q[:, 1])
+        np.sin(half, out=q[:, 3])
+        np.cos(half, out=q[:, 0])
+        q[:, 1] = 0.0
+        if self._mpos is not None:
+            self._mpos[:] = self.pos
+            self._mquat[:] = q
+        else:
+            self.data.mocap_pos[self._mocap] = self.pos
+            self.data.mocap_quat[self._mocap] = q

@@ -11,6 +11,27 @@ SIDEWALK_MARGIN = 0.45  # [m] offsets keep this far inside the sidewalk edges
 CROSSWALK_MARGIN = 0.3  # [m] and inside the crosswalk's edges
 MAX_ROOM = 1.2  # [m] largest lateral offset
 
+# Columns of ``WalkGraph.seg_tab`` (one row per polyline segment).
+SEG_CUM = 0  # arc length of the segment start within its walkway [m]
+SEG_LEN = 1  # segment length (+1e-12) [m]
+SEG_P0 = 2  # start point x, y, z [m]
+SEG_P1 = 5  # end point x, y, z [m]
+SEG_DIR = 8  # unit direction x, y
+SEG_HEADING = 10  # its heading [rad]
+SEG_R0 = 11  # unit "right" at the start vertex x, y (mitred)
+SEG_R1 = 13  # and at the end vertex
+SEG_COLS = 16
+# Columns of ``WalkGraph.walk_tab`` (one row per walkway).
+WALK_BASE = 0  # global arc length of the walkway start [m]
+WALK_LENGTH = 1
+WALK_OFF_A = 2  # lateral offsets fade in after this arc length [m]
+WALK_OFF_B = 3  # and out before this one
+WALK_ROOM = 4  # lateral room [m]
+WALK_S_EXIT = 5  # kerb after the road part of a crossing [m]
+WALK_GATE_LO = 6  # crossings: s_wait + 1e-9 (kerb gate), else -inf
+WALK_S_WAIT = 7  # crossings: s_wait, else +inf
+WALK_COLS = 8
+
 
 class WalkGraph:
     """The walkway graph as flat arrays, for vectorised lookups.
@@ -92,6 +113,43 @@ class WalkGraph:
             self.cw_box[w.id] = (pu.min(), pu.max(), pv.min(), pv.max())
             self.room[w.id] = float(np.clip(pv.max() - CROSSWALK_MARGIN, 0.0, MAX_ROOM))
         self.sidewalk_ids = np.flatnonzero(~self.is_cross)
+        self._tables()
+
+    def _tables(self) -> None:
+        """Flat per-segment and per-walkway rows, one gather each per lookup.
+
+        ``seg_glob (S,)``: global arc length of each segment's start (the last vertex
+        of a walkway starts none); ``seg_tab (S + 1, SEG_COLS)``: row ``k + 1`` is
+        segment ``k`` (so ``seg_glob.searchsorted(g, side="right")`` indexes it);
+        ``walk_tab (W, WALK_COLS)``: see the ``SEG_*`` and ``WALK_*`` columns.
+        """
+        last = np.zeros(len(self.xyz), dtype=bool)
+        last[self.start + self.count - 1] = True
+        i = np.flatnonzero(~last)  # segment start vertices
+        self.seg_vertex = i
+        self.seg_glob = self.glob[i]
+        t = np.zeros((len(i), SEG_COLS))
+        t[:, SEG_CUM] = self.cum[i]
+        t[:, SEG_LEN] = self.cum[i + 1] - self.cum[i] + 1e-12
+        t[:, SEG_P0 : SEG_P0 + 3] = self.xyz[i]
+        t[:, SEG_P1 : SEG_P1 + 3] = self.xyz[i + 1]
+        t[:, SEG_DIR : SEG_DIR + 2] = self.dir[i]
+        t[:, SEG_HEADING] = np.arctan2(self.dir[i, 1], self.dir[i, 0])
+        t[:, SEG_R0 : SEG_R0 + 2] = self.vright[i]
+        t[:, SEG_R1 : SEG_R1 + 2] = self.vright[i + 1]
+        self.seg_tab = np.vstack([np.zeros((1, SEG_COLS)), t])
+        n = self.n
+        w = np.zeros((n, WALK_COLS))
+        w[:, WALK_BASE] = self.base[:n]
+        w[:, WALK_LENGTH] = self.length
+        w[:, WALK_OFF_A] = self.off_a
+        w[:, WALK_OFF_B] = self.off_b
+        w[:, WALK_ROOM] = self.room
+        w[:, WALK_S_EXIT] = self.s_exit
+        # crossings only: the kerb gate and the road part (else never true)
+        w[:, WALK_GATE_LO] = np.where(self.is_cross, self.s_wait + 1e-9, -np.inf)
+        w[:, WALK_S_WAIT] = np.where(self.is_cross, self.s_wait, np.inf)
+        self.walk_tab = w
 
     @staticmethod
     def _sidewalk_room(road_map: RoadMap) -> float:
