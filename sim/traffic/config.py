@@ -129,7 +129,15 @@ class TrafficConfig:
             adversarial events; per-vehicle flags live in ``Vehicles.law_abiding``).
         lane_spacing: at most one default vehicle per this much lane [m].
         ego_clearance: no NPC spawns within this distance of an ego [m].
-        stuck_time: a vehicle stopped this long (not at a red light) is respawned [s].
+        stuck_time: a vehicle that has made less than ``stuck_progress`` of
+            progress for this long (not counting time held by a red light) is
+            respawned [s].
+        stuck_progress: progress that resets the stuck timer [m].
+        ego_block_time: an ego standing still this long blocks its lanes for
+            route choices (NPCs plan around it) [s].
+        removal_clearance: a stuck vehicle outside every ego's forward camera
+            cone may be removed (respawned elsewhere) when farther than this from
+            every ego [m]; inside the cone it must be beyond ``view_range``.
         respawn_clearance: respawns happen only this far from every ego [m].
         view_range: an ego's cameras see this far [m] (respawn visibility rule).
         view_half_angle: half-angle of the ego's forward camera cone [rad].
@@ -146,6 +154,9 @@ class TrafficConfig:
     lane_spacing: float = 37.5
     ego_clearance: float = 15.0
     stuck_time: float = 60.0
+    stuck_progress: float = 5.0
+    ego_block_time: float = 10.0
+    removal_clearance: float = 12.0
     respawn_clearance: float = 80.0
     view_range: float = 250.0
     view_half_angle: float = math.radians(60.0)

@@ -76,3 +76,56 @@ def overlapping_pairs(
         return np.zeros((0, 2), dtype=np.int64)
     hit = boxes_overlap(corners[i], corners[j])
     return np.stack([i[hit], j[hit]], axis=1)
+
+
+# Half-width classes of vehicles for obstacle look-ups [m]: a lane point counts as
+# blocked for a vehicle of class c when an obstacle comes within HW_CLASS[c] of it
+# (bicycles and motorbikes 0.4, cars and vans 1.0, trucks 1.25).
+HW_CLASS = np.array([0.4, 1.0, 1.25])
+EGO_MARGIN = 0.3  # clearance vehicles keep from an ego's box [m]
+PED_REACH = 0.6  # a pedestrian's radius (0.3 m) plus clearance (0.3 m) [m]
+
+
+def ego_points(graph, pos: np.ndarray, yaw: np.ndarray, half: tuple[float, float]):
+    """Lane centre-line points covered by ego boxes.
+
+    Args:
+        graph: the ``LaneGraph``.
+        pos: ``(E, 3)`` ego box centres [m].
+        yaw: ``(E,)`` ego headings [rad].
+        half: half length and half width of an ego [m].
+
+    Returns:
+        ``(ego, point, d)``: ``(H,)`` ego index, index into ``graph.pts`` and the
+        distance [m] from the point to the box, less ``EGO_MARGIN``, for points
+        with ``d < HW_CLASS[-1]`` at the ego's level (within 2.5 m).
+    """
+    hl, hw = half
+    q, pt = graph.points_near(pos[:, :2], float(np.hypot(hl, hw)) + 1.6)
+    p = graph.pts[pt]
+    c, s = np.cos(yaw)[q], np.sin(yaw)[q]
+    dx, dy = p[:, 0] - pos[q, 0], p[:, 1] - pos[q, 1]
+    lx = np.maximum(np.abs(c * dx + s * dy) - hl, 0.0)
+    ly = np.maximum(np.abs(c * dy - s * dx) - hw, 0.0)
+    d = np.sqrt(lx * lx + ly * ly) - EGO_MARGIN
+    ok = (d < HW_CLASS[-1]) & (np.abs(p[:, 2] - pos[q, 2]) < 2.5)
+    return q[ok], pt[ok], d[ok]
+
+
+def ped_points(graph, pos: np.ndarray):
+    """Lane centre-line points near pedestrians (or their predicted positions).
+
+    Args:
+        graph: the ``LaneGraph``.
+        pos: ``(Q, 3)`` pedestrian positions (feet) [m].
+
+    Returns:
+        ``(point, d)``: index into ``graph.pts`` and distance less ``PED_REACH``
+        [m], for points with ``d < HW_CLASS[-1]`` within 2 m in height.
+    """
+    q, pt = graph.points_near(pos[:, :2], HW_CLASS[-1] + PED_REACH)
+    p = graph.pts[pt]
+    dx, dy = p[:, 0] - pos[q, 0], p[:, 1] - pos[q, 1]
+    d = np.sqrt(dx * dx + dy * dy) - PED_REACH
+    ok = (d < HW_CLASS[-1]) & (np.abs(p[:, 2] - pos[q, 2]) < 2.0)
+    return pt[ok], d[ok]

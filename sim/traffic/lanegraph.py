@@ -17,6 +17,7 @@ _SAMPLE = 0.5  # connector sampling step for the conflict test [m]
 _MAX_DZ = 2.0  # connectors further apart in height never conflict (flyovers) [m]
 _ADJACENT = 4.0  # connectors starting this close come from neighbouring lanes [m]
 _MAX_SETBACK = 3.0  # most a stop point moves back from a lane end [m]
+_CELL = 4.0  # cell of the spatial index of centre-line points [m]
 
 
 def _setbacks(road_map: RoadMap, margin: float, clearance: float) -> np.ndarray:
@@ -132,6 +133,12 @@ class LaneGraph:
         for ss in road_map.stop_signs:
             self.stop_sign[list(ss.lanes)] = ss.id
         self.setback = _setbacks(road_map, stop_margin, clearance)
+        lane_of = np.repeat(np.arange(n), counts)
+        self.pt_lane = lane_of  # (P,) lane of each resampled point
+        self.pt_s = (np.arange(len(self.pts)) - self.start[lane_of]) * self.step[
+            lane_of
+        ]
+        self._build_index()
         self._road = None
         self.conflict = np.zeros((n, n), dtype=bool)
         self.swing = np.zeros((n, n), dtype=bool)
@@ -172,6 +179,71 @@ class LaneGraph:
                         self.conflict[a, b] = self.conflict[b, a] = True
                     elif d[0, 0] < _ADJACENT and lanes[a].turn != lanes[b].turn:
                         self.swing[a, b] = self.swing[b, a] = True
+
+    def _build_index(self) -> None:
+        """Grid of ``_CELL`` cells over the points; lists are built per radius."""
+        xy = self.pts[:, :2]
+        lo = xy.min(0) - 2.0 * _CELL
+        nx, ny = (np.floor((xy.max(0) - lo) / _CELL).astype(np.int64) + 2).tolist()
+        self._grid = (lo, nx, ny)
+        self._lists: dict[float, tuple[np.ndarray, np.ndarray]] = {}
+
+    def _cell_lists(self, radius: float) -> tuple[np.ndarray, np.ndarray]:
+        """CSR lists of the points within ``radius`` of each cell's rectangle."""
+        got = self._lists.get(radius)
+        if got is not None:
+            return got
+        lo, nx, ny = self._grid
+        xy = self.pts[:, :2]
+        r = int(np.ceil(radius / _CELL))
+        a = np.arange(-r, r + 1)
+        off = np.stack(np.meshgrid(a, a, indexing="ij"), -1).reshape(-1, 2)
+        ij = np.floor((xy - lo) / _CELL).astype(np.int64)
+        c = ij[:, None, :] + off[None]  # (P, M, 2) candidate cells of each point
+        rect_lo = lo + c * _CELL
+        gap = np.maximum(
+            np.maximum(rect_lo - xy[:, None], xy[:, None] - rect_lo - _CELL), 0
+        )
+        keep = ((gap**2).sum(-1) <= radius**2) & (c >= 0).all(-1)
+        keep &= (c[..., 0] < nx) & (c[..., 1] < ny)
+        cid = (c[..., 0] * ny + c[..., 1])[keep]
+        pid = np.broadcast_to(np.arange(len(xy))[:, None], keep.shape)[keep]
+        order = np.argsort(cid, kind="stable")
+        counts = np.bincount(cid, minlength=nx * ny + 1)  # last cell: always empty
+        got = (pid[order], np.concatenate([[0], np.cumsum(counts)]))
+        self._lists[radius] = got
+        return got
+
+    def points_near(
+        self, xy: np.ndarray, radius: float
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """Centre-line points listed for the cells of query points.
+
+        A superset of the points within ``radius`` [m] of each query (callers
+        test exactly): each cell lists the points within ``radius`` of it.
+
+        Args:
+            xy: ``(K, 2)`` query points [m].
+            radius: search radius [m] (one list set is built per value).
+
+        Returns:
+            ``(query, point)``: ``(H,)`` int query index and index into ``pts``.
+        """
+        pts, start = self._cell_lists(radius)
+        lo, nx, ny = self._grid
+        ij = ((xy - lo) * (1.0 / _CELL)).astype(np.int64)
+        ci, cj = ij[:, 0], ij[:, 1]
+        cid = ci * ny + cj
+        cid[(ci < 0) | (ci >= nx) | (cj < 0) | (cj >= ny)] = nx * ny
+        if len(cid) == 1:
+            a, b = int(start[cid[0]]), int(start[cid[0] + 1])
+            return np.zeros(b - a, dtype=np.int64), pts[a:b]
+        a = start[cid]
+        cnt = start[cid + 1] - a
+        total = int(cnt.sum())
+        first = cnt.cumsum() - cnt
+        idx = np.arange(total) + (a - first).repeat(cnt)
+        return np.arange(len(cid)).repeat(cnt), pts[idx]
 
     def on_road(self, xy: np.ndarray) -> np.ndarray:
         """``(K,)`` bool: points within half a lane width + 0.5 m of a centre line.

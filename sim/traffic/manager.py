@@ -15,6 +15,8 @@ from worlds.roadmap import RoadMap
 
 log = logging.getLogger(__name__)
 
+PED_EVERY = 2  # pedestrians are stepped every this many control steps
+
 
 def _states(egos) -> list:
     """Accept ``VehicleState`` objects or handles with a ``state()`` method."""
@@ -64,6 +66,15 @@ class Traffic:
                 )
         self.vehicle_names = tuple(layout.vehicle_names)
         self.pedestrian_names = tuple(layout.pedestrian_names)
+        self._ped_rows = np.zeros(0, dtype=np.int64)
+        if self.pedestrians is not None:
+            ids = [
+                mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, nm)
+                for nm in self.pedestrian_names
+            ]
+            self._ped_rows = model.body_mocapid[np.array(ids, dtype=np.int64)]
+        self._tick = 0
+        self._ped_real: np.ndarray | None = None
 
     @property
     def n_vehicles(self) -> int:
@@ -83,6 +94,8 @@ class Traffic:
             egos: ``VehicleState`` of every ego, already placed.
         """
         r_sig, r_veh, r_ped = rng.spawn(3)
+        self._tick = 0
+        self._ped_real = None
         self.signals.reset(r_sig)
         self.vehicles.reset(r_veh, _states(egos))
         if self.pedestrians is not None:
@@ -102,7 +115,31 @@ class Traffic:
                 ``{"npc_3": np.array([accel_mps2]), "ped_7": np.array([vx, vy])}``.
         """
         egos = _states(egos)
+        p = self.pedestrians
+        if self._ped_real is not None:  # undo last step's pose extrapolation
+            p.pos[:] = self._ped_real
+            self._ped_real = None
         self.signals.step(t)
-        self.vehicles.step(t, dt, self.signals, egos, self.pedestrians, actions)
-        if self.pedestrians is not None:
-            self.pedestrians.step(t, dt, self.signals, self.vehicles, egos, actions)
+        self.vehicles.step(t, dt, self.signals, egos, p, actions)
+        if p is not None:
+            self._step_pedestrians(t, dt, egos, actions)
+        self._tick += 1
+
+    def _step_pedestrians(self, t: float, dt: float, egos, actions) -> None:
+        """Pedestrians move once every ``PED_EVERY`` control steps, by
+        ``PED_EVERY * dt`` (at once when an action drives one of them).
+
+        In between, the poses written to the mocap bodies (and ``pos``) advance by
+        ``vel * dt`` per step; the walkers' own state is restored at the start of
+        the next ``step``, so the vehicles see the last stepped poses.
+        """
+        p = self.pedestrians
+        k = self._tick % PED_EVERY
+        driven = bool(actions) and any(name in p.name_index for name in actions)
+        if k == PED_EVERY - 1 or driven:
+            p.step(t, dt * (k + 1), self.signals, self.vehicles, egos, actions)
+            self._tick = -1  # the next step starts a new period
+            return
+        self._ped_real = p.pos.copy()
+        p.pos[:, :2] += p.vel * (dt * (k + 1))
+        self.data.mocap_pos[self._ped_rows] = p.pos

@@ -70,9 +70,9 @@ def claims(veh) -> tuple[np.ndarray, np.ndarray]:
     """
     g, st = veh.graph, veh.state
     act = veh.active
-    on = np.nonzero(act & g.is_conn[veh.lane])[0]
-    tail = np.nonzero(act & g.is_conn[veh.prev] & (veh.s < 0.5 * veh.length + 1.0))[0]
-    nx = np.nonzero(act & (st.claim >= 0))[0]
+    on = (act & g.is_conn[veh.lane]).nonzero()[0]
+    tail = (act & g.is_conn[veh.prev] & (veh.s < 0.5 * veh.length + 1.0)).nonzero()[0]
+    nx = (act & (st.claim >= 0)).nonzero()[0]
     lanes = np.concatenate([veh.lane[on], veh.prev[tail], st.claim[nx]])
     return lanes, np.concatenate([on, tail, nx])
 
@@ -95,7 +95,7 @@ def apply(veh, t: float, signals, d: np.ndarray, gap_lead, v_lead) -> np.ndarray
     ls_all = signals.lane_state[veh.lane]
     st.red = ls_all != GREEN
     out = np.full(veh.n, np.inf)
-    a = np.nonzero(veh.active & g.enters_junction[veh.lane])[0]  # approaching
+    a = (veh.active & g.enters_junction[veh.lane]).nonzero()[0]  # approaching
     if len(a) == 0:
         return out
     la, v, da, c = veh.lane[a], veh.speed[a], d[a], veh.path[a, 1]
@@ -108,10 +108,10 @@ def apply(veh, t: float, signals, d: np.ndarray, gap_lead, v_lead) -> np.ndarray
     lit = (ls != GREEN) & (da > 0.0) & law
     yd = st.yellow[a]
     rule_stop = np.zeros(len(a), dtype=bool)
-    if lit.any():
+    if np.count_nonzero(lit):
         yl = lit & (ls == YELLOW)
         undecided = yl & (yd == 0)
-        if undecided.any():
+        if np.count_nonzero(undecided):
             ttc = signals.times_to_change()[signals.lane_light[la]]
             reach = da < v * (ttc - YELLOW_MARGIN)
             go = (need > p.comfort_decel) & (reach | (need_line > p.max_decel))
@@ -123,7 +123,7 @@ def apply(veh, t: float, signals, d: np.ndarray, gap_lead, v_lead) -> np.ndarray
         yd[:] = 0
     st.yellow[a] = yd
     signed = g.stop_sign[la] >= 0
-    if signed.any():
+    if np.count_nonzero(signed):
         sign = signed & law & ~st.stop_done[a] & (da > -0.1)
         done = sign & (v < 0.05) & (da < setback + STOP_SIGN_REACH)
         st.stop_done[a[done]] = True
@@ -138,7 +138,7 @@ def apply(veh, t: float, signals, d: np.ndarray, gap_lead, v_lead) -> np.ndarray
     arr[want & (arr == np.inf)] = t
     st.arrival[a] = arr
     st.claim[a] = cl
-    el = np.nonzero(want & ~rule_stop)[0]
+    el = (want & ~rule_stop).nonzero()[0]
     if len(el):
         e, ce = a[el], c[el]
         cl_lane, cl_own = claims(veh)
@@ -162,7 +162,7 @@ def apply(veh, t: float, signals, d: np.ndarray, gap_lead, v_lead) -> np.ndarray
         st.grant_t[a[won]] = t
     # A front already past the line without a grant (spawned there) just goes.
     past = (cl < 0) & (da <= 0.0)
-    if past.any():
+    if np.count_nonzero(past):
         cl[past] = c[past]
         st.grant_t[a[past]] = t
     st.claim[a] = cl
@@ -179,8 +179,15 @@ def entered_lane(veh, i: np.ndarray) -> None:
     veh.state.clear(i)
 
 
-def after_move(veh, dt: float, signals) -> None:
-    """Stuck timers: stopped vehicles not held by a red/yellow light count up."""
-    moving = veh.speed > 0.3
-    keep = moving | veh.state.red | ~veh.active
-    veh.stuck = np.where(keep, 0.0, veh.stuck + dt)
+def after_move(veh, dt: float) -> None:
+    """Stuck timers: progress-based, paused while a red or yellow light holds.
+
+    A vehicle that has driven ``config.stuck_progress`` since its timer last
+    reset starts again from zero; otherwise its timer counts up (creeping in a
+    jam does not reset it), except while its lane's light is not green.
+    """
+    prog = (veh.odo - veh.anchor > veh.config.stuck_progress) | ~veh.active
+    if np.count_nonzero(prog):
+        veh.anchor[prog] = veh.odo[prog]
+        veh.stuck[prog] = 0.0
+    veh.stuck[~(prog | veh.state.red)] += dt

@@ -97,6 +97,8 @@ class SignalController:
         self._lamp_ids = self._resolve_lamps(model, lights)
         self._shown: np.ndarray | None = None
         self._t = 0.0
+        self._prev_t = np.inf  # cache window [_prev_t, _next) of unchanged states
+        self._next = -np.inf
 
     @staticmethod
     def _resolve_lamps(model, lights) -> np.ndarray:
@@ -119,6 +121,7 @@ class SignalController:
         self._ovr_until[:] = np.inf
         self._any_override = False
         self._shown = None
+        self._next = -np.inf
         self.step(0.0)
 
     def _tau(self, t: float) -> np.ndarray:
@@ -127,7 +130,31 @@ class SignalController:
         return np.mod(t + self.offsets[self._junction], np.where(cyc > 0, cyc, 1.0))
 
     def step(self, t: float) -> None:
-        """Update the states at time ``t`` [s] and the lamp colours."""
+        """Update the states at time ``t`` [s] and the lamp colours.
+
+        States are piecewise constant: between changes (``_next``, the earliest
+        light change or walk-phase boundary) only the time is recorded.
+        """
+        t = float(t)
+        if self._prev_t <= t < self._next:
+            self._t = t
+            return
+        self._prev_t = t
+        self._update(t)
+        nxt = self.times_to_change().min() if self.n_lights else np.inf
+        if len(self.cycle):
+            tau_j = np.mod(t + self.offsets, np.where(self.cycle > 0, self.cycle, 1.0))
+            edges = np.stack([self._veh_phase, self._veh_phase + self.timing.walk])
+            ahead = np.where(edges > tau_j, edges - tau_j, np.inf)
+            ahead = np.where(self._signalised, ahead, np.inf)
+            nxt = min(
+                nxt,
+                ahead.min(),
+                (np.where(self._signalised, self.cycle - tau_j, np.inf)).min(),
+            )
+        self._next = t + nxt - 1e-6
+
+    def _update(self, t: float) -> None:
         self._t = float(t)
         tm = self.timing
         rel = self._tau(t) - self._start  # (L,) time since this light turned green
@@ -185,6 +212,7 @@ class SignalController:
             self._ovr_state[light_id] = int(LightState(state))
             self._ovr_until[light_id] = np.inf if until is None else float(until)
             self._any_override = True
+        self._next = -np.inf
         self.step(self._t)
 
     def state_of(self, light_id: int) -> LightState:

@@ -23,7 +23,7 @@ from __future__ import annotations
 import mujoco
 import numpy as np
 
-from sim.traffic import rules, spawning
+from sim.traffic import geometry, rules, spawning
 from sim.traffic.actors import PARK_Z, ActorLayout
 from sim.traffic.config import VEHICLE_TYPES, TrafficConfig
 from sim.traffic.geometry import box_corners
@@ -31,27 +31,9 @@ from sim.traffic.lanegraph import LaneGraph
 from worlds.roadmap import RoadMap
 
 PATH_LANES = 5  # current lane + 4 planned ahead
-# Look-ahead sample offsets from the front for egos and pedestrians [m].
-OBSTACLE_OFFSETS = np.array(
-    [
-        0.0,
-        1.0,
-        2.0,
-        3.0,
-        4.5,
-        6.0,
-        8.0,
-        10.0,
-        13.0,
-        16.0,
-        20.0,
-        25.0,
-        32.0,
-        40.0,
-        50.0,
-        60.0,
-    ]
-)
+OBSTACLE_RANGE = 80.0  # egos and pedestrians farther ahead on the path are ignored [m]
+RULE_EVERY = 2  # right-of-way rules run every this many control steps
+ROUTE_EVERY = 1.0  # blocked-lane routing updates per simulated second
 EGO_LENGTH, EGO_WIDTH = 4.9, 2.1  # sim.car_constants
 PED_RADIUS = 0.3
 _LAT_ACCEL = 3.0  # comfortable lateral acceleration on connectors [m/s^2]
@@ -132,10 +114,22 @@ class Vehicles:
                 "call add_actors(root, road_map, config) before compiling"
             )
         self.mocap = model.body_mocapid[np.array(ids, dtype=np.int64)] if n else ids
+        # Mocap rows as a slice when they are consecutive (one block copy).
+        m0 = int(self.mocap[0]) if n else 0
+        contiguous = n and np.array_equal(self.mocap, np.arange(m0, m0 + n))
+        self._rows = slice(m0, m0 + n) if contiguous else self.mocap
+        self._half = 0.5 * self.length
+        self._dw = np.maximum(0.3 * self.length, 0.5)  # chord half-span [m]
+        hw = 0.5 * self.width - 1e-9
+        cls = np.minimum(np.searchsorted(geometry.HW_CLASS, hw), 2)
+        self._cls_row = (cls * self.graph.n)[:, None]  # obstacle table rows
+        g = self.graph
+        self._sib_reach = np.where(g.siblings >= 0, g.split, -np.inf).max(1)
         self.respawns = 0
         self._alloc(n)
 
     def _alloc(self, n: int) -> None:
+        g = self.graph
         self.lane = np.zeros(n, dtype=np.int64)
         self.s = np.zeros(n)
         self.speed = np.zeros(n)
@@ -150,11 +144,30 @@ class Vehicles:
         self.yaw = np.zeros(n)
         self.pitch = np.zeros(n)
         self.stuck = np.zeros(n)
+        self.odo = np.zeros(n)  # distance driven since reset [m]
+        self.anchor = np.zeros(n)  # odometer when progress was last made [m]
+        self.stop_abs = np.full(n, np.inf)  # odometer at the rule stop point [m]
         self.state = rules.RuleState(n)
         self.rng = np.random.default_rng(0)
         self.respawn_slot = -1
+        self.route_slot = -1
         self._ar = np.arange(n)
         self._cum_cache = None
+        self._tick = 0
+        self._ego_key = None
+        self._ego_hits = self._ped_hits = self._ped_pos = self._table = None
+        self._ego_still: list[float] = []
+        self.blocked = np.zeros(g.n, dtype=bool)  # lanes held by a parked ego
+        self._succ_pick, self._n_pick = g.succ, g.n_succ
+        self._lane_len = np.zeros(n)
+        self._prev_len = np.zeros(n)
+        self._v0_far = self._v0_near = np.ones(n)
+        self._zeros = np.zeros(n)
+        self._ln3 = np.zeros(3 * n, dtype=np.int64)
+        self._s3 = np.zeros(3 * n)
+        self._quat = np.zeros((n, 4))
+        self._gaps = np.zeros((3, n))
+        self._dv = np.zeros((3, n))
 
     # ------------------------------------------------------------------ episode
     def reset(self, rng: np.random.Generator, egos) -> None:
@@ -222,7 +235,27 @@ class Vehicles:
         p = int(g.pred[lane, self.rng.integers(np_)])
         self.prev[i] = p if p >= 0 else lane
         self.stuck[i] = 0.0
+        self.anchor[i] = self.odo[i]
         self.state.clear(np.array([i]))
+        self._new_lane(np.array([i]))
+        self._refresh_v0()
+
+    def _new_lane(self, i: np.ndarray) -> None:
+        """Per-lane caches of vehicles ``i``, and a stop before the junction ahead.
+
+        Until the rules next run (every ``RULE_EVERY`` steps), a vehicle that has
+        just reached a lane into a junction holds at its stop point.
+        """
+        g, p = self.graph, self.config.idm
+        lane = self.lane[i]
+        self._lane_len[i] = g.length[lane]
+        self._prev_len[i] = g.length[self.prev[i]]
+        d = g.length[lane] - self.s[i] - self._half[i]
+        v = self.speed[i]
+        need = 0.5 * v * v / np.maximum(d - g.setback[lane], 0.05)
+        at = np.where(need <= p.max_decel, d - g.setback[lane] + p.stop_margin, d)
+        hold = g.enters_junction[lane] & (d > 0.0)
+        self.stop_abs[i] = self.odo[i] + np.where(hold, at, np.inf)
 
     def park(self, i: int) -> None:
         """Deactivate vehicle ``i`` (parked out of sight at z = -50)."""
@@ -243,26 +276,6 @@ class Vehicles:
             self._cum_cache = (cum, cum + plen)
         return self._cum_cache
 
-    def _resolve(self, ds, cum, cum_end, rows=None):
-        """Lane and local arc length of points along the paths.
-
-        ``ds`` ``(R, K)`` [m] ahead (negative: behind) of vehicles ``rows``
-        (default all).
-        """
-        if rows is None:
-            rows = self._ar
-        target = self.s[rows, None] + ds
-        k = (target[..., None] >= cum_end[rows, None, :-1]).sum(-1)  # (R, K)
-        r = rows[:, None]
-        lane = self.path[r, k]
-        local = target - cum[r, k]
-        back = target < 0.0
-        if back.any():
-            prev = np.broadcast_to(self.prev[rows, None], lane.shape)
-            lane = np.where(back, prev, lane)
-            local = np.where(back, target + self.graph.length[prev], local)
-        return lane, local
-
     def corners(self) -> np.ndarray:
         """``(N, 4, 2)`` footprint corners [m] (counter-clockwise from front-left)."""
         return box_corners(self.pos[:, :2], self.yaw, self.length, self.width)
@@ -276,129 +289,185 @@ class Vehicles:
         that have not yet separated; one ``searchsorted`` per path lane finds the
         first entry ahead.
         """
-        g, n, ar = self.graph, self.n, self._ar
-        L, s, lane, act = self.length, self.s, self.lane, self.active
-        n_sib = g.siblings.shape[1]
-        rear = act & (s < 0.5 * L + 1.0)
-        sib = g.siblings[lane]  # (N, S)
-        sib_ok = act[:, None] & (sib >= 0) & ((s - 0.5 * L)[:, None] < g.split[lane])
-        e_lane = np.concatenate(
-            [
-                np.where(act, lane, -1),
-                np.where(rear, self.prev, -1),
-                np.where(sib_ok, sib, -1).ravel(),
-            ]
-        )
-        e_s = np.concatenate([s, s + g.length[self.prev], np.repeat(s, n_sib)])
-        e_own = np.concatenate([ar, ar, np.repeat(ar, n_sib)])
-        key = e_lane * _BIG + e_s
-        order = np.argsort(key)
-        key, e_lane, e_s, e_own = key[order], e_lane[order], e_s[order], e_own[order]
+        g, ar = self.graph, self._ar
+        half, s, lane, act = self._half, self.s, self.lane, self.active
+        tail = s - half
+        rear = (act & (tail < 1.0)).nonzero()[0]
+        sib = (act & (tail < self._sib_reach[lane])).nonzero()[0]
+        e_lane = [np.where(act, lane, -1), self.prev[rear]]
+        e_s = [s, s[rear] + self._prev_len[rear]]
+        e_own = [ar, rear]
+        if len(sib):
+            sl = lane[sib]
+            sb = g.siblings[sl]
+            ok = (sb >= 0) & (tail[sib, None] < g.split[sl])
+            r = np.broadcast_to(sib[:, None], sb.shape)[ok]
+            e_lane.append(sb[ok])
+            e_s.append(s[r])
+            e_own.append(r)
+        e_lane = np.concatenate(e_lane)
+        key = e_lane * _BIG + np.concatenate(e_s)
+        order = key.argsort()
+        key, e_lane = key[order], e_lane[order]
+        e_own = np.concatenate(e_own)[order]
+        e_s = key - e_lane * _BIG
         ne = len(key)
-        thr = self.path * _BIG
-        thr[:, 0] += s
+        path = self.path
+        thr = path * _BIG
+        thr[:, 0] += s  # the own body entry has exactly this key: skipped
         thr[:, 1:] -= 1.0
-        idx = np.searchsorted(key, thr.ravel(), side="right").reshape(n, PATH_LANES)
-        for _ in range(3):  # skip this vehicle's own entries (looping paths)
-            ic = np.minimum(idx, ne - 1)
-            mine = (e_own[ic] == ar[:, None]) & (e_lane[ic] == self.path) & (idx < ne)
-            if not mine.any():
-                break
-            idx = idx + mine
+        idx = key.searchsorted(thr.ravel(), side="right").reshape(thr.shape)
         ic = np.minimum(idx, ne - 1)
-        ok = (idx < ne) & (e_lane[ic] == self.path) & act[:, None]
-        j = e_own[ic]  # (N, P)
-        gk = np.where(ok, cum + e_s[ic] - (s + 0.5 * L)[:, None] - 0.5 * L[j], np.inf)
-        k = np.argmin(gk, axis=1)
-        gap = gk[ar, k]
+        j = e_own[ic]
+        mine = j == ar[:, None]  # own entries (looping paths): take the next one
+        if np.count_nonzero(mine):
+            idx = idx + mine
+            ic = np.minimum(idx, ne - 1)
+            j = e_own[ic]
+        ok = (e_lane[ic] == path) & (idx < ne)
+        gk = np.where(ok, cum + e_s[ic] - half[j], np.inf)
+        k = gk.argmin(1)
+        gap = gk[ar, k] - (s + half)
+        gap[~act] = np.inf
         vlead = np.where(np.isfinite(gap), self.speed[j[ar, k]], 0.0)
         return gap, vlead
 
     # ------------------------------------------------------------------ obstacles
-    def _obstacles(self, egos, peds, cum, cum_end) -> tuple[np.ndarray, np.ndarray]:
+    def _obstacle_table(self, egos, peds) -> None:
+        """Sorted table of the lane points that egos and pedestrians block.
+
+        Each covered centre-line point (``geometry.ego_points``, ``ped_points``;
+        pedestrians where they are and where they will be in 1 s and 2 s) enters
+        once per vehicle half-width class it blocks, keyed by
+        ``(class * n_lanes + lane) * _BIG + s``. Pedestrian entries are reused
+        while the pedestrians have not moved, ego entries while the egos have not.
+        """
+        g = self.graph
+        ekey = tuple(
+            (
+                round(float(e.position[0]), 3),
+                round(float(e.position[1]), 3),
+                round(float(e.yaw), 4),
+                round(float(e.speed), 2),
+            )
+            for e in egos
+        )
+        if ekey != self._ego_key:
+            self._ego_key = ekey
+            if egos:
+                pos = np.array([e.position for e in egos], dtype=np.float64)
+                yaw = np.array([e.yaw for e in egos], dtype=np.float64)
+                q, pt, d = geometry.ego_points(
+                    g, pos, yaw, (0.5 * EGO_LENGTH, 0.5 * EGO_WIDTH)
+                )
+                self._ego_hits = (pt, d, q)
+            else:
+                self._ego_hits = None
+            self._table = None
+        pp = None
+        if peds is not None and len(getattr(peds, "pos", ())):
+            pp = peds.pos
+        if pp is None:
+            if self._ped_pos is not None:
+                self._ped_pos, self._ped_hits, self._table = None, None, None
+        elif self._ped_pos is None or not np.array_equal(pp, self._ped_pos):
+            self._ped_pos = np.array(pp, dtype=np.float64)
+            self._ped_hits = self._ped_points(self._ped_pos, peds)
+            self._table = None
+        if self._table is None:
+            self._table = self._build_table(egos)
+
+    def _ped_points(self, pp: np.ndarray, peds):
+        m = len(pp)
+        pv = np.asarray(getattr(peds, "vel", np.zeros((m, 2))), dtype=np.float64)
+        q = np.empty((3 * m, 3))
+        q[:m] = pp
+        q[m:, 2] = np.tile(pp[:, 2], 2)
+        q[m : 2 * m, :2] = pp[:, :2] + pv
+        q[2 * m :, :2] = pp[:, :2] + 2.0 * pv
+        q = q[self.graph.on_road(q)]
+        if len(q) == 0:
+            return None
+        return geometry.ped_points(self.graph, q)
+
+    def _build_table(self, egos):
+        """Per (class, lane): nearest and farthest blocked arc length, and who.
+
+        Returns ``(first, last, who, ego_vel)``: ``(C * n_lanes,)`` min and max
+        ``s`` [m] of blocked points (inf / -inf where none), the ego index of the
+        row (-1: a pedestrian, then speed 0) and ``(E, 2)`` ego velocities.
+        """
+        g = self.graph
+        rows, ss, who = [], [], []
+        if self._ego_hits is not None:
+            pt, d, q = self._ego_hits
+            cmin = geometry.HW_CLASS.searchsorted(d, side="right")
+            rows.append(cmin * g.n + g.pt_lane[pt])
+            ss.append(g.pt_s[pt])
+            who.append(q)
+        if self._ped_hits is not None:
+            pt, d = self._ped_hits
+            cmin = geometry.HW_CLASS.searchsorted(d, side="right")
+            rows.append(cmin * g.n + g.pt_lane[pt])
+            ss.append(g.pt_s[pt])
+            who.append(np.full(len(pt), -1))
+        if not rows:
+            return None
+        row = np.concatenate(rows)
+        if len(row) == 0:
+            return None
+        es = np.concatenate(ss)
+        ncls = len(geometry.HW_CLASS)
+        first = np.full((ncls + 1) * g.n, np.inf)
+        last = np.full((ncls + 1) * g.n, -np.inf)
+        np.minimum.at(first, row, es)
+        np.maximum.at(last, row, es)
+        owner = np.full((ncls + 1) * g.n, -2)
+        owner[row] = np.concatenate(who)  # egos first, pedestrians (-1) win
+        f2, l2, o2 = (a.reshape(ncls + 1, g.n) for a in (first, last, owner))
+        for c in range(1, ncls):  # a point blocking class c blocks wider ones
+            np.minimum(f2[c], f2[c - 1], out=f2[c])
+            np.maximum(l2[c], l2[c - 1], out=l2[c])
+            o2[c] = np.where(o2[c] == -2, o2[c - 1], o2[c])
+        first, last, owner = (a[: ncls * g.n] for a in (first, last, owner))
+        vel = np.array([e.velocity[:2] for e in egos], dtype=np.float64)
+        return first, last, owner, vel.reshape(-1, 2)
+
+    def _obstacles(self, egos, peds, cum) -> tuple[np.ndarray, np.ndarray]:
         """Gap [m] and speed [m/s] of the first ego or pedestrian on the path.
 
-        The gap is from the front; the speed is along our heading.
-
-        Only vehicles with an ego or a pedestrian within reach get look-ahead
-        samples (at ``OBSTACLE_OFFSETS`` from the front along the path).
+        The gap is from the front to the first blocked lane point on the path
+        lanes (within ``OBSTACLE_RANGE``); the speed is the ego's along our
+        heading (0 for pedestrians). On the current lane only points ahead of
+        the front (less 0.5 m) count; where a lane has blocked points both behind
+        and ahead of it, the gap is 0 (conservative).
         """
+        self._obstacle_table(egos, peds)
+        tab = self._table
         n = self.n
-        gap = np.full(n, np.inf)
-        vobs = np.zeros(n)
-        reach = 0.5 * self.length + OBSTACLE_OFFSETS[-1] + 5.0
-        pts = [np.asarray(e.position, dtype=np.float64)[:2] for e in egos]
-        n_ego = len(pts)
-        pp = pv = None
-        if peds is not None and len(getattr(peds, "pos", ())):
-            pp = np.asarray(peds.pos, dtype=np.float64)
-            pv = np.asarray(getattr(peds, "vel", np.zeros((len(pp), 2))), float)
-            # Only pedestrians on a lane now or within 2 s can be in the way.
-            m = len(pp)
-            q3 = np.concatenate([pp[:, :2], pp[:, :2] + pv, pp[:, :2] + 2.0 * pv])
-            on = self.graph.on_road(q3).reshape(3, m).any(0)
-            pp, pv = pp[on], pv[on]
-            if len(pp) == 0:
-                pp = pv = None
-            else:
-                pts.extend(pp[:, :2])
-        if not pts:
-            return gap, vobs
-        q = np.asarray(pts)
-        dxy = self.pos[:, None, :2] - q[None]
-        near = (dxy[..., 0] ** 2 + dxy[..., 1] ** 2) < (reach**2)[:, None]  # (N, Q)
-        near &= self.active[:, None]
-        rows = np.nonzero(near.any(1))[0]
-        if len(rows) == 0:
-            return gap, vobs
-        ds = 0.5 * self.length[rows, None] + OBSTACLE_OFFSETS[None, :]
-        xyz = self.graph.xyz(*self._resolve(ds, cum, cum_end, rows))  # (R, K, 3)
-        half = 0.5 * self.width[rows, None]
-        back = np.concatenate([[0.0], OBSTACLE_OFFSETS[:-1]])  # conservative gap
-        g_r = np.full(len(rows), np.inf)
-        v_r = np.zeros(len(rows))
-        for k, e in enumerate(egos):
-            if not near[rows, k].any():
-                continue
-            p = np.asarray(e.position, dtype=np.float64)
-            c, s = np.cos(e.yaw), np.sin(e.yaw)
-            dx, dy = xyz[..., 0] - p[0], xyz[..., 1] - p[1]
-            lx = np.abs(c * dx + s * dy) - 0.5 * EGO_LENGTH
-            ly = np.abs(-s * dx + c * dy) - 0.5 * EGO_WIDTH
-            d2 = np.maximum(lx, 0.0) ** 2 + np.maximum(ly, 0.0) ** 2
-            hit = (d2 < (half + 0.3) ** 2) & (np.abs(xyz[..., 2] - p[2]) < 2.5)
-            any_hit = hit.any(1)
-            if not any_hit.any():
-                continue
-            ge = np.where(any_hit, back[np.argmax(hit, axis=1)], np.inf)
-            v = np.asarray(e.velocity, dtype=np.float64)
-            yaw = self.yaw[rows]
-            ve = np.maximum(v[0] * np.cos(yaw) + v[1] * np.sin(yaw), 0.0)
-            closer = ge < g_r
-            g_r = np.where(closer, ge, g_r)
-            v_r = np.where(closer, ve, v_r)
-        if pp is not None:
-            sub = near[rows, n_ego:]  # (R, M)
-            ri, pi = np.nonzero(sub)
-            if len(ri):
-                smp = xyz[ri]  # (Q, K, 3)
-                hit = np.zeros(smp.shape[:2], dtype=bool)
-                r = 0.5 * self.width[rows[ri], None] + PED_RADIUS + 0.3
-                for dt_ in (0.0, 1.0, 2.0):  # where it is, in 1 s and in 2 s
-                    qp = pp[pi, :2] + pv[pi, :2] * dt_
-                    d2 = ((smp[..., :2] - qp[:, None]) ** 2).sum(-1)
-                    hit |= d2 < r**2
-                hit &= np.abs(smp[..., 2] - pp[pi, 2:3]) < 2.0
-                any_hit = hit.any(1)
-                gq = np.where(any_hit, back[np.argmax(hit, axis=1)], np.inf)
-                gped = np.full(len(rows), np.inf)
-                np.minimum.at(gped, ri, gq)
-                closer = gped < g_r
-                g_r = np.where(closer, gped, g_r)
-                v_r = np.where(closer, 0.0, v_r)
-        gap[rows] = g_r
-        vobs[rows] = v_r
-        return gap, vobs
+        if tab is None:
+            return np.full(n, np.inf), np.zeros(n)
+        first, last, owner, vel = tab
+        front = self.s + self._half
+        qrow = self._cls_row + self.path  # (N, P)
+        gk = first[qrow] + cum
+        f0 = gk[:, 0]
+        here = f0 < front - 0.5
+        if np.count_nonzero(here):
+            ahead = last[qrow[:, 0]] >= front - 0.5
+            f0[here] = np.where(ahead[here], front[here], np.inf)
+        k = gk.argmin(1)
+        ar = self._ar
+        gap = gk[ar, k] - front
+        np.maximum(gap, 0.0, out=gap)
+        gap[(gap > OBSTACLE_RANGE) | ~self.active] = np.inf
+        who = owner[qrow[ar, k]]
+        e = who >= 0
+        if not np.count_nonzero(e):
+            return gap, self._zeros.copy()
+        w = vel[np.maximum(who, 0)]
+        ve = w[:, 0] * np.cos(self.yaw) + w[:, 1] * np.sin(self.yaw)
+        return gap, np.where(e & (gap < np.inf), np.maximum(ve, 0.0), 0.0)
 
     # ------------------------------------------------------------------ step
     def step(self, t: float, dt: float, signals, egos, peds=None, actions=None) -> None:
@@ -414,36 +483,53 @@ class Vehicles:
         """
         if self.n == 0:
             return
-        g, p = self.graph, self.config.idm
-        L, v = self.length, self.speed
-        cum, cum_end = self._cum()
+        p = self.config.idm
+        v = self.speed
+        cum = self._cum()[0]
         gap_lead, v_lead = self._leaders(cum)
-        d_line = g.length[self.lane] - self.s - 0.5 * L  # front to the lane end
-        gap_obs, v_obs = self._obstacles(egos, peds, cum, cum_end)
-        # Junction room: the nearest of leader and obstacle counts.
-        obs_first = gap_obs < gap_lead
-        gap_any = np.where(obs_first, gap_obs, gap_lead)
-        v_any = np.where(obs_first, v_obs, v_lead)
-        stop = rules.apply(self, t, signals, d_line, gap_any, v_any)
+        gap_obs, v_obs = self._obstacles(egos, peds, cum)
+        if self._tick % RULE_EVERY == 0:
+            d_line = self._lane_len - self.s - self._half  # front to the lane end
+            # Junction room: the nearest of leader and obstacle counts.
+            obs_first = gap_obs < gap_lead
+            gap_any = np.where(obs_first, gap_obs, gap_lead)
+            v_any = np.where(obs_first, v_obs, v_lead)
+            stop = rules.apply(self, t, signals, d_line, gap_any, v_any)
+            self.stop_abs = self.odo + stop
+        else:  # between rule updates: the same stop points, come closer
+            stop = self.stop_abs - self.odo
+            d_line = None
+        self._tick += 1
         # IDM: free-road term with the speed limits of this and the next lane.
-        v0 = self.v0_lane[self.lane]
-        near_end = d_line < 25.0
-        v0 = np.where(near_end, np.minimum(v0, self.v0_lane[self.path[:, 1]]), v0)
-        v0 = np.maximum(np.minimum(v0 * self.factor, self.max_speed), 0.5)
-        a_free = np.maximum(p.accel * (1.0 - (v / v0) ** p.delta), -p.comfort_decel)
+        v0 = self._v0
+        x = v / v0
+        x = x * x * x * x if p.delta == 4.0 else x**p.delta
+        a_free = np.maximum(p.accel * (1.0 - x), -p.comfort_decel)
         # Going through on yellow: no slowing for the turn before the line.
-        a_free = np.where(
-            self.state.yellow == rules.GO, np.maximum(a_free, 0.0), a_free
-        )
+        go = self.state.yellow == rules.GO
+        if np.count_nonzero(go):
+            a_free[go] = np.maximum(a_free[go], 0.0)
         # Interaction with the leader, the stop line (stop `stop_margin` before it)
         # and the nearest obstacle, as one (3, N) pass.
-        gaps = np.stack([gap_lead, stop + (p.min_gap - p.stop_margin), gap_obs])
-        dv = v - np.stack([v_lead, np.zeros(self.n), v_obs])
-        star = p.min_gap + np.maximum(0.0, v * (p.headway + dv * self._inv_sq))
-        a_int = (star / np.maximum(gaps, 0.05)).max(0)
-        acc = np.clip(a_free - p.accel * a_int * a_int, -p.max_decel, p.accel)
-        driven = np.zeros(self.n, dtype=bool)
+        gaps, dv = self._gaps, self._dv
+        gaps[0], gaps[2] = gap_lead, gap_obs
+        np.add(stop, p.min_gap - p.stop_margin, out=gaps[1])
+        np.subtract(v, v_lead, out=dv[0])
+        dv[1] = v
+        np.subtract(v, v_obs, out=dv[2])
+        dv *= self._inv_sq
+        dv += p.headway
+        dv *= v
+        np.maximum(dv, 0.0, out=dv)
+        dv += p.min_gap  # s* of IDM, (3, N) [m]
+        np.maximum(gaps, 0.05, out=gaps)
+        dv /= gaps
+        a_int = dv.max(0)
+        acc = a_free - p.accel * a_int * a_int
+        np.minimum(np.maximum(acc, -p.max_decel, out=acc), p.accel, out=acc)
+        driven = None
         if actions:
+            driven = np.zeros(self.n, dtype=bool)
             for name, a in actions.items():
                 i = self.name_index.get(name)
                 if i is not None:
@@ -452,38 +538,131 @@ class Vehicles:
         v_new = np.maximum(v + acc * dt, 0.0)
         dist = 0.5 * (v + v_new) * dt
         allowed = np.minimum(np.minimum(gap_lead, gap_obs) - _HARD_MARGIN, stop - 0.05)
-        allowed = np.maximum(allowed, 0.0)
-        clamp = (dist > allowed) & ~driven
-        dist = np.where(clamp, allowed, dist)
-        v_new = np.where(clamp, np.minimum(v_new, allowed / dt), v_new)
+        np.maximum(allowed, 0.0, out=allowed)
+        clamp = dist > allowed
         # Settle at a stop line: a creeping stop becomes a full stop.
-        settle = np.isfinite(stop) & (stop - p.stop_margin < 0.3) & (v_new < 0.5)
-        v_new = np.where(settle & ~driven, 0.0, v_new)
+        settle = (stop - p.stop_margin < 0.3) & (v_new < 0.5)
+        if driven is not None:
+            clamp &= ~driven
+            settle &= ~driven
+        if np.count_nonzero(clamp):
+            dist = np.where(clamp, allowed, dist)
+            v_new = np.where(clamp, np.minimum(v_new, allowed / dt), v_new)
+        v_new[settle] = 0.0
         act = self.active
         self.speed = v_new * act
         self.accel = acc * act
-        self.s = self.s + dist * act
-        self._advance_lanes()
-        rules.after_move(self, dt, signals)
+        moved = dist * act
+        self.s = self.s + moved
+        self.odo += moved
+        if np.count_nonzero(self.s > self._lane_len):
+            self._advance_lanes()
+        rules.after_move(self, dt)
+        self._update_routes(t + dt, egos, dt)
         spawning.maybe_respawn(self, t + dt, egos)
         self._write_poses()
 
-    def _advance_lanes(self) -> None:
+    @property
+    def _v0(self) -> np.ndarray:
+        """``(N,)`` desired speed [m/s]: limits of this lane and, near its end, the
+        next, times the vehicle's factor, capped by its type.
+        """
+        near_end = self._lane_len - self.s - self._half < 25.0
+        v0 = np.where(near_end, self._v0_near, self._v0_far)
+        return v0
+
+    def _refresh_v0(self) -> None:
         g = self.graph
+        v0 = self.v0_lane[self.lane]
+        v1 = np.minimum(v0, self.v0_lane[self.path[:, 1]])
+        cap = self.max_speed
+        self._v0_far = np.maximum(np.minimum(v0 * self.factor, cap), 0.5)
+        self._v0_near = np.maximum(np.minimum(v1 * self.factor, cap), 0.5)
+        del g
+
+    def _advance_lanes(self) -> None:
         for _ in range(3):
-            over = self.s > g.length[self.lane]
-            if not over.any():
-                return
-            i = np.nonzero(over)[0]
-            self.s[i] -= g.length[self.lane[i]]
+            over = self.s > self._lane_len
+            if not np.count_nonzero(over):
+                break
+            i = over.nonzero()[0]
+            self.s[i] -= self._lane_len[i]
             self.prev[i] = self.lane[i]
             self.path[i, :-1] = self.path[i, 1:]
             last = self.path[i, -2]
-            pick = (self.rng.random(len(i)) * g.n_succ[last]).astype(np.int64)
-            self.path[i, -1] = g.succ[last, pick]
+            pick = (self.rng.random(len(i)) * self._n_pick[last]).astype(np.int64)
+            self.path[i, -1] = self._succ_pick[last, pick]
             self.lane[i] = self.path[i, 0]
             self._cum_cache = None
             rules.entered_lane(self, i)
+            self._new_lane(i)
+        self._refresh_v0()
+
+    # ------------------------------------------------------------------ routes
+    def _update_routes(self, t: float, egos, dt: float) -> None:
+        """Keep paths off lanes held by an ego parked for ``ego_block_time``.
+
+        Once per ``ROUTE_EVERY`` s: the lanes under a parked ego are blocked; new
+        path lanes are drawn among successors that do not lead into a blocked
+        lane (when there is a choice), and planned paths through one are redrawn
+        from the last branch before it (not through a connector already granted).
+        """
+        cfg = self.config
+        if len(self._ego_still) != len(egos):
+            self._ego_still = [0.0] * len(egos)
+        for k, e in enumerate(egos):
+            still = abs(float(e.speed)) < 0.3
+            self._ego_still[k] = self._ego_still[k] + dt if still else 0.0
+        slot = int(t / ROUTE_EVERY)
+        if slot == self.route_slot:
+            return
+        self.route_slot = slot
+        g = self.graph
+        blocked = np.zeros(g.n, dtype=bool)
+        parked = [k for k, x in enumerate(self._ego_still) if x >= cfg.ego_block_time]
+        if parked and self._ego_hits is not None:
+            pt, d, q = self._ego_hits
+            on = np.isin(q, parked) & (d < 1.0)
+            blocked[g.pt_lane[pt[on]]] = True
+        if not np.array_equal(blocked, self.blocked):
+            self.blocked = blocked
+            self._succ_pick, self._n_pick = _route_table(g, blocked)
+        if np.count_nonzero(blocked):
+            self._replan()
+
+    def _replan(self) -> None:
+        g = self.graph
+        bad = self._bad
+        hit = self.active[:, None] & bad[self.path]
+        hit[:, 0] = False
+        rows = (hit.any(1)).nonzero()[0]
+        for i in rows:
+            k = int(np.argmax(hit[i]))
+            if k == 1 and self.state.claim[i] >= 0:
+                continue  # granted: committed to the junction
+            base = int(self.path[i, k - 1])
+            opts = self._succ_pick[base, : self._n_pick[base]]
+            if bad[opts].all():
+                continue
+            path = list(self.path[i, :k])
+            path.append(int(opts[self.rng.integers(len(opts))]))
+            while len(path) < PATH_LANES:
+                last = path[-1]
+                j = self.rng.integers(self._n_pick[last])
+                path.append(int(self._succ_pick[last, j]))
+            self.path[i] = path
+            self._cum_cache = None
+        if len(rows):
+            self._refresh_v0()
+        del g
+
+    @property
+    def _bad(self) -> np.ndarray:
+        """``(n_lanes,)`` lanes blocked, or connectors that only lead into one."""
+        g = self.graph
+        nxt = g.succ
+        into = (self.blocked[np.maximum(nxt, 0)] | (nxt < 0)).all(1)
+        return self.blocked | (g.is_conn & into)
 
     def _write_poses(self) -> None:
         """Poses from the lane positions to the mocap bodies.
@@ -494,23 +673,49 @@ class Vehicles:
         """
         if self.n == 0:
             return
-        g, s, lane = self.graph, self.s, self.lane
-        dw = np.maximum(0.3 * self.length, 0.5)
+        g, s, lane, n = self.graph, self.s, self.lane, self.n
+        dw = self._dw
         sf, sr = s + dw, s - dw
-        ahead = sf > g.length[lane]
+        ahead = sf > self._lane_len
         behind = sr < 0.0
-        lf = np.where(ahead, self.path[:, 1], lane)
-        sf = np.where(ahead, sf - g.length[lane], sf)
-        lr = np.where(behind, self.prev, lane)
-        sr = np.where(behind, sr + g.length[self.prev], sr)
-        xyz = g.xyz(np.concatenate([lane, lf, lr]), np.concatenate([s, sf, sr]))
-        n = self.n
-        centre, d = xyz[:n], xyz[n : 2 * n] - xyz[2 * n :]
+        ln3 = self._ln3
+        ln3[:n] = lane
+        ln3[n : 2 * n] = np.where(ahead, self.path[:, 1], lane)
+        ln3[2 * n :] = np.where(behind, self.prev, lane)
+        s3 = self._s3
+        s3[:n] = s
+        s3[n : 2 * n] = sf - ahead * self._lane_len
+        s3[2 * n :] = sr + behind * self._prev_len
+        xyz = g.xyz(ln3, s3)
+        d = xyz[n : 2 * n] - xyz[2 * n :]
         self.yaw = np.arctan2(d[:, 1], d[:, 0])
         self.pitch = np.arctan2(d[:, 2], np.hypot(d[:, 0], d[:, 1]))
-        self.pos = np.where(self.active[:, None], centre, _PARKED)
-        hy, hp = 0.5 * self.yaw, -0.5 * self.pitch
-        cy, sy, cp, sp = np.cos(hy), np.sin(hy), np.cos(hp), np.sin(hp)
-        quat = np.stack([cy * cp, -sy * sp, cy * sp, sy * cp], axis=1)
-        self.data.mocap_pos[self.mocap] = self.pos
-        self.data.mocap_quat[self.mocap] = quat
+        pos = xyz[:n]
+        pos[~self.active] = _PARKED
+        self.pos = pos
+        h = np.empty((2, n))
+        h[0], h[1] = 0.5 * self.yaw, -0.5 * self.pitch
+        c, sn = np.cos(h), np.sin(h)
+        cy, cp, sy, sp = c[0], c[1], sn[0], sn[1]
+        quat = self._quat
+        quat[:, 0] = cy * cp
+        quat[:, 1] = -sy * sp
+        quat[:, 2] = cy * sp
+        quat[:, 3] = sy * cp
+        self.data.mocap_pos[self._rows] = pos
+        self.data.mocap_quat[self._rows] = quat
+
+
+def _route_table(g, blocked: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Successor choices avoiding ``blocked`` lanes where possible: ``(n, S)``, n."""
+    nxt = g.succ
+    into = (blocked[np.maximum(nxt, 0)] | (nxt < 0)).all(1)
+    bad = blocked | (g.is_conn & into)
+    pick = np.full_like(nxt, -1)
+    n_pick = np.zeros(g.n, dtype=np.int64)
+    for lane in range(g.n):
+        opts = [int(x) for x in nxt[lane, : g.n_succ[lane]]]
+        good = [x for x in opts if not bad[x]] or opts
+        pick[lane, : len(good)] = good
+        n_pick[lane] = len(good)
+    return pick, n_pick
