@@ -35,7 +35,7 @@ from scenarios.scenario_file import MATCH_DISTANCE, MATCH_YAW, EventConfig
 log = logging.getLogger(__name__)
 
 MODES = ("normal", "adversarial")
-MIN_SPACING = 60.0  # [m] along the route between two events' triggers
+MIN_SPACING = 40.0  # [m] along the route between two events' triggers
 JAYWALK_PROBABILITY = (
     0.05  # adversarial mode: chance a pedestrian crosses off-crosswalk
 )
