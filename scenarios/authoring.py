@@ -178,7 +178,7 @@ class AuthoredScenario:
         """
         self._resolve(world.road_map)
         ids = []
-        for a in self.actors:
+        for i, a in enumerate(self.actors):
             bid = mujoco.mj_name2id(
                 world.model, mujoco.mjtObj.mjOBJ_BODY, self.body_name(a.body)
             )
@@ -189,7 +189,7 @@ class AuthoredScenario:
                         Problem(
                             str(self.parsed.path),
                             a.line,
-                            "metadata actors.body",
+                            f"metadata actors[{i}].body",
                             f"the world has no mocap body {self.body_name(a.body)!r}",
                             "build the world with mjcf_hooks=[scenario.mjcf_hook]",
                         )

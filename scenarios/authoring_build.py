@@ -85,7 +85,9 @@ class _Builder:
         msg = str(exc).replace("\n", " ")
         if "is not a valid attribute" in msg:
             fix = "remove it or check the spelling"
-        self.built.problems.append(Problem(self.name, line, fld, msg, fix))
+        p = Problem(self.name, line, fld, msg, fix)
+        if p not in self.built.problems:  # a geom's visual and collision twins
+            self.built.problems.append(p)
 
     def assets(self, frag) -> None:
         for el in self.parsed.assets:

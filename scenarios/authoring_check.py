@@ -110,7 +110,9 @@ class _Checker:
         if value is None:
             return None, el.sourceline
         lines = self.text.splitlines(keepends=True)
-        start = sum(len(x) for x in lines[: el.sourceline - 1])
+        # libxml2 gives the line where a multi-line start tag ends: search back.
+        end = sum(len(x) for x in lines[: el.sourceline])
+        start = max(self.text.rfind(f"<{el.tag}", 0, end), 0)
         m = re.compile(rf"\b{attr}\s*=\s*(['\"])(.*?)\1", re.S).search(self.text, start)
         if m is None:
             return value, el.sourceline
@@ -268,7 +270,8 @@ class _Checker:
                 el.sourceline,
                 "<geom> class",
                 "geom without a semantic class",
-                f'give class= (one of {names()}) or user="ID", or childclass= on its body',
+                f'give class= (one of {names()}) or user="ID", or childclass= on '
+                "its body",
             )
             return None
         gtype = el.get("type", "sphere")
@@ -287,7 +290,8 @@ class _Checker:
                         el.sourceline,
                         f"<geom> {a}",
                         "set by the semantic class",
-                        f'remove {a}= (contype="0" conaffinity="0" together make a visual-only geom)',
+                        f'remove {a}= (contype="0" conaffinity="0" together make a '
+                        "visual-only geom)",
                     )
         elif el.get("group") is not None:
             self.bad(
@@ -309,14 +313,15 @@ class _Checker:
 
     def actors(self, meta: Meta, top_bodies: dict, geoms: list[GeomInfo]) -> dict:
         out = {}
-        for a in meta.actors:
+        for i, a in enumerate(meta.actors):
             body = top_bodies.get(a.body)
             if body is None:
                 self.bad(
                     a.line,
-                    "metadata actors.body",
+                    f"metadata actors[{i}].body",
                     f"no top-level <body name={a.body!r}> in <worldbody>",
-                    f'add <body name="{a.body}"> with its geoms directly in <worldbody>',
+                    f'add <body name="{a.body}"> with its geoms directly in '
+                    "<worldbody>",
                 )
                 continue
             for attr in _POSE_ATTRS:

@@ -105,7 +105,7 @@ _BY_ID = {
 
 
 def by_id(cls: int) -> ClassInfo | None:
-    """The ``ClassInfo`` of a class id given as ``user="ID"``; None if not a prop class."""
+    """The ``ClassInfo`` of a class id given as ``user="ID"`` (None: not a prop)."""
     return _BY_ID.get(int(cls))
 
 

@@ -264,7 +264,8 @@ class MetaReader:
         if not isinstance(name, str) or not NAME_RE.match(name):
             self.bad(
                 ("name",),
-                f"expected a name of letters, digits, '_' or '-': got {json.dumps(name)}",
+                "expected a name of letters, digits, '_' or '-': got "
+                f"{json.dumps(name)}",
                 'give "name": "roadworks"',
             )
             name = None

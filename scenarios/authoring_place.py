@@ -42,7 +42,8 @@ def _on_lane(road_map: RoadMap, lane_id: int, s: float, p: Placement, file: str)
             file,
             p,
             "s",
-            f"s = {p.s:g} m leaves lane {lane_id} (length {road_map.lanes[lane_id].length:.1f} m"
+            f"s = {p.s:g} m leaves lane {lane_id} (length "
+            f"{road_map.lanes[lane_id].length:.1f} m"
             f" in {road_map.town}) with no lane to continue on",
             f"give s between 0 and {lane.length:.1f}",
         )
@@ -88,7 +89,8 @@ def resolve(
                 file,
                 p,
                 "lane",
-                f"expected a lane id below {len(road_map.lanes)} in {road_map.town}: got {p.lane}",
+                f"expected a lane id below {len(road_map.lanes)} in {road_map.town}: "
+                f"got {p.lane}",
                 '"lane": "nearest" with x, y finds a lane by position',
             )
         lane, s = _on_lane(road_map, p.lane, p.s, p, file)
@@ -100,7 +102,8 @@ def resolve(
                 file,
                 p,
                 "x",
-                f"expected a lane within {MAX_NEAREST:.0f} m of ({p.x:.2f}, {p.y:.2f}) in {road_map.town}: got none",
+                f"expected a lane within {MAX_NEAREST:.0f} m of ({p.x:.2f}, "
+                f"{p.y:.2f}) in {road_map.town}: got none",
                 "move x, y onto a road",
             )
         lane, s = _on_lane(road_map, lane_id, s0 + p.s, p, file)
@@ -129,7 +132,8 @@ def _resolve_route(p: Placement, road_map: RoadMap, file: str, base_dir: Path | 
             file,
             p,
             "route",
-            f"no routes file {p.route!r} (looked in {', '.join(str(c.parent) for c in cands)})",
+            f"no routes file {p.route!r} (looked in "
+            f"{', '.join(str(c.parent) for c in cands)})",
             "name a file of scenarios/data/routes or one beside the scenario",
         )
     try:
@@ -148,7 +152,8 @@ def _resolve_route(p: Placement, road_map: RoadMap, file: str, base_dir: Path | 
             file,
             p,
             "id",
-            f"no route {p.route_id} in {path.name}: expected one of {sorted(routes)[:10]}",
+            f"no route {p.route_id} in {path.name}: expected one of "
+            f"{sorted(routes)[:10]}",
             "give an id of that file",
         )
     if route.town != road_map.town:

@@ -142,7 +142,8 @@ def check(path: str | os.PathLike) -> list[Problem]:
             name,
             1,
             "kind",
-            f"expected a <routes> file, a <mujoco> scenario or a .json scenario: got <{tag}>",
+            "expected a <routes> file, a <mujoco> scenario or a .json scenario: "
+            f"got <{tag}>",
             "lint routes XML, MJCF scenarios or scenario JSON files",
         )
     ]
@@ -297,7 +298,8 @@ class _RoutesLint:
             except SimError:
                 self.bad(
                     "<route> town",
-                    f"expected one of {', '.join(towns.TOWN_NAMES)}: got {attrs['town']!r}",
+                    f"expected one of {', '.join(towns.TOWN_NAMES)}: got "
+                    f"{attrs['town']!r}",
                     "use a town mjtown builds",
                 )
 
@@ -329,7 +331,8 @@ def check_routes_bytes(data: bytes, name: str) -> list[Problem]:
                 name,
                 exc.lineno,
                 "xml",
-                f"not well-formed XML ({xml.parsers.expat.ErrorString(exc.code)} at column {exc.offset})",
+                f"not well-formed XML ({xml.parsers.expat.ErrorString(exc.code)} "
+                f"at column {exc.offset})",
                 "write <routes><route ...><waypoint .../></route></routes>",
             )
         )
@@ -381,7 +384,8 @@ def _check_on_map(name: str, town: str, routes: Sequence[dict]) -> Iterable[Prob
                 w[2],
                 "<waypoint> x, y",
                 f"waypoint {i} of route {r['id']} at ({w[0][0]:.2f}, {w[0][1]:.2f}) is "
-                f"{d:.1f} m off the road in {town}: expected within {OFF_ROAD_TOLERANCE:.0f} m",
+                f"{d:.1f} m off the road in {town}: expected within "
+                f"{OFF_ROAD_TOLERANCE:.0f} m",
                 "move it onto a lane",
             )
     for r in routes:
@@ -404,7 +408,8 @@ def _check_on_map(name: str, town: str, routes: Sequence[dict]) -> Iterable[Prob
                     b[2],
                     "<waypoint>",
                     f"route {r['id']}: leg {i} -> {i + 1} cannot be planned ({msg})",
-                    "check the driving direction (yaw) or add a waypoint on the intended road",
+                    "check the driving direction (yaw) or add a waypoint on the "
+                    "intended road",
                 )
 
 

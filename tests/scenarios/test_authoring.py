@@ -1,4 +1,4 @@
-"""Authored MJCF scenarios: loading, placement, classes in seg and LiDAR, scripted actors."""
+"""Authored MJCF scenarios: placement, classes in seg and LiDAR, scripted actors."""
 
 from __future__ import annotations
 
