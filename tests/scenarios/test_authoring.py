@@ -324,3 +324,49 @@ def test_lidar_rays_hit_the_truck_and_the_barrier_with_their_classes(scenarios):
     assert cls == C.STATIC
     assert rng == pytest.approx(math.hypot(run, drop), abs=0.02)
     world.close()
+
+
+def test_pose_and_route_placements():
+    from scenarios.planner import plan_route, road_map_for
+    from scenarios.routes import read_routes
+
+    rm = road_map_for("Tiny")
+    (x, y, z, yaw), lid = resolve(Placement(kind="pose", x=1.5, y=-2.0, yaw=30.0), rm)
+    assert (x, y, z, lid) == (1.5, -2.0, 0.0, -1)
+    assert yaw == pytest.approx(math.radians(30.0))
+    p = Placement(kind="route", route="smoke.xml", route_id=0, s=12.0, offset=-0.5)
+    (x, y, z, yaw), lid = resolve(p, rm)
+    dense = plan_route(
+        read_routes(Path(__file__).parents[2] / "scenarios/data/routes/smoke.xml")[0]
+    )
+    i = int(np.searchsorted(dense.s_cum, 12.0))
+    h = dense.yaw[i]
+    want = dense.points[i, :2] + 0.5 * np.array([math.sin(h), -math.cos(h)])
+    assert np.allclose((x, y), want, atol=1e-9)
+    assert (yaw, lid) == (pytest.approx(h), int(dense.lanes[i]))
+
+
+USER_IDS = """<mujoco>
+  <custom><text name="mjtown" data='{"name": "ids", "description": "Ids.",
+    "placement": {"x": 0, "y": 0, "yaw": 0}}'/></custom>
+  <worldbody>
+    <geom type="box" size="1 1 1" pos="0 0 1" user="20"/>
+    <body childclass="guard_rail"><geom type="box" size="2 0.1 0.4" pos="0 3 0.4"/>
+      <geom class="wall" type="box" size="2 0.1 1" pos="0 5 1"/></body>
+  </worldbody>
+</mujoco>
+"""
+
+
+def test_user_ids_childclass_and_auto_names(tmp_path):
+    path = tmp_path / "ids.xml"
+    path.write_text(USER_IDS)
+    scn = load_scenario(path)
+    world = World("Tiny", mjcf_hooks=[scn.mjcf_hook])
+    got = sorted((n, c) for n, g, c, _ in _geoms(world.model, "ids/") if g == 3)
+    assert got == [
+        ("ids/geom_L5_col", C.DYNAMIC),
+        ("ids/geom_L6_col", C.GUARD_RAIL),
+        ("ids/geom_L7_col", C.WALL),
+    ]
+    world.close()
