@@ -370,3 +370,21 @@ def test_user_ids_childclass_and_auto_names(tmp_path):
         ("ids/geom_L7_col", C.WALL),
     ]
     world.close()
+
+
+def test_the_ego_collides_with_a_static_prop_and_reads_its_class(scenarios, world):
+    _, tr = scenarios
+    obs = world.reset(seed=0, spawn=_behind(tr, 10.0))
+    classes = set()
+    for _ in range(60):  # 3 s at full throttle: the truck's rear is 3.75 m ahead
+        obs = world.step(Control(throttle=1.0))
+        classes |= set(obs.contacts[:, 1].tolist())
+    assert C.VEHICLE in classes
+    # The ego's front stops at the truck's rear (x = -4 in the frame).
+    x, y, _, yaw = tr.pose
+    ahead = (obs.ego.position[0] - x) * math.cos(yaw) + (
+        obs.ego.position[1] - y
+    ) * math.sin(yaw)
+    from sim.car_constants import LENGTH
+
+    assert ahead + 0.5 * LENGTH == pytest.approx(-4.0, abs=0.1)  # front at the rear
