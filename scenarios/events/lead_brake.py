@@ -53,10 +53,10 @@ class LeadBrake(ScenarioEvent):
         self.phase = ""
 
     def showcase_time(self) -> float | None:
-        """1.6 s into the braking."""
+        """2.4 s into the braking (the ego closing in)."""
         if self.t_trigger is None:
             return None
-        return self.t_trigger + self.cruise + 1.6
+        return self.t_trigger + self.cruise + 2.4
 
     def _start(self, world, t: float, ego) -> None:
         veh = self._vehicles(world)

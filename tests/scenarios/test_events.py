@@ -210,3 +210,18 @@ def test_registry_guards_duplicates_and_lists_names():
         registry.register_event(registry.load("Scenario3"))
     with pytest.raises(ValueError, match="Scenario3"):
         registry.load("Scenario99")
+
+
+def test_modes_set_jaywalking_and_law_abiding():
+    d = demo("Scenario3")
+    try:
+        w = d.world
+        assert w.traffic.pedestrians.allow_jaywalk == pytest.approx(0.05)
+        normal = ScenarioEvents.build(d.route, [], "Tiny", None, mode="normal")
+        w.traffic.vehicles.law_abiding[:] = False
+        normal.setup(w)
+        assert normal.events == [] and normal.done
+        assert w.traffic.pedestrians.allow_jaywalk == 0.0
+        assert w.traffic.vehicles.law_abiding.all()
+    finally:
+        d.world.close()
