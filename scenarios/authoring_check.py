@@ -444,4 +444,4 @@ def check_file(path: str | os.PathLike) -> tuple[Parsed | None, list[Problem]]:
                 "save the file as UTF-8",
             )
         ]
-    return check_text(text, str(path), Path(path))
+    return check_text(text, str(Path(path)), Path(path))
