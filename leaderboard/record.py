@@ -174,7 +174,8 @@ class EpisodeLog:
 
     Example::
 
-        log = EpisodeLog(header, route, keypoints, n_lights=len(road_map.traffic_lights))
+        n = len(road_map.traffic_lights)
+        log = EpisodeLog(header, route, keypoints, n_lights=n)
         for each step:
             world.advance(...)
             log.append(t, pos, yaw, speed, vel, control, lights, contacts, wall)
@@ -427,8 +428,11 @@ class EpisodeLog:
         return float(self._cols["t"][self._n - 1]) if self._n else 0.0
 
     def state_hash(self) -> str:
-        """sha256 hex over the float64 bytes of t, pos, yaw, speed, vel, control,
-        lights (in that order; ``wall`` excluded), deterministic across runs."""
+        """Deterministic sha256 hex digest of the physical record.
+
+        Over the float64 bytes (with names and shapes) of t, pos, yaw, speed, vel,
+        control and lights, in that order; ``wall`` is excluded.
+        """
         h = hashlib.sha256()
         for k in _HASHED:
             a = np.ascontiguousarray(self._col(k), dtype="<f8")
