@@ -8,6 +8,8 @@ Usage::
     python -m scenarios routes --check [--town T ...]   # exit 1 if files differ
     python -m scenarios generate-scenarios [--town T ...] [--check]
     python -m scenarios check FILE [FILE ...]     # lint routes XML, scenario JSON, MJCF
+    python -m scenarios weather-sheet [--town T --spawn N --out DIR]
+    python -m scenarios event-sheet [--out DIR]
 
 Commands are registered in ``COMMANDS`` (name -> (add_arguments, run)); add a new
 one with ``command(name, help)``.
@@ -164,6 +166,34 @@ def _generate_scenarios(ns: argparse.Namespace) -> int:
             continue
         print(f"wrote {path.name:28s} {len(configs):4d} configurations {kinds}")
     return 1 if bad else 0
+
+
+def _add_weather_sheet(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--town", default="Town05")
+    p.add_argument("--spawn", type=int, default=7)
+    p.add_argument("--out", default="out/weather")
+    p.add_argument("--presets", default="all", help="comma-separated names or all")
+
+
+@command("weather-sheet", "contact sheet of the 14 CARLA weathers", _add_weather_sheet)
+def _weather_sheet(ns: argparse.Namespace) -> int:
+    from scenarios import weather_sheet
+
+    return weather_sheet.main(
+        ["--town", ns.town, "--spawn", str(ns.spawn), "--out", ns.out,
+         "--presets", ns.presets]
+    )  # fmt: skip
+
+
+def _add_event_sheet(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--out", default="out/events")
+
+
+@command("event-sheet", "contact sheet of every event at its trigger", _add_event_sheet)
+def _event_sheet(ns: argparse.Namespace) -> int:
+    from scenarios import event_sheet
+
+    return event_sheet.main(["--out", ns.out])
 
 
 def main(argv: list[str] | None = None) -> int:
