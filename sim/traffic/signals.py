@@ -35,6 +35,8 @@ DIM_RGBA = np.array(
 _LAMP_STATE = np.array([LightState.RED, LightState.YELLOW, LightState.GREEN])
 _NO_OVERRIDE = -1
 RED, YELLOW, GREEN = 0, 1, 2  # plain ints of LightState for the hot path
+# State by interval of the time since a light's green: <0, green, yellow, after.
+_STATE_LUT = np.array([RED, GREEN, YELLOW, RED], dtype=np.int8)
 
 
 class SignalController:
@@ -83,6 +85,20 @@ class SignalController:
         self.cycle = np.where(n_app > 0, self._veh_phase + timing.walk + r, 0.0)
         self._start = slot * self._period  # (L,) start of each light's green
         self._signalised = n_app > 0
+        self._cyc_safe = np.where(self.cycle > 0, self.cycle, 1.0)
+        self._edges = np.array([0.0, g, g + y])
+        # Every state or walk change of each junction within its cycle [s].
+        ev = [[] for _ in range(nj)]
+        for lid, jid in enumerate(self._junction.tolist()):
+            ev[jid] += [self._start[lid] + e for e in (0.0, g, g + y)]
+        for j in range(nj):
+            if self._signalised[j]:
+                vp = self._veh_phase[j]
+                ev[j] += [vp, vp + timing.walk, self.cycle[j]]
+        width = max((len(e) for e in ev), default=0)
+        self._events = np.full((nj, width), np.inf)
+        for j, e in enumerate(ev):
+            self._events[j, : len(e)] = e
         self.offsets = np.zeros(nj)
         self.states = np.zeros(len(lights), dtype=np.int8)
         self.walk_open = np.ones(nj, dtype=bool)
@@ -133,34 +149,30 @@ class SignalController:
         """Update the states at time ``t`` [s] and the lamp colours.
 
         States are piecewise constant: between changes (``_next``, the earliest
-        light change or walk-phase boundary) only the time is recorded.
+        light change, walk-phase boundary or override end) only the time is
+        recorded.
         """
         t = float(t)
         if self._prev_t <= t < self._next:
             self._t = t
             return
         self._prev_t = t
-        self._update(t)
-        nxt = self.times_to_change().min() if self.n_lights else np.inf
-        if len(self.cycle):
-            tau_j = np.mod(t + self.offsets, np.where(self.cycle > 0, self.cycle, 1.0))
-            edges = np.stack([self._veh_phase, self._veh_phase + self.timing.walk])
-            ahead = np.where(edges > tau_j, edges - tau_j, np.inf)
-            ahead = np.where(self._signalised, ahead, np.inf)
-            nxt = min(
-                nxt,
-                ahead.min(),
-                (np.where(self._signalised, self.cycle - tau_j, np.inf)).min(),
-            )
+        tau_j = self._update(t)
+        nxt = np.inf
+        if self._events.size:
+            d = self._events - tau_j[:, None]
+            d[d <= 0.0] = np.inf
+            nxt = float(d.min())
+        if self._any_override:
+            nxt = min(nxt, float((self._ovr_until - t).min()))
         self._next = t + nxt - 1e-6
 
-    def _update(self, t: float) -> None:
+    def _update(self, t: float) -> np.ndarray:
+        """States at ``t``; returns ``(J,)`` the time within each cycle [s]."""
         self._t = float(t)
-        tm = self.timing
-        rel = self._tau(t) - self._start  # (L,) time since this light turned green
-        st = np.zeros(len(rel), dtype=np.int8)
-        st[(rel >= 0) & (rel < tm.green)] = GREEN
-        st[(rel >= tm.green) & (rel < tm.green + tm.yellow)] = YELLOW
+        tau_j = np.mod(t + self.offsets, self._cyc_safe)
+        rel = tau_j[self._junction] - self._start  # (L,) since this light's green
+        st = _STATE_LUT[self._edges.searchsorted(rel, side="right")]
         if self._any_override:
             expired = self._ovr_until <= t
             self._ovr_state[expired] = _NO_OVERRIDE
@@ -171,14 +183,13 @@ class SignalController:
         self.states = st
         self._ext[:-1] = st
         self.lane_state = self._ext[self._lane_light]
-        nj = len(self.cycle)
-        tau_j = np.mod(t + self.offsets, np.where(self.cycle > 0, self.cycle, 1.0))
-        walk = (tau_j >= self._veh_phase) & (tau_j < self._veh_phase + tm.walk)
+        walk = (tau_j >= self._veh_phase) & (tau_j < self._veh_phase + self.timing.walk)
         # Walk only while every vehicle light of the junction is red (overrides too).
-        not_red = np.zeros(nj, dtype=bool)
+        not_red = np.zeros(len(self.cycle), dtype=bool)
         not_red[self._junction[st != RED]] = True
-        self.walk_open = np.where(self._signalised, walk & ~not_red, True)
+        self.walk_open = ~self._signalised | (walk & ~not_red)
         self._paint()
+        return tau_j
 
     def _paint(self) -> None:
         if self.model is None or self.n_lights == 0:

@@ -3,10 +3,13 @@
 Initial placement takes the road map's spawn points in random order (then random
 positions along lanes outside junctions if those run out), keeps ``ego_clearance``
 from every ego and never overlaps another vehicle (boxes inflated by 3 m in length
-and 0.4 m in width). A vehicle stuck for ``stuck_time`` (or parked because nothing
-was free) is moved only if both where it is and where it goes are out of every
-ego's view: farther than ``respawn_clearance`` and outside the forward camera cone
-(``view_half_angle``) within ``view_range``.
+and 0.4 m in width). A vehicle stuck for ``stuck_time`` (less than ``stuck_progress`` of progress, not
+counting red lights; or parked because nothing was free) is moved only where it
+cannot be seen going and coming: it must be outside every ego's forward camera
+cone (``view_half_angle``, within ``view_range``) and farther than
+``removal_clearance``; it reappears only at a spawn point farther than
+``respawn_clearance`` from every ego and outside every cone, clear of every
+vehicle (boxes inflated by 20 m in length).
 """
 
 from __future__ import annotations
@@ -42,6 +45,26 @@ def _visible(veh, xy: np.ndarray, egos) -> np.ndarray:
         vis |= dist < cfg.respawn_clearance
         vis |= (dist < cfg.view_range) & (np.abs(bearing) < cfg.view_half_angle)
     return vis
+
+
+def _removable(veh, xy: np.ndarray, egos) -> np.ndarray:
+    """``(K,)`` bool: a vehicle here may vanish unseen.
+
+    Outside every ego's forward camera cone (within ``view_range``) and farther
+    than ``removal_clearance`` from every ego: a stuck queue behind a parked ego
+    can be cleared, except the vehicle right behind it.
+    """
+    cfg = veh.config
+    ok = np.ones(len(xy), dtype=bool)
+    for e in egos:
+        p = np.asarray(e.position, dtype=np.float64)[:2]
+        rel = xy - p
+        dist = np.hypot(rel[:, 0], rel[:, 1])
+        bearing = np.arctan2(rel[:, 1], rel[:, 0]) - e.yaw
+        bearing = (bearing + np.pi) % (2 * np.pi) - np.pi
+        ok &= dist > cfg.removal_clearance
+        ok &= (dist >= cfg.view_range) | (np.abs(bearing) >= cfg.view_half_angle)
+    return ok
 
 
 def _fits(veh, lane: int, s: float, i: int) -> float | None:
@@ -120,7 +143,7 @@ def maybe_respawn(veh, t: float, egos) -> None:
     if len(todo) == 0:
         return
     if egos:
-        todo = todo[~(_visible(veh, veh.pos[todo, :2], egos) & veh.active[todo])]
+        todo = todo[_removable(veh, veh.pos[todo, :2], egos) | ~veh.active[todo]]
     if len(todo) == 0:
         return
     rm, g = veh.road_map, veh.graph

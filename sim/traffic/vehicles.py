@@ -32,7 +32,14 @@ from worlds.roadmap import RoadMap
 
 PATH_LANES = 5  # current lane + 4 planned ahead
 OBSTACLE_RANGE = 80.0  # egos and pedestrians farther ahead on the path are ignored [m]
-RULE_EVERY = 2  # right-of-way rules run every this many control steps
+RULE_EVERY = 4  # right-of-way rules run every this many control steps
+LEADER_EVERY = 2  # leader search every this many steps (odometers in between)
+# Pedestrian look-ups (where they are and will be in 1 s and 2 s) are refreshed
+# every this many steps.
+PED_SCAN_EVERY = 4
+# Ego and pedestrian look-ups run every this many steps (on odd steps; between,
+# the gap shrinks by our travel and by every ego's speed x dt, conservatively).
+OBSTACLE_EVERY = 2
 ROUTE_EVERY = 1.0  # blocked-lane routing updates per simulated second
 EGO_LENGTH, EGO_WIDTH = 4.9, 2.1  # sim.car_constants
 PED_RADIUS = 0.3
@@ -40,6 +47,8 @@ _LAT_ACCEL = 3.0  # comfortable lateral acceleration on connectors [m/s^2]
 _HARD_MARGIN = 0.3  # a front never gets closer than this to what it follows [m]
 _BIG = 1.0e4  # key stride per lane in the sorted leader table [m]
 _PARKED = np.array([0.0, 0.0, PARK_Z])
+_SENTINEL = np.array([np.inf])  # last entry of the leader table
+_SENTINEL_OWN = np.array([-1])  # owned by nobody
 
 
 def _curve_speed(road_map: RoadMap) -> np.ndarray:
@@ -151,6 +160,7 @@ class Vehicles:
         self.rng = np.random.default_rng(0)
         self.respawn_slot = -1
         self.route_slot = -1
+        self._route_t = 0.0
         self._ar = np.arange(n)
         self._cum_cache = None
         self._tick = 0
@@ -161,6 +171,20 @@ class Vehicles:
         self._succ_pick, self._n_pick = g.succ, g.n_succ
         self._lane_len = np.zeros(n)
         self._prev_len = np.zeros(n)
+        self._lane_key = np.full(n, -2.0 * _BIG)
+        self._prev_key = np.zeros(n)
+        self._row0 = np.arange(n) * PATH_LANES
+        nrow = len(geometry.HW_CLASS) * g.n  # obstacle rows (class, lane)
+        self._first = np.full(nrow, np.inf)
+        self._last = np.full(nrow, -np.inf)
+        self._owner = np.full(nrow, -2, dtype=np.int64)
+        self._rows_set = np.zeros(0, dtype=np.int64)
+        self._cls_base = (np.arange(len(geometry.HW_CLASS)) * g.n)[:, None]
+        self._n_active = 0
+        self._lead = None
+        self._obs = None
+        self._lead_j = np.zeros(n, dtype=np.int64)
+        self._n_parked = n
         self._v0_far = self._v0_near = np.ones(n)
         self._zeros = np.zeros(n)
         self._ln3 = np.zeros(3 * n, dtype=np.int64)
@@ -231,6 +255,7 @@ class Vehicles:
             path.append(int(g.succ[last, self.rng.integers(g.n_succ[last])]))
         self.path[i] = path
         self._cum_cache = None
+        self._lead = self._obs = None  # leaders change: search again next step
         np_ = max(1, int(g.n_pred[lane]))
         p = int(g.pred[lane, self.rng.integers(np_)])
         self.prev[i] = p if p >= 0 else lane
@@ -250,6 +275,9 @@ class Vehicles:
         lane = self.lane[i]
         self._lane_len[i] = g.length[lane]
         self._prev_len[i] = g.length[self.prev[i]]
+        # Leader-table keys: inactive vehicles sit on lane -2 (never matched).
+        self._lane_key[i] = np.where(self.active[i], lane, -2) * _BIG
+        self._prev_key[i] = self.prev[i] * _BIG + self._prev_len[i]
         d = g.length[lane] - self.s[i] - self._half[i]
         v = self.speed[i]
         need = 0.5 * v * v / np.maximum(d - g.setback[lane], 0.05)
@@ -261,6 +289,8 @@ class Vehicles:
         """Deactivate vehicle ``i`` (parked out of sight at z = -50)."""
         self.active[i] = False
         self.speed[i] = 0.0
+        self._lane_key[i] = -2.0 * _BIG
+        self._lead = None
         self.state.clear(np.array([i]))
 
     # ------------------------------------------------------------------ geometry
@@ -291,46 +321,46 @@ class Vehicles:
         """
         g, ar = self.graph, self._ar
         half, s, lane, act = self._half, self.s, self.lane, self.active
+        n_act = int(np.count_nonzero(act))
+        if n_act != self._n_active:  # activated or parked from outside
+            self._n_active = n_act
+            self._lane_key = np.where(act, lane, -2) * _BIG
         tail = s - half
         rear = (act & (tail < 1.0)).nonzero()[0]
         sib = (act & (tail < self._sib_reach[lane])).nonzero()[0]
-        e_lane = [np.where(act, lane, -1), self.prev[rear]]
-        e_s = [s, s[rear] + self._prev_len[rear]]
-        e_own = [ar, rear]
+        parts = [self._lane_key + s, self._prev_key[rear] + s[rear]]
+        owns = [ar, rear]
         if len(sib):
             sl = lane[sib]
             sb = g.siblings[sl]
             ok = (sb >= 0) & (tail[sib, None] < g.split[sl])
             r = np.broadcast_to(sib[:, None], sb.shape)[ok]
-            e_lane.append(sb[ok])
-            e_s.append(s[r])
-            e_own.append(r)
-        e_lane = np.concatenate(e_lane)
-        key = e_lane * _BIG + np.concatenate(e_s)
+            parts.append(sb[ok] * _BIG + s[r])
+            owns.append(r)
+        parts.append(_SENTINEL)
+        owns.append(_SENTINEL_OWN)
+        key = np.concatenate(parts)
         order = key.argsort()
-        key, e_lane = key[order], e_lane[order]
-        e_own = np.concatenate(e_own)[order]
-        e_s = key - e_lane * _BIG
-        ne = len(key)
-        path = self.path
-        thr = path * _BIG
+        key = key[order]
+        e_own = np.concatenate(owns)[order]
+        base = self.path * _BIG
+        thr = base.copy()
         thr[:, 0] += s  # the own body entry has exactly this key: skipped
         thr[:, 1:] -= 1.0
         idx = key.searchsorted(thr.ravel(), side="right").reshape(thr.shape)
-        ic = np.minimum(idx, ne - 1)
-        j = e_own[ic]
+        j = e_own[idx]
         mine = j == ar[:, None]  # own entries (looping paths): take the next one
         if np.count_nonzero(mine):
-            idx = idx + mine
-            ic = np.minimum(idx, ne - 1)
-            j = e_own[ic]
-        ok = (e_lane[ic] == path) & (idx < ne)
-        gk = np.where(ok, cum + e_s[ic] - half[j], np.inf)
-        k = gk.argmin(1)
-        gap = gk[ar, k] - (s + half)
-        gap[~act] = np.inf
-        vlead = np.where(np.isfinite(gap), self.speed[j[ar, k]], 0.0)
-        return gap, vlead
+            idx += mine
+            j = e_own[idx]
+        rel = key[idx] - base  # arc length on the path lane, >= _BIG: not on it
+        rel[rel >= _BIG] = np.inf
+        rel += cum
+        rel -= half[j]
+        k = rel.argmin(1) + self._row0
+        gap = rel.ravel()[k] - (s + half)
+        self._lead_j = j.ravel()[k]
+        return gap, self.speed[self._lead_j]
 
     # ------------------------------------------------------------------ obstacles
     def _obstacle_table(self, egos, peds) -> None:
@@ -370,7 +400,9 @@ class Vehicles:
         if pp is None:
             if self._ped_pos is not None:
                 self._ped_pos, self._ped_hits, self._table = None, None, None
-        elif self._ped_pos is None or not np.array_equal(pp, self._ped_pos):
+        elif self._ped_pos is None or (
+            self._tick % PED_SCAN_EVERY == 0 and not np.array_equal(pp, self._ped_pos)
+        ):
             self._ped_pos = np.array(pp, dtype=np.float64)
             self._ped_hits = self._ped_points(self._ped_pos, peds)
             self._table = None
@@ -401,35 +433,34 @@ class Vehicles:
         rows, ss, who = [], [], []
         if self._ego_hits is not None:
             pt, d, q = self._ego_hits
-            cmin = geometry.HW_CLASS.searchsorted(d, side="right")
-            rows.append(cmin * g.n + g.pt_lane[pt])
-            ss.append(g.pt_s[pt])
+            rows.append(d)
+            ss.append(pt)
             who.append(q)
         if self._ped_hits is not None:
             pt, d = self._ped_hits
-            cmin = geometry.HW_CLASS.searchsorted(d, side="right")
-            rows.append(cmin * g.n + g.pt_lane[pt])
-            ss.append(g.pt_s[pt])
+            rows.append(d)
+            ss.append(pt)
             who.append(np.full(len(pt), -1))
-        if not rows:
+        if len(rows) > 1:
+            d, pt, w = (np.concatenate(x) for x in (rows, ss, who))
+        elif rows:
+            d, pt, w = rows[0], ss[0], who[0]
+        else:
             return None
-        row = np.concatenate(rows)
-        if len(row) == 0:
+        if len(pt) == 0:
             return None
-        es = np.concatenate(ss)
-        ncls = len(geometry.HW_CLASS)
-        first = np.full((ncls + 1) * g.n, np.inf)
-        last = np.full((ncls + 1) * g.n, -np.inf)
+        # A point blocking class c blocks every wider class too.
+        m = d[None] < geometry.HW_CLASS[:, None]  # (C, H)
+        row = (self._cls_base + g.pt_lane[pt][None])[m]
+        es = np.broadcast_to(g.pt_s[pt], m.shape)[m]
+        w = np.broadcast_to(w, m.shape)[m]
+        first, last, owner = self._first, self._last, self._owner
+        old = self._rows_set
+        first[old], last[old], owner[old] = np.inf, -np.inf, -2
         np.minimum.at(first, row, es)
         np.maximum.at(last, row, es)
-        owner = np.full((ncls + 1) * g.n, -2)
-        owner[row] = np.concatenate(who)  # egos first, pedestrians (-1) win
-        f2, l2, o2 = (a.reshape(ncls + 1, g.n) for a in (first, last, owner))
-        for c in range(1, ncls):  # a point blocking class c blocks wider ones
-            np.minimum(f2[c], f2[c - 1], out=f2[c])
-            np.maximum(l2[c], l2[c - 1], out=l2[c])
-            o2[c] = np.where(o2[c] == -2, o2[c - 1], o2[c])
-        first, last, owner = (a[: ncls * g.n] for a in (first, last, owner))
+        owner[row] = w  # egos first, pedestrians (-1, speed 0) last: they win
+        self._rows_set = row
         vel = np.array([e.velocity[:2] for e in egos], dtype=np.float64)
         return first, last, owner, vel.reshape(-1, 2)
 
@@ -460,7 +491,7 @@ class Vehicles:
         ar = self._ar
         gap = gk[ar, k] - front
         np.maximum(gap, 0.0, out=gap)
-        gap[(gap > OBSTACLE_RANGE) | ~self.active] = np.inf
+        gap[gap > OBSTACLE_RANGE] = np.inf
         who = owner[qrow[ar, k]]
         e = who >= 0
         if not np.count_nonzero(e):
@@ -486,8 +517,22 @@ class Vehicles:
         p = self.config.idm
         v = self.speed
         cum = self._cum()[0]
-        gap_lead, v_lead = self._leaders(cum)
-        gap_obs, v_obs = self._obstacles(egos, peds, cum)
+        if self._tick % LEADER_EVERY == 0 or self._lead is None:
+            gap_lead, v_lead = self._leaders(cum)
+            self._lead = (gap_lead + self.odo, self._lead_j, self.odo[self._lead_j])
+        else:  # the same leaders, moved on by their odometers
+            g0, j, oj = self._lead
+            gap_lead = g0 - self.odo + (self.odo[j] - oj)
+            v_lead = self.speed[j]
+        if self._tick % OBSTACLE_EVERY == 1 or self._obs is None:
+            gap_obs, v_obs = self._obstacles(egos, peds, cum)
+            close = max((abs(float(e.speed)) for e in egos), default=0.0) * dt
+            self._obs = (gap_obs + self.odo, v_obs, close)
+        else:  # moved on by our odometer; egos assumed to come at us head-on
+            g0, v_obs, close = self._obs
+            gap_obs = g0 - self.odo - close
+            np.maximum(gap_obs, 0.0, out=gap_obs)
+            self._obs = (g0 - close, v_obs, close)
         if self._tick % RULE_EVERY == 0:
             d_line = self._lane_len - self.s - self._half  # front to the lane end
             # Junction room: the nearest of leader and obstacle counts.
@@ -557,7 +602,6 @@ class Vehicles:
         self.odo += moved
         if np.count_nonzero(self.s > self._lane_len):
             self._advance_lanes()
-        rules.after_move(self, dt)
         self._update_routes(t + dt, egos, dt)
         spawning.maybe_respawn(self, t + dt, egos)
         self._write_poses()
@@ -567,15 +611,14 @@ class Vehicles:
         """``(N,)`` desired speed [m/s]: limits of this lane and, near its end, the
         next, times the vehicle's factor, capped by its type.
         """
-        near_end = self._lane_len - self.s - self._half < 25.0
-        v0 = np.where(near_end, self._v0_near, self._v0_far)
-        return v0
+        return np.where(self.s > self._s_near, self._v0_near, self._v0_far)
 
     def _refresh_v0(self) -> None:
         g = self.graph
         v0 = self.v0_lane[self.lane]
         v1 = np.minimum(v0, self.v0_lane[self.path[:, 1]])
         cap = self.max_speed
+        self._s_near = self._lane_len - self._half - 25.0  # next lane's limit from
         self._v0_far = np.maximum(np.minimum(v0 * self.factor, cap), 0.5)
         self._v0_near = np.maximum(np.minimum(v1 * self.factor, cap), 0.5)
         del g
@@ -617,6 +660,8 @@ class Vehicles:
         if slot == self.route_slot:
             return
         self.route_slot = slot
+        rules.after_move(self, t - self._route_t)  # stuck timers
+        self._route_t = t
         g = self.graph
         blocked = np.zeros(g.n, dtype=bool)
         parked = [k for k, x in enumerate(self._ego_still) if x >= cfg.ego_block_time]
@@ -673,6 +718,7 @@ class Vehicles:
         """
         if self.n == 0:
             return
+        self._n_parked = self.n - int(np.count_nonzero(self.active))
         g, s, lane, n = self.graph, self.s, self.lane, self.n
         dw = self._dw
         sf, sr = s + dw, s - dw
@@ -689,19 +735,27 @@ class Vehicles:
         xyz = g.xyz(ln3, s3)
         d = xyz[n : 2 * n] - xyz[2 * n :]
         self.yaw = np.arctan2(d[:, 1], d[:, 0])
-        self.pitch = np.arctan2(d[:, 2], np.hypot(d[:, 0], d[:, 1]))
         pos = xyz[:n]
-        pos[~self.active] = _PARKED
+        if self._n_parked:
+            pos[~self.active] = _PARKED
         self.pos = pos
-        h = np.empty((2, n))
-        h[0], h[1] = 0.5 * self.yaw, -0.5 * self.pitch
-        c, sn = np.cos(h), np.sin(h)
-        cy, cp, sy, sp = c[0], c[1], sn[0], sn[1]
         quat = self._quat
-        quat[:, 0] = cy * cp
-        quat[:, 1] = -sy * sp
-        quat[:, 2] = cy * sp
-        quat[:, 3] = sy * cp
+        if np.count_nonzero(d[:, 2]):
+            self.pitch = np.arctan2(d[:, 2], np.hypot(d[:, 0], d[:, 1]))
+            h = np.empty((2, n))
+            h[0], h[1] = 0.5 * self.yaw, -0.5 * self.pitch
+            c, sn = np.cos(h), np.sin(h)
+            cy, cp, sy, sp = c[0], c[1], sn[0], sn[1]
+            quat[:, 0] = cy * cp
+            quat[:, 1] = -sy * sp
+            quat[:, 2] = cy * sp
+            quat[:, 3] = sy * cp
+        else:  # level: a rotation about z only
+            self.pitch = self._zeros.copy()
+            h = 0.5 * self.yaw
+            quat[:, 0] = np.cos(h)
+            quat[:, 1:3] = 0.0
+            quat[:, 3] = np.sin(h)
         self.data.mocap_pos[self._rows] = pos
         self.data.mocap_quat[self._rows] = quat
 
