@@ -1,11 +1,13 @@
 """Traffic speed in Town05 at full density, on one core.
 
 Prints
-1. the real-time factor of physics + traffic (no cameras), ego driven by the lane
-   follower, against physics alone;
+1. the real-time factor (median of ``--repeats`` runs) of physics alone, physics +
+   vehicles and physics + vehicles + pedestrians (no cameras), the ego driven by the
+   lane follower (target: >= 50x with full traffic);
 2. the cost of ``Traffic.step`` per control step (mean, median, p99) [ms];
 3. the mean NPC speed in every 60 s window of a long run (ego parked at its spawn,
-   braked) and how many vehicles were respawned (target: never below 2 m/s).
+   braked) and how many vehicles were respawned (target: never below 2 m/s);
+4. the load average of the machine before and after (other processes skew times).
 
     python bench/traffic_speed.py --town Town05 --minutes 30
 """
@@ -88,14 +90,24 @@ def main() -> None:
     p.add_argument("--town", default="Town05")
     p.add_argument("--minutes", type=float, default=30.0, help="long-run length")
     p.add_argument("--rtf-seconds", type=float, default=60.0)
+    p.add_argument("--repeats", type=int, default=3, help="RTF runs (median)")
     args = p.parse_args()
     if hasattr(os, "sched_setaffinity"):
         os.sched_setaffinity(0, {sorted(os.sched_getaffinity(0))[0]})
     print(f"{args.town}, one core, 20 Hz control, 10 ms physics (SimConfig default)")
-    base = realtime_factor(args.town, None, args.rtf_seconds)
-    full = realtime_factor(args.town, TrafficConfig(), args.rtf_seconds)
-    print(f"real-time factor, physics only:            {base:7.1f}x")
-    print(f"real-time factor, physics + traffic:       {full:7.1f}x  (target >= 50x)")
+    print("load average before: " + " ".join(f"{x:.2f}" for x in os.getloadavg()))
+    cases = (
+        ("physics only", None),
+        ("physics + vehicles", TrafficConfig(n_pedestrians=0)),
+        ("physics + vehicles + pedestrians", TrafficConfig()),
+    )
+    for name, cfg in cases:
+        runs = [
+            realtime_factor(args.town, cfg, args.rtf_seconds)
+            for _ in range(args.repeats)
+        ]
+        spread = " ".join(f"{x:.1f}" for x in runs)
+        print(f"real-time factor, {name:33s} {np.median(runs):7.1f}x  ({spread})")
     r = long_run(args.town, args.minutes)
     print(
         f"{r['n_vehicles']} vehicles, {r['n_pedestrians']} pedestrians; "
@@ -107,6 +119,7 @@ def main() -> None:
     print("  " + " ".join(f"{x:.2f}" for x in w))
     print(f"  min {min(w):.2f}, mean {np.mean(w):.2f}  (target: never below 2 m/s)")
     print(f"respawned vehicles: {r['respawns']}")
+    print("load average after: " + " ".join(f"{x:.2f}" for x in os.getloadavg()))
 
 
 if __name__ == "__main__":

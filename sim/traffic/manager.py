@@ -126,12 +126,12 @@ class Traffic:
         self._tick += 1
 
     def _step_pedestrians(self, t: float, dt: float, egos, actions) -> None:
-        """Pedestrians move once every ``PED_EVERY`` control steps, by
-        ``PED_EVERY * dt`` (at once when an action drives one of them).
+        """Step the pedestrians every ``PED_EVERY`` control steps.
 
-        In between, the poses written to the mocap bodies (and ``pos``) advance by
-        ``vel * dt`` per step; the walkers' own state is restored at the start of
-        the next ``step``, so the vehicles see the last stepped poses.
+        They move by ``PED_EVERY * dt`` at once (sooner when an action drives one
+        of them). In between, the poses written to the mocap bodies (and ``pos``)
+        advance by ``vel * dt`` per step; the walkers' own state is restored at
+        the start of the next ``step``, so the vehicles see the last stepped poses.
         """
         p = self.pedestrians
         k = self._tick % PED_EVERY

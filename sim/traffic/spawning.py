@@ -3,13 +3,13 @@
 Initial placement takes the road map's spawn points in random order (then random
 positions along lanes outside junctions if those run out), keeps ``ego_clearance``
 from every ego and never overlaps another vehicle (boxes inflated by 3 m in length
-and 0.4 m in width). A vehicle stuck for ``stuck_time`` (less than ``stuck_progress`` of progress, not
-counting red lights; or parked because nothing was free) is moved only where it
-cannot be seen going and coming: it must be outside every ego's forward camera
-cone (``view_half_angle``, within ``view_range``) and farther than
-``removal_clearance``; it reappears only at a spawn point farther than
-``respawn_clearance`` from every ego and outside every cone, clear of every
-vehicle (boxes inflated by 20 m in length).
+and 0.4 m in width). A vehicle stuck for ``stuck_time`` (less than
+``stuck_progress`` of progress, not counting red lights; or parked because nothing
+was free) is moved only where it cannot be seen going and coming: it must be outside
+every ego's forward camera cone (``view_half_angle``, within ``view_range``) and
+farther than ``removal_clearance``; it reappears only at a spawn point farther than
+``respawn_clearance`` from every ego and outside every cone, clear of every vehicle
+(boxes inflated by 20 m in length).
 """
 
 from __future__ import annotations

@@ -608,8 +608,10 @@ class Vehicles:
 
     @property
     def _v0(self) -> np.ndarray:
-        """``(N,)`` desired speed [m/s]: limits of this lane and, near its end, the
-        next, times the vehicle's factor, capped by its type.
+        """``(N,)`` desired speed [m/s].
+
+        The limit of this lane and, near its end, the next, times the vehicle's
+        factor, capped by its type.
         """
         return np.where(self.s > self._s_near, self._v0_near, self._v0_far)
 

@@ -8,7 +8,7 @@ from sim import semantics
 from sim.traffic import TrafficConfig, vehicle_count
 from sim.traffic.geometry import box_corners, boxes_overlap, overlapping_pairs
 from sim.traffic.signals import RED
-from sim.traffic.spawning import _visible
+from sim.traffic.spawning import _removable, _visible
 from sim.types import Control
 from sim.world import World
 from worlds import catalog
@@ -227,7 +227,9 @@ def test_stuck_vehicles_respawn_only_out_of_view(town05):
     tr.reset(np.random.default_rng(2), egos)
     v = tr.vehicles
     vis = _visible(v, v.pos[:, :2], egos)
-    far, near = np.nonzero(~vis)[0][0], np.nonzero(vis)[0][0]
+    gone = _removable(v, v.pos[:, :2], egos)
+    far = np.nonzero(~vis)[0][0]  # > 80 m and out of the view cone
+    near = np.nonzero(~gone)[0][0]  # in the forward view cone
     v.stuck[[far, near]] = 61.0
     before = v.pos.copy()
     tr.step(1.0, DT, egos)
@@ -236,6 +238,51 @@ def test_stuck_vehicles_respawn_only_out_of_view(town05):
     assert not _visible(v, v.pos[far : far + 1, :2], egos)[0]
     assert np.linalg.norm(v.pos[far, :2] - egos[0].position[:2]) > 80.0
     assert np.linalg.norm(v.pos[near, :2] - before[near, :2]) < 1.0  # left alone
+
+
+def test_removal_rule_clears_queues_behind_the_ego_only(town05):
+    v = town05.traffic.vehicles
+    ego = town05.ego.state()
+    h = np.array([np.cos(ego.yaw), np.sin(ego.yaw)])
+    left = np.array([-h[1], h[0]])
+    p = ego.position[:2]
+    pts = np.array(
+        [
+            p - 8.0 * h,  # right behind: stays
+            p - 30.0 * h,  # queued behind, out of the cameras' cone: may go
+            p + 30.0 * h,  # ahead, in view: stays
+            p + 30.0 * h + 40.0 * left,  # 53 deg off the axis: inside the cone
+            p + 30.0 * h + 60.0 * left,  # 63 deg: outside the cone
+            p + 300.0 * h,  # ahead beyond the view range: may go
+        ]
+    )
+    got = _removable(v, pts, [ego])
+    assert got.tolist() == [False, True, False, False, True, True]
+
+
+def test_routes_avoid_a_parked_ego_and_keep_minute_speeds(town05):
+    """10 min of Town05 with the ego parked in a lane right after a junction.
+
+    Without route avoidance the queue behind the ego spills back into the junction
+    and the mean NPC speed decays below 2 m/s; with it every 60 s window keeps
+    more than 2 m/s and the ego's lane is marked blocked.
+    """
+    tr = town05.traffic
+    v = tr.vehicles
+    egos = _egos(town05)
+    tr.reset(np.random.default_rng(0), egos)
+    per = int(round(60.0 / DT))
+    speeds = np.zeros(10 * per)
+    for k in range(len(speeds)):
+        tr.step(k * DT, DT, egos)
+        speeds[k] = v.speed[v.active].mean()
+    windows = speeds.reshape(10, per).mean(1)
+    ego = town05.ego.state()
+    lane, _, _ = town05.road_map.locate(ego.position[:2], ego.yaw)
+    assert v.blocked[lane]
+    assert (v.active & (v.lane == lane)).sum() <= 2  # no queue in the ego's lane
+    assert windows.min() >= 2.0, windows.round(2).tolist()
+    assert v.active.all()
 
 
 def test_world_steps_traffic_with_physics():
