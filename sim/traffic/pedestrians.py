@@ -35,18 +35,17 @@ from sim import semantics
 from sim.traffic.walkgraph import (
     SEG_CUM,
     SEG_DIR,
+    SEG_DP,
+    SEG_DR,
+    SEG_DRR,
     SEG_HEADING,
-    SEG_LEN,
+    SEG_INV,
     SEG_P0,
-    SEG_P1,
     SEG_R0,
-    SEG_R1,
+    SEG_RR0,
     WALK_BASE,
     WALK_GATE_LO,
     WALK_LENGTH,
-    WALK_OFF_A,
-    WALK_OFF_B,
-    WALK_ROOM,
     WALK_S_EXIT,
     WALK_S_WAIT,
     WalkGraph,
@@ -69,16 +68,18 @@ STOP_GAP = 0.6  # [m] and stop behind it closer than this
 SAME_LANE = 0.45  # [m] lateral distance under which two pedestrians queue
 GAP_TIME = 4.0  # [s] gap acceptance: look this long ahead of moving vehicles
 GAP_MARGIN = 5.0  # [m] plus this much
-OFFSET_RAMP = 1.5  # [m]
 P_UTURN = 0.05  # chance to turn back at a walkway end with other ways on
 TURN_RATE = 6.0  # [rad/s] yaw follows the walking direction this fast
 REJOIN_TOL = 0.1  # [m]
 # Interaction candidates are recomputed once a pedestrian moved this much or an
 # obstacle (vehicle, ego) this much (see ``_Candidates``).
-PED_MARGIN = 0.5  # [m]
-OBSTACLE_MARGIN = 3.0  # [m]
-_PED_INF = PED_MARGIN / np.sqrt(2.0)
-_OBSTACLE_INF = OBSTACLE_MARGIN / np.sqrt(2.0)
+PED_MARGIN = 1.5  # [m]
+OBSTACLE_MARGIN = 10.0  # [m]
+# [s] stopping for vehicles, queueing and heading turns are decided this often
+# (every step for steps this long or longer).
+DECISION_INTERVAL = 0.1
+# A stop needs the nearest footprint point within this of the feet [m].
+_HIT_REACH = float(np.hypot(STOP_DISTANCE, RADIUS + 0.2)) + 1e-3
 
 _PED = int(semantics.SemanticClass.PEDESTRIAN)
 _BITS = semantics.OBSTACLE_BIT
@@ -203,10 +204,10 @@ class _Obstacles:
     ones (``_obstacle_boxes``) only on demand.
     """
 
-    __slots__ = ("vehicles", "egos", "n", "pos", "yaw", "active", "_boxes")
+    __slots__ = ("vehicles", "egos", "n", "pos", "yaw", "active", "_boxes", "_speed")
 
     def __init__(self, vehicles, egos, buf: dict) -> None:
-        self.vehicles, self.egos, self._boxes = vehicles, egos, None
+        self.vehicles, self.egos, self._boxes, self._speed = vehicles, egos, None, None
         vp = getattr(vehicles, "pos", None) if vehicles is not None else None
         nv = 0 if vp is None else len(vp)
         ne = len(egos) if egos else 0
@@ -232,7 +233,21 @@ class _Obstacles:
             self.yaw[nv + k] = e.yaw
         self.active[nv:] = True
 
+    def speed(self) -> np.ndarray:
+        """``(Q,)`` forward speeds [m/s]."""
+        if self._speed is None:
+            ne = len(self.egos) if self.egos else 0
+            sp = (
+                [np.asarray(self.vehicles.speed, dtype=np.float64)]
+                if ne < self.n
+                else []
+            )
+            sp.append(np.array([e.speed for e in self.egos or ()], dtype=np.float64))
+            self._speed = np.concatenate(sp)
+        return self._speed
+
     def boxes(self) -> tuple[np.ndarray, ...]:
+        """Footprints of the active ones (``_obstacle_boxes``)."""
         if self._boxes is None:
             self._boxes = _obstacle_boxes(self.vehicles, self.egos)
         return self._boxes
@@ -242,16 +257,16 @@ class _Candidates:
     """Pairs that may interact before anybody moves more than the margins.
 
     Pedestrian pairs closer than ``FOLLOW_GAP + 2 PED_MARGIN`` and pedestrian -
-    obstacle pairs closer than the stop reach ``+ PED_MARGIN + OBSTACLE_MARGIN``
-    when computed: a superset of the pairs within ``FOLLOW_GAP`` / the stop reach
-    while no pedestrian moved more than ``PED_MARGIN`` and no obstacle more than
-    ``OBSTACLE_MARGIN`` (checked every step, in the inf-norm / sqrt(2)). Inactive
-    obstacles are kept (they may come back where they are).
+    obstacle pairs closer than the footprint's circumradius ``+ _HIT_REACH +
+    PED_MARGIN + OBSTACLE_MARGIN`` when computed: a superset of the pairs that can
+    queue or stop while no pedestrian moved more than ``PED_MARGIN`` and no
+    obstacle more than ``OBSTACLE_MARGIN`` since (``valid``, checked every step).
+    Inactive obstacles are kept (they may come back where they are).
     """
 
     __slots__ = (
-        "vehicles", "length", "width", "q", "hl", "hw", "reach2", "thr2",
-        "snap_p", "snap_o", "dp", "do", "pi", "pj", "vi", "vj", "vreach2",
+        "vehicles", "length", "width", "q", "hl", "hw", "thr2",
+        "snap_p", "snap_o", "dp", "do", "pi", "pj", "vi", "vj", "vlim_l", "vlim_w",
     )  # fmt: skip
 
     def __init__(self, peds: Pedestrians, ob: _Obstacles) -> None:
@@ -270,8 +285,7 @@ class _Candidates:
                 np.asarray(1.9 if self.width is None else self.width), (nv,)
             )
         self.hl, self.hw = hl, hw
-        reach = hl + hw + STOP_DISTANCE
-        self.reach2 = reach * reach
+        reach = np.hypot(hl, hw) + _HIT_REACH
         m = peds.n
         self.thr2 = np.concatenate(
             [
@@ -295,11 +309,13 @@ class _Candidates:
     def valid(self, peds: Pedestrians, ob: _Obstacles) -> bool:
         """Still a superset for this step: nobody moved too far since ``refresh``."""
         dp = np.subtract(peds.pos[:, :2], self.snap_p, out=self.dp)
-        if np.abs(dp, out=dp).max(initial=0.0) > _PED_INF:
+        dp *= dp
+        if (dp[:, 0] + dp[:, 1]).max(initial=0.0) > PED_MARGIN * PED_MARGIN:
             return False
         if self.q:
             do = np.subtract(ob.pos[:, :2], self.snap_o, out=self.do)
-            if np.abs(do, out=do).max() > _OBSTACLE_INF:
+            do *= do
+            if (do[:, 0] + do[:, 1]).max() > OBSTACLE_MARGIN * OBSTACLE_MARGIN:
                 return False
         return True
 
@@ -322,7 +338,8 @@ class _Candidates:
         self.pi, self.pj = ii[sel], jj[sel]
         sel = ~ped
         self.vi, self.vj = ii[sel], jj[sel] - m
-        self.vreach2 = self.reach2[self.vj]
+        self.vlim_l = self.hl[self.vj] + _HIT_REACH
+        self.vlim_w = self.hw[self.vj] + _HIT_REACH
 
 
 class Pedestrians:
@@ -408,7 +425,13 @@ class Pedestrians:
         self._quat = np.zeros((m, 4))
         self._mat = np.zeros((m, m), dtype=bool)
         self._cand: _Candidates | None = None
+        self._tick = 0  # steps since reset (decision schedule)
+        self._turned = False
+        self._blk: np.ndarray | None = None  # held decisions, (M,) each
+        self._cap: np.ndarray | None = None
         self._obuf: dict = {}
+        nj = len(road_map.junctions)
+        self._walk_open = np.ones(nj + 1, dtype=bool)  # + "no signal" (always)
         ok = m > 0 and bool(np.all(np.diff(self._mocap) == 1))
         a = int(self._mocap[0]) if m else 0
         self._mpos = data.mocap_pos[a : a + m] if ok else None
@@ -430,6 +453,7 @@ class Pedestrians:
         self._has_target[:] = False
         self.waiting[:] = False
         self._cand = None
+        self._tick, self._blk, self._cap = 0, None, None
         self.vel[:] = 0.0
         if g is None or m == 0 or len(g.sidewalk_ids) == 0:
             self.active[:] = False
@@ -499,6 +523,7 @@ class Pedestrians:
         if self.graph is None or n_act == 0:
             return
         np.copyto(self._old, self.pos)
+        self._turned = False  # any heading changed (quaternions to write)
         drive, vact = self._actions(actions) if actions else (None, None)
         ob = _Obstacles(vehicles, egos, self._obuf)
         c = self._cand
@@ -506,19 +531,18 @@ class Pedestrians:
             self._cand = _Candidates(self, ob)
         elif not c.valid(self, ob):
             c.refresh(self, ob)
-        u = self._rng.random((m, 3))
         self.waiting[:] = False
         # Scripted pedestrians on the graph (a slice when that is all of them).
         n_free = np.count_nonzero(self.free)
         if n_act == m and n_free == 0 and drive is None:
-            self._walk(slice(None), None, dt, ob, signals, u)
+            self._walk(slice(None), None, dt, ob, signals)
         else:
             mask = self.active & ~self.free
             if drive is not None:
                 mask &= ~drive
             rows = mask.nonzero()[0]
             if len(rows):
-                self._walk(rows, mask, dt, ob, signals, u[rows])
+                self._walk(rows, mask, dt, ob, signals)
             # Off the graph: driven by an action, walking back, or jaywalking.
             fm = self.active & ~mask
             free = fm.nonzero()[0]
@@ -526,41 +550,53 @@ class Pedestrians:
                 if drive is None:
                     drive, vact = np.zeros(m, dtype=bool), np.zeros((m, 2))
                 self._free_step(free, drive[free], vact[free], dt, ob.boxes())
+                self._turned = True
         vel = np.subtract(self.pos[:, :2], self._old[:, :2], out=self.vel)
         vel /= dt
         if n_act < m:
             vel[~self.active] = 0.0
-        self._write(n_act == m)
+        self._write(n_act == m, self._turned)
 
-    def _walk(self, rows, mask, dt: float, ob: _Obstacles, signals, u) -> None:
+    def _walk(self, rows, mask, dt: float, ob: _Obstacles, signals) -> None:
         """Scripted pedestrians ``rows`` (slice or indices; ``mask (M,)`` or None)."""
         g = self.graph
         w = self.walkway[rows].copy()
         s = self.s[rows]
         wt = g.walk_tab.take(w, 0)
         ds = self.speed[rows] * dt
-        blk = self._blocked_pairs(ob)
-        if blk is not None:
-            ds[blk[rows]] = 0.0
-        cap = self._follow_cap(mask, dt)
-        if cap is not None:
-            ds = np.minimum(ds, cap[rows])
+        # Decisions every DECISION_INTERVAL, staggered over the steps in it:
+        # stopping for vehicles on one, queueing and turning the heading (visual
+        # only) on another; each holds until decided again (<= 8 cm late).
+        period = max(1, int(round(DECISION_INTERVAL / dt)))
+        tick = self._tick = self._tick + 1
+        phase = tick % period
+        if phase == 0 or tick == 1:
+            self._blk = self._blocked_pairs(ob)
+        turn_dt = None
+        if phase == 1 % period or tick == 1:
+            self._cap = self._follow_cap(mask, dt)
+            turn_dt = period * dt
+        if self._blk is not None:
+            ds[self._blk[rows]] = 0.0
+        if self._cap is not None:
+            np.minimum(ds, self._cap[rows], out=ds)
         s_new = s + ds
         gate = s <= wt[:, WALK_GATE_LO]
         gate &= s_new > wt[:, WALK_S_WAIT]
         if np.count_nonzero(gate):
-            gi = gate.nonzero()[0]
-            wg = w[gi]
-            ok = np.ones(len(gi), dtype=bool)
-            sig = g.signalised[wg]
-            if signals is not None and sig.any():
-                ok[sig] = np.asarray(signals.walk_open)[g.junction[wg[sig]]]
-            if (~sig).any():
-                ok[~sig] = self._gap_ok(wg[~sig], ob.boxes())
-            hold = gi[~ok]
-            if len(hold):
-                ds[hold] = np.maximum(g.s_wait[w[hold]] - s[hold], 0.0)
-                self.waiting[self._idx(rows)[hold]] = True
+            wo = self._walk_open
+            if signals is not None:
+                wo[:-1] = signals.walk_open
+            ok = wo.take(g.walk_junction.take(w))  # True but at closed signals
+            un = gate & g.unsignalised.take(w)
+            if np.count_nonzero(un):
+                ui = un.nonzero()[0]
+                ok[ui] = self._gap_ok(w[ui], ob)
+            hold = gate & ~ok
+            if np.count_nonzero(hold):
+                hv = wt[:, WALK_S_WAIT] - s
+                np.copyto(ds, np.maximum(hv, 0.0, out=hv), where=hold)
+                self.waiting[rows] = hold
                 s_new = s + ds
         s = s_new
         jay = None
@@ -572,21 +608,22 @@ class Pedestrians:
                 if len(over) == 0:
                     break
                 rem = s[over] - g.length[w[over]]
+                u = self._rng.random((len(over), 3))
                 if self.allow_jaywalk > 0.0 and it == 0:
                     cross = g.is_cross[w[over]]
-                    jw = over[~cross & (u[over, 2] < self.allow_jaywalk)]
+                    jw = over[~cross & (u[:, 2] < self.allow_jaywalk)]
                     jay[jw] = self._start_jaywalk(idx[jw], w[jw])
-                pick = self._rng.random((len(over), 2)) if it else u[over, :2]
-                w[over] = self._choose(w[over], pick)
+                w[over] = self._choose(w[over], u[:, :2])
                 s[over] = rem
             wt = None
             self.walkway[rows] = w
         self.s[rows] = s
         if jay is not None and jay.any():
             self.walkway[idx[jay]] = -1  # jaywalkers are off the graph
-            self._pose(idx[~jay], dt)
+            self._pose(idx[~jay], turn_dt)
         else:
-            self._pose(rows, dt, w=w, s=s, wt=wt)
+            self._pose(rows, turn_dt, w=w, s=s, wt=wt)
+        self._turned |= turn_dt is not None
 
     def _idx(self, rows) -> np.ndarray:
         """Indices of ``rows`` (a slice of everybody or indices)."""
@@ -596,7 +633,8 @@ class Pedestrians:
         """Who must stop for a vehicle or ego: ``(M,)`` bool, or None for nobody.
 
         True where a footprint is less than ``STOP_DISTANCE`` ahead (within the
-        pedestrian's width) or overlaps the feet; only candidate pairs are tested.
+        pedestrian's width) or overlaps the feet; only candidate pairs are tested,
+        first against the footprint grown by ``_HIT_REACH`` (in its frame).
         """
         c = self._cand
         if len(c.vi) == 0:
@@ -604,19 +642,20 @@ class Pedestrians:
         rel = self.pos.take(c.vi, 0)
         rel -= ob.pos.take(c.vj, 0)  # (K, 3) from the obstacle
         dx, dy = rel[:, 0], rel[:, 1]
-        d2 = dx * dx
-        d2 += dy * dy
-        k = (d2 < c.vreach2).nonzero()[0]
-        if len(k) == 0:
-            return None
-        ii, jj = c.vi.take(k), c.vj.take(k)
-        dx, dy = dx.take(k), dy.take(k)
-        yaw, hl, hw = ob.yaw.take(jj), c.hl.take(jj), c.hw.take(jj)
+        yaw = ob.yaw.take(c.vj)
         co, si = np.cos(yaw), np.sin(yaw)
         lx = co * dx
         lx += si * dy  # in the box frame
         ly = co * dy
         ly -= si * dx
+        near = np.abs(lx) < c.vlim_l
+        near &= np.abs(ly) < c.vlim_w
+        k = near.nonzero()[0]
+        if len(k) == 0:
+            return None
+        ii, jj = c.vi.take(k), c.vj.take(k)
+        lx, ly, co, si = lx.take(k), ly.take(k), co.take(k), si.take(k)
+        hl, hw = c.hl.take(jj), c.hw.take(jj)
         ex = np.minimum(np.maximum(lx, -hl), hl)
         ex -= lx
         ey = np.minimum(np.maximum(ly, -hw), hw)
@@ -754,22 +793,39 @@ class Pedestrians:
         out[ii[hit]] = True
         return out
 
-    def _gap_ok(self, w: np.ndarray, boxes) -> np.ndarray:
+    def _gap_ok(self, w: np.ndarray, ob: _Obstacles) -> np.ndarray:
         """Gap acceptance at the crossings ``w (K,)``: True where it is clear.
 
         Clear: no vehicle or ego footprint, stretched ``GAP_TIME`` x speed +
-        ``GAP_MARGIN`` ahead when moving, reaches the crosswalk.
+        ``GAP_MARGIN`` ahead when moving, reaches the crosswalk. Only obstacles
+        whose stretched footprint's bounding circle meets a crosswalk's are tested.
         """
-        g = self.graph
-        xy, yaw, hl, hw, v, z = boxes
-        if len(xy) == 0:
+        g, c = self.graph, self._cand
+        if ob.n == 0:
             return np.ones(len(w), dtype=bool)
+        v = ob.speed()
         ext = np.where(v > 0.3, v * GAP_TIME + GAP_MARGIN, 0.3)
-        c, s = np.cos(yaw), np.sin(yaw)
+        co, si = np.cos(ob.yaw), np.sin(ob.yaw)
+        half = 0.5 * ext
+        bx = ob.pos[:, 0] + half * co  # bounding circle of the stretched box
+        by = ob.pos[:, 1] + half * si
+        br = np.hypot(c.hl + half, c.hw)
+        ccx, ccy, cr = g.cw_centre[w, 0], g.cw_centre[w, 1], g.cw_radius[w]
+        dx = bx[None] - ccx[:, None]  # (K, Q)
+        dy = by[None] - ccy[:, None]
+        rr = br[None] + cr[:, None]
+        near = dx * dx + dy * dy < rr * rr
+        near &= np.abs(ob.pos[None, :, 2] - g.cw_z[w][:, None]) < 3.0
+        if ob.active is not None:
+            near &= ob.active[None]
+        j = near.any(0).nonzero()[0]
+        if len(j) == 0:
+            return np.ones(len(w), dtype=bool)
+        xy, hl, hw, ext, co, si = ob.pos[j, :2], c.hl[j], c.hw[j], ext[j], co[j], si[j]
         fx = np.stack([hl + ext, hl + ext, -hl, -hl], 1)  # (N, 4) local corners
         fy = np.stack([hw, -hw, hw, -hw], 1)
-        cx = xy[:, None, 0] + c[:, None] * fx - s[:, None] * fy
-        cy = xy[:, None, 1] + s[:, None] * fx + c[:, None] * fy
+        cx = xy[:, None, 0] + co[:, None] * fx - si[:, None] * fy
+        cy = xy[:, None, 1] + si[:, None] * fx + co[:, None] * fy
         o, uu, box = g.cw_origin[w], g.cw_u[w], g.cw_box[w]  # (K, 2), (K, 2), (K, 4)
         rx = cx[None] - o[:, None, None, 0]  # (K, N, 4)
         ry = cy[None] - o[:, None, None, 1]
@@ -782,8 +838,7 @@ class Pedestrians:
             & (pv.max(-1) > box[:, None, 2] - mg)
             & (pv.min(-1) < box[:, None, 3] + mg)
         )
-        ze = g.xyz[g.start[w] + 2, 2]
-        hit &= np.abs(z[None] - ze[:, None]) < 3.0
+        hit &= near[:, j]
         return ~hit.any(1)
 
     def _choose(self, w: np.ndarray, u: np.ndarray) -> np.ndarray:
@@ -801,8 +856,10 @@ class Pedestrians:
         """Positions and headings of scripted pedestrians from (walkway, s).
 
         ``rows``: a slice or indices; ``w``, ``s``, ``wt`` (their walkways, arc
-        lengths and ``walk_tab`` rows) when the caller has them. One column at a
-        time: 1-D numpy calls are the cheapest at a few dozen rows.
+        lengths and ``walk_tab`` rows) when the caller has them; ``dt``: the
+        time the heading turns for (None: no turn, ``init``: snap to the path).
+        From the pose pieces of ``WalkGraph.seg_tab``, one column at a time (1-D
+        numpy calls are the cheapest at a few dozen rows).
         """
         if not isinstance(rows, slice) and len(rows) == 0:
             return
@@ -813,45 +870,42 @@ class Pedestrians:
             wt = g.walk_tab.take(w, 0)
         k = g.seg_glob.searchsorted(wt[:, WALK_BASE] + s, side="right")
         seg = g.seg_tab.take(k, 0)
-        f = s - seg[:, SEG_CUM]
-        f /= seg[:, SEG_LEN]
-        np.minimum(np.maximum(f, 0.0, out=f), 1.0, out=f)
-        h = 1.0 - f
-        rx = seg[:, SEG_R0] * h
-        rx += seg[:, SEG_R1] * f
-        ry = seg[:, SEG_R0 + 1] * h
-        ry += seg[:, SEG_R1 + 1] * f
-        n = np.sqrt(rx * rx + ry * ry)
-        n += 1e-12
-        ramp = np.minimum(s - wt[:, WALK_OFF_A], wt[:, WALK_OFF_B] - s)
-        ramp *= 1.0 / OFFSET_RAMP
-        np.minimum(np.maximum(ramp, 0.0, out=ramp), 1.0, out=ramp)
-        off = wt[:, WALK_ROOM] * self.lateral[rows]
-        off *= ramp
+        f = s - seg[:, SEG_CUM]  # the piece holds s: f in [0, 1]
+        f *= seg[:, SEG_INV]
+        off = seg[:, SEG_DRR] * f
+        off += seg[:, SEG_RR0]
+        off *= self.lateral[rows]
+        full = isinstance(rows, slice)
         pos = self.pos
-        for c, r in ((0, rx), (1, ry), (2, None)):
-            x = seg[:, SEG_P0 + c] * h
-            x += seg[:, SEG_P1 + c] * f
-            if r is not None:
-                r /= n
+        for c in range(3):
+            x = np.multiply(seg[:, SEG_DP + c], f, out=pos[:, c] if full else None)
+            x += seg[:, SEG_P0 + c]
+            if c < 2:
+                r = seg[:, SEG_DR + c] * f
+                r += seg[:, SEG_R0 + c]
                 r *= off
                 x += r
-            pos[rows, c] = x
+            if not full:
+                pos[rows, c] = x
         hd = seg[:, SEG_HEADING]
-        if init or dt is None:
+        if init:
             self.yaw[rows] = hd
-        else:
-            lim = TURN_RATE * dt
-            yaw = self.yaw[rows]
-            turn = _wrap_(hd - yaw)
-            np.minimum(np.maximum(turn, -lim, out=turn), lim, out=turn)
-            turn += yaw
-            self.yaw[rows] = _wrap_(turn)
+        elif dt is not None:
+            self._turn(rows, hd, dt)
         self._dir[rows, 0] = seg[:, SEG_DIR]
         self._dir[rows, 1] = seg[:, SEG_DIR + 1]
         oc = s > wt[:, WALK_S_WAIT]
         oc &= s < wt[:, WALK_S_EXIT]
         self.on_crosswalk[rows] = oc
+
+    def _turn(self, rows, hd: np.ndarray, dt: float) -> None:
+        """Turn the headings of ``rows`` towards ``hd`` for ``dt`` [s]."""
+        lim = TURN_RATE * dt
+        yaw = self.yaw[rows]
+        turn = _wrap_(hd - yaw)
+        np.minimum(np.maximum(turn, -lim, out=turn), lim, out=turn)
+        turn += yaw
+        self.yaw[rows] = _wrap_(turn)
 
     def _free_step(self, rows, drive, vact, dt, boxes) -> None:
         """Pedestrians off the graph: follow actions, else walk back (or across)."""
@@ -917,18 +971,25 @@ class Pedestrians:
         return ok
 
     # ------------------------------------------------------------------ mocap
-    def _write(self, all_active: bool = False) -> None:
-        """Write ``pos`` and ``yaw`` (parked ones at z = -50) to the mocap bodies."""
+    def _write(self, all_active: bool = False, quat: bool = True) -> None:
+        """Write ``pos`` (parked ones at z = -50) and ``yaw`` to the mocap bodies.
+
+        ``quat``: False when no heading changed (the quaternions are kept).
+        """
         if not all_active:
             self.pos[~self.active, 2] = PARK_Z
+        if self._mpos is not None:
+            self._mpos[:] = self.pos
+        else:
+            self.data.mocap_pos[self._mocap] = self.pos
+        if not quat:
+            return
         q = self._quat
         half = np.multiply(self.yaw, 0.5, out=q[:, 1])
         np.sin(half, out=q[:, 3])
         np.cos(half, out=q[:, 0])
         q[:, 1] = 0.0
-        if self._mpos is not None:
-            self._mpos[:] = self.pos
+        if self._mquat is not None:
             self._mquat[:] = q
         else:
-            self.data.mocap_pos[self._mocap] = self.pos
             self.data.mocap_quat[self._mocap] = q

@@ -11,26 +11,28 @@ SIDEWALK_MARGIN = 0.45  # [m] offsets keep this far inside the sidewalk edges
 CROSSWALK_MARGIN = 0.3  # [m] and inside the crosswalk's edges
 MAX_ROOM = 1.2  # [m] largest lateral offset
 
-# Columns of ``WalkGraph.seg_tab`` (one row per polyline segment).
+OFFSET_RAMP = 1.5  # [m] lateral offsets fade in and out over this at walkway ends
+POSE_TOL = 5e-4  # [m] tabulated poses (``seg_tab``) are this close to ``pose``
+
+# Columns of ``WalkGraph.seg_tab`` (one row per pose piece, see ``_tables``).
 SEG_CUM = 0  # arc length of the segment start within its walkway [m]
-SEG_LEN = 1  # segment length (+1e-12) [m]
+SEG_INV = 1  # 1 / (segment length + 1e-12) [1/m]
 SEG_P0 = 2  # start point x, y, z [m]
-SEG_P1 = 5  # end point x, y, z [m]
+SEG_DP = 5  # end point - start point x, y, z [m]
 SEG_DIR = 8  # unit direction x, y
 SEG_HEADING = 10  # its heading [rad]
-SEG_R0 = 11  # unit "right" at the start vertex x, y (mitred)
-SEG_R1 = 13  # and at the end vertex
-SEG_COLS = 16
+SEG_R0 = 11  # unit "right" at the start x, y (mitred at vertices)
+SEG_DR = 13  # that at the end - that at the start
+SEG_RR0 = 15  # lateral room x offset ramp at the start [m]
+SEG_DRR = 16  # that at the end - that at the start [m]
+SEG_COLS = 17
 # Columns of ``WalkGraph.walk_tab`` (one row per walkway).
 WALK_BASE = 0  # global arc length of the walkway start [m]
 WALK_LENGTH = 1
-WALK_OFF_A = 2  # lateral offsets fade in after this arc length [m]
-WALK_OFF_B = 3  # and out before this one
-WALK_ROOM = 4  # lateral room [m]
-WALK_S_EXIT = 5  # kerb after the road part of a crossing [m]
-WALK_GATE_LO = 6  # crossings: s_wait + 1e-9 (kerb gate), else -inf
-WALK_S_WAIT = 7  # crossings: s_wait, else +inf
-WALK_COLS = 8
+WALK_S_EXIT = 2  # kerb after the road part of a crossing [m]
+WALK_GATE_LO = 3  # crossings: s_wait + 1e-9 (kerb gate), else -inf
+WALK_S_WAIT = 4  # crossings: s_wait, else +inf
+WALK_COLS = 5
 
 
 class WalkGraph:
@@ -113,43 +115,118 @@ class WalkGraph:
             self.cw_box[w.id] = (pu.min(), pu.max(), pv.min(), pv.max())
             self.room[w.id] = float(np.clip(pv.max() - CROSSWALK_MARGIN, 0.0, MAX_ROOM))
         self.sidewalk_ids = np.flatnonzero(~self.is_cross)
+        # crossings: index into (walk_open..., True) and bounding circles
+        nj = len(road_map.junctions)
+        self.walk_junction = np.where(self.signalised, self.junction, nj)
+        self.unsignalised = self.is_cross & ~self.signalised
+        mid_u = 0.5 * (self.cw_box[:, 0] + self.cw_box[:, 1])
+        mid_v = 0.5 * (self.cw_box[:, 2] + self.cw_box[:, 3])
+        v = np.stack([self.cw_u[:, 1], -self.cw_u[:, 0]], 1)
+        self.cw_centre = (
+            self.cw_origin + self.cw_u * mid_u[:, None] + v * mid_v[:, None]
+        )
+        size = np.hypot(
+            self.cw_box[:, 1] - self.cw_box[:, 0], self.cw_box[:, 3] - self.cw_box[:, 2]
+        )
+        self.cw_radius = 0.5 * size + 0.3 + 1e-6  # + gap acceptance margin
+        self.cw_z = self.xyz[np.minimum(self.start + 2, len(self.xyz) - 1), 2]
         self._tables()
 
     def _tables(self) -> None:
-        """Flat per-segment and per-walkway rows, one gather each per lookup.
+        """Flat pose pieces and per-walkway rows, one gather each per lookup.
 
-        ``seg_glob (S,)``: global arc length of each segment's start (the last vertex
-        of a walkway starts none); ``seg_tab (S + 1, SEG_COLS)``: row ``k + 1`` is
-        segment ``k`` (so ``seg_glob.searchsorted(g, side="right")`` indexes it);
+        The walkways are cut into pieces at their vertices, at the kinks of the
+        lateral-offset ramp and where the mitred "right" direction turns by more
+        than the offset can follow linearly within ``POSE_TOL``: on a piece the
+        feet point ``P0 + f DP + lateral (RR0 + f DRR) (R0 + f DR)`` is linear in
+        the fraction ``f`` but for the last product (the same as ``pose`` within
+        ``POSE_TOL``).
+
+        ``seg_glob (S,)``: global arc length of each piece's start;
+        ``seg_tab (S + 1, SEG_COLS)``: row ``k + 1`` is piece ``k`` (so
+        ``seg_glob.searchsorted(g, side="right")`` indexes it);
         ``walk_tab (W, WALK_COLS)``: see the ``SEG_*`` and ``WALK_*`` columns.
         """
+        n = self.n
+        owner = np.repeat(np.arange(n), self.count)
         last = np.zeros(len(self.xyz), dtype=bool)
         last[self.start + self.count - 1] = True
         i = np.flatnonzero(~last)  # segment start vertices
-        self.seg_vertex = i
-        self.seg_glob = self.glob[i]
-        t = np.zeros((len(i), SEG_COLS))
-        t[:, SEG_CUM] = self.cum[i]
-        t[:, SEG_LEN] = self.cum[i + 1] - self.cum[i] + 1e-12
-        t[:, SEG_P0 : SEG_P0 + 3] = self.xyz[i]
-        t[:, SEG_P1 : SEG_P1 + 3] = self.xyz[i + 1]
-        t[:, SEG_DIR : SEG_DIR + 2] = self.dir[i]
-        t[:, SEG_HEADING] = np.arctan2(self.dir[i, 1], self.dir[i, 0])
-        t[:, SEG_R0 : SEG_R0 + 2] = self.vright[i]
-        t[:, SEG_R1 : SEG_R1 + 2] = self.vright[i + 1]
+        # cuts: vertices, ramp kinks, and splits of segments whose mitre turns
+        a, b = self.off_a, self.off_b
+        kinks = np.stack([a, a + OFFSET_RAMP, 0.5 * (a + b), b - OFFSET_RAMP, b], 1)
+        kinks = np.clip(kinks, 0.0, self.length[:, None])
+        c = np.einsum("ij,ij->i", self.vright[i], self.vright[i + 1])
+        turn = np.arccos(np.clip(c, -1.0, 1.0))
+        step = 2.0 * np.arccos(1.0 - POSE_TOL / np.maximum(self.room[owner[i]], 1e-3))
+        parts = np.maximum(np.ceil(turn / step), 1).astype(np.int64)
+        k = np.repeat(np.arange(len(i)), parts - 1)
+        j = np.arange(len(k)) - np.repeat(np.cumsum(parts - 1) - (parts - 1), parts - 1)
+        ii = i[k]
+        frac = (j + 1) / parts[k]
+        split = self.cum[ii] + (self.cum[ii + 1] - self.cum[ii]) * frac
+        cw = np.concatenate([owner, np.repeat(np.arange(n), 5), owner[ii]])
+        cs = np.concatenate([self.cum, kinks.ravel(), split])
+        order = np.lexsort((cs, cw))
+        cw, cs = cw[order], cs[order]
+        keep = np.ones(len(cs), dtype=bool)
+        keep[1:] = (cw[1:] != cw[:-1]) | (cs[1:] - cs[:-1] > 1e-9)
+        cw, cs = cw[keep], cs[keep]
+        piece = np.flatnonzero(cw[1:] == cw[:-1])  # from cut p to cut p + 1
+        pw, sa, sb = cw[piece], cs[piece], cs[piece + 1]
+        # the segment under each piece, and the exact pose terms at its ends
+        seg, _, _, d = self.locate(pw, 0.5 * (sa + sb))
+        ends = [self._terms(pw, seg, x) for x in (sa, sb)]
+        t = np.zeros((len(piece), SEG_COLS))
+        t[:, SEG_CUM] = sa
+        t[:, SEG_INV] = 1.0 / (sb - sa + 1e-12)
+        t[:, SEG_P0 : SEG_P0 + 3] = ends[0][0]
+        t[:, SEG_DP : SEG_DP + 3] = ends[1][0] - ends[0][0]
+        t[:, SEG_DIR : SEG_DIR + 2] = d
+        t[:, SEG_HEADING] = np.arctan2(d[:, 1], d[:, 0])
+        t[:, SEG_R0 : SEG_R0 + 2] = ends[0][1]
+        t[:, SEG_DR : SEG_DR + 2] = ends[1][1] - ends[0][1]
+        t[:, SEG_RR0] = ends[0][2]
+        t[:, SEG_DRR] = ends[1][2] - ends[0][2]
+        self.seg_glob = self.base[pw] + sa
         self.seg_tab = np.vstack([np.zeros((1, SEG_COLS)), t])
-        n = self.n
         w = np.zeros((n, WALK_COLS))
         w[:, WALK_BASE] = self.base[:n]
         w[:, WALK_LENGTH] = self.length
-        w[:, WALK_OFF_A] = self.off_a
-        w[:, WALK_OFF_B] = self.off_b
-        w[:, WALK_ROOM] = self.room
         w[:, WALK_S_EXIT] = self.s_exit
         # crossings only: the kerb gate and the road part (else never true)
         w[:, WALK_GATE_LO] = np.where(self.is_cross, self.s_wait + 1e-9, -np.inf)
         w[:, WALK_S_WAIT] = np.where(self.is_cross, self.s_wait, np.inf)
         self.walk_tab = w
+
+    def _terms(self, w, i, s) -> tuple[np.ndarray, ...]:
+        """Pose terms on segment ``i`` of walkway ``w`` at ``s``.
+
+        Returns the line point ``(K, 3)``, the unit right ``(K, 2)`` and room x
+        ramp ``(K,)`` [m].
+        """
+        f = (s - self.cum[i]) / (self.cum[i + 1] - self.cum[i] + 1e-12)
+        f = np.clip(f, 0.0, 1.0)[:, None]
+        xyz = self.xyz[i] * (1.0 - f) + self.xyz[i + 1] * f
+        r = self.vright[i] * (1.0 - f) + self.vright[i + 1] * f
+        r /= np.sqrt((r * r).sum(1, keepdims=True)) + 1e-12
+        ramp = np.minimum(s - self.off_a[w], self.off_b[w] - s) / OFFSET_RAMP
+        return xyz, r, self.room[w] * np.clip(ramp, 0.0, 1.0)
+
+    def pose(
+        self, w: np.ndarray, s: np.ndarray, lateral: np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """Feet points ``(K, 3)`` and walking directions ``(K, 2)`` at ``(w, s)``.
+
+        The reference form of the pedestrian pose (what ``seg_tab`` tabulates):
+        the walkway point plus ``lateral x room`` to the right (mitred at the
+        vertices), faded in and out over ``OFFSET_RAMP`` at the ``off_a`` /
+        ``off_b`` ends.
+        """
+        i, _, _, d = self.locate(w, s)
+        xyz, r, rr = self._terms(w, i, s)
+        xyz[:, :2] += r * (rr * lateral)[:, None]
+        return xyz, d
 
     @staticmethod
     def _sidewalk_room(road_map: RoadMap) -> float:
