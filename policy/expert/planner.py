@@ -1,0 +1,130 @@
+"""TransFuser's ``RoutePlanner``: the next route target for a position, vectorised.
+
+TF21 (``team_code/planner.py``, REFERENCE.md §2.4) keeps the route in a deque and
+each step pops the points within ``min_distance`` of the ego (the farthest such
+point among those whose preceding route length stays within ``max_distance``),
+then returns ``route[1]``. Here the route is an array with a head index instead
+of a deque (the same pops, in numpy), and one addition for recovery:
+``catch_up`` (default on) also advances the head to the window point nearest the
+ego when no point is within ``min_distance`` and that point is nearer than the
+head, so a car pushed off the route steers back onto it ahead of itself rather
+than turning around for a point it has passed.
+
+GNSS plans: ``gps_to_xy`` converts (lat, lon) with TF's CARLA 0.9.10 scale, or
+``GeoReference.to_world`` when a road map is at hand.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+
+import numpy as np
+
+# TF21 planner.py constants (CARLA 0.9.10): metres per degree of (lat, lon).
+GPS_SCALE = np.array([111324.60662786, 111319.490945])
+NEAR_PLANNER = (4.0, 50.0)  # (min_distance, max_distance) on the dense route [m]
+FAR_PLANNER = (7.5, 25.0)  # on the downsampled plan [m]
+
+
+def gps_to_xy(latlon: np.ndarray) -> np.ndarray:
+    """``(K, 2)`` (lat, lon) [deg] to TF's metric frame ``(K, 2)`` [m] (mean 0)."""
+    return np.asarray(latlon, dtype=np.float64)[:, :2] * GPS_SCALE
+
+
+class RoutePlanner:
+    """Next target along a route (TF21 semantics plus ``catch_up``).
+
+    Args:
+        min_distance: points this close to the ego are passed [m].
+        max_distance: route length examined ahead of the head [m].
+        catch_up: advance to the nearest window point when none is within
+            ``min_distance`` (see the module docstring).
+
+    Attributes:
+        points: ``(K, 2)`` route points [m]; commands: ``(K,)`` int RoadOptions.
+        head: index of ``route[0]`` (the last passed point).
+    """
+
+    def __init__(
+        self, min_distance: float, max_distance: float, catch_up: bool = True
+    ) -> None:
+        if not 0.0 < min_distance <= max_distance:
+            raise ValueError(
+                "expected 0 < min_distance <= max_distance [m]: got "
+                f"{min_distance!r}, {max_distance!r}"
+            )
+        self.min_distance = float(min_distance)
+        self.max_distance = float(max_distance)
+        self.catch_up = bool(catch_up)
+        self.points = np.zeros((0, 2))
+        self.commands = np.zeros(0, dtype=np.int64)
+        self._cum = np.zeros(0)
+        self.head = 0
+
+    def set_route(
+        self, points: np.ndarray, commands: Sequence[int] | None = None
+    ) -> None:
+        """Replace the route.
+
+        Args:
+            points: ``(K, 2)`` or ``(K, 3)`` [m], K >= 1.
+            commands: ``(K,)`` RoadOption values (default LANEFOLLOW, 4).
+
+        Raises:
+            ValueError: an empty route or mismatched lengths.
+        """
+        pts = np.asarray(points, dtype=np.float64)
+        if pts.ndim != 2 or len(pts) < 1 or pts.shape[1] < 2:
+            raise ValueError(
+                f"expected route points (K, 2) with K >= 1: got shape {pts.shape}; "
+                "to fix, pass the plan's positions"
+            )
+        cmd = np.full(len(pts), 4, np.int64) if commands is None else commands
+        cmd = np.asarray(cmd, dtype=np.int64)
+        if cmd.shape != (len(pts),):
+            raise ValueError(
+                f"expected {len(pts)} commands: got shape {cmd.shape}; to fix, give "
+                "one RoadOption per point"
+            )
+        self.points = np.ascontiguousarray(pts[:, :2])
+        self.commands = cmd
+        seg = np.hypot(*np.diff(self.points, axis=0).T) if len(pts) > 1 else []
+        self._cum = np.concatenate([[0.0], np.cumsum(seg)])
+        self.head = 0
+
+    def __len__(self) -> int:
+        """Points left (``route[head:]``), as the length of TF's deque."""
+        return len(self.points) - self.head
+
+    def run_step(self, pos: Sequence[float]) -> tuple[np.ndarray, int]:
+        """Pop passed points and return the target.
+
+        Args:
+            pos: ``(2,)`` ego position [m].
+
+        Returns:
+            ``(point (2,), command)``: ``route[1]`` after the pops (``route[0]``
+            when one point is left).
+        """
+        n, k = len(self.points), self.head
+        if n - k <= 1:
+            return self.points[k], int(self.commands[k])
+        x, y = float(pos[0]), float(pos[1])
+        # TF loop: point i is examined while the route length up to i-1 <= max.
+        hi = int(np.searchsorted(self._cum, self._cum[k] + self.max_distance, "right"))
+        end = min(hi + 1, n)
+        w = self.points[k + 1 : end]
+        d = np.hypot(w[:, 0] - x, w[:, 1] - y)
+        inside = d <= self.min_distance
+        to_pop = 0
+        if inside.any():
+            to_pop = int(np.argmax(np.where(inside, d, -np.inf))) + 1
+        elif self.catch_up:
+            j = int(np.argmin(d))
+            hx, hy = self.points[k]
+            if d[j] < math.hypot(hx - x, hy - y):
+                to_pop = j + 1
+        self.head = min(k + to_pop, max(n - 2, k))
+        i = self.head + 1
+        return self.points[i], int(self.commands[i])
