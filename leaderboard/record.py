@@ -56,8 +56,29 @@ __all__ = [
     "Contact",
     "EpisodeHeader",
     "EpisodeLog",
+    "StepRow",
     "atomic_write_bytes",
 ]
+
+
+class StepRow(NamedTuple):
+    """One row of the log, as the online criteria read it.
+
+    Attributes:
+        step: row index.
+        t: simulation time [s].
+        pos: ``(3,)`` [m].
+        yaw: [rad].
+        speed: forward speed [m/s].
+        vel: ``(3,)`` world velocity [m/s].
+    """
+
+    step: int
+    t: float
+    pos: np.ndarray
+    yaw: float
+    speed: float
+    vel: np.ndarray
 
 
 class Contact(NamedTuple):
@@ -416,6 +437,25 @@ class EpisodeLog:
     def contact_pos(self) -> np.ndarray:
         """``(C, 3)`` contact position [m]."""
         return self._contacts()["contact_pos"]
+
+    def row(self, i: int) -> StepRow:
+        """Row ``i`` (negative counts from the end) as a ``StepRow``."""
+        n = self._n
+        j = i + n if i < 0 else i
+        if not 0 <= j < n:
+            raise IndexError(
+                f"EpisodeLog.row: expected an index in [-{n}, {n}): got {i}; to fix, "
+                "append the step first"
+            )
+        c = self._cols
+        return StepRow(
+            j,
+            float(c["t"][j]),
+            c["pos"][j].copy(),
+            float(c["yaw"][j]),
+            float(c["speed"][j]),
+            c["vel"][j].copy(),
+        )
 
     @property
     def events(self) -> list[tuple[int, str]]:

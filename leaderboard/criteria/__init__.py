@@ -1,0 +1,250 @@
+"""CARLA leaderboard 1.0 criteria as pure functions of (log, road map, route).
+
+One criterion per module, with scenario_runner 0.9.10's numbers and messages:
+``route_completion``, ``in_route`` (deviation), ``blocked``, ``timeout`` (the four that
+end a route), ``collision``, ``red_light``, ``stop_sign``, ``outside_lanes``.
+
+``judge`` replays the terminating criteria row by row with the same ``OnlineMonitor``
+the runner calls each step (so the two agree by construction), cuts the log at the
+first stop, and runs the other criteria up to that row.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from leaderboard.criteria.base import (
+    COMPLETED_MESSAGE,
+    TIMEOUT_MESSAGE,
+    Infraction,
+    InfractionType,
+    StopReason,
+    blocked_message,
+    completion_message,
+    deviation_message,
+)
+from leaderboard.criteria.blocked import BlockedTracker
+from leaderboard.criteria.collision import collisions
+from leaderboard.criteria.in_route import InRouteTracker
+from leaderboard.criteria.outside_lanes import outside_route_lanes
+from leaderboard.criteria.red_light import red_lights
+from leaderboard.criteria.route_completion import RouteCompletionTracker
+from leaderboard.criteria.stop_sign import stop_signs
+from leaderboard.criteria.timeout import route_timeout_seconds
+
+__all__ = [
+    "Infraction",
+    "InfractionType",
+    "Judgement",
+    "OnlineMonitor",
+    "StopReason",
+    "detect_all",
+    "judge",
+]
+
+# When several fire on one step, the first of these is the stop reason (CARLA:
+# a reached target makes the route "Completed" whatever else happened).
+_PRIORITY = (
+    StopReason.COMPLETED,
+    StopReason.ROUTE_DEVIATION,
+    StopReason.BLOCKED,
+    StopReason.TIMEOUT,
+)
+
+
+class OnlineMonitor:
+    """The route-ending criteria, stepped by the runner after each control step.
+
+    Example::
+
+        mon = OnlineMonitor(route, road_map)
+        ...
+        log.append(...)
+        reason = mon.update(log.row(-1))
+        if reason is not None:
+            break  # mon.fired lists every criterion that fired on this step
+
+    Args:
+        route: the dense route.
+        road_map: the town's road map (unused by these criteria; kept for symmetry).
+        timeout_s: the time budget [s]; default ``route_timeout_seconds(route)``.
+        t_start: sim time at the route's start [s].
+    """
+
+    def __init__(self, route, road_map=None, timeout_s=None, t_start=0.0) -> None:
+        self.route = route
+        self.road_map = road_map
+        self.timeout_s = (
+            route_timeout_seconds(route) if timeout_s is None else timeout_s
+        )
+        self.t_start = float(t_start)
+        self.completion = RouteCompletionTracker(route)
+        self.in_route = InRouteTracker(route)
+        self.blocked = BlockedTracker()
+        self.step = -1
+        self.fired: tuple[StopReason, ...] = ()
+        self.stop: StopReason | None = None
+
+    @property
+    def rc(self) -> float:
+        """Route completion so far [%] (100 once completed)."""
+        return self.completion.rc
+
+    @property
+    def index(self) -> int:
+        """Current dense-route index."""
+        return self.completion.index
+
+    def update(self, row) -> StopReason | None:
+        """Judge one step; returns why the route stops now, or None.
+
+        Args:
+            row: the step's record with ``t`` [s], ``pos (3,)`` [m], ``vel (3,)``
+                [m/s] (``EpisodeLog.row(i)``).
+        """
+        if self.stop is not None:
+            return self.stop
+        self.step += 1
+        pos = np.asarray(row.pos, dtype=np.float64)
+        vel = np.asarray(row.vel, dtype=np.float64)
+        fired = []
+        if self.completion.update(pos):
+            fired.append(StopReason.COMPLETED)
+        if self.in_route.update(pos):
+            fired.append(StopReason.ROUTE_DEVIATION)
+        if self.blocked.update(float(row.t), float(np.sqrt(vel @ vel))):
+            fired.append(StopReason.BLOCKED)
+        if float(row.t) - self.t_start >= self.timeout_s:
+            fired.append(StopReason.TIMEOUT)
+        if fired:
+            self.fired = tuple(r for r in _PRIORITY if r in fired)
+            self.stop = self.fired[0]
+        return self.stop
+
+
+@dataclass(frozen=True)
+class Judgement:
+    """Everything the criteria say about one route.
+
+    Attributes:
+        infractions: all traffic events by step (ROUTE_COMPLETION summary included,
+            ROUTE_COMPLETED when reached).
+        rc: route completion at the end [%] (CARLA's ``score_route``).
+        completed: the goal was reached.
+        end_step: last row judged (the stop row, else the log's last row).
+        stop: why the route ended (``StopReason.NONE`` if the log just ended).
+        fired: every route-ending criterion that fired on ``end_step``.
+        route_index: ``(T,)`` dense-route index after each row (-1 after the end).
+        timeout_s: the route's time budget [s].
+        outside_flags: ``(T,)`` bool rows outside route lanes or on a wrong lane.
+    """
+
+    infractions: tuple[Infraction, ...]
+    rc: float
+    completed: bool
+    end_step: int
+    stop: StopReason
+    fired: tuple[StopReason, ...]
+    route_index: np.ndarray
+    timeout_s: int
+    outside_flags: np.ndarray
+
+
+def judge(log, road_map, route=None, t_start: float = 0.0) -> Judgement:
+    """Run every criterion over a log.
+
+    Args:
+        log: an ``EpisodeLog``.
+        road_map: the town's road map.
+        route: the dense route (default ``log.route``).
+        t_start: sim time at the route's start [s].
+    """
+    route = log.route if route is None else route
+    mon = OnlineMonitor(route, road_map, t_start=t_start)
+    n = len(log)
+    index = np.full(n, -1, dtype=np.int64)
+    t, pos, vel = log.t, log.pos, log.vel
+    end = n - 1
+    for i in range(n):
+        stop = mon.update(log.row(i))
+        index[i] = mon.index
+        if stop is not None:
+            end = i
+            break
+    ev: list[Infraction] = []
+    ev += collisions(log, end)
+    ev += red_lights(log, road_map, end)
+    ev += stop_signs(log, road_map, route, index, end)
+    out_ev, flags = outside_route_lanes(log, road_map, route, end)
+    ev += out_ev
+    if end >= 0:
+        p, te = pos[end].copy(), float(t[end])
+        if StopReason.ROUTE_DEVIATION in mon.fired:
+            ev.append(
+                Infraction(
+                    InfractionType.ROUTE_DEVIATION,
+                    end,
+                    te,
+                    p,
+                    deviation_message(p),
+                    {"x": p[0], "y": p[1], "z": p[2]},
+                )
+            )
+        if StopReason.BLOCKED in mon.fired:
+            ev.append(
+                Infraction(
+                    InfractionType.VEHICLE_BLOCKED,
+                    end,
+                    te,
+                    p,
+                    blocked_message(p),
+                    {"x": p[0], "y": p[1], "z": p[2]},
+                )
+            )
+        if StopReason.TIMEOUT in mon.fired:
+            ev.append(
+                Infraction(
+                    InfractionType.ROUTE_TIMEOUT,
+                    end,
+                    te,
+                    p,
+                    TIMEOUT_MESSAGE,
+                    {"timeout": mon.timeout_s},
+                )
+            )
+        ev.append(
+            Infraction(
+                InfractionType.ROUTE_COMPLETION,
+                end,
+                te,
+                p,
+                completion_message(mon.rc),
+                {"route_completed": mon.rc},
+            )
+        )
+        if mon.completion.completed:
+            ev.append(
+                Infraction(
+                    InfractionType.ROUTE_COMPLETED, end, te, p, COMPLETED_MESSAGE, {}
+                )
+            )
+    ev.sort(key=lambda e: e.step)
+    del vel
+    return Judgement(
+        infractions=tuple(ev),
+        rc=float(mon.rc),
+        completed=bool(mon.completion.completed),
+        end_step=end,
+        stop=mon.stop or StopReason.NONE,
+        fired=mon.fired,
+        route_index=index,
+        timeout_s=int(mon.timeout_s),
+        outside_flags=flags,
+    )
+
+
+def detect_all(log, road_map, route=None) -> list[Infraction]:
+    """All traffic events of a log (``judge(...).infractions``)."""
+    return list(judge(log, road_map, route).infractions)
