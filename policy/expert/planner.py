@@ -49,9 +49,9 @@ class RoutePlanner:
     def __init__(
         self, min_distance: float, max_distance: float, catch_up: bool = True
     ) -> None:
-        if not 0.0 < min_distance <= max_distance:
+        if not (min_distance > 0.0 and max_distance > 0.0):
             raise ValueError(
-                "expected 0 < min_distance <= max_distance [m]: got "
+                "expected min_distance > 0 and max_distance > 0 [m]: got "
                 f"{min_distance!r}, {max_distance!r}"
             )
         self.min_distance = float(min_distance)

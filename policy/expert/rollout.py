@@ -80,6 +80,8 @@ def drive_route(
     config: ExpertConfig | None = None,
     max_time: float | None = None,
     callback=None,
+    setup=None,
+    npc_actions=None,
 ) -> DriveResult:
     """Reset the world at the route start and drive the expert to the end.
 
@@ -91,11 +93,17 @@ def drive_route(
         config: settings of the new expert.
         max_time: stop after this much simulated time [s] (default: the timeout).
         callback: ``callback(step, agent, world)`` after each step (tests).
+        setup: ``setup(world)`` after the reset, before the first step (place
+            actors, override lights).
+        npc_actions: per-step actor overrides for ``World.advance``: a dict, or
+            ``npc_actions(step, world) -> dict | None``.
 
     Returns:
         The ``DriveResult``.
     """
     world.reset(seed=seed, spawn=route_start_pose(route))
+    if setup is not None:
+        setup(world)
     agent = agent or ExpertAgent(config=config)
     agent.set_world(world)
     agent.set_route(route)
@@ -122,7 +130,8 @@ def drive_route(
         a = time.perf_counter()
         control = agent.run_step({}, world.time)
         agent_t.append(time.perf_counter() - a)
-        world.advance([control])
+        acts = npc_actions(step, world) if callable(npc_actions) else npc_actions
+        world.advance([control], acts)
         step += 1
         if callback is not None:
             callback(step, agent, world)
