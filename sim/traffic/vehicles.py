@@ -32,14 +32,11 @@ from worlds.roadmap import RoadMap
 
 PATH_LANES = 5  # current lane + 4 planned ahead
 OBSTACLE_RANGE = 80.0  # egos and pedestrians farther ahead on the path are ignored [m]
-RULE_EVERY = 4  # right-of-way rules run every this many control steps
-LEADER_EVERY = 2  # leader search every this many steps (odometers in between)
-# Pedestrian look-ups (where they are and will be in 1 s and 2 s) are refreshed
-# every this many steps.
-PED_SCAN_EVERY = 4
-# Ego and pedestrian look-ups run every this many steps (on odd steps; between,
-# the gap shrinks by our travel and by every ego's speed x dt, conservatively).
-OBSTACLE_EVERY = 2
+RULE_EVERY = 4  # right-of-way rules run every this many control steps (phase 1)
+LEADER_EVERY = 4  # leader search every this many steps (phase 0; odometers between)
+# Ego and pedestrian look-ups run every this many steps (phase 2; between, the gap
+# shrinks by our travel and by every ego's speed x dt, conservatively).
+OBSTACLE_EVERY = 4
 ROUTE_EVERY = 1.0  # blocked-lane routing updates per simulated second
 EGO_LENGTH, EGO_WIDTH = 4.9, 2.1  # sim.car_constants
 PED_RADIUS = 0.3
@@ -185,6 +182,7 @@ class Vehicles:
         self._obs = None
         self._lead_j = np.zeros(n, dtype=np.int64)
         self._n_parked = n
+        self._pitched = False
         self._v0_far = self._v0_near = np.ones(n)
         self._zeros = np.zeros(n)
         self._ln3 = np.zeros(3 * n, dtype=np.int64)
@@ -241,6 +239,7 @@ class Vehicles:
         """Put vehicle ``i`` at ``(lane, s)`` with a fresh random path."""
         g = self.graph
         self.active[i] = True
+        self._n_parked = self.n - int(np.count_nonzero(self.active))
         self.lane[i], self.s[i], self.speed[i] = lane, s, speed
         path = [int(lane)]
         for nxt in ahead[: PATH_LANES - 1]:
@@ -288,6 +287,7 @@ class Vehicles:
     def park(self, i: int) -> None:
         """Deactivate vehicle ``i`` (parked out of sight at z = -50)."""
         self.active[i] = False
+        self._n_parked = self.n - int(np.count_nonzero(self.active))
         self.speed[i] = 0.0
         self._lane_key[i] = -2.0 * _BIG
         self._lead = None
@@ -324,6 +324,7 @@ class Vehicles:
         n_act = int(np.count_nonzero(act))
         if n_act != self._n_active:  # activated or parked from outside
             self._n_active = n_act
+            self._n_parked = self.n - n_act
             self._lane_key = np.where(act, lane, -2) * _BIG
         tail = s - half
         rear = (act & (tail < 1.0)).nonzero()[0]
@@ -400,9 +401,7 @@ class Vehicles:
         if pp is None:
             if self._ped_pos is not None:
                 self._ped_pos, self._ped_hits, self._table = None, None, None
-        elif self._ped_pos is None or (
-            self._tick % PED_SCAN_EVERY == 0 and not np.array_equal(pp, self._ped_pos)
-        ):
+        elif self._ped_pos is None or not np.array_equal(pp, self._ped_pos):
             self._ped_pos = np.array(pp, dtype=np.float64)
             self._ped_hits = self._ped_points(self._ped_pos, peds)
             self._table = None
@@ -524,7 +523,7 @@ class Vehicles:
             g0, j, oj = self._lead
             gap_lead = g0 - self.odo + (self.odo[j] - oj)
             v_lead = self.speed[j]
-        if self._tick % OBSTACLE_EVERY == 1 or self._obs is None:
+        if self._tick % OBSTACLE_EVERY == 2 or self._obs is None:
             gap_obs, v_obs = self._obstacles(egos, peds, cum)
             close = max((abs(float(e.speed)) for e in egos), default=0.0) * dt
             self._obs = (gap_obs + self.odo, v_obs, close)
@@ -533,7 +532,7 @@ class Vehicles:
             gap_obs = g0 - self.odo - close
             np.maximum(gap_obs, 0.0, out=gap_obs)
             self._obs = (g0 - close, v_obs, close)
-        if self._tick % RULE_EVERY == 0:
+        if self._tick % RULE_EVERY == 1 or self._tick == 0:
             d_line = self._lane_len - self.s - self._half  # front to the lane end
             # Junction room: the nearest of leader and obstacle counts.
             obs_first = gap_obs < gap_lead
@@ -594,12 +593,15 @@ class Vehicles:
             dist = np.where(clamp, allowed, dist)
             v_new = np.where(clamp, np.minimum(v_new, allowed / dt), v_new)
         v_new[settle] = 0.0
-        act = self.active
-        self.speed = v_new * act
-        self.accel = acc * act
-        moved = dist * act
-        self.s = self.s + moved
-        self.odo += moved
+        if self._n_parked:
+            act = self.active
+            v_new *= act
+            acc *= act
+            dist *= act
+        self.speed = v_new
+        self.accel = acc
+        self.s += dist
+        self.odo += dist
         if np.count_nonzero(self.s > self._lane_len):
             self._advance_lanes()
         self._update_routes(t + dt, egos, dt)
@@ -720,7 +722,6 @@ class Vehicles:
         """
         if self.n == 0:
             return
-        self._n_parked = self.n - int(np.count_nonzero(self.active))
         g, s, lane, n = self.graph, self.s, self.lane, self.n
         dw = self._dw
         sf, sr = s + dw, s - dw
@@ -748,6 +749,7 @@ class Vehicles:
             h[0], h[1] = 0.5 * self.yaw, -0.5 * self.pitch
             c, sn = np.cos(h), np.sin(h)
             cy, cp, sy, sp = c[0], c[1], sn[0], sn[1]
+            self._pitched = True
             quat[:, 0] = cy * cp
             quat[:, 1] = -sy * sp
             quat[:, 2] = cy * sp
@@ -756,7 +758,9 @@ class Vehicles:
             self.pitch = self._zeros.copy()
             h = 0.5 * self.yaw
             quat[:, 0] = np.cos(h)
-            quat[:, 1:3] = 0.0
+            if self._pitched:
+                quat[:, 1:3] = 0.0
+                self._pitched = False
             quat[:, 3] = np.sin(h)
         self.data.mocap_pos[self._rows] = pos
         self.data.mocap_quat[self._rows] = quat
