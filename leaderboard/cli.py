@@ -1,0 +1,204 @@
+"""``leaderboard``: run, list, compare and report (the benchmark's front door).
+
+Commands::
+
+    leaderboard run --routes town05_long [--scenarios none|all|FILE]
+        [--weather NAME|all] [--agent expert|SPEC] [--agent-config FILE]
+        [--track sensors|rgbd|privileged] [--repetitions N] [--seed S]
+        [--checkpoint results.json] [--resume] [--workers N] [--record DIR]
+        [--scoring paper|lb1] [--protocol 1W-N|1W-A|AW-N|AW-A]
+    leaderboard list
+    leaderboard compare NEW.json BASELINE.json [--max-ds-drop X]
+    leaderboard report results.json [--out DIR]
+
+Exit codes: 0 success; 1 a regression (``compare``) or a run whose entry ended
+Rejected or Crashed; 2 bad input (one line on stderr naming the file or field and
+the fix).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import logging
+import sys
+from pathlib import Path
+
+from leaderboard.jobs import PROTOCOLS, SCORINGS, RunConfig
+
+log = logging.getLogger("leaderboard")
+
+EXIT_OK, EXIT_FAIL, EXIT_USAGE = 0, 1, 2
+
+
+class UsageError(ValueError):
+    """Bad command-line input; printed as one line, exit code 2."""
+
+
+def _add_run(sub) -> None:
+    p = sub.add_parser("run", help="evaluate an agent on a route suite")
+    p.add_argument("--routes", default="town05_long", help="suite name (see `list`)")
+    p.add_argument("--routes-subset", default=None, help="route positions, e.g. 0,3-5")
+    p.add_argument("--scenarios", default="none", help="none | all | FILE.json")
+    p.add_argument("--weather", default=None, help="preset name or 'all' (cycle)")
+    p.add_argument("--agent", default="expert", help="expert|dummy|constant|SPEC")
+    p.add_argument("--agent-config", default="", help="file given to agent.setup")
+    p.add_argument("--track", default=None, choices=["sensors", "rgbd", "privileged"])
+    p.add_argument("--repetitions", type=int, default=1)
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--checkpoint", default="results.json", help="results JSON path")
+    p.add_argument("--resume", action="store_true", help="continue the checkpoint")
+    p.add_argument("--workers", type=int, default=1, help="route processes")
+    p.add_argument("--backend", default="process", help="process | ray")
+    p.add_argument("--record", default=None, help="save logs and videos here")
+    p.add_argument("--scoring", default="paper", choices=list(SCORINGS))
+    p.add_argument("--protocol", default=None, choices=list(PROTOCOLS))
+    p.add_argument(
+        "--agent-budget", type=float, default=20.0,
+        help="wall-clock seconds one run_step may take",
+    )  # fmt: skip
+    p.add_argument("--no-traffic", action="store_true", help="no background traffic")
+    p.add_argument("--vehicles", type=int, default=None, help="NPC vehicle count")
+    p.add_argument("--pedestrians", type=int, default=None, help="pedestrian count")
+    p.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
+
+
+def _parser() -> argparse.ArgumentParser:
+    ap = argparse.ArgumentParser(
+        prog="leaderboard", description="mjtown's CARLA-1.0-style leaderboard"
+    )
+    ap.add_argument("-v", "--verbose", action="store_true")
+    sub = ap.add_subparsers(dest="command", required=True)
+    _add_run(sub)
+    sub.add_parser("list", help="list the route suites")
+    c = sub.add_parser("compare", help="per-route diff of two results files")
+    c.add_argument("new")
+    c.add_argument("baseline")
+    c.add_argument(
+        "--max-ds-drop", type=float, default=0.0,
+        help="allowed drop of the mean DS [points] before exit 1",
+    )  # fmt: skip
+    c.add_argument(
+        "--max-route-ds-drop", type=float, default=None,
+        help="also fail when one route's DS drops by more than this",
+    )  # fmt: skip
+    r = sub.add_parser("report", help="static HTML report of a results file")
+    r.add_argument("results")
+    r.add_argument("--out", default=None, help="output directory")
+    r.add_argument("--logs", default=None, help="directory of recorded .npz logs")
+    return ap
+
+
+def _config(a) -> RunConfig:
+    from scenarios import suites
+
+    suites.spec(a.routes)  # ValueError listing the suites
+    if a.workers < 1:
+        raise UsageError(f"--workers: expected >= 1: got {a.workers}")
+    if a.agent_config and not Path(a.agent_config).is_file():
+        raise UsageError(
+            f"--agent-config: expected an existing file: got {a.agent_config!r}; to "
+            "fix, check the path"
+        )
+    if a.scenarios not in ("none", "all") and not Path(a.scenarios).is_file():
+        raise UsageError(
+            f"--scenarios: expected none, all or an existing file: got "
+            f"{a.scenarios!r}; to fix, check the path"
+        )
+    return RunConfig(
+        routes=a.routes,
+        scenarios=a.scenarios,
+        weather=a.weather,
+        agent=a.agent,
+        agent_config=a.agent_config,
+        track=a.track,
+        repetitions=a.repetitions,
+        seed=a.seed,
+        checkpoint=a.checkpoint,
+        resume=a.resume,
+        record=a.record,
+        scoring=a.scoring,
+        protocol=a.protocol,
+        step_budget=a.agent_budget,
+        traffic=not a.no_traffic,
+        n_vehicles=a.vehicles,
+        n_pedestrians=a.pedestrians,
+        routes_subset=a.routes_subset,
+        workers=a.workers,
+    )
+
+
+def _cmd_run(a) -> int:
+    from leaderboard import evaluate, parallel, summary
+
+    parallel.check_backend(a.backend)
+    config = _config(a)
+    res = evaluate.run(config, show_progress=not a.quiet)
+    summary.print_summary(res.results, config)
+    return EXIT_FAIL if res.fatal else EXIT_OK
+
+
+def _cmd_list(a) -> int:
+    from scenarios import suites
+
+    for name in suites.names():
+        s = suites.spec(name)
+        suite = suites.load(name)
+        towns = sorted({r.town for r in suite.routes})
+        print(
+            f"{name:16s} {len(suite.routes):4d} routes {suite.keypoint_km:7.2f} km  "
+            f"{','.join(towns):40s} {s.description}"
+        )
+    return EXIT_OK
+
+
+def _cmd_compare(a) -> int:
+    from leaderboard import summary
+
+    return summary.compare(a.new, a.baseline, a.max_ds_drop, a.max_route_ds_drop)
+
+
+def _cmd_report(a) -> int:
+    from leaderboard import report
+
+    out = report.write_report(a.results, a.out, a.logs)
+    print(out)
+    return EXIT_OK
+
+
+def _one_line(exc: BaseException) -> str:
+    text = " ".join(str(exc).split())
+    return text or type(exc).__name__
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Entry point of the ``leaderboard`` console script; returns the exit code."""
+    a = _parser().parse_args(argv)
+    logging.basicConfig(
+        level=logging.INFO if a.verbose else logging.WARNING,
+        format="%(levelname)s %(name)s: %(message)s",
+        stream=sys.stderr,
+    )
+    if a.command == "run" and not a.quiet:
+        logging.getLogger("leaderboard.evaluate").setLevel(logging.INFO)
+    cmds = {
+        "run": _cmd_run,
+        "list": _cmd_list,
+        "compare": _cmd_compare,
+        "report": _cmd_report,
+    }
+    try:
+        return cmds[a.command](a)
+    except KeyboardInterrupt:
+        print("leaderboard: interrupted (the checkpoint holds the finished routes; "
+              "continue with --resume)", file=sys.stderr)  # fmt: skip
+        return 130
+    except (ValueError, OSError, RuntimeError, json.JSONDecodeError) as exc:
+        if a.verbose:
+            log.exception("failed")
+        print(f"leaderboard: error: {_one_line(exc)}", file=sys.stderr)
+        return EXIT_USAGE
+
+
+if __name__ == "__main__":
+    sys.exit(main())

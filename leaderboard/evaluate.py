@@ -1,0 +1,250 @@
+"""A whole leaderboard run: jobs, checkpoint, resume, workers, entry status.
+
+``run(config)`` is ``leaderboard run``'s body (CARLA's ``LeaderboardEvaluator.run``):
+it plans the jobs, starts a fresh checkpoint (``progress = [0, total]``) or, with
+``resume``, reloads it and skips every index that has a record (a route that was
+interrupted has none and runs again; records of "Simulation crashed" routes run
+again too), runs the rest in this process or in ``--workers`` processes, and writes
+the results atomically after every route. A Rejected or Crashed entry stops the run.
+"""
+
+from __future__ import annotations
+
+import logging
+import sys
+from dataclasses import dataclass, replace
+from pathlib import Path
+
+import mujoco
+
+from leaderboard import agents as ag
+from leaderboard import scoring
+from leaderboard.jobs import Job, RunConfig, plan_jobs
+from leaderboard.results import EntryStatus, Results, RouteRecord, RouteStatus
+from scenarios import suites
+
+log = logging.getLogger(__name__)
+
+_SENSOR_ICONS = {
+    "sensor.camera.rgb": "carla_camera",
+    "sensor.camera.depth": "carla_camera",
+    "sensor.camera.semantic_segmentation": "carla_camera",
+    "sensor.lidar.ray_cast": "carla_lidar",
+    "sensor.lidar.ray_cast_semantic": "carla_lidar",
+    "sensor.other.gnss": "carla_gnss",
+    "sensor.other.imu": "carla_imu",
+    "sensor.speedometer": "carla_speedometer",
+}
+# Fields compared when resuming (a checkpoint of another run is refused).
+_RUN_KEYS = ("routes", "agent", "seed", "scenarios", "weather", "protocol",
+             "repetitions", "track", "scoring", "routes_subset")  # fmt: skip
+
+
+@dataclass
+class RunOutcome:
+    """What ``run`` returns.
+
+    Attributes:
+        results: the final results (also on disk at ``config.checkpoint``).
+        fatal: "" or the entry status that stopped the run ("Rejected", "Crashed").
+        ran: indices run by this call.
+    """
+
+    results: Results
+    fatal: str
+    ran: list[int]
+
+
+class CheckpointError(ValueError):
+    """A checkpoint that cannot be resumed."""
+
+
+def _fresh(config: RunConfig, total: int) -> Results:
+    return Results(
+        progress=(0, total),
+        seed=config.seed,
+        mujoco_version=mujoco.__version__,
+        scoring_version=scoring.scoring_tag(config.scoring),
+        track=config.track or "",
+        weather=config.weather or ("protocol" if config.protocol else "route"),
+        scenarios=config.scenario_set,
+        extra={"run": {k: getattr(config, k) for k in _RUN_KEYS}},
+    )
+
+
+def _load_checkpoint(config: RunConfig, total: int) -> Results:
+    path = Path(config.checkpoint)
+    try:
+        res = Results.load(path)
+    except (OSError, ValueError) as exc:
+        raise CheckpointError(
+            f"--resume {path}: expected a readable results file: {exc}; to fix, "
+            "drop --resume to start over"
+        ) from exc
+    want = {k: getattr(config, k) for k in _RUN_KEYS}
+    got = dict(res.extra.get("run") or {})
+    diff = sorted(k for k in want if k in got and got[k] != want[k])
+    if diff or res.progress[1] != total:
+        shown = ", ".join(f"{k}={got[k]!r} (now {want[k]!r})" for k in diff)
+        raise CheckpointError(
+            f"--resume {path}: expected a checkpoint of the same run: got "
+            f"{shown or f'{res.progress[1]} routes (now {total})'}; to fix, pass the "
+            "same options or drop --resume"
+        )
+    keep = [r for r in res.records if r.status != RouteStatus.SIM_CRASHED]
+    return Results(
+        records=(),
+        progress=(0, total),
+        seed=res.seed,
+        mujoco_version=res.mujoco_version,
+        scoring_version=res.scoring_version,
+        track=res.track,
+        weather=res.weather,
+        scenarios=res.scenarios,
+        sensors=res.sensors,
+        extra=dict(res.extra),
+    ).merge(keep, total)
+
+
+class _Progress:
+    """The rich progress bar (route, % complete, live DS), or log lines."""
+
+    def __init__(self, total: int, done: int, enabled: bool) -> None:
+        self.enabled = enabled and sys.stderr.isatty()
+        self.total, self.done = total, done
+        self.ds: list[float] = []
+        self.frac: dict[int, float] = {}
+        self._p = None
+        if self.enabled:
+            from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
+
+            self._p = Progress(
+                TextColumn("{task.description}"),
+                BarColumn(),
+                TextColumn("{task.percentage:>5.1f}%"),
+                TextColumn("{task.fields[ds]}"),
+                TimeElapsedColumn(),
+                transient=False,
+            )
+            self._task = self._p.add_task("routes", total=total, completed=done, ds="")
+            self._p.start()
+
+    def _ds_text(self) -> str:
+        if not self.ds:
+            return "DS -"
+        return f"DS {sum(self.ds) / len(self.ds):6.2f} ({len(self.ds)} routes)"
+
+    def running(self, index: int, frac: float, info: dict) -> None:
+        self.frac[index] = frac
+        if self._p is not None:
+            running = ", ".join(f"#{i} {100 * f:3.0f}%" for i, f in self.frac.items())
+            self._p.update(
+                self._task,
+                completed=self.done + sum(self.frac.values()),
+                description=f"route {running}",
+                ds=self._ds_text(),
+            )
+
+    def finished(self, rec: RouteRecord) -> None:
+        self.frac.pop(rec.index, None)
+        self.done += 1
+        self.ds.append(rec.score_composed)
+        line = (
+            f"route {rec.index} {rec.route_id}: {rec.status.value}; DS "
+            f"{rec.score_composed:.2f} RC {rec.score_route:.2f} IP "
+            f"{rec.score_penalty:.3f}"
+        )
+        if self._p is not None:
+            self._p.console.print(line)
+            self._p.update(self._task, completed=self.done, ds=self._ds_text())
+        else:
+            log.info("%s (%d/%d)", line, self.done, self.total)
+
+    def close(self) -> None:
+        if self._p is not None:
+            self._p.stop()
+
+
+def check_agent(config: RunConfig) -> type:
+    """Import the agent class up front (``AgentLoadError`` names the fix)."""
+    return ag.load_agent(config.agent)
+
+
+def run(config: RunConfig, show_progress: bool = True) -> RunOutcome:
+    """Run (or resume) a leaderboard evaluation; see the module docstring.
+
+    Raises:
+        ValueError: unknown suite, bad options, a malformed routes/scenario file.
+        AgentLoadError: the agent cannot be imported.
+        CheckpointError: ``--resume`` on a file of another run.
+    """
+    suite = suites.load(config.routes)
+    check_agent(config)
+    jobs = plan_jobs(config, suite)
+    total = len(jobs)
+    path = Path(config.checkpoint)
+    if config.resume and path.exists():
+        res = _load_checkpoint(config, total)
+    else:
+        res = _fresh(config, total)
+        names = sorted({j.weather or "route" for j in jobs})
+        res = replace(res, weather=names[0] if len(names) == 1 else "mixed")
+    res.save(path)
+    done = res.done_indices
+    todo = [j for j in jobs if j.index not in done]
+    state = {"res": res, "fatal": ""}
+    ui = _Progress(total, len(done), show_progress)
+    ran: list[int] = []
+
+    def on_result(result) -> bool:
+        rec = RouteRecord.from_json(result.record)
+        r = state["res"].merge([rec], total)
+        if not r.sensors and result.extra.get("sensors"):
+            r = replace(r, sensors=tuple(result.extra["sensors"]))
+        if not r.track and result.extra.get("track"):
+            r = replace(r, track=str(result.extra["track"]))
+        state["res"] = r
+        r.save(path)  # atomic: a kill leaves the previous checkpoint
+        ran.append(rec.index)
+        ui.finished(rec)
+        if result.fatal:
+            state["fatal"] = result.fatal
+            return False
+        return True
+
+    try:
+        if config.workers > 1 and len(todo) > 1:
+            from leaderboard import outcome, parallel
+
+            def on_crash(job: Job, message: str):
+                route = suite.routes[job.route_pos]
+                return outcome.failed(job, route, config, "Simulation crashed",
+                                      message, "")  # fmt: skip
+
+            parallel.run_parallel(
+                config, todo, config.workers, on_result, ui.running, on_crash
+            )
+        else:
+            from leaderboard.runner import RouteRunner
+
+            runner = RouteRunner(config, suite, progress=lambda j, f, i: ui.running(
+                j.index, f, i))  # fmt: skip
+            try:
+                for job in todo:
+                    if not on_result(runner.run_job(job)):
+                        break
+            finally:
+                runner.close()
+    finally:
+        ui.close()
+    res = state["res"].finalize(
+        crashed=state["fatal"] == EntryStatus.CRASHED.value,
+        rejected=state["fatal"] == EntryStatus.REJECTED.value,
+    )
+    res.save(path)
+    return RunOutcome(res, state["fatal"], ran)
+
+
+def sensor_icons(specs) -> list[str]:
+    """CARLA's ``sensors`` list of a suite (icon names, in spec order)."""
+    return [_SENSOR_ICONS.get(s.type, s.type) for s in specs]

@@ -1,0 +1,104 @@
+"""From a driven route to its record: criteria, scoring and the status text.
+
+The runner calls ``judge`` with the frozen ``EpisodeLog`` (or ``failed`` when there
+is nothing to judge); both return a ``runner.RouteResult`` whose ``record`` is the
+``RouteRecord`` JSON (CARLA 1.0 keys plus mjtown's).
+"""
+
+from __future__ import annotations
+
+import logging
+
+from leaderboard import criteria, results, scoring
+from leaderboard.criteria import StopReason
+
+log = logging.getLogger(__name__)
+
+_STOP_TEXT = {
+    StopReason.ROUTE_DEVIATION: "Agent deviated from the route",
+    StopReason.BLOCKED: "Agent got blocked",
+    StopReason.TIMEOUT: "Agent timed out",
+}
+
+
+def monitor_update(monitor, ep, row: int):
+    """One ``OnlineMonitor`` step on the row just appended; the stop reason or None."""
+    return monitor.update(ep.row(row))
+
+
+def fraction(monitor) -> float:
+    """Route completion so far, 0..1 (0 without a monitor)."""
+    return 0.0 if monitor is None else float(monitor.rc) / 100.0
+
+
+def _ids(job, route, config) -> dict:
+    return {
+        "town": route.town,
+        "seed": int(job.seed),
+        "weather": job.weather or "route",
+        "scenarios": config.scenario_set,
+    }
+
+
+def _extra(job, message: str, **kw) -> dict:
+    d = {"repetition": int(job.repetition), "condition": int(job.condition)}
+    if message:
+        d["message"] = message
+    d.update(kw)
+    return d
+
+
+def failed(job, route, config, reason: str, message: str, fatal: str):
+    """A route that never drove (planning, agent set-up, sensors, world build).
+
+    Args:
+        job, route, config: what ran.
+        reason: the failure text after "Failed - ".
+        message: one line on what happened.
+        fatal: "" to go on with the next route, "Rejected" or "Crashed" to stop.
+    """
+    from leaderboard.runner import RouteResult
+
+    rec = results.RouteRecord(
+        route_id=f"RouteScenario_{route.id}",
+        index=int(job.index),
+        status=results.RouteStatus(f"Failed - {reason}"),
+        infractions={k: [] for k in scoring.INFRACTION_KEYS},
+        route_length=float(route.keypoint_length),
+        rc_distance=0.0,
+        extra=_extra(job, message),
+        **_ids(job, route, config),
+    )
+    log.warning("route %s (%d): %s: %s", route.id, job.index, reason, message)
+    return RouteResult(job.index, rec.to_json(), fatal=fatal, message=message)
+
+
+def judge(job, route, config, ep, road_map, stop, failure, message, wall: float):
+    """Judge a driven route: criteria on the log, scores, status, record."""
+    from leaderboard.runner import RouteResult
+
+    j = criteria.judge(ep, road_map)
+    score = scoring.score_route(ep, list(j.infractions), mode=config.scoring)
+    if failure:
+        status = f"Failed - {failure}"
+    elif j.completed:
+        status = "Completed"
+    else:
+        status = "Failed - " + _STOP_TEXT.get(j.stop, "Agent timed out")
+    h = ep.state_hash()
+    rec = results.RouteRecord.from_score(
+        route.id,
+        job.index,
+        results.RouteStatus(status),
+        score,
+        duration_system=float(wall),
+        duration_game=float(ep.duration),
+        state_hash=h,
+        physics_diverged=failure == "Physics diverged",
+        extra=_extra(job, message, steps=len(ep)),
+        **_ids(job, route, config),
+    )
+    if failure:
+        log.warning("route %s (%d): %s: %s", route.id, job.index, failure, message)
+    return RouteResult(job.index, rec.to_json(), state_hash=h, steps=len(ep),
+                       message=message)  # fmt: skip

@@ -1,0 +1,517 @@
+"""``RouteRunner``: one route at a time, CARLA 1.0's loop on an mjtown ``World``.
+
+Per route (``RouteRunner.run_job``): plan the dense route, build the agent (``setup``),
+validate its sensors for its track, build (or reuse) the ``World`` for the route's
+town, weather and sensors, resolve and build the scenario events, reset the world at
+the route's first dense point with the job's seed, give the agent its plan, then loop
+at 20 Hz: ``run_step`` (under a wall-clock budget) -> ``events.step`` ->
+``world.advance`` -> ``EpisodeLog.append`` -> ``OnlineMonitor.update``. The frozen log
+is judged by ``leaderboard.criteria`` and ``leaderboard.scoring`` into a
+``RouteRecord``.
+
+Failure classes (STYLE.md rule 24, REFERENCE.md §3.5):
+
+* agent raises, returns NaN / out-of-range control, or runs over its budget:
+  "Failed - Agent crashed", scored with what was reached; next route.
+* agent set-up (``__init__``, ``setup``, ``sensors``, ``set_global_plan``) raises:
+  "Failed - Agent couldn't be set up"; next route.
+* invalid sensors: "Failed - Agent's sensors were invalid"; entry Rejected, stop.
+* physics divergence: "Failed - Physics diverged" (counted apart); next route.
+* world or scenario build failure, simulator error: "Failed - Simulation crashed";
+  entry Crashed, stop.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import logging
+import math
+import signal
+import threading
+import time
+import traceback
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import mujoco
+import numpy as np
+
+from leaderboard import agents as ag
+from leaderboard.jobs import Job, RunConfig
+from leaderboard.record import EpisodeHeader, EpisodeLog
+from scenarios import planner, scenario_file, suites
+from scenarios import weather as wx
+from scenarios.events.runner import ScenarioEvents
+from sim import car_constants as cc
+from sim.errors import PhysicsDivergedError
+from sim.sensors.specs import CAMERA_RGB, CAMERA_SEG, SensorSpec
+from sim.types import Control, Pose2D
+
+log = logging.getLogger(__name__)
+
+# Failure texts (CARLA 1.0's, plus divergence; REFERENCE.md §3.3).
+AGENT_CRASHED = "Agent crashed"
+AGENT_SETUP = "Agent couldn't be set up"
+SENSORS_INVALID = "Agent's sensors were invalid"
+SIM_CRASHED = "Simulation crashed"
+DIVERGED = "Physics diverged"
+
+REC_PREFIX = "_rec_"  # ids of the recorder's own cameras (never shown to the agent)
+REC_EVERY = 2  # the recorder renders every 2nd control step (10 fps)
+
+
+class AgentError(Exception):
+    """The agent failed at run time (raised, timed out, or returned a bad control)."""
+
+
+class AgentSetupError(Exception):
+    """The agent failed while being built (``__init__``/``setup``/``sensors``)."""
+
+
+class SimulationCrash(Exception):
+    """The simulator failed (world or scenario build, or a step); the run stops."""
+
+
+class _BudgetExceeded(BaseException):  # noqa: N818 - not an Exception on purpose
+    """Raised by SIGALRM inside ``run_step``; BaseException so agents cannot eat it."""
+
+
+@dataclass
+class RouteResult:
+    """What one route produced (picklable; crosses process boundaries).
+
+    Attributes:
+        index: the job's index.
+        record: the ``RouteRecord`` as JSON (``RouteRecord.to_json``).
+        fatal: "" to go on, "Rejected" or "Crashed" to stop the run.
+        state_hash: the EpisodeLog's hash ("" if no log).
+        steps: control steps simulated.
+        message: a one-line description of a failure ("" if none).
+    """
+
+    index: int
+    record: dict
+    fatal: str = ""
+    state_hash: str = ""
+    steps: int = 0
+    message: str = ""
+    extra: dict = field(default_factory=dict)
+
+
+@contextlib.contextmanager
+def step_budget(seconds: float):
+    """Interrupt the block after ``seconds`` of wall-clock time (main thread, POSIX).
+
+    Raises ``_BudgetExceeded`` inside the block; elsewhere (threads, Windows) it is a
+    no-op and the caller checks the elapsed time afterwards.
+    """
+    usable = (
+        hasattr(signal, "setitimer")
+        and threading.current_thread() is threading.main_thread()
+    )
+    if not usable:
+        yield
+        return
+
+    def _alarm(signum, frame):
+        raise _BudgetExceeded()
+
+    old = signal.signal(signal.SIGALRM, _alarm)
+    signal.setitimer(signal.ITIMER_REAL, float(seconds))
+    try:
+        yield
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0.0)
+        signal.signal(signal.SIGALRM, old)
+
+
+def check_control(control: Any) -> Control:
+    """The agent's output as a ``Control``, or ``AgentError``.
+
+    Accepts ``sim.types.Control`` or anything with steer/throttle/brake attributes
+    (CARLA's ``VehicleControl``). Rejects NaN/inf and values outside steer [-1, 1],
+    throttle and brake [0, 1].
+    """
+    try:
+        vals = [float(getattr(control, k)) for k in ("steer", "throttle", "brake")]
+    except (AttributeError, TypeError, ValueError) as exc:
+        raise AgentError(
+            f"expected run_step to return a Control: got {type(control).__name__}"
+        ) from exc
+    steer, throttle, brake = vals
+    if not all(math.isfinite(v) for v in vals):
+        raise AgentError(f"expected a finite control: got {vals}")
+    if not (-1.0 <= steer <= 1.0 and 0.0 <= throttle <= 1.0 and 0.0 <= brake <= 1.0):
+        raise AgentError(
+            f"expected steer in [-1, 1], throttle and brake in [0, 1]: got {vals}"
+        )
+    return Control(
+        steer,
+        throttle,
+        brake,
+        bool(getattr(control, "hand_brake", False)),
+        bool(getattr(control, "reverse", False)),
+    )
+
+
+def actor_names(model: mujoco.MjModel) -> list[str]:
+    """Stable actor id of every geom (the ``EpisodeLog`` contact actor).
+
+    Moving bodies (NPCs, pedestrians, event actors: mocap or free-jointed) give
+    their body name ("npc_3", "ped_7"); the static world gives ``"static:<geom>"``.
+    """
+    root = model.body_rootid
+    out = []
+    for g in range(model.ngeom):
+        b = int(model.geom_bodyid[g])
+        r = int(root[b])
+        moving = model.body_mocapid[b] >= 0 or (r > 0 and model.body_jntnum[r] > 0)
+        if moving:
+            top = b if model.body_mocapid[b] >= 0 else r
+            out.append(model.body(top).name or f"body:{top}")
+        else:
+            out.append(f"static:{g}")
+    return out
+
+
+def contact_positions(data: mujoco.MjData, ego_geoms: np.ndarray, others: np.ndarray):
+    """``(K, 3)`` position of the first contact between the ego and each other geom."""
+    ncon = data.ncon
+    geom = data.contact.geom[:ncon]
+    pos = data.contact.pos[:ncon]
+    is_ego = np.isin(geom, ego_geoms)
+    out = np.zeros((len(others), 3))
+    for k, g in enumerate(others):
+        hit = ((geom[:, 0] == g) & is_ego[:, 1]) | ((geom[:, 1] == g) & is_ego[:, 0])
+        rows = np.flatnonzero(hit)
+        out[k] = pos[rows[0]] if len(rows) else np.nan
+    return out
+
+
+def _recorder_specs() -> list[SensorSpec]:
+    return [
+        SensorSpec(
+            type=CAMERA_RGB,
+            id=REC_PREFIX + "rgb",
+            width=320,
+            height=240,
+            rate_hz=20.0 / REC_EVERY,
+        ),  # fmt: skip
+        SensorSpec(
+            type=CAMERA_SEG,
+            id=REC_PREFIX + "seg",
+            width=320,
+            height=240,
+            rate_hz=20.0 / REC_EVERY,
+        ),  # fmt: skip
+    ]
+
+
+class RouteRunner:
+    """Runs the jobs of one leaderboard run, one route at a time.
+
+    The ``World`` is kept between routes and reused (reset) when the next route has
+    the same town, weather, sensors, traffic and no scenario props.
+
+    Args:
+        config: the run's configuration.
+        suite: the loaded suite (``scenarios.suites.load(config.routes)``).
+        progress: optional ``callback(job, fraction, info)`` called about once a
+            simulated second (fraction of the route completed, 0..1).
+    """
+
+    def __init__(
+        self,
+        config: RunConfig,
+        suite: suites.Suite | None = None,
+        progress: Callable[[Job, float, dict], None] | None = None,
+    ) -> None:
+        self.config = config
+        self.suite = suite if suite is not None else suites.load(config.routes)
+        self.agent_cls = ag.load_agent(config.agent)
+        self.progress = progress
+        self._world = None
+        self._world_key: tuple | None = None
+        self._actors: list[str] = []
+
+    # ------------------------------------------------------------------ world
+    def _world_for(self, key: tuple, build: Callable[[], Any]):
+        if self._world is not None and self._world_key == key:
+            return self._world
+        self.close_world()
+        self._world = build()
+        self._world_key = key
+        self._actors = actor_names(self._world.model)
+        return self._world
+
+    def close_world(self) -> None:
+        """Release the cached world (renderers, GL contexts)."""
+        if self._world is not None:
+            with contextlib.suppress(Exception):
+                self._world.close()
+        self._world = None
+        self._world_key = None
+
+    def close(self) -> None:
+        """Release everything held between routes."""
+        self.close_world()
+
+    # ----------------------------------------------------------------- a route
+    def run_job(self, job: Job) -> RouteResult:
+        """Run one route and judge it (see the module docstring for failures)."""
+        from leaderboard import outcome as judge
+
+        cfg = self.config
+        route = self.suite.routes[job.route_pos]
+        t_wall = time.perf_counter()
+        try:
+            dense = planner.plan_route(route)
+            road_map = planner.road_map_for(route.town)
+        except Exception as exc:
+            return judge.failed(
+                job, route, cfg, SIM_CRASHED, f"route planning failed: {exc}", "Crashed"
+            )
+        # -- the agent
+        try:
+            agent, specs, track = self._build_agent()
+        except ag.InvalidSensorConfigError as exc:
+            return judge.failed(job, route, cfg, SENSORS_INVALID, str(exc), "Rejected")
+        except AgentSetupError as exc:
+            return judge.failed(job, route, cfg, AGENT_SETUP, str(exc), "")
+        try:
+            return self._drive(job, route, dense, road_map, agent, specs, track, t_wall)
+        finally:
+            with contextlib.suppress(Exception):
+                agent.destroy()
+
+    def _build_agent(self):
+        cfg = self.config
+        try:
+            agent = self.agent_cls(cfg.agent_config)
+            raw = agent.sensors()
+        except Exception as exc:
+            raise AgentSetupError(f"{cfg.agent}: {type(exc).__name__}: {exc}") from exc
+        track = cfg.track or getattr(agent, "track", ag.Track.SENSORS)
+        track = getattr(track, "value", track)
+        if isinstance(track, str):
+            track = track.lower()
+        specs = ag.sensor_specs(raw)
+        ag.validate_sensors(specs, str(track))
+        return agent, specs, str(track)
+
+    def _weather(self, job: Job, route):
+        if job.weather:
+            return job.weather, wx.load(job.weather)
+        w = wx.Weather.from_dict(route.weather)
+        return wx.preset_name(w) or "route", w
+
+    def _drive(self, job, route, dense, road_map, agent, specs, track, t_wall):
+        from leaderboard import outcome as judge
+        from sim.traffic import TrafficConfig
+        from sim.world import World
+
+        cfg = self.config
+        rng = np.random.default_rng(job.seed)
+        r_events = rng.spawn(1)[0]
+        weather_name, weather = self._weather(job, route)
+        scen = cfg.scenario_set
+        try:
+            configs = scenario_file.resolve(scen, route.town)
+            mode = "normal" if scen == "none" else "adversarial"
+            events = ScenarioEvents.build(dense, configs, route.town, r_events, mode)
+        except Exception as exc:
+            return judge.failed(
+                job, route, cfg, SIM_CRASHED, f"scenario build failed: {exc}", "Crashed"
+            )
+        world_specs = list(specs) + (_recorder_specs() if cfg.record else [])
+        traffic = (
+            TrafficConfig(n_vehicles=cfg.n_vehicles, n_pedestrians=cfg.n_pedestrians)
+            if cfg.traffic
+            else None
+        )
+        hooks = events.mjcf_hooks
+        key = (route.town, weather, tuple(world_specs), traffic)
+
+        def build():
+            return World(
+                route.town,
+                sensors=world_specs,
+                traffic=traffic,
+                weather=weather,
+                mjcf_hooks=hooks,
+            )
+
+        try:
+            if hooks:  # scenario props change the MJCF: never reuse such a world
+                self.close_world()
+                key = ("props", id(events))
+            world = self._world_for(key, build)
+            p0, yaw0 = dense.points[0], float(dense.yaw[0])
+            obs = world.reset(
+                seed=job.seed,
+                spawn=Pose2D(float(p0[0]), float(p0[1]), yaw0, float(p0[2])),
+            )
+            events.setup(world)
+        except Exception as exc:
+            self.close_world()
+            log.error("world build failed: %s", traceback.format_exc())
+            return judge.failed(
+                job, route, cfg, SIM_CRASHED,
+                f"world build failed: {type(exc).__name__}: {exc}", "Crashed",
+            )  # fmt: skip
+
+        header = EpisodeHeader(
+            town=road_map.town,
+            route_id=str(route.id),
+            index=job.index,
+            seed=job.seed,
+            weather=weather_name,
+            scenarios=_scenario_name(scen),
+            mujoco_version=mujoco.__version__,
+            world_seed=0,
+            control_dt=world.config.control_dt,
+            ego_length=cc.LENGTH,
+            ego_width=cc.WIDTH,
+            track=track,
+            agent=cfg.agent,
+            extra={"repetition": job.repetition, "condition": job.condition},
+        )
+        n_lights = len(road_map.traffic_lights)
+        ep = EpisodeLog(header, dense, route.waypoints, n_lights=n_lights)
+        try:
+            from leaderboard.criteria import OnlineMonitor
+        except ImportError:  # pragma: no cover - until it lands
+            OnlineMonitor = None  # noqa: N806
+        monitor = OnlineMonitor(dense, road_map) if OnlineMonitor else None
+
+        # -- the plan, as CARLA gives it
+        try:
+            if track == ag.Track.PRIVILEGED:
+                agent.set_world(world)
+                agent.set_route(dense)
+            pairs = dense.as_pairs()
+            geo = road_map.geo.to_geodetic(dense.points)
+            gps = [
+                (ag.GpsPoint(*map(float, g)), o)
+                for g, (_, o) in zip(geo, pairs, strict=True)
+            ]
+            agent.set_global_plan(gps, pairs)
+        except Exception as exc:
+            return judge.failed(
+                job, route, cfg, AGENT_SETUP, f"set_global_plan: {exc}", ""
+            )
+
+        recorder = None
+        if cfg.record:
+            from leaderboard.video import RouteVideo
+
+            recorder = RouteVideo(
+                Path(cfg.record) / f"route_{job.index:03d}_{route.id}.mp4", world, dense
+            )
+        failure, message = "", ""
+        stop = None
+        frame = 0
+        lights_empty = np.zeros(0, dtype=np.int8)
+        ego_geoms = world.ego.geom_ids
+        budget = cfg.step_budget
+        last_report = -1.0
+        try:
+            while True:
+                input_data = {
+                    k: (frame, v)
+                    for k, v in obs.sensors.items()
+                    if not k.startswith(REC_PREFIX)
+                }
+                t0 = time.perf_counter()
+                try:
+                    with step_budget(budget):
+                        out = agent.run_step(input_data, obs.time)
+                except _BudgetExceeded:
+                    raise AgentError(
+                        f"run_step took more than its {budget:g} s budget"
+                    ) from None
+                except Exception as exc:
+                    raise AgentError(
+                        f"run_step raised {type(exc).__name__}: {exc}"
+                    ) from exc
+                wall = time.perf_counter() - t0
+                if wall > budget:
+                    raise AgentError(
+                        f"run_step took {wall:.2f} s: more than its {budget:g} s budget"
+                    )
+                control = check_control(out)
+                actions = events.step(world)
+                world.advance([control], actions or None)
+                frame += 1
+                obs = world.observe()
+                st = obs.ego
+                lights = (
+                    world.traffic.signals.states if world.traffic is not None
+                    else lights_empty
+                )  # fmt: skip
+                contacts = obs.contacts
+                actors = cpos = None
+                if len(contacts):
+                    actors = [self._actors[int(g)] for g in contacts[:, 0]]
+                    cpos = contact_positions(world.data, ego_geoms, contacts[:, 0])
+                    bad = ~np.isfinite(cpos).all(axis=1)
+                    cpos[bad] = st.position
+                row = ep.append(
+                    obs.time, st.position, st.yaw, st.speed, st.velocity, control,
+                    lights if n_lights else None, contacts, wall,
+                    actors=actors, contact_pos=cpos,
+                )  # fmt: skip
+                _log_events(ep, events, row)
+                if recorder is not None and frame % REC_EVERY == 0:
+                    recorder.add(obs, world)
+                if monitor is not None:
+                    stop = judge.monitor_update(monitor, ep, row)
+                    if stop is not None:
+                        break
+                if self.progress is not None and obs.time - last_report >= 1.0:
+                    last_report = obs.time
+                    self.progress(job, judge.fraction(monitor), {"t": obs.time})
+        except AgentError as exc:
+            failure, message = AGENT_CRASHED, str(exc)
+        except PhysicsDivergedError as exc:
+            failure, message = DIVERGED, str(exc)
+        except Exception as exc:
+            log.error("simulation error: %s", traceback.format_exc())
+            self.close_world()
+            failure, message = SIM_CRASHED, f"{type(exc).__name__}: {exc}"
+        finally:
+            if recorder is not None:
+                recorder.close()
+        ep.freeze()
+        if failure == DIVERGED or hooks:
+            self.close_world()  # never reuse a world whose physics blew up
+        if cfg.record:
+            ep.save(Path(cfg.record) / f"route_{job.index:03d}_{route.id}.npz")
+        result = judge.judge(
+            job, route, cfg, ep, road_map, stop, failure, message,
+            wall=time.perf_counter() - t_wall,
+        )  # fmt: skip
+        if failure == SIM_CRASHED:
+            result.fatal = "Crashed"
+        from leaderboard.evaluate import sensor_icons
+
+        result.extra.update(sensors=sensor_icons(specs), track=track)
+        return result
+
+
+def _scenario_name(spec: str) -> str:
+    s = str(spec)
+    return s if s in ("none", "all") else Path(s).stem
+
+
+def _log_events(ep: EpisodeLog, events: ScenarioEvents, row: int) -> None:
+    seen = getattr(events, "_lb_logged", None)
+    if seen is None:
+        seen = set()
+        events._lb_logged = seen
+    for k, e in enumerate(events.events):
+        if k not in seen and e.t_trigger is not None:
+            seen.add(k)
+            ep.add_event(row, e.name)
