@@ -16,6 +16,17 @@ as it goes. Every step, all in numpy over all vehicles:
    obstacle;
 5. lane advance, stuck detection and out-of-view respawns; poses to the mocap bodies
    (heading from the chord between points ahead and behind on the path).
+
+Multi-rate, for speed (every number of steps staggered): the leader search runs
+every ``LEADER_EVERY`` steps and the ego/pedestrian look-ups every
+``OBSTACLE_EVERY``; in between, gaps follow the odometers (leaders exactly, egos
+assumed to approach head-on at their speed). The rules run every ``RULE_EVERY``
+steps; their stop points are kept as odometer readings, and a vehicle reaching a
+lane into a junction holds at its stop point until they next run. Egos and
+pedestrians block centre-line points of a (class, lane) table
+(``geometry.HW_CLASS``) found through a 4 m grid (``LaneGraph.points_near``).
+Lanes under an ego parked for ``ego_block_time`` are avoided by new path lanes and
+planned paths are redrawn around them (once per second, with the stuck timers).
 """
 
 from __future__ import annotations
