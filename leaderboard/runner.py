@@ -413,7 +413,8 @@ class RouteRunner:
         failure, message = "", ""
         stop = None
         frame = 0
-        lights_empty = np.zeros(0, dtype=np.int8)
+        # Without traffic the signals do not cycle: every light logs green.
+        lights_off = np.full(n_lights, 2, dtype=np.int8)
         ego_geoms = world.ego.geom_ids
         budget = cfg.step_budget
         last_report = -1.0
@@ -449,7 +450,7 @@ class RouteRunner:
                 st = obs.ego
                 lights = (
                     world.traffic.signals.states if world.traffic is not None
-                    else lights_empty
+                    else lights_off
                 )  # fmt: skip
                 contacts = obs.contacts
                 actors = cpos = None
