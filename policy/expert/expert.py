@@ -25,7 +25,10 @@ Additions to TF21 (documented, each switchable in ``ExpertConfig``):
   now and 1 s ahead within ``s1`` (TF never sees a standing walker).
 * Lights: the light of the route's next stop line, while the ego's front is
   before the line and within ``light_range``; red always, yellow unless the line
-  is within braking distance (then the ego commits and goes on).
+  is within braking distance (then the ego commits and goes on). TF brakes once
+  inside the light's trigger volume at the line; here the expert approaches a
+  stop point ``light_gap`` before the line at most ``sqrt(2 a d)`` fast and brakes
+  fully there. ``is_red_light_present`` is set during the approach too.
 * Stop signs: approach at most ``sqrt(2 a d)`` to the trigger box, full stop with
   the front in the box until ``v < 0.1 m/s``, then that sign is ignored until it no
   longer affects the ego (TF's "affected": ego or 20 1-m route points ahead in
@@ -91,6 +94,9 @@ class ExpertConfig:
         stop_speed: a full stop is slower than this [m/s].
         stop_approach_decel: approach profile to a stop box [m/s^2].
         stop_min_approach: approach speed floor [m/s].
+        stop_point_tolerance: full brake this close to a stop point [m].
+        stop_profile_brake: brake gain per m/s over an approach profile.
+        light_gap: the front stops this far before a stop line [m].
         overspeed_brake: brake gain per m/s over target + 0.5 (0: off).
         overspeed_max: brake cap of that rule.
         creep_after, creep_max: [s]. creep_speed: [m/s].
@@ -123,6 +129,9 @@ class ExpertConfig:
     stop_speed: float = 0.1
     stop_approach_decel: float = 2.0
     stop_min_approach: float = 1.5
+    stop_point_tolerance: float = 0.3
+    stop_profile_brake: float = 0.5
+    light_gap: float = 1.0
     overspeed_brake: float = 0.3
     overspeed_max: float = 0.5
     creep_after: float = 20.0
@@ -383,12 +392,16 @@ class ExpertAgent(AutonomousAgent):
         s1 = max(cfg.vehicle_min_range, cfg.vehicle_speed_gain * abs(speed))
         veh = self._vehicle_hazard(x, y, yaw, s1, s_ego)
         ped = self._walker_hazard(x, y, yaw, s1, s_ego)
-        light = self._light_hazard(s_ego, speed)
+        light, light_brake, light_cap = self._light_hazard(s_ego, speed)
         sign, sign_cap = self._stop_sign_hazard(x, y, yaw, speed, s_ego)
-        if sign_cap is not None:
-            target = min(target, sign_cap)
+        caps = [c for c in (light_cap, sign_cap) if c is not None]
+        stop_cap = min(caps) if caps else None
+        if stop_cap is not None:
+            target = min(target, stop_cap)
 
         veh = self._creep_logic(veh, ped, light, sign, speed, dt, t)
+        self.is_red_light_present = light
+        light = light_brake
         if self.creeping:
             target = min(target, cfg.creep_speed)
             if self._creep_blocked(x, y, yaw):
@@ -396,7 +409,6 @@ class ExpertAgent(AutonomousAgent):
         brake = veh != -1 or ped >= 0 or light or sign
         self.is_vehicle_present = veh != -1
         self.is_pedestrian_present = ped >= 0
-        self.is_red_light_present = light
         self.is_stop_sign_present = sign
         self.hazard_vehicle, self.hazard_walker = max(veh, -1), ped
         self.should_brake, self.should_slow = brake, slow
@@ -410,6 +422,10 @@ class ExpertAgent(AutonomousAgent):
         if brake:
             steer *= cfg.brake_steer_damping
             throttle, brake_val = 0.0, 1.0
+        elif stop_cap is not None and speed > target + 0.3:
+            # following a stop profile (light, sign): brake as hard as needed
+            brake_val = min(cfg.stop_profile_brake * (speed - target), 1.0)
+            throttle = 0.0
         elif cfg.overspeed_brake > 0.0 and speed > target + 0.5:
             brake_val = min(cfg.overspeed_brake * (speed - target), cfg.overspeed_max)
             throttle = 0.0
@@ -483,30 +499,45 @@ class ExpertAgent(AutonomousAgent):
             return -1
         return int(idx[hit][np.argmin(dist[idx][hit])])
 
-    def _light_hazard(self, s_ego: float, speed: float) -> bool:
-        """Red or yellow light of the next stop line ahead of the front."""
-        tr, ev = self.world.traffic, self._events
+    def _light_hazard(self, s_ego: float, speed: float):
+        """Red or yellow light of the next stop line ahead of the front.
+
+        Returns:
+            ``(present, brake, cap)``: the light stops us; brake now (the front is
+            at its stop point, ``light_gap`` before the line); approach speed cap
+            [m/s] or None.
+        """
+        tr, ev, cfg = self.world.traffic, self._events, self.config
         if tr is None or len(ev.light_id) == 0:
-            return False
+            return False, False, None
         front = s_ego + 0.5 * cc.LENGTH
         k = int(np.searchsorted(ev.light_s, front, side="right"))
         if k >= len(ev.light_id):
-            return False
+            return False, False, None
         d = float(ev.light_s[k]) - front  # > 0: the line is ahead
-        if d > self.config.light_range:
-            return False
+        if d > cfg.light_range:
+            return False, False, None
         state = int(tr.signals.states[ev.light_id[k]])
         if state == GREEN:
             self._yellow_go = -1
-            return False
+            return False, False, None
         if self._yellow_go == k:
-            return False  # committed on yellow: drive through this line
+            return False, False, None  # committed on yellow: drive through
         if state == YELLOW:
-            stop = speed * speed / (2.0 * self.config.brake_decel) + 0.5
+            stop = speed * speed / (2.0 * cfg.brake_decel) + 0.5
             if speed > 1.0 and d < stop:  # cannot stop before the line: commit
                 self._yellow_go = k
-                return False
-        return True
+                return False, False, None
+        brake, cap = self._stop_profile(d - cfg.light_gap)
+        return True, brake, cap
+
+    def _stop_profile(self, d: float):
+        """Brake now if ``d`` [m] to the stop point is ~0, else a speed cap [m/s]."""
+        cfg = self.config
+        if d <= cfg.stop_point_tolerance:
+            return True, None
+        v = math.sqrt(2.0 * cfg.stop_approach_decel * d)
+        return False, max(cfg.stop_min_approach, v)
 
     def _stop_sign_hazard(self, x, y, yaw, speed, s_ego):
         """(brake for a sign, approach speed cap or None)."""
@@ -537,11 +568,10 @@ class ExpertAgent(AutonomousAgent):
                 self._sign_done[e] = True  # stop completed: ignore this visit
                 continue
             d_box = float(ev.sign_s[e]) - (s_ego + 0.5 * cc.LENGTH)
-            if in_box or d_box <= 0.3:
+            now, v = self._stop_profile(d_box)
+            if in_box or now:
                 brake = True
             else:
-                v = math.sqrt(2.0 * cfg.stop_approach_decel * d_box)
-                v = max(cfg.stop_min_approach, v)
                 cap = v if cap is None else min(cap, v)
         return brake, cap
 
