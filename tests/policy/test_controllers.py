@@ -58,7 +58,7 @@ def test_window_forgets_after_n_steps():
 
 
 def test_speed_loop_with_clip_delta_gives_the_expert_throttle():
-    """The expert feeds clip(target - v, 0, 0.25): from rest, 5*0.25 + ... -> 0.75 cap."""
+    """clip(target - v, 0, 0.25) from rest: 5 * 0.25 + ... is capped at 0.75."""
     pid = PIDController(SPEED_GAINS)
     u = pid.step(0.25)
     assert u == pytest.approx(5 * 0.25 + 0.5 * 0.25 / 40 + 1.0 * 0.25)

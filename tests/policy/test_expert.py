@@ -1,4 +1,4 @@
-"""The expert drives Tiny: speeds, lateral error, stops for cars, walkers, lights, signs.
+"""The expert in Tiny: speeds, lateral error, stops for cars, walkers, lights, signs.
 
 Tiny's geometry used here: lane 3 runs straight east from s ~ 30 m to its stop sign
 box (s 123-127 m); lane 1 runs west into the signalised junction 0 (light 0, stop
