@@ -108,6 +108,27 @@ ELIGIBLE: Mapping[EntryStatus, bool] = {
 }
 
 
+def route_status(judgement) -> RouteStatus:
+    """A judged route's status (``criteria.Judgement``): CARLA's precedence.
+
+    Completed if the goal was reached; else "Failed - " the last stop reason in
+    CARLA's order (timeout, deviation, blocked); plain "Failed" if the log just ended.
+    """
+    from leaderboard.criteria import StopReason
+
+    if judgement.completed:
+        return RouteStatus.COMPLETED
+    fired = set(judgement.fired)
+    for reason, status in (
+        (StopReason.BLOCKED, RouteStatus.BLOCKED),
+        (StopReason.ROUTE_DEVIATION, RouteStatus.DEVIATED),
+        (StopReason.TIMEOUT, RouteStatus.TIMED_OUT),
+    ):
+        if reason in fired:
+            return status
+    return RouteStatus.FAILED
+
+
 def _status(cls, value: str, what: str):
     try:
         return cls(value)

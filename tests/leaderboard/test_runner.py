@@ -151,7 +151,12 @@ def test_check_control_rejects_nan_and_out_of_range():
     from sim.types import Control
 
     assert check_control(Control(0.1, 0.2, 0.0)) == Control(0.1, 0.2, 0.0)
-    for bad in (Control(float("nan")), Control(1.5), Control(0, -0.1), Control(0, 0, 2)):
+    for bad in (
+        Control(float("nan")),
+        Control(1.5),
+        Control(0, -0.1),
+        Control(0, 0, 2),
+    ):
         try:
             check_control(bad)
         except Exception as exc:
