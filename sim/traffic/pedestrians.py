@@ -75,9 +75,11 @@ REJOIN_TOL = 0.1  # [m]
 # obstacle (vehicle, ego) this much (see ``_Candidates``).
 PED_MARGIN = 1.5  # [m]
 OBSTACLE_MARGIN = 10.0  # [m]
-# [s] stopping for vehicles, queueing and heading turns are decided this often
-# (every step for steps this long or longer).
-DECISION_INTERVAL = 0.1
+# [s] stopping for vehicles and queueing are decided this often (a pedestrian
+# walks at most 0.32 m on an old decision), headings turn this often; every step
+# for steps this long or longer.
+DECISION_INTERVAL = 0.2
+TURN_INTERVAL = 0.1
 # A stop needs the nearest footprint point within this of the feet [m].
 _HIT_REACH = float(np.hypot(STOP_DISTANCE, RADIUS + 0.2)) + 1e-3
 
@@ -198,51 +200,77 @@ def _obstacle_boxes(vehicles, egos) -> tuple[np.ndarray, ...]:
 
 
 class _Obstacles:
-    """This step's vehicles then egos: ``pos (Q, 3)``, ``yaw``, ``active`` (Q,).
+    """This step's vehicles then egos, each array built on first use.
 
-    Views of the vehicle arrays when there is no ego; the footprints of the active
-    ones (``_obstacle_boxes``) only on demand.
+    ``pos() (Q, 3)``, ``yaw() (Q,)``, ``active() (Q,)`` (None: all), ``speed()
+    (Q,)``: views of the vehicle arrays when there is no ego, else ``buf``'s
+    arrays filled in; ``boxes()``: the footprints of the active ones.
     """
 
-    __slots__ = ("vehicles", "egos", "n", "pos", "yaw", "active", "_boxes", "_speed")
+    __slots__ = (
+        "vehicles", "egos", "n", "nv", "_buf", "_pos", "_yaw", "_act", "_speed",
+        "_boxes",
+    )  # fmt: skip
 
     def __init__(self, vehicles, egos, buf: dict) -> None:
-        self.vehicles, self.egos, self._boxes, self._speed = vehicles, egos, None, None
+        self.vehicles, self.egos, self._buf = vehicles, egos or (), buf
         vp = getattr(vehicles, "pos", None) if vehicles is not None else None
-        nv = 0 if vp is None else len(vp)
-        ne = len(egos) if egos else 0
-        self.n = q = nv + ne
-        if nv:
-            vp = np.asarray(vp, dtype=np.float64)
-            yaw = np.asarray(vehicles.yaw, dtype=np.float64)
-            act = getattr(vehicles, "active", None)
-            act = vp[:, 2] > PARK_Z + 10.0 if act is None else np.asarray(act, bool)
-        if not ne:
-            if nv:
-                self.pos, self.yaw, self.active = vp, yaw, act
+        self.nv = 0 if vp is None else len(vp)
+        self.n = self.nv + len(self.egos)
+        self._pos = self._yaw = self._act = self._speed = self._boxes = None
+
+    def _fill(self, key: str, shape: tuple, vals, ego_vals) -> np.ndarray:
+        """``vals`` (vehicles) then ``ego_vals`` in ``buf[key]``."""
+        b = self._buf.get(key)
+        if b is None or b.shape != shape:
+            b = self._buf[key] = np.zeros(shape, dtype=np.asarray(ego_vals[0]).dtype)
+        if self.nv:
+            b[: self.nv] = vals
+        for k, e in enumerate(ego_vals):
+            b[self.nv + k] = e
+        return b
+
+    def pos(self) -> np.ndarray:
+        if self._pos is None:
+            vp = None
+            if self.nv:
+                vp = np.asarray(self.vehicles.pos, dtype=np.float64)
+            if not self.egos:
+                self._pos = vp if self.nv else np.zeros((0, 3))
             else:
-                self.pos, self.yaw, self.active = np.zeros((0, 3)), np.zeros(0), None
-            return
-        if buf.get("q") != q:
-            buf.update(q=q, pos=np.zeros((q, 3)), yaw=np.zeros(q), act=np.ones(q, bool))
-        self.pos, self.yaw, self.active = buf["pos"], buf["yaw"], buf["act"]
-        if nv:
-            self.pos[:nv], self.yaw[:nv], self.active[:nv] = vp, yaw, act
-        for k, e in enumerate(egos):
-            self.pos[nv + k] = e.position
-            self.yaw[nv + k] = e.yaw
-        self.active[nv:] = True
+                ego = [np.asarray(e.position, dtype=np.float64) for e in self.egos]
+                self._pos = self._fill("pos", (self.n, 3), vp, ego)
+        return self._pos
+
+    def yaw(self) -> np.ndarray:
+        if self._yaw is None:
+            vy = None
+            if self.nv:
+                vy = np.asarray(self.vehicles.yaw, dtype=np.float64)
+            if not self.egos:
+                self._yaw = vy if self.nv else np.zeros(0)
+            else:
+                ego = [float(e.yaw) for e in self.egos]
+                self._yaw = self._fill("yaw", (self.n,), vy, np.array(ego))
+        return self._yaw
+
+    def active(self) -> np.ndarray | None:
+        if self._act is None and self.nv:
+            act = getattr(self.vehicles, "active", None)
+            if act is None:
+                act = self.pos()[: self.nv, 2] > PARK_Z + 10.0
+            act = np.asarray(act, dtype=bool)
+            if self.egos:
+                act = self._fill("act", (self.n,), act, np.ones(len(self.egos), bool))
+            self._act = act
+        return self._act
 
     def speed(self) -> np.ndarray:
         """``(Q,)`` forward speeds [m/s]."""
         if self._speed is None:
-            ne = len(self.egos) if self.egos else 0
-            sp = (
-                [np.asarray(self.vehicles.speed, dtype=np.float64)]
-                if ne < self.n
-                else []
-            )
-            sp.append(np.array([e.speed for e in self.egos or ()], dtype=np.float64))
+            sp = [np.array([e.speed for e in self.egos], dtype=np.float64)]
+            if self.nv:
+                sp.insert(0, np.asarray(self.vehicles.speed, dtype=np.float64))
             self._speed = np.concatenate(sp)
         return self._speed
 
@@ -266,7 +294,8 @@ class _Candidates:
 
     __slots__ = (
         "vehicles", "length", "width", "q", "hl", "hw", "thr2",
-        "snap_p", "snap_o", "dp", "do", "pi", "pj", "vi", "vj", "vlim_l", "vlim_w",
+        "snap_p", "snap_o", "dp", "do", "pi", "pj", "vi", "vj", "vhl", "vhw",
+        "vlim_l", "vlim_w",
     )  # fmt: skip
 
     def __init__(self, peds: Pedestrians, ob: _Obstacles) -> None:
@@ -306,14 +335,17 @@ class _Candidates:
             and getattr(v, "width", None) is self.width
         )
 
-    def valid(self, peds: Pedestrians, ob: _Obstacles) -> bool:
-        """Still a superset for this step: nobody moved too far since ``refresh``."""
+    def valid(self, peds: Pedestrians, ob: _Obstacles, obstacles: bool) -> bool:
+        """Still a superset: nobody moved too far since ``refresh``.
+
+        The obstacles are only checked if ``obstacles`` (for their pairs).
+        """
         dp = np.subtract(peds.pos[:, :2], self.snap_p, out=self.dp)
         dp *= dp
         if (dp[:, 0] + dp[:, 1]).max(initial=0.0) > PED_MARGIN * PED_MARGIN:
             return False
-        if self.q:
-            do = np.subtract(ob.pos[:, :2], self.snap_o, out=self.do)
+        if obstacles and self.q:
+            do = np.subtract(ob.pos()[:, :2], self.snap_o, out=self.do)
             do *= do
             if (do[:, 0] + do[:, 1]).max() > OBSTACLE_MARGIN * OBSTACLE_MARGIN:
                 return False
@@ -323,7 +355,7 @@ class _Candidates:
         """Recompute the pairs from the current positions (one distance matrix)."""
         m = peds.n
         self.snap_p = peds.pos[:, :2].copy()
-        self.snap_o = ob.pos[:, :2].copy()
+        self.snap_o = ob.pos()[:, :2].copy()
         allxy = np.concatenate([self.snap_p, self.snap_o])  # (M + Q, 2)
         d2 = np.subtract.outer(self.snap_p[:, 0], allxy[:, 0])
         d2 *= d2
@@ -338,8 +370,9 @@ class _Candidates:
         self.pi, self.pj = ii[sel], jj[sel]
         sel = ~ped
         self.vi, self.vj = ii[sel], jj[sel] - m
-        self.vlim_l = self.hl[self.vj] + _HIT_REACH
-        self.vlim_w = self.hw[self.vj] + _HIT_REACH
+        self.vhl, self.vhw = self.hl[self.vj], self.hw[self.vj]
+        self.vlim_l = self.vhl + _HIT_REACH
+        self.vlim_w = self.vhw + _HIT_REACH
 
 
 class Pedestrians:
@@ -526,11 +559,6 @@ class Pedestrians:
         self._turned = False  # any heading changed (quaternions to write)
         drive, vact = self._actions(actions) if actions else (None, None)
         ob = _Obstacles(vehicles, egos, self._obuf)
-        c = self._cand
-        if c is None or not c.same_obstacles(ob):
-            self._cand = _Candidates(self, ob)
-        elif not c.valid(self, ob):
-            c.refresh(self, ob)
         self.waiting[:] = False
         # Scripted pedestrians on the graph (a slice when that is all of them).
         n_free = np.count_nonzero(self.free)
@@ -564,18 +592,20 @@ class Pedestrians:
         s = self.s[rows]
         wt = g.walk_tab.take(w, 0)
         ds = self.speed[rows] * dt
-        # Decisions every DECISION_INTERVAL, staggered over the steps in it:
-        # stopping for vehicles on one, queueing and turning the heading (visual
-        # only) on another; each holds until decided again (<= 8 cm late).
+        # Stopping for vehicles and queueing are decided every DECISION_INTERVAL,
+        # staggered (half an interval apart), and hold until decided again; the
+        # headings (visual only) turn every TURN_INTERVAL.
         period = max(1, int(round(DECISION_INTERVAL / dt)))
         tick = self._tick = self._tick + 1
+        first = tick == 1
         phase = tick % period
-        if phase == 0 or tick == 1:
+        judge_gaps = phase == 0 or first
+        if judge_gaps:
             self._blk = self._blocked_pairs(ob)
-        turn_dt = None
-        if phase == 1 % period or tick == 1:
-            self._cap = self._follow_cap(mask, dt)
-            turn_dt = period * dt
+        if phase == period // 2 or first:
+            self._cap = self._follow_cap(mask, dt, ob)
+        tp = max(1, int(round(TURN_INTERVAL / dt)))
+        turn_dt = tp * dt if tick % tp == 0 or first else None
         if self._blk is not None:
             ds[self._blk[rows]] = 0.0
         if self._cap is not None:
@@ -589,9 +619,9 @@ class Pedestrians:
                 wo[:-1] = signals.walk_open
             ok = wo.take(g.walk_junction.take(w))  # True but at closed signals
             un = gate & g.unsignalised.take(w)
-            if np.count_nonzero(un):
+            if np.count_nonzero(un):  # gaps: judged with the stop decisions
                 ui = un.nonzero()[0]
-                ok[ui] = self._gap_ok(w[ui], ob)
+                ok[ui] = self._gap_ok(w[ui], ob) if judge_gaps else False
             hold = gate & ~ok
             if np.count_nonzero(hold):
                 hv = wt[:, WALK_S_WAIT] - s
@@ -634,15 +664,15 @@ class Pedestrians:
 
         True where a footprint is less than ``STOP_DISTANCE`` ahead (within the
         pedestrian's width) or overlaps the feet; only candidate pairs are tested,
-        first against the footprint grown by ``_HIT_REACH`` (in its frame).
+        all of them once one is within ``_HIT_REACH`` of its footprint's box.
         """
-        c = self._cand
+        c = self._pairs(ob, True)
         if len(c.vi) == 0:
             return None
         rel = self.pos.take(c.vi, 0)
-        rel -= ob.pos.take(c.vj, 0)  # (K, 3) from the obstacle
+        rel -= ob.pos().take(c.vj, 0)  # (K, 3) from the obstacle
         dx, dy = rel[:, 0], rel[:, 1]
-        yaw = ob.yaw.take(c.vj)
+        yaw = ob.yaw().take(c.vj)
         co, si = np.cos(yaw), np.sin(yaw)
         lx = co * dx
         lx += si * dy  # in the box frame
@@ -650,12 +680,9 @@ class Pedestrians:
         ly -= si * dx
         near = np.abs(lx) < c.vlim_l
         near &= np.abs(ly) < c.vlim_w
-        k = near.nonzero()[0]
-        if len(k) == 0:
+        if not np.count_nonzero(near):
             return None
-        ii, jj = c.vi.take(k), c.vj.take(k)
-        lx, ly, co, si = lx.take(k), ly.take(k), co.take(k), si.take(k)
-        hl, hw = c.hl.take(jj), c.hw.take(jj)
+        hl, hw = c.vhl, c.vhw
         ex = np.minimum(np.maximum(lx, -hl), hl)
         ex -= lx
         ey = np.minimum(np.maximum(ly, -hw), hw)
@@ -664,7 +691,7 @@ class Pedestrians:
         wx -= si * ey  # to the nearest box point, world frame
         wy = si * ex
         wy += co * ey
-        d = self._dir.take(ii, 0)
+        d = self._dir.take(c.vi, 0)
         d0, d1 = d[:, 0], d[:, 1]
         along = wx * d0
         along += wy * d1
@@ -677,22 +704,33 @@ class Pedestrians:
         wy *= wy
         wx += wy
         hit |= wx < 1e-6
-        hit &= np.abs(rel[:, 2].take(k)) < 2.5
-        if ob.active is not None:
-            hit &= ob.active.take(jj)
+        hit &= near
+        hit &= np.abs(rel[:, 2]) < 2.5
+        act = ob.active()
+        if act is not None:
+            hit &= act.take(c.vj)
         if not np.count_nonzero(hit):
             return None
         out = np.zeros(self.n, dtype=bool)
-        out[ii[hit]] = True
+        out[c.vi[hit]] = True
         return out
 
-    def _follow_cap(self, mask, dt: float) -> np.ndarray | None:
+    def _pairs(self, ob: _Obstacles, obstacles: bool) -> _Candidates:
+        """The candidate pairs, valid for this step (``obstacles``: those too)."""
+        c = self._cand
+        if c is None or not c.same_obstacles(ob):
+            c = self._cand = _Candidates(self, ob)
+        elif not c.valid(self, ob, obstacles):
+            c.refresh(self, ob)
+        return c
+
+    def _follow_cap(self, mask, dt: float, ob: _Obstacles) -> np.ndarray | None:
         """Largest step [m] behind a pedestrian walking the same way just ahead.
 
         ``(M,)``, inf where free, or None for nobody; among the scripted ``mask``
         (None: everybody).
         """
-        c = self._cand
+        c = self._pairs(ob, False)
         if len(c.pi) == 0:
             return None
         p = self.pos
@@ -705,32 +743,30 @@ class Pedestrians:
         if mask is not None:
             near &= mask.take(c.pi)
             near &= mask.take(c.pj)
-        k = near.nonzero()[0]
-        if len(k) == 0:
+        if not np.count_nonzero(near):
             return None
-        ii, jj = c.pi.take(k), c.pj.take(k)
-        dx, dy = dx.take(k), dy.take(k)
-        di, dj = self._dir.take(ii, 0), self._dir.take(jj, 0)
+        di, dj = self._dir.take(c.pi, 0), self._dir.take(c.pj, 0)
         along = dx * di[:, 0]
         along += dy * di[:, 1]
         lat = di[:, 0] * dy
         lat -= di[:, 1] * dx
         same = di[:, 0] * dj[:, 0]
         same += di[:, 1] * dj[:, 1]
-        lead = along > 1e-3
-        lead &= np.abs(lat, out=lat) < SAME_LANE
-        lead &= same > 0.5
-        lead &= np.abs(rel[:, 2].take(k)) < 1.0
-        k = lead.nonzero()[0]
+        near &= along > 1e-3
+        near &= np.abs(lat, out=lat) < SAME_LANE
+        near &= same > 0.5
+        near &= np.abs(rel[:, 2]) < 1.0
+        k = near.nonzero()[0]
         if len(k) == 0:
             return None
-        ii, jj, along = ii.take(k), jj.take(k), along.take(k)
-        # two converging walkers that both see the other ahead: the lower index goes
-        mat = self._mat
-        mat[ii, jj] = True
-        keep = ~(mat[jj, ii] & (ii < jj))
-        mat[ii, jj] = False
-        ii, jj, along = ii[keep], jj[keep], along[keep]
+        ii, jj, along = c.pi.take(k), c.pj.take(k), along.take(k)
+        if len(k) > 1:
+            # converging walkers that both see the other ahead: the lower index goes
+            mat = self._mat
+            mat[ii, jj] = True
+            keep = ~(mat[jj, ii] & (ii < jj))
+            mat[ii, jj] = False
+            ii, jj, along = ii[keep], jj[keep], along[keep]
         v = self.vel.take(jj, 0)
         vj = np.hypot(v[:, 0], v[:, 1])
         vj *= dt
@@ -797,31 +833,34 @@ class Pedestrians:
         """Gap acceptance at the crossings ``w (K,)``: True where it is clear.
 
         Clear: no vehicle or ego footprint, stretched ``GAP_TIME`` x speed +
-        ``GAP_MARGIN`` ahead when moving, reaches the crosswalk. Only obstacles
-        whose stretched footprint's bounding circle meets a crosswalk's are tested.
+        ``GAP_MARGIN`` ahead when moving, reaches the crosswalk (its box in the
+        crosswalk's frame, grown by 0.3 m). Only obstacles whose centre is close
+        enough for that are tested.
         """
         g, c = self.graph, self._cand
         if ob.n == 0:
             return np.ones(len(w), dtype=bool)
-        v = ob.speed()
-        ext = np.where(v > 0.3, v * GAP_TIME + GAP_MARGIN, 0.3)
-        co, si = np.cos(ob.yaw), np.sin(ob.yaw)
-        half = 0.5 * ext
-        bx = ob.pos[:, 0] + half * co  # bounding circle of the stretched box
-        by = ob.pos[:, 1] + half * si
-        br = np.hypot(c.hl + half, c.hw)
-        ccx, ccy, cr = g.cw_centre[w, 0], g.cw_centre[w, 1], g.cw_radius[w]
-        dx = bx[None] - ccx[:, None]  # (K, Q)
-        dy = by[None] - ccy[:, None]
-        rr = br[None] + cr[:, None]
+        pos, v = ob.pos(), ob.speed()
+        ext = v * GAP_TIME
+        ext += GAP_MARGIN
+        ext[v <= 0.3] = 0.3
+        # The stretched box lies within hl + hw + ext of the centre, its
+        # crosswalk-frame bounding box within sqrt(2) times that.
+        rr = ext + c.hl
+        rr += c.hw
+        rr = rr[None] * np.sqrt(2.0) + g.cw_radius[w][:, None]  # (K, Q)
+        dx = pos[None, :, 0] - g.cw_centre[w, 0][:, None]
+        dy = pos[None, :, 1] - g.cw_centre[w, 1][:, None]
         near = dx * dx + dy * dy < rr * rr
-        near &= np.abs(ob.pos[None, :, 2] - g.cw_z[w][:, None]) < 3.0
-        if ob.active is not None:
-            near &= ob.active[None]
+        near &= np.abs(pos[None, :, 2] - g.cw_z[w][:, None]) < 3.0
+        act = ob.active()
+        if act is not None:
+            near &= act[None]
         j = near.any(0).nonzero()[0]
         if len(j) == 0:
             return np.ones(len(w), dtype=bool)
-        xy, hl, hw, ext, co, si = ob.pos[j, :2], c.hl[j], c.hw[j], ext[j], co[j], si[j]
+        xy, hl, hw, ext, yaw = pos[j, :2], c.hl[j], c.hw[j], ext[j], ob.yaw()[j]
+        co, si = np.cos(yaw), np.sin(yaw)
         fx = np.stack([hl + ext, hl + ext, -hl, -hl], 1)  # (N, 4) local corners
         fy = np.stack([hw, -hw, hw, -hw], 1)
         cx = xy[:, None, 0] + co[:, None] * fx - si[:, None] * fy

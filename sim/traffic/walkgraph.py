@@ -125,10 +125,11 @@ class WalkGraph:
         self.cw_centre = (
             self.cw_origin + self.cw_u * mid_u[:, None] + v * mid_v[:, None]
         )
-        size = np.hypot(
-            self.cw_box[:, 1] - self.cw_box[:, 0], self.cw_box[:, 3] - self.cw_box[:, 2]
+        size = np.hypot(  # with the gap acceptance margin, 0.3 m on every side
+            self.cw_box[:, 1] - self.cw_box[:, 0] + 0.6,
+            self.cw_box[:, 3] - self.cw_box[:, 2] + 0.6,
         )
-        self.cw_radius = 0.5 * size + 0.3 + 1e-6  # + gap acceptance margin
+        self.cw_radius = 0.5 * size + 1e-6
         self.cw_z = self.xyz[np.minimum(self.start + 2, len(self.xyz) - 1), 2]
         self._tables()
 

@@ -17,13 +17,18 @@ from sim.car import Car, CarHandle
 from sim.sensors import GroundLabeler
 from sim.testing_worlds import flat_world
 from sim.traffic.pedestrians import (
+    GAP_MARGIN,
+    GAP_TIME,
     PARK_Z,
+    RADIUS,
     STOP_DISTANCE,
     Pedestrians,
+    _Obstacles,
     add_pedestrian_bodies,
 )
 from sim.traffic.signals import SignalController
-from sim.types import Pose2D
+from sim.traffic.walkgraph import POSE_TOL
+from sim.types import Pose2D, VehicleState
 from worlds import towns
 
 DT = 0.05
@@ -130,6 +135,8 @@ def test_bodies():
         assert (model.geom_contype[geoms] == semantics.OBSTACLE_BIT).all()
         assert (model.geom_conaffinity[geoms] == semantics.OBSTACLE_BIT).all()
         assert model.body_pos[b, 2] == PARK_Z
+        gname = mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_GEOM, int(cap))
+        assert gname == f"{nm}_torso"  # named: PyMJCF export is quadratic otherwise
         colours.add(tuple(model.geom_rgba[cap]))
     assert len(colours) >= 4
     with pytest.raises(ValueError, match="n >= 0"):
@@ -347,6 +354,24 @@ def test_stops_for_a_vehicle_in_front():
         assert (moved > 0.3) == moves, (gap, moved)
 
 
+def test_stops_for_an_ego_in_front():
+    rm = _rm("Tiny")
+    p = _peds("Tiny", 1, seed=2)
+    p.step(0.0, DT, _signals(rm), None, [], None)
+    yaw = p.yaw[0]
+    fwd = np.array([np.cos(yaw), np.sin(yaw)])
+    z3 = np.zeros(3)
+    for gap, moves in ((1.0, False), (STOP_DISTANCE + 0.5, True)):
+        start = p.pos[0].copy()
+        # the ego broadside ahead (half width 1.05 m), its side `gap` in front
+        centre = [*(start[:2] + fwd * (gap + 1.05)), start[2]]
+        ego = VehicleState(np.array(centre), yaw + np.pi / 2, 0, 0, z3, z3, z3, 0, 0)
+        for k in range(10):
+            p.step(k * DT, DT, _signals(rm), None, [ego], None)
+        moved = np.linalg.norm(p.pos[0, :2] - start[:2])
+        assert (moved > 0.3) == moves, (gap, moved)
+
+
 def test_actions_override_then_rejoin():
     rm = _rm("Tiny")
     p = _peds("Tiny", 2, seed=1)
@@ -394,6 +419,122 @@ def test_jaywalk_hook():
             on_road |= road & (_cw_dist("Tiny", p.pos) > KERB_TOL)
         assert on_road.any() == expect
     assert (p.walkway >= 0).sum() >= 1  # jaywalkers rejoin the sidewalks
+
+
+# ------------------------------------------------------- fast paths vs reference
+def test_tabulated_poses_match_the_walkway_geometry():
+    """The pose pieces (``seg_tab``) against ``WalkGraph.pose`` (walkway point +
+    mitred lateral offset with ramps), at random places incl. walkway ends."""
+    n = 300
+    p = _peds("Town05", n)
+    g = p.graph
+    rng = np.random.default_rng(1)
+    w = rng.integers(0, g.n, n)
+    s = rng.random(n) * g.length[w]
+    s[:30], s[30:60] = 0.0, g.length[w[30:60]]
+    p.lateral[:] = rng.uniform(0.2, 1.0, n)
+    for i in range(n):
+        p.place(i, int(w[i]), float(s[i]))
+    ref, d = g.pose(w, s, p.lateral)
+    err = np.linalg.norm(p.pos - ref, axis=1)
+    assert err.max() <= POSE_TOL + 1e-9, err.max()
+    np.testing.assert_allclose(p._dir, d, atol=1e-12)
+    np.testing.assert_allclose(p.yaw, np.arctan2(d[:, 1], d[:, 0]), atol=1e-12)
+    print(f"tabulated pose error: max {err.max() * 1e3:.3f} mm over {n} places")
+
+
+def _blocked_all_pairs(pos, d, cars) -> np.ndarray:
+    """Reference stop rule over every pedestrian x vehicle pair (no prefilter)."""
+    dx = pos[:, None, 0] - cars.pos[None, :, 0]  # (K, N)
+    dy = pos[:, None, 1] - cars.pos[None, :, 1]
+    hl, hw = 0.5 * cars.length[None], 0.5 * cars.width[None]
+    c, s = np.cos(cars.yaw)[None], np.sin(cars.yaw)[None]
+    lx, ly = c * dx + s * dy, c * dy - s * dx
+    ex, ey = np.clip(lx, -hl, hl) - lx, np.clip(ly, -hw, hw) - ly
+    wx, wy = c * ex - s * ey, s * ex + c * ey
+    along = wx * d[:, None, 0] + wy * d[:, None, 1]
+    lat = np.abs(wy * d[:, None, 0] - wx * d[:, None, 1])
+    hit = (along > 0) & (along < STOP_DISTANCE) & (lat < RADIUS + 0.2)
+    hit |= wx * wx + wy * wy < 1e-6
+    hit &= np.abs(pos[:, None, 2] - cars.pos[None, :, 2]) < 2.5
+    return hit.any(1)
+
+
+def test_stop_decisions_match_all_pairs():
+    """Candidate pairs (kept while nobody moves past the margins) give the same
+    stops as testing all 40 x 120 pairs, over 300 steps of moving traffic."""
+    rm = _rm("Town05")
+    p = _peds("Town05", 40)
+    rng = np.random.default_rng(2)
+    near = np.repeat(np.arange(40), 2)  # two cars around each pedestrian
+    pos = np.zeros((120, 3))
+    pos[:80] = p.pos[near] + rng.uniform(-5.0, 5.0, (80, 3)) * [1.0, 1.0, 0.0]
+    sp = [rm.spawn_points[i] for i in rng.choice(len(rm.spawn_points), 40)]
+    pos[80:] = [[q.x, q.y, q.z] for q in sp]
+    yaw = rng.uniform(-np.pi, np.pi, 120)
+    cars = _cars(pos, yaw, np.full(120, 2.0))
+    vel = rng.uniform(-2.0, 2.0, (120, 2))  # [m/s], a random walk around them
+    hits = stepped = 0
+    for k in range(300):
+        p.step(k * DT, DT, None, cars, [], None)
+        cars.pos[:, :2] += vel * DT
+        cars.yaw += 0.1 * DT
+        got = p._blocked_pairs(_Obstacles(cars, [], {}))
+        got = np.zeros(p.n, dtype=bool) if got is None else got
+        want = _blocked_all_pairs(p.pos, p._dir, cars)
+        np.testing.assert_array_equal(got, want)
+        hits += int(want.sum())
+        stepped += 1
+    assert hits > 50, hits  # the test saw stops (about 1 in 10 pedestrian steps)
+    print(f"stop decisions: {hits} stops in {stepped} steps, all equal")
+
+
+def _gap_ok_all(g, w, cars) -> np.ndarray:
+    """Reference gap acceptance over every vehicle (no prefilter)."""
+    hl, hw, v = 0.5 * cars.length, 0.5 * cars.width, cars.speed
+    ext = np.where(v > 0.3, v * GAP_TIME + GAP_MARGIN, 0.3)
+    c, s = np.cos(cars.yaw), np.sin(cars.yaw)
+    fx = np.stack([hl + ext, hl + ext, -hl, -hl], 1)
+    fy = np.stack([hw, -hw, hw, -hw], 1)
+    cx = cars.pos[:, None, 0] + c[:, None] * fx - s[:, None] * fy
+    cy = cars.pos[:, None, 1] + s[:, None] * fx + c[:, None] * fy
+    o, uu, box = g.cw_origin[w], g.cw_u[w], g.cw_box[w]
+    rx = cx[None] - o[:, None, None, 0]
+    ry = cy[None] - o[:, None, None, 1]
+    pu = rx * uu[:, None, None, 0] + ry * uu[:, None, None, 1]
+    pv = rx * uu[:, None, None, 1] - ry * uu[:, None, None, 0]
+    hit = (
+        (pu.max(-1) > box[:, None, 0] - 0.3)
+        & (pu.min(-1) < box[:, None, 1] + 0.3)
+        & (pv.max(-1) > box[:, None, 2] - 0.3)
+        & (pv.min(-1) < box[:, None, 3] + 0.3)
+    )
+    hit &= np.abs(cars.pos[None, :, 2] - g.xyz[g.start[w] + 2, 2][:, None]) < 3.0
+    return ~hit.any(1)
+
+
+def test_gap_acceptance_matches_all_vehicles():
+    """Gap acceptance with the distance prefilter equals testing every vehicle,
+    at every crossing of Town05, for cars around the crossings."""
+    p = _peds("Town05", 2)
+    g = p.graph
+    cross = np.flatnonzero(g.is_cross)
+    rng = np.random.default_rng(3)
+    clear = total = 0
+    for _ in range(5):
+        at = g.cw_centre[rng.choice(cross, 120)]
+        pos = np.c_[at + rng.uniform(-40.0, 40.0, (120, 2)), np.zeros(120)]
+        pos[:, 2] = g.cw_z[rng.choice(cross, 120)]
+        cars = _cars(pos, rng.uniform(-np.pi, np.pi, 120), rng.uniform(0, 12, 120))
+        ob = _Obstacles(cars, [], {})
+        p._pairs(ob, True)
+        got = p._gap_ok(cross, ob)
+        want = _gap_ok_all(g, cross, cars)
+        np.testing.assert_array_equal(got, want)
+        clear += int(want.sum())
+        total += len(want)
+    assert 0.2 * total < clear < 0.8 * total, (clear, total)
+    print(f"gap acceptance: {clear} of {total} crossings clear, all equal")
 
 
 # ---------------------------------------------------------------------- contacts
