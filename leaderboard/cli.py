@@ -54,9 +54,11 @@ def _add_run(sub) -> None:
     p.add_argument("--scoring", default="paper", choices=list(SCORINGS))
     p.add_argument("--protocol", default=None, choices=list(PROTOCOLS))
     p.add_argument(
-        "--agent-budget", type=float, default=20.0,
+        "--agent-budget",
+        type=float,
+        default=20.0,
         help="wall-clock seconds one run_step may take",
-    )  # fmt: skip
+    )
     p.add_argument("--no-traffic", action="store_true", help="no background traffic")
     p.add_argument("--vehicles", type=int, default=None, help="NPC vehicle count")
     p.add_argument("--pedestrians", type=int, default=None, help="pedestrian count")
@@ -75,13 +77,17 @@ def _parser() -> argparse.ArgumentParser:
     c.add_argument("new")
     c.add_argument("baseline")
     c.add_argument(
-        "--max-ds-drop", type=float, default=0.0,
+        "--max-ds-drop",
+        type=float,
+        default=0.0,
         help="allowed drop of the mean DS [points] before exit 1",
-    )  # fmt: skip
+    )
     c.add_argument(
-        "--max-route-ds-drop", type=float, default=None,
+        "--max-route-ds-drop",
+        type=float,
+        default=None,
         help="also fail when one route's DS drops by more than this",
-    )  # fmt: skip
+    )
     r = sub.add_parser("report", help="static HTML report of a results file")
     r.add_argument("results")
     r.add_argument("--out", default=None, help="output directory")
@@ -190,8 +196,11 @@ def main(argv: list[str] | None = None) -> int:
     try:
         return cmds[a.command](a)
     except KeyboardInterrupt:
-        print("leaderboard: interrupted (the checkpoint holds the finished routes; "
-              "continue with --resume)", file=sys.stderr)  # fmt: skip
+        print(
+            "leaderboard: interrupted (the checkpoint holds the finished routes; "
+            "continue with --resume)",
+            file=sys.stderr,
+        )
         return 130
     except (ValueError, OSError, RuntimeError, json.JSONDecodeError) as exc:
         if a.verbose:

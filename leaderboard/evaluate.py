@@ -36,8 +36,18 @@ _SENSOR_ICONS = {
     "sensor.speedometer": "carla_speedometer",
 }
 # Fields compared when resuming (a checkpoint of another run is refused).
-_RUN_KEYS = ("routes", "agent", "seed", "scenarios", "weather", "protocol",
-             "repetitions", "track", "scoring", "routes_subset")  # fmt: skip
+_RUN_KEYS = (
+    "routes",
+    "agent",
+    "seed",
+    "scenarios",
+    "weather",
+    "protocol",
+    "repetitions",
+    "track",
+    "scoring",
+    "routes_subset",
+)
 
 
 @dataclass
@@ -68,7 +78,10 @@ def _fresh(config: RunConfig, total: int) -> Results:
         track=config.track or "",
         weather=config.weather or ("protocol" if config.protocol else "route"),
         scenarios=config.scenario_set,
-        extra={"run": {k: getattr(config, k) for k in _RUN_KEYS}},
+        extra={
+            "run": {k: getattr(config, k) for k in _RUN_KEYS}
+            | {"record": str(Path(config.record).resolve()) if config.record else None}
+        },
     )
 
 
@@ -218,8 +231,9 @@ def run(config: RunConfig, show_progress: bool = True) -> RunOutcome:
 
             def on_crash(job: Job, message: str):
                 route = suite.routes[job.route_pos]
-                return outcome.failed(job, route, config, "Simulation crashed",
-                                      message, "")  # fmt: skip
+                return outcome.failed(
+                    job, route, config, "Simulation crashed", message, ""
+                )
 
             parallel.run_parallel(
                 config, todo, config.workers, on_result, ui.running, on_crash
@@ -227,8 +241,9 @@ def run(config: RunConfig, show_progress: bool = True) -> RunOutcome:
         else:
             from leaderboard.runner import RouteRunner
 
-            runner = RouteRunner(config, suite, progress=lambda j, f, i: ui.running(
-                j.index, f, i))  # fmt: skip
+            runner = RouteRunner(
+                config, suite, progress=lambda j, f, i: ui.running(j.index, f, i)
+            )
             try:
                 for job in todo:
                     if not on_result(runner.run_job(job)):

@@ -52,7 +52,9 @@ def failed(job, route, config, reason: str, message: str, fatal: str):
     """A route that never drove (planning, agent set-up, sensors, world build).
 
     Args:
-        job, route, config: what ran.
+        job: the job.
+        route: its route.
+        config: the run's configuration.
         reason: the failure text after "Failed - ".
         message: one line on what happened.
         fatal: "" to go on with the next route, "Rejected" or "Crashed" to stop.
@@ -100,5 +102,6 @@ def judge(job, route, config, ep, road_map, stop, failure, message, wall: float)
     )
     if failure:
         log.warning("route %s (%d): %s: %s", route.id, job.index, failure, message)
-    return RouteResult(job.index, rec.to_json(), state_hash=h, steps=len(ep),
-                       message=message)  # fmt: skip
+    return RouteResult(
+        job.index, rec.to_json(), state_hash=h, steps=len(ep), message=message
+    )

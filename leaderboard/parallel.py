@@ -75,9 +75,13 @@ def _worker(conn: Connection, config: dict) -> None:
 
                 route = runner.suite.routes[job.route_pos]
                 res = outcome.failed(
-                    job, route, cfg, "Simulation crashed",
-                    f"{type(exc).__name__}: {exc}\n{traceback.format_exc()}", "Crashed",
-                )  # fmt: skip
+                    job,
+                    route,
+                    cfg,
+                    "Simulation crashed",
+                    f"{type(exc).__name__}: {exc}\n{traceback.format_exc()}",
+                    "Crashed",
+                )
             conn.send(("result", res))
     finally:
         runner.close()

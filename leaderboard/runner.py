@@ -198,14 +198,14 @@ def _recorder_specs() -> list[SensorSpec]:
             width=320,
             height=240,
             rate_hz=20.0 / REC_EVERY,
-        ),  # fmt: skip
+        ),
         SensorSpec(
             type=CAMERA_SEG,
             id=REC_PREFIX + "seg",
             width=320,
             height=240,
             rate_hz=20.0 / REC_EVERY,
-        ),  # fmt: skip
+        ),
     ]
 
 
@@ -358,9 +358,13 @@ class RouteRunner:
             self.close_world()
             log.error("world build failed: %s", traceback.format_exc())
             return judge.failed(
-                job, route, cfg, SIM_CRASHED,
-                f"world build failed: {type(exc).__name__}: {exc}", "Crashed",
-            )  # fmt: skip
+                job,
+                route,
+                cfg,
+                SIM_CRASHED,
+                f"world build failed: {type(exc).__name__}: {exc}",
+                "Crashed",
+            )
 
         header = EpisodeHeader(
             town=road_map.town,
@@ -449,9 +453,10 @@ class RouteRunner:
                 obs = world.observe()
                 st = obs.ego
                 lights = (
-                    world.traffic.signals.states if world.traffic is not None
+                    world.traffic.signals.states
+                    if world.traffic is not None
                     else lights_off
-                )  # fmt: skip
+                )
                 contacts = obs.contacts
                 actors = cpos = None
                 if len(contacts):
@@ -460,10 +465,18 @@ class RouteRunner:
                     bad = ~np.isfinite(cpos).all(axis=1)
                     cpos[bad] = st.position
                 row = ep.append(
-                    obs.time, st.position, st.yaw, st.speed, st.velocity, control,
-                    lights if n_lights else None, contacts, wall,
-                    actors=actors, contact_pos=cpos,
-                )  # fmt: skip
+                    obs.time,
+                    st.position,
+                    st.yaw,
+                    st.speed,
+                    st.velocity,
+                    control,
+                    lights if n_lights else None,
+                    contacts,
+                    wall,
+                    actors=actors,
+                    contact_pos=cpos,
+                )
                 _log_events(ep, events, row)
                 if recorder is not None and frame % REC_EVERY == 0:
                     recorder.add(obs, world)
@@ -491,9 +504,16 @@ class RouteRunner:
         if cfg.record:
             ep.save(Path(cfg.record) / f"route_{job.index:03d}_{route.id}.npz")
         result = judge.judge(
-            job, route, cfg, ep, road_map, stop, failure, message,
+            job,
+            route,
+            cfg,
+            ep,
+            road_map,
+            stop,
+            failure,
+            message,
             wall=time.perf_counter() - t_wall,
-        )  # fmt: skip
+        )
         if failure == SIM_CRASHED:
             result.fatal = "Crashed"
         from leaderboard.evaluate import sensor_icons

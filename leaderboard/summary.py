@@ -80,8 +80,11 @@ def table_rows(results: Results) -> list[tuple[str, list[str]]]:
     rows = []
     for c in conds:
         name = f"{c['weather']} s{c['seed']}" if c["seed"] is not None else c["weather"]
-        per_route = [r.score_composed for r in recs
-                     if int(r.extra.get("condition", 0)) == c["condition"]]  # fmt: skip
+        per_route = [
+            r.score_composed
+            for r in recs
+            if int(r.extra.get("condition", 0)) == c["condition"]
+        ]
         rows.append((name, cells(c["ds"], _std(per_route), c["rc"], c["ip"], c)))
     mean = {k: float(np.mean([c[k] for c in conds])) for k in INFRACTION_KEYS}
     ds = [c["ds"] for c in conds]
@@ -125,7 +128,9 @@ def print_summary(results: Results, config=None, file=None) -> None:
 
 
 def _records(path: str) -> tuple[Results, dict[tuple[str, int], RouteRecord]]:
-    res = Results.load(path)
+    from leaderboard.report import load_results
+
+    res = load_results(path)
     return res, {(r.route_id, r.index): r for r in res.records}
 
 
@@ -145,8 +150,10 @@ def compare(
     out = file or sys.stdout
     res_n, rec_n = _records(new)
     res_b, rec_b = _records(baseline)
-    print(f"{'route':28s} {'index':>5s} {'base DS':>8s} {'new DS':>8s} {'diff':>8s}",
-          file=out)  # fmt: skip
+    print(
+        f"{'route':28s} {'index':>5s} {'base DS':>8s} {'new DS':>8s} {'diff':>8s}",
+        file=out,
+    )
     worst = 0.0
     missing = []
     for key in sorted(rec_b, key=lambda k: k[1]):
@@ -163,13 +170,19 @@ def compare(
         flag = (
             "  <-" if max_route_ds_drop is not None and -d > max_route_ds_drop else ""
         )
-        print(f"{key[0]:28s} {key[1]:5d} {b.score_composed:8.2f} "
-              f"{n.score_composed:8.2f} {d:+8.2f}{flag}", file=out)  # fmt: skip
+        print(
+            f"{key[0]:28s} {key[1]:5d} {b.score_composed:8.2f} "
+            f"{n.score_composed:8.2f} {d:+8.2f}{flag}",
+            file=out,
+        )
     mean_b = res_b.global_record.score_composed if res_b.global_record else 0.0
     mean_n = res_n.global_record.score_composed if res_n.global_record else 0.0
     drop = mean_b - mean_n
-    print(f"mean DS: baseline {mean_b:.2f}, new {mean_n:.2f} ({-drop:+.2f}); "
-          f"allowed drop {max_ds_drop:g}", file=out)  # fmt: skip
+    print(
+        f"mean DS: baseline {mean_b:.2f}, new {mean_n:.2f} ({-drop:+.2f}); "
+        f"allowed drop {max_ds_drop:g}",
+        file=out,
+    )
     regress = []
     if drop > max_ds_drop + 1e-9:
         regress.append(f"mean DS dropped by {drop:.2f} > {max_ds_drop:g}")

@@ -89,8 +89,16 @@ class TopDown:
         cv2.line(img, (u - r, v - r), (u + r, v + r), bgr, 2, cv2.LINE_AA)
         cv2.line(img, (u - r, v + r), (u + r, v - r), bgr, 2, cv2.LINE_AA)
         if label:
-            cv2.putText(img, label, (int(u) + 9, int(v) - 6), cv2.FONT_HERSHEY_SIMPLEX,
-                        0.4, bgr, 1, cv2.LINE_AA)  # fmt: skip
+            cv2.putText(
+                img,
+                label,
+                (int(u) + 9, int(v) - 6),
+                cv2.FONT_HERSHEY_SIMPLEX,
+                0.4,
+                bgr,
+                1,
+                cv2.LINE_AA,
+            )
 
 
 def route_bounds(points: np.ndarray, pad: float = 25.0):
@@ -160,9 +168,10 @@ class RouteVideo:
         tr = world.traffic
         if tr is not None:
             v = tr.vehicles
-            for i in range(len(v.pos)):
-                self.td.box(img, v.pos[i][0], v.pos[i][1], float(v.yaw[i]),
-                            4.5, 2.0, NPC_BGR)  # fmt: skip
+            for i in np.flatnonzero(v.pos[:, 2] > -10.0):  # parked ones at z = -50
+                x, y = v.pos[i, :2]
+                ln, wd = float(v.length[i]), float(v.width[i])
+                self.td.box(img, x, y, float(v.yaw[i]), ln, wd, NPC_BGR)
             if tr.pedestrians is not None:
                 for p in self.td.px(tr.pedestrians.pos[:, :2]):
                     cv2.circle(img, (int(p[0]), int(p[1])), 2, PED_BGR, -1)

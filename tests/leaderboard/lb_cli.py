@@ -39,9 +39,17 @@ def lb(*args: str, cwd=None, timeout: float = 240) -> subprocess.CompletedProces
 def run_smoke(ckpt: Path, *extra: str, agent: str = "constant", **kw):
     """`leaderboard run --routes smoke` with a fast default agent, quiet."""
     return lb(
-        "run", "--routes", "smoke", "--agent", agent, "--checkpoint", str(ckpt),
-        "-q", *extra, **kw,
-    )  # fmt: skip
+        "run",
+        "--routes",
+        "smoke",
+        "--agent",
+        agent,
+        "--checkpoint",
+        str(ckpt),
+        "-q",
+        *extra,
+        **kw,
+    )
 
 
 def load(path: Path) -> dict:

@@ -31,8 +31,13 @@ def spec(t=RGB, i="rgb", **kw):
 def test_tracks_allow_their_types():
     depth = spec("sensor.camera.depth", "depth")
     seg = spec("sensor.camera.semantic_segmentation", "seg")
-    base = [spec(), spec("sensor.lidar.ray_cast", "lidar"), spec("sensor.other.gnss",
-            "gps"), spec("sensor.other.imu", "imu"), spec("sensor.speedometer", "v")]  # fmt: skip
+    base = [
+        spec(),
+        spec("sensor.lidar.ray_cast", "lidar"),
+        spec("sensor.other.gnss", "gps"),
+        spec("sensor.other.imu", "imu"),
+        spec("sensor.speedometer", "v"),
+    ]
     validate_sensors(base, "sensors")
     for extra in (depth, seg):
         with pytest.raises(InvalidSensorConfigError, match="on track 'sensors'"):
@@ -56,18 +61,35 @@ def test_unique_ids_mount_radius_and_counts():
     validate_sensors([spec(i=f"c{k}") for k in range(4)], "sensors")
     with pytest.raises(InvalidSensorConfigError, match="at most 4"):
         validate_sensors([spec(i=f"c{k}") for k in range(5)], "sensors")
-    two_lidars = [spec("sensor.lidar.ray_cast", "l1"),
-                  spec("sensor.lidar.ray_cast_semantic", "l2")]  # fmt: skip
+    two_lidars = [
+        spec("sensor.lidar.ray_cast", "l1"),
+        spec("sensor.lidar.ray_cast_semantic", "l2"),
+    ]
     with pytest.raises(InvalidSensorConfigError, match="kind 'lidar'"):
         validate_sensors(two_lidars, "privileged")
     with pytest.raises(InvalidSensorConfigError, match="at most 1"):
-        validate_sensors([spec("sensor.other.gnss", "g1"),
-                          spec("sensor.other.gnss", "g2")], "sensors")  # fmt: skip
+        validate_sensors(
+            [spec("sensor.other.gnss", "g1"), spec("sensor.other.gnss", "g2")],
+            "sensors",
+        )
 
 
 def test_carla_dicts_convert_left_handed_and_bad_entries_fail():
-    (s,) = sensor_specs([{"type": RGB, "id": "left", "x": 1.3, "y": -0.5, "z": 2.3,
-                          "yaw": -60.0, "width": 400, "height": 300, "fov": 100}])  # fmt: skip
+    (s,) = sensor_specs(
+        [
+            {
+                "type": RGB,
+                "id": "left",
+                "x": 1.3,
+                "y": -0.5,
+                "z": 2.3,
+                "yaw": -60.0,
+                "width": 400,
+                "height": 300,
+                "fov": 100,
+            }
+        ]
+    )
     assert (s.x, s.y, s.z, s.yaw) == (1.3, 0.5, 2.3, 60.0)
     assert s.width == 400 and s.fov == 100.0
     with pytest.raises(InvalidSensorConfigError, match="sensors\\(\\)\\[1\\]"):
@@ -119,8 +141,11 @@ def test_builtins_and_module_spec_load():
     d = ag.DummyAgent("")
     specs = sensor_specs(d.sensors())
     validate_sensors(specs, d.track)
-    assert [s.type for s in specs] == ["sensor.other.gnss", "sensor.other.imu",
-                                       "sensor.speedometer"]  # fmt: skip
+    assert [s.type for s in specs] == [
+        "sensor.other.gnss",
+        "sensor.other.imu",
+        "sensor.speedometer",
+    ]
     assert d.run_step({}, 0.0).throttle == 0.0
 
 

@@ -81,9 +81,16 @@ def test_depth_camera_rejected_on_sensors_track_accepted_on_rgbd(tmp_path):
     assert p.returncode == 1
     assert load(tmp_path / "a.json")["entry_status"] == "Rejected"
     p = run_smoke(
-        tmp_path / "b.json", "--agent-config", str(cfg), "--track", "rgbd",
-        "--routes-subset", "0", "--agent-budget", "5",
-    )  # fmt: skip
+        tmp_path / "b.json",
+        "--agent-config",
+        str(cfg),
+        "--track",
+        "rgbd",
+        "--routes-subset",
+        "0",
+        "--agent-budget",
+        "5",
+    )
     assert p.returncode == 0, p.stderr
     d = load(tmp_path / "b.json")
     assert d["track"] == "rgbd"
