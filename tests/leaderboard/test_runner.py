@@ -189,3 +189,19 @@ def test_runner_in_process_contacts_name_actors():
     assert res.record["index"] == 0 and res.steps > 0
     assert np.isfinite(res.record["scores"]["score_composed"])
     runner.close()
+
+
+def test_expert_scores_the_smoke_suite(tmp_path):
+    ckpt = tmp_path / "r.json"
+    p = run_smoke(ckpt, agent="expert")
+    assert p.returncode == 0, p.stderr
+    d = load(ckpt)
+    assert d["entry_status"] == "Finished" and d["track"] == "privileged"
+    recs = d["_checkpoint"]["records"]
+    # No infraction on any route: a clean expert in traffic (IP = 1).
+    assert [r["scores"]["score_penalty"] for r in recs] == [1.0, 1.0, 1.0]
+    done = [r for r in recs if r["status"] == "Completed"]
+    assert len(done) >= 2
+    for r in done:
+        assert r["scores"]["score_composed"] == 100.0
+    assert d["_checkpoint"]["global_record"]["scores"]["score_composed"] > 80.0
