@@ -36,12 +36,18 @@ Additions to TF21 (documented, each switchable in ``ExpertConfig``):
 * ``overspeed_brake``: a gentle brake when more than 0.5 m/s over the target (our
   car coasts at ~0.6 m/s^2; CARLA's vehicles lose speed faster), so the 4 m/s in
   turns is reached. 0 restores TF.
+* Junction yield: before entering a junction the expert yields to NPCs that
+  occupy or hold a grant for a connector crossing its own (the NPCs' admission
+  rule does not know the ego); stop points use the NPCs' setback, which keeps
+  the front corners clear of crossing connectors.
 * Creep (never deadlock, after TF22): stopped > ``creep_after`` s for a vehicle
   hazard only, that vehicle itself stopped and not held by a light, the expert
   ignores vehicle hazards and creeps at ``creep_speed`` while a ``creep_box``
   ahead of its front bumper is clear of vehicles and pedestrians (full brake
   otherwise); creeping ends when the normal rules see no vehicle, the blocking
   vehicle moves, or after ``creep_max`` s.
+* Lane changes: the dense route's sideways jump is spread over the
+  ``lane_change_length`` before it (``smooth_lane_changes``) for steering.
 * Route recovery: the planners' ``catch_up`` and a route localisation that
   searches the whole route when the ego is far from its window.
 """
@@ -97,6 +103,11 @@ class ExpertConfig:
         stop_point_tolerance: full brake this close to a stop point [m].
         stop_profile_brake: brake gain per m/s over an approach profile.
         light_gap: the front stops this far before a stop line [m].
+        junction_yield: yield before a junction to NPCs on or granted a crossing
+            connector (``_junction_yield``); yield_range: least look-ahead [m];
+            yield_patience: after this wait, yield to occupants only [s].
+        lane_change_length: lane-change jumps spread over this much route [m]
+            (``smooth_lane_changes``; 0: TF's jump).
         overspeed_brake: brake gain per m/s over target + 0.5 (0: off).
         overspeed_max: brake cap of that rule.
         creep_after, creep_max: [s]. creep_speed: [m/s].
@@ -132,6 +143,10 @@ class ExpertConfig:
     stop_point_tolerance: float = 0.3
     stop_profile_brake: float = 0.5
     light_gap: float = 1.0
+    lane_change_length: float = 12.0
+    junction_yield: bool = True
+    yield_range: float = 6.0
+    yield_patience: float = 8.0
     overspeed_brake: float = 0.3
     overspeed_max: float = 0.5
     creep_after: float = 20.0
@@ -158,6 +173,43 @@ def _bearing_deg(x: float, y: float, yaw: float, tx: float, ty: float) -> float:
     return -math.degrees(math.atan2(ay, ax))
 
 
+def smooth_lane_changes(
+    points: np.ndarray, options: np.ndarray, length: float
+) -> np.ndarray:
+    """Spread each lane-change jump of a dense route over the preceding points.
+
+    The dense route jumps sideways by a lane width between the last point on the
+    old lane and the first on the new one (CARLA's and ours); steering at a 4 m
+    target through that jump overshoots. The ``length`` [m] of points before each
+    jump are shifted towards the new lane linearly (0 at the start, full at the
+    jump), so the change is a diagonal ending where the route reaches the new
+    lane.
+
+    Args:
+        points: ``(N, 2)`` dense points [m], 1 m apart.
+        options: ``(N,)`` RoadOptions (CHANGELANELEFT 5 / RIGHT 6 mark the jumps).
+        length: blend length [m]; 0 keeps the points.
+
+    Returns:
+        ``(N, 2)`` points (a copy).
+    """
+    out = np.array(points, dtype=np.float64)[:, :2]
+    n_blend = int(round(length))
+    if n_blend < 1 or len(out) < 3:
+        return out
+    change = np.isin(options, (5, 6))
+    for i in np.flatnonzero(change[1:] & change[:-1]) + 1:
+        a, b = out[i - 1], out[i]
+        t = a - out[i - 2] if i >= 2 else b - a
+        t = t / max(float(np.hypot(*t)), 1e-9)
+        jump = b - a
+        lat = jump - float(jump @ t) * t  # sideways part of the jump
+        k0 = max(i - n_blend, 0)
+        w = (np.arange(k0, i) - (i - n_blend) + 1) / n_blend  # (0, 1]
+        out[k0:i] += w[:, None] * lat[None, :]
+    return out
+
+
 def _xy(p) -> tuple[float, float]:
     """x, y of a plan pose: a sequence, ``Pose2D``-like or CARLA ``Transform``."""
     if hasattr(p, "location"):
@@ -177,6 +229,9 @@ class _RouteEvents:
     sign_quad: np.ndarray  # (F, 4, 2)
     sign_s: np.ndarray  # (F,) arc length of the first route point in the box [m]
     sign_xy: np.ndarray  # (F, 2) box centres [m]
+    entry_s: np.ndarray  # (J,) arc length where the route enters a junction [m]
+    entry_gap: np.ndarray  # (J,) stop point before that entry [m]
+    entry_conf: list  # J (n_lanes,) bool masks: connectors conflicting with ours
 
 
 class ExpertAgent(AutonomousAgent):
@@ -226,6 +281,7 @@ class ExpertAgent(AutonomousAgent):
         self._last_t: float | None = None
         self._sign_done = np.zeros(0, dtype=bool)
         self._yellow_go = -1
+        self._yield_t = 0.0
         self._stuck = 0.0
         self._creep_t = -1.0
         self._reset_outputs()
@@ -264,7 +320,10 @@ class ExpertAgent(AutonomousAgent):
     def set_route(self, route) -> None:
         """The dense route (``scenarios.planner.DenseRoute``). See base class."""
         super().set_route(route)
-        self.near_planner.set_route(route.points[:, :2], route.options)
+        self._pts = smooth_lane_changes(
+            route.points[:, :2], route.options, self.config.lane_change_length
+        )
+        self.near_planner.set_route(self._pts, route.options)
         self._idx = 0
         self._events = None
         if not self._far_ready:
@@ -340,6 +399,32 @@ class ExpertAgent(AutonomousAgent):
                 quads.append(quad)
                 ss.append(float(r.s_cum[i0]))
                 cxy.append(quad.mean(0))
+        es, eg, ec = [], [], []
+        tr = self.world.traffic
+        graph = None if tr is None else tr.vehicles.graph
+        for e in ends:
+            lane, nxt = int(lanes[e]), int(lanes[e + 1])
+            if rm.lanes[lane].junction_id >= 0 or rm.lanes[nxt].junction_id < 0:
+                continue
+            conns = [nxt]
+            j = e + 1
+            while j + 1 < len(lanes) and rm.lanes[int(lanes[j + 1])].junction_id >= 0:
+                j += 1
+                if int(lanes[j]) != conns[-1]:
+                    conns.append(int(lanes[j]))
+            h = float(r.yaw[e])
+            end = rm.lanes[lane].centerline[-1, :2]
+            along = (end[0] - r.points[e, 0]) * math.cos(h) + (
+                end[1] - r.points[e, 1]
+            ) * math.sin(h)
+            es.append(float(r.s_cum[e]) + along)
+            gap = self.config.light_gap
+            if graph is not None:
+                gap = max(gap, float(graph.setback[lane]))
+                ec.append(graph.conflict[conns].any(0))
+            else:
+                ec.append(np.zeros(len(rm.lanes), dtype=bool))
+            eg.append(gap)
         order = np.argsort(ss, kind="stable")
         return _RouteEvents(
             light_id=np.asarray(lid, dtype=np.int64),
@@ -348,12 +433,15 @@ class ExpertAgent(AutonomousAgent):
             sign_quad=np.asarray(quads).reshape(-1, 4, 2)[order],
             sign_s=np.asarray(ss)[order],
             sign_xy=np.asarray(cxy).reshape(-1, 2)[order],
+            entry_s=np.asarray(es),
+            entry_gap=np.asarray(eg),
+            entry_conf=ec,
         )
 
     def _localise(self, x: float, y: float) -> float:
         """Update the nearest dense index; return the ego's route arc length [m]."""
         r = self.route
-        pts = r.points
+        pts = self._pts
         n = len(pts)
         lo, hi = max(self._idx - 5, 0), min(self._idx + 60, n)
         w = pts[lo:hi]
@@ -393,6 +481,11 @@ class ExpertAgent(AutonomousAgent):
         veh = self._vehicle_hazard(x, y, yaw, s1, s_ego)
         ped = self._walker_hazard(x, y, yaw, s1, s_ego)
         light, light_brake, light_cap = self._light_hazard(s_ego, speed)
+        yv, y_brake, y_cap = self._junction_yield(s_ego, speed, dt)
+        if veh < 0 and yv >= 0:
+            light_cap = y_cap if light_cap is None else min(light_cap, y_cap or 99.0)
+            if y_brake:
+                veh = yv
         sign, sign_cap = self._stop_sign_hazard(x, y, yaw, speed, s_ego)
         caps = [c for c in (light_cap, sign_cap) if c is not None]
         stop_cap = min(caps) if caps else None
@@ -448,7 +541,7 @@ class ExpertAgent(AutonomousAgent):
         i1 = min(i0 + int(s_to - float(r.s_cum[i0])) + 3, len(r.points))
         s = r.s_cum[i0:i1]
         sel = (s >= s_from) & (s <= s_to)
-        return r.points[i0:i1, :2][sel]
+        return self._pts[i0:i1][sel]
 
     def _vehicle_hazard(self, x, y, yaw, s1, s_ego) -> int:
         """Index of the nearest vehicle to brake for, or -1."""
@@ -528,8 +621,56 @@ class ExpertAgent(AutonomousAgent):
             if speed > 1.0 and d < stop:  # cannot stop before the line: commit
                 self._yellow_go = k
                 return False, False, None
-        brake, cap = self._stop_profile(d - cfg.light_gap)
+        brake, cap = self._stop_profile(d - self._entry_gap(float(ev.light_s[k])))
         return True, brake, cap
+
+    def _entry_gap(self, s_line: float) -> float:
+        """Stop point before the junction entry at ``s_line`` [m] (NPC setback)."""
+        ev = self._events
+        if len(ev.entry_s):
+            j = int(np.argmin(np.abs(ev.entry_s - s_line)))
+            if abs(float(ev.entry_s[j]) - s_line) < 3.0:
+                return float(ev.entry_gap[j])
+        return self.config.light_gap
+
+    def _junction_yield(self, s_ego: float, speed: float, dt: float):
+        """Yield before entering a junction to NPCs on or granted a crossing connector.
+
+        The NPCs' own admission rule (``sim.traffic.rules``) does not know the ego:
+        entering while a crossing NPC holds its grant ends with both stopped in
+        the box. Claims count for ``yield_patience`` s of waiting, occupants always.
+
+        Returns:
+            ``(vehicle index or -1, brake, cap)``.
+        """
+        tr, ev, cfg = self.world.traffic, self._events, self.config
+        if not cfg.junction_yield or tr is None or len(ev.entry_s) == 0:
+            return -1, False, None
+        front = s_ego + 0.5 * cc.LENGTH
+        k = int(np.searchsorted(ev.entry_s, front, side="right"))
+        if k >= len(ev.entry_s):
+            return -1, False, None
+        d = float(ev.entry_s[k]) - front
+        if d > max(cfg.yield_range, speed * speed / (2 * cfg.stop_approach_decel) + 3):
+            self._yield_t = 0.0
+            return -1, False, None
+        from sim.traffic import rules
+
+        v = tr.vehicles
+        lanes, owners = rules.claims(v)
+        hit = ev.entry_conf[k][lanes]
+        if self._yield_t > cfg.yield_patience:  # occupants only
+            hit &= (v.lane[owners] == lanes) | (v.prev[owners] == lanes)
+        if not hit.any():
+            self._yield_t = 0.0
+            return -1, False, None
+        if speed < cfg.stop_speed:
+            self._yield_t += dt
+        who = owners[hit]
+        x, y = self.world.ego.state().position[:2]
+        near = who[np.argmin(np.hypot(v.pos[who, 0] - x, v.pos[who, 1] - y))]
+        brake, cap = self._stop_profile(d - float(ev.entry_gap[k]))
+        return int(near), brake, cap
 
     def _stop_profile(self, d: float):
         """Brake now if ``d`` [m] to the stop point is ~0, else a speed cap [m/s]."""
