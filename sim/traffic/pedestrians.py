@@ -167,49 +167,16 @@ def _wrap_(a: np.ndarray) -> np.ndarray:
     return a
 
 
-def _obstacle_boxes(vehicles, egos) -> tuple[np.ndarray, ...]:
-    """Footprints of active vehicles and egos: centre, yaw, half sizes, speed, z."""
-    xy, yaw, hl, hw, v, z = [], [], [], [], [], []
-    if vehicles is not None and len(getattr(vehicles, "pos", ())):
-        pos = np.asarray(vehicles.pos, dtype=np.float64)
-        act = np.asarray(getattr(vehicles, "active", pos[:, 2] > PARK_Z + 10.0))
-        n = int(act.sum())
-        if n:
-            xy.append(pos[act, :2])
-            z.append(pos[act, 2])
-            yaw.append(np.asarray(vehicles.yaw, dtype=np.float64)[act])
-            v.append(np.asarray(vehicles.speed, dtype=np.float64)[act])
-            ln = np.asarray(getattr(vehicles, "length", np.full(len(pos), 4.5)))
-            wd = np.asarray(getattr(vehicles, "width", np.full(len(pos), 1.9)))
-            hl.append(0.5 * ln[act])
-            hw.append(0.5 * wd[act])
-    for e in egos or ():
-        p = np.asarray(e.position, dtype=np.float64)
-        xy.append(p[None, :2])
-        z.append(p[2:3])
-        yaw.append(np.array([e.yaw]))
-        v.append(np.array([e.speed]))
-        hl.append(np.array([0.5 * cc.LENGTH]))
-        hw.append(np.array([0.5 * cc.WIDTH]))
-    if not xy:
-        e0 = np.zeros(0)
-        return np.zeros((0, 2)), e0, e0, e0, e0, e0
-    if len(xy) == 1:
-        return xy[0], yaw[0], hl[0], hw[0], v[0], z[0]
-    return tuple(np.concatenate(a) for a in (xy, yaw, hl, hw, v, z))
-
-
 class _Obstacles:
     """This step's vehicles then egos, each array built on first use.
 
     ``pos() (Q, 3)``, ``yaw() (Q,)``, ``active() (Q,)`` (None: all), ``speed()
     (Q,)``: views of the vehicle arrays when there is no ego, else ``buf``'s
-    arrays filled in; ``boxes()``: the footprints of the active ones.
+    arrays filled in.
     """
 
     __slots__ = (
         "vehicles", "egos", "n", "nv", "_buf", "_pos", "_yaw", "_act", "_speed",
-        "_boxes",
     )  # fmt: skip
 
     def __init__(self, vehicles, egos, buf: dict) -> None:
@@ -217,7 +184,7 @@ class _Obstacles:
         vp = getattr(vehicles, "pos", None) if vehicles is not None else None
         self.nv = 0 if vp is None else len(vp)
         self.n = self.nv + len(self.egos)
-        self._pos = self._yaw = self._act = self._speed = self._boxes = None
+        self._pos = self._yaw = self._act = self._speed = None
 
     def _fill(self, key: str, shape: tuple, vals, ego_vals) -> np.ndarray:
         """``vals`` (vehicles) then ``ego_vals`` in ``buf[key]``."""
@@ -273,12 +240,6 @@ class _Obstacles:
                 sp.insert(0, np.asarray(self.vehicles.speed, dtype=np.float64))
             self._speed = np.concatenate(sp)
         return self._speed
-
-    def boxes(self) -> tuple[np.ndarray, ...]:
-        """Footprints of the active ones (``_obstacle_boxes``)."""
-        if self._boxes is None:
-            self._boxes = _obstacle_boxes(self.vehicles, self.egos)
-        return self._boxes
 
 
 class _Candidates:
@@ -577,7 +538,7 @@ class Pedestrians:
             if len(free):
                 if drive is None:
                     drive, vact = np.zeros(m, dtype=bool), np.zeros((m, 2))
-                self._free_step(free, drive[free], vact[free], dt, ob.boxes())
+                self._free_step(free, drive[free], vact[free], dt, ob)
                 self._turned = True
         vel = np.subtract(self.pos[:, :2], self._old[:, :2], out=self.vel)
         vel /= dt
@@ -659,12 +620,13 @@ class Pedestrians:
         """Indices of ``rows`` (a slice of everybody or indices)."""
         return np.arange(self.n) if isinstance(rows, slice) else rows
 
-    def _blocked_pairs(self, ob: _Obstacles) -> np.ndarray | None:
+    def _blocked_pairs(self, ob: _Obstacles, dirs=None) -> np.ndarray | None:
         """Who must stop for a vehicle or ego: ``(M,)`` bool, or None for nobody.
 
-        True where a footprint is less than ``STOP_DISTANCE`` ahead (within the
-        pedestrian's width) or overlaps the feet; only candidate pairs are tested,
-        all of them once one is within ``_HIT_REACH`` of its footprint's box.
+        True where a footprint is less than ``STOP_DISTANCE`` ahead (along
+        ``dirs (M, 2)``, default the walking directions, within the pedestrian's
+        width) or overlaps the feet; only candidate pairs are tested, all of them
+        once one is within ``_HIT_REACH`` of its footprint's box.
         """
         c = self._pairs(ob, True)
         if len(c.vi) == 0:
@@ -691,7 +653,7 @@ class Pedestrians:
         wx -= si * ey  # to the nearest box point, world frame
         wy = si * ex
         wy += co * ey
-        d = self._dir.take(c.vi, 0)
+        d = (self._dir if dirs is None else dirs).take(c.vi, 0)
         d0, d1 = d[:, 0], d[:, 1]
         along = wx * d0
         along += wy * d1
@@ -796,38 +758,6 @@ class Pedestrians:
         self.walkway[drive] = -1
         self.on_crosswalk[drive] = False
         return drive, vact
-
-    def _blocked(self, p: np.ndarray, d: np.ndarray, boxes) -> np.ndarray:
-        """Which points ``p (K, 3)`` walking along ``d (K, 2)`` must stop.
-
-        True where a vehicle or ego footprint is less than ``STOP_DISTANCE`` ahead
-        (within the pedestrian's width) or overlaps the point.
-        """
-        xy, yaw, hl, hw, _, z = boxes
-        out = np.zeros(len(p), dtype=bool)
-        if len(xy) == 0:
-            return out
-        dx = p[:, None, 0] - xy[None, :, 0]  # (K, N)
-        dy = p[:, None, 1] - xy[None, :, 1]
-        reach = hl + hw + STOP_DISTANCE
-        ii, jj = np.nonzero(dx * dx + dy * dy < (reach * reach)[None])
-        if len(ii) == 0:
-            return out
-        dx, dy = dx[ii, jj], dy[ii, jj]
-        c, s = np.cos(yaw[jj]), np.sin(yaw[jj])
-        lx, ly = c * dx + s * dy, c * dy - s * dx  # in the box frame
-        ex = np.minimum(np.maximum(lx, -hl[jj]), hl[jj]) - lx
-        ey = np.minimum(np.maximum(ly, -hw[jj]), hw[jj]) - ly
-        wx, wy = c * ex - s * ey, s * ex + c * ey  # to the nearest box point, world
-        dd = d[ii]
-        along = wx * dd[:, 0] + wy * dd[:, 1]
-        lat = np.abs(wy * dd[:, 0] - wx * dd[:, 1])
-        hit = ((along > 0.0) & (along < STOP_DISTANCE) & (lat < RADIUS + 0.2)) | (
-            wx * wx + wy * wy < 1e-6
-        )
-        hit &= np.abs(p[ii, 2] - z[jj]) < 2.5
-        out[ii[hit]] = True
-        return out
 
     def _gap_ok(self, w: np.ndarray, ob: _Obstacles) -> np.ndarray:
         """Gap acceptance at the crossings ``w (K,)``: True where it is clear.
@@ -946,11 +876,10 @@ class Pedestrians:
         turn += yaw
         self.yaw[rows] = _wrap_(turn)
 
-    def _free_step(self, rows, drive, vact, dt, boxes) -> None:
+    def _free_step(self, rows, drive, vact, dt, ob: _Obstacles) -> None:
         """Pedestrians off the graph: follow actions, else walk back (or across)."""
         g = self.graph
         jay = self._jay[rows]
-        p = self.pos[rows]
         # driven: integrate the commanded velocity
         dr = np.flatnonzero(drive)
         if len(dr):
@@ -978,7 +907,11 @@ class Pedestrians:
         dist = np.hypot(vec[:, 0], vec[:, 1])
         d = vec[:, :2] / np.maximum(dist, 1e-9)[:, None]
         step = self.speed[br] * dt
-        step = np.where(self._blocked(p[back], d, boxes), 0.0, step)
+        dirs = self._dir.copy()
+        dirs[br] = d
+        blk = self._blocked_pairs(ob, dirs)
+        if blk is not None:
+            step[blk[br]] = 0.0
         arrive = dist <= np.maximum(step, REJOIN_TOL)
         frac = np.where(arrive, 1.0, step / np.maximum(dist, 1e-9))
         self.pos[br] += vec * frac[:, None]
