@@ -149,12 +149,15 @@ class _Progress:
 
     def running(self, index: int, frac: float, info: dict) -> None:
         self.frac[index] = frac
+        self._refresh()
+
+    def _refresh(self) -> None:
         if self._p is not None:
             running = ", ".join(f"#{i} {100 * f:3.0f}%" for i, f in self.frac.items())
             self._p.update(
                 self._task,
                 completed=self.done + sum(self.frac.values()),
-                description=f"route {running}",
+                description=f"route {running or '-'}",
                 ds=self._ds_text(),
             )
 
@@ -169,7 +172,7 @@ class _Progress:
         )
         if self._p is not None:
             self._p.console.print(line)
-            self._p.update(self._task, completed=self.done, ds=self._ds_text())
+            self._refresh()
         else:
             log.info("%s (%d/%d)", line, self.done, self.total)
 
