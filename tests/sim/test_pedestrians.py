@@ -389,6 +389,27 @@ def test_actions_override_then_rejoin():
     assert _labeler("Tiny").classify(p.pos[:1])[0] == SIDEWALK
 
 
+def test_walking_back_stops_for_a_vehicle():
+    rm = _rm("Tiny")
+    p = _peds("Tiny", 2, seed=1)
+    for k in range(40):  # 2 s off the sidewalk at 1.5 m/s
+        p.step(k * DT, DT, _signals(rm), None, [], {"ped_0": np.array([0.0, 1.5])})
+    p.step(2.0, DT, _signals(rm), None, [], None)  # heads back to its sidewalk
+    vec = p.target[0, :2] - p.pos[0, :2]
+    assert p.free[0] and np.linalg.norm(vec) > 1.0
+    d = vec / np.linalg.norm(vec)
+    start = p.pos[0].copy()
+    # a car broadside on the way back, its side 0.8 m in front
+    centre = [*(start[:2] + d * 1.75), start[2]]
+    car = _cars([centre], [np.arctan2(d[1], d[0]) + np.pi / 2], [0.0])
+    for k in range(10):
+        p.step(k * DT, DT, _signals(rm), car, [], None)
+    assert np.linalg.norm(p.pos[0, :2] - start[:2]) < 1e-9
+    for k in range(200):  # gone: walks on and rejoins
+        p.step(k * DT, DT, _signals(rm), None, [], None)
+    assert p.walkway[0] >= 0 and not p.free[0]
+
+
 def test_pedestrians_queue_instead_of_overlapping():
     rm = _rm("Tiny")
     p = _peds("Tiny", 2, seed=0)
