@@ -22,6 +22,15 @@ moves them every control step, in numpy over all of them:
    same off-graph mode carries jaywalkers (``allow_jaywalk``, off by default).
 
 Unused bodies park at z = -50.
+
+Cost (Town05, 40 pedestrians, 120 vehicles: ~0.1 ms a step on one core): every
+step a few dozen 1-D numpy calls over all pedestrians (poses from the flat pose
+pieces of ``WalkGraph.seg_tab``, kerb gates, walkway ends); who may stop for whom
+comes from candidate pairs (``_Candidates``, one distance matrix, kept until a
+pedestrian moved ``PED_MARGIN`` or an obstacle ``OBSTACLE_MARGIN``); stopping and
+queueing are decided every ``DECISION_INTERVAL`` (staggered, held in between),
+gaps at unsignalised crossings with the stop decisions (a pedestrian waits at
+the kerb until then), headings turn every ``TURN_INTERVAL``.
 """
 
 from __future__ import annotations

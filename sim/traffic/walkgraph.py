@@ -49,6 +49,16 @@ class WalkGraph:
         s_wait, s_exit: ``(W,)`` arc length of the kerb points (on the sidewalk)
             before and after the road part of a crossing.
         room: ``(W,)`` lateral offset [m] available to the right of the line.
+        off_a, off_b: ``(W,)`` arc lengths between which the offset is full
+            (it fades in and out over ``OFFSET_RAMP``).
+        walk_junction: ``(W,)`` index into ``(*walk_open, True)``: the junction
+            of a signalised crossing, else the always-open last entry.
+        unsignalised: ``(W,)`` crossings of junctions without signals.
+        cw_origin, cw_u, cw_box: crossings' crosswalk frame (origin, unit ``u``
+            along the walk, ``v`` to its right) and box ``(u lo, u hi, v lo, v hi)``.
+        cw_centre, cw_radius, cw_z: a circle around the box grown by 0.3 m (the
+            gap acceptance margin) [m] and its height [m].
+        seg_glob, seg_tab, walk_tab: flat pose tables (see ``_tables``).
     """
 
     def __init__(self, road_map: RoadMap) -> None:
