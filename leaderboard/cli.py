@@ -37,7 +37,9 @@ class UsageError(ValueError):
 
 def _add_run(sub) -> None:
     p = sub.add_parser("run", help="evaluate an agent on a route suite")
-    p.add_argument("--routes", default="town05_long", help="suite name (see `list`)")
+    p.add_argument(
+        "--routes", default="town05_long", help="suite name (see `list`) or FILE.xml"
+    )
     p.add_argument("--routes-subset", default=None, help="route positions, e.g. 0,3-5")
     p.add_argument("--scenarios", default="none", help="none | all | FILE.json")
     p.add_argument("--weather", default=None, help="preset name or 'all' (cycle)")
@@ -96,9 +98,9 @@ def _parser() -> argparse.ArgumentParser:
 
 
 def _config(a) -> RunConfig:
-    from scenarios import suites
+    from leaderboard.jobs import load_suite
 
-    suites.spec(a.routes)  # ValueError listing the suites
+    load_suite(a.routes)  # ValueError listing the suites, or naming the file
     if a.workers < 1:
         raise UsageError(f"--workers: expected >= 1: got {a.workers}")
     if a.agent_config and not Path(a.agent_config).is_file():

@@ -19,9 +19,8 @@ import mujoco
 
 from leaderboard import agents as ag
 from leaderboard import scoring
-from leaderboard.jobs import Job, RunConfig, plan_jobs
+from leaderboard.jobs import Job, RunConfig, load_suite, plan_jobs
 from leaderboard.results import EntryStatus, Results, RouteRecord, RouteStatus
-from scenarios import suites
 
 log = logging.getLogger(__name__)
 
@@ -194,7 +193,7 @@ def run(config: RunConfig, show_progress: bool = True) -> RunOutcome:
         AgentLoadError: the agent cannot be imported.
         CheckpointError: ``--resume`` on a file of another run.
     """
-    suite = suites.load(config.routes)
+    suite = load_suite(config.routes)
     check_agent(config)
     jobs = plan_jobs(config, suite)
     total = len(jobs)

@@ -11,11 +11,13 @@ on what ran before it.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from pathlib import Path
 
 import numpy as np
 
 from scenarios import suites
 from scenarios import weather as wx
+from scenarios.routes import read_routes
 
 PROTOCOLS = ("1W-N", "1W-A", "AW-N", "AW-A")
 SCORINGS = ("paper", "lb1")
@@ -28,7 +30,7 @@ class RunConfig:
     """Everything ``leaderboard run`` was asked to do.
 
     Attributes:
-        routes: suite name (``scenarios.suites``).
+        routes: suite name (``scenarios.suites``) or a routes ``.xml`` path.
         scenarios: "none", "all" or a scenario-file path.
         weather: None (the route file's weather, else ClearNoon), a preset name, or
             "all" (cycle the 14 presets over the jobs).
@@ -123,6 +125,26 @@ class Job:
     seed: int
     base_seed: int
     extra: dict = field(default_factory=dict, compare=False)
+
+
+def load_suite(spec: str) -> suites.Suite:
+    """A registered suite by name, or a CARLA-style routes XML file by path.
+
+    Raises:
+        ValueError: unknown name (listing the suites) or a malformed file.
+    """
+    path = Path(spec)
+    if str(spec).endswith(".xml"):
+        if not path.is_file():
+            raise ValueError(
+                f"--routes: expected a suite name or an existing routes .xml: got "
+                f"{spec!r}; to fix, check the path (`leaderboard list` for names)"
+            )
+        routes = tuple(read_routes(path))
+        return suites.Suite(
+            path.stem, routes, (path.stem,) * len(routes), frozenset(), (path,)
+        )
+    return suites.load(spec)
 
 
 def episode_seed(base_seed: int, route_pos: int, repetition: int) -> int:

@@ -39,7 +39,7 @@ import mujoco
 import numpy as np
 
 from leaderboard import agents as ag
-from leaderboard.jobs import Job, RunConfig
+from leaderboard.jobs import Job, RunConfig, load_suite
 from leaderboard.record import EpisodeHeader, EpisodeLog
 from scenarios import planner, scenario_file, suites
 from scenarios import weather as wx
@@ -229,7 +229,7 @@ class RouteRunner:
         progress: Callable[[Job, float, dict], None] | None = None,
     ) -> None:
         self.config = config
-        self.suite = suite if suite is not None else suites.load(config.routes)
+        self.suite = suite if suite is not None else load_suite(config.routes)
         self.agent_cls = ag.load_agent(config.agent)
         self.progress = progress
         self._world = None

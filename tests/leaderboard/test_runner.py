@@ -3,7 +3,7 @@
 import json
 
 import numpy as np
-from lb_cli import load, records, run_smoke, write_agent
+from lb_cli import lb, load, records, run_smoke, write_agent
 
 from leaderboard.jobs import RunConfig
 from leaderboard.runner import RouteRunner, actor_names, check_control
@@ -205,3 +205,46 @@ def test_expert_scores_the_smoke_suite(tmp_path):
     for r in done:
         assert r["scores"]["score_composed"] == 100.0
     assert d["_checkpoint"]["global_record"]["scores"]["score_composed"] > 80.0
+
+
+ROUTES_XML = """<?xml version="1.0" encoding="utf-8"?>
+<routes>
+  <route id="7" town="Tiny">
+    <waypoint x="-7.66" y="2.10" z="0.00" pitch="0.0" roll="0.0" yaw="-179.5"/>
+    <waypoint x="-84.64" y="-6.87" z="0.00" pitch="0.0" roll="0.0" yaw="-120.2"/>
+  </route>
+  <route id="8" town="Tiny">
+    <waypoint x="500.0" y="500.0" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="-84.64" y="-6.87" z="0.00" pitch="0.0" roll="0.0" yaw="-120.2"/>
+  </route>
+  <route id="9" town="Tiny">
+    <waypoint x="-7.66" y="2.10" z="0.00" pitch="0.0" roll="0.0" yaw="-179.5"/>
+    <waypoint x="-84.64" y="-6.87" z="0.00" pitch="0.0" roll="0.0" yaw="-120.2"/>
+  </route>
+</routes>
+"""
+
+
+def test_routes_file_and_a_route_that_cannot_load_crash_the_entry(tmp_path):
+    xml = tmp_path / "my_routes.xml"
+    xml.write_text(ROUTES_XML)
+    ckpt = tmp_path / "r.json"
+    p = lb(
+        "run",
+        "--routes",
+        str(xml),
+        "--agent",
+        "constant",
+        "--checkpoint",
+        str(ckpt),
+        "-q",
+    )
+    assert p.returncode == 1
+    d = load(ckpt)
+    assert d["entry_status"] == "Crashed" and d["eligible"] is False
+    recs = d["_checkpoint"]["records"]
+    assert [r["route_id"] for r in recs] == ["RouteScenario_7", "RouteScenario_8"]
+    assert recs[0]["status"] == "Failed - Agent deviated from the route"
+    assert recs[1]["status"] == "Failed - Simulation crashed"
+    assert "route planning failed" in recs[1]["message"]
+    assert d["_checkpoint"]["progress"] == [2, 3]  # route 9 never ran
