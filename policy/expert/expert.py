@@ -481,7 +481,7 @@ class ExpertAgent(AutonomousAgent):
         veh = self._vehicle_hazard(x, y, yaw, s1, s_ego)
         ped = self._walker_hazard(x, y, yaw, s1, s_ego)
         light, light_brake, light_cap = self._light_hazard(s_ego, speed)
-        yv, y_brake, y_cap = self._junction_yield(s_ego, speed, dt)
+        yv, y_brake, y_cap = self._junction_yield(x, y, s_ego, speed, dt)
         if veh < 0 and yv >= 0:
             light_cap = y_cap if light_cap is None else min(light_cap, y_cap or 99.0)
             if y_brake:
@@ -576,11 +576,15 @@ class ExpertAgent(AutonomousAgent):
         if p is None or p.n == 0:
             return -1
         pos = p.pos
-        dist = np.hypot(pos[:, 0] - x, pos[:, 1] - y)
-        near = p.active & (dist < s1 + 12.0)
-        if not near.any():
+        dx, dy = pos[:, 0] - x, pos[:, 1] - y
+        reach = max(s1, 10.0) + 8.0  # TF's segments reach 10 m + 5 m
+        near = (dx * dx + dy * dy < reach * reach) & (
+            dx * math.cos(yaw) + dy * math.sin(yaw) > -5.0
+        )
+        idx = np.flatnonzero(near & p.active)
+        if len(idx) == 0:
             return -1
-        idx = np.flatnonzero(near)
+        dist = np.hypot(dx, dy)
         vel = p.vel[idx]
         spd = np.hypot(vel[:, 0], vel[:, 1])
         hit = H.walker_segments(np.array([x, y]), yaw, pos[idx], p.yaw[idx], spd)
@@ -633,7 +637,7 @@ class ExpertAgent(AutonomousAgent):
                 return float(ev.entry_gap[j])
         return self.config.light_gap
 
-    def _junction_yield(self, s_ego: float, speed: float, dt: float):
+    def _junction_yield(self, x: float, y: float, s_ego: float, speed, dt):
         """Yield before entering a junction to NPCs on or granted a crossing connector.
 
         The NPCs' own admission rule (``sim.traffic.rules``) does not know the ego:
@@ -667,7 +671,6 @@ class ExpertAgent(AutonomousAgent):
         if speed < cfg.stop_speed:
             self._yield_t += dt
         who = owners[hit]
-        x, y = self.world.ego.state().position[:2]
         near = who[np.argmin(np.hypot(v.pos[who, 0] - x, v.pos[who, 1] - y))]
         brake, cap = self._stop_profile(d - float(ev.entry_gap[k]))
         return int(near), brake, cap
@@ -685,6 +688,9 @@ class ExpertAgent(AutonomousAgent):
         ev, cfg = self._events, self.config
         if len(ev.sign_id) == 0:
             return False, None
+        lo = np.searchsorted(ev.sign_s, s_ego - 10.0)
+        if lo >= len(ev.sign_s) or ev.sign_s[lo] > s_ego + cfg.stop_sign_range + 5:
+            return False, None  # no box of the route within reach
         near = (
             np.hypot(ev.sign_xy[:, 0] - x, ev.sign_xy[:, 1] - y) < cfg.stop_sign_range
         )
