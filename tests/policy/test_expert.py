@@ -375,3 +375,27 @@ def test_flags_and_measurements_keys(world, grp):
         assert key in m
     assert m["command"] == 4 and m["should_brake"] == 0
     assert np.allclose([m["x_command"], m["y_command"]], route.points[-1, :2])
+
+
+def test_smooth_lane_changes_spreads_the_jump():
+    from policy.expert.expert import smooth_lane_changes
+
+    x = np.arange(40.0)
+    pts = np.stack([x, np.where(x >= 20, 3.5, 0.0)], axis=1)
+    opts = np.full(40, 4)
+    opts[19:21] = 5  # CHANGELANELEFT on both sides of the jump
+    out = smooth_lane_changes(pts, opts, 12.0)
+    assert out[7, 1] == 0.0 and out[8, 1] == pytest.approx(3.5 / 12)
+    assert out[19, 1] == pytest.approx(3.5) and out[20:, 1] == pytest.approx(3.5)
+    assert np.allclose(out[:, 0], x)  # only sideways
+    assert np.array_equal(smooth_lane_changes(pts, opts, 0.0), pts)
+
+
+def test_empty_town_without_traffic():
+    w = World("Tiny")
+    try:
+        route = planner.plan_route(suites.load("smoke").routes[0])
+        res = drive_route(w, route)
+        assert res.completed and res.collisions == ()
+    finally:
+        w.close()
