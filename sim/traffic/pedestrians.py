@@ -426,9 +426,11 @@ class Pedestrians:
         # step buffers
         self._old = np.zeros((m, 3))
         self._quat = np.zeros((m, 4))
+        self._half = np.zeros(m)
         self._mat = np.zeros((m, m), dtype=bool)
         self._cand: _Candidates | None = None
         self._tick = 0  # steps since reset (decision schedule)
+        self._periods: dict = {}  # dt -> steps per decision, per heading turn
         self._turned = False
         self._blk: np.ndarray | None = None  # held decisions, (M,) each
         self._cap: np.ndarray | None = None
@@ -439,6 +441,8 @@ class Pedestrians:
         a = int(self._mocap[0]) if m else 0
         self._mpos = data.mocap_pos[a : a + m] if ok else None
         self._mquat = data.mocap_quat[a : a + m] if ok else None
+        if self._mquat is not None:
+            self._mquat[:, 1:3] = 0.0  # turns about z only: x, y stay 0
         self._write()
 
     # ------------------------------------------------------------------ episode
@@ -558,14 +562,20 @@ class Pedestrians:
     def _walk(self, rows, mask, dt: float, ob: _Obstacles, signals) -> None:
         """Scripted pedestrians ``rows`` (slice or indices; ``mask (M,)`` or None)."""
         g = self.graph
-        w = self.walkway[rows].copy()
+        w = self.walkway[rows]  # a view for a slice: copied before it changes
         s = self.s[rows]
         wt = g.walk_tab.take(w, 0)
         ds = self.speed[rows] * dt
         # Stopping for vehicles and queueing are decided every DECISION_INTERVAL,
         # staggered (half an interval apart), and hold until decided again; the
         # headings (visual only) turn every TURN_INTERVAL.
-        period = max(1, int(round(DECISION_INTERVAL / dt)))
+        period, tp = self._periods.get(dt) or self._periods.setdefault(
+            dt,
+            (
+                max(1, int(round(DECISION_INTERVAL / dt))),
+                max(1, int(round(TURN_INTERVAL / dt))),
+            ),
+        )
         tick = self._tick = self._tick + 1
         first = tick == 1
         phase = tick % period
@@ -574,7 +584,6 @@ class Pedestrians:
             self._blk = self._blocked_pairs(ob)
         if phase == period // 2 or first:
             self._cap = self._follow_cap(mask, dt, ob)
-        tp = max(1, int(round(TURN_INTERVAL / dt)))
         turn_dt = tp * dt if tick % tp == 0 or first else None
         if self._blk is not None:
             ds[self._blk[rows]] = 0.0
@@ -601,6 +610,7 @@ class Pedestrians:
         s = s_new
         jay = None
         if np.count_nonzero(s > wt[:, WALK_LENGTH]):
+            w = w.copy()
             jay = np.zeros(len(s), dtype=bool)
             idx = self._idx(rows)
             for it in range(4):
@@ -965,12 +975,9 @@ class Pedestrians:
             self.data.mocap_pos[self._mocap] = self.pos
         if not quat:
             return
-        q = self._quat
-        half = np.multiply(self.yaw, 0.5, out=q[:, 1])
+        q = self._mquat if self._mquat is not None else self._quat
+        half = np.multiply(self.yaw, 0.5, out=self._half)
+        np.cos(half, out=q[:, 0])  # about z: (cos, 0, 0, sin) of the half angle
         np.sin(half, out=q[:, 3])
-        np.cos(half, out=q[:, 0])
-        q[:, 1] = 0.0
-        if self._mquat is not None:
-            self._mquat[:] = q
-        else:
+        if self._mquat is None:
             self.data.mocap_quat[self._mocap] = q
