@@ -41,7 +41,11 @@ def _ids(job, route, config) -> dict:
 
 
 def _extra(job, message: str, **kw) -> dict:
-    d = {"repetition": int(job.repetition), "condition": int(job.condition)}
+    d = {
+        "repetition": int(job.repetition),
+        "condition": int(job.condition),
+        "base_seed": int(job.base_seed),
+    }
     if message:
         d["message"] = message
     d.update(kw)

@@ -44,7 +44,7 @@ def condition_rows(records: Sequence[RouteRecord]) -> list[dict]:
         row = {
             "condition": c,
             "weather": recs[0].weather,
-            "seed": recs[0].seed,
+            "seed": recs[0].extra.get("base_seed", recs[0].seed),
             "n": len(recs),
             "ds": g.ds,
             "rc": g.rc,

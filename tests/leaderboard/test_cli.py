@@ -211,3 +211,24 @@ def test_protocols_plan_the_paper_conditions():
     assert [j.weather for j in cyc] == list(PRESET_NAMES[:6])
     # Seeds depend on (base seed, route, repetition) only.
     assert cyc[0].seed != cyc[1].seed and cyc[0].seed == jobs[0].seed
+
+
+def test_protocol_run_reports_mean_and_std_over_its_runs(tmp_path):
+    ckpt = tmp_path / "r.json"
+    p = run_smoke(ckpt, "--protocol", "1W-N", "--routes-subset", "2", "--seed", "3")
+    assert p.returncode == 0, p.stderr
+    recs = records(ckpt)
+    assert [r["seed"] for r in recs] == [
+        j.seed
+        for j in plan_jobs(
+            RunConfig(routes="smoke", protocol="1W-N", routes_subset="2", seed=3),
+            suites.load("smoke"),
+        )
+    ]
+    assert [r["condition"] for r in recs] == [0, 1, 2]
+    assert {r["weather"] for r in recs} == {"ClearNoon"}
+    for s in (3, 4, 5):
+        assert f"ClearNoon s{s}" in p.stdout
+    assert "mean of 3 runs" in p.stdout
+    ds = [r["scores"]["score_composed"] for r in recs]
+    assert f"{sum(ds) / 3:.2f}" in p.stdout
