@@ -383,12 +383,16 @@ def movements(planner: GlobalRoutePlanner) -> list[int]:
 def tiny_route(
     planner: GlobalRoutePlanner, connector: int, rng: np.random.Generator
 ) -> tuple[np.ndarray, np.ndarray, DenseRoute]:
-    """A route through one movement: 20-30 m before and after the connector."""
+    """A route through one movement: 45-65 m before and after the connector.
+
+    Long enough that the route timeout (0.8 s/m + 5 s, CARLA's) outlasts a full
+    red phase of the signal cycle (about 60 s at a four-way junction).
+    """
     lanes = planner.road_map.lanes
     con = lanes[connector]
     p, q = lanes[con.predecessors[0]], lanes[con.successors[0]]
-    s0 = p.length - float(rng.uniform(20.0, 30.0))
-    s1 = float(rng.uniform(20.0, 30.0))
+    s0 = p.length - float(rng.uniform(45.0, 65.0))
+    s1 = float(rng.uniform(45.0, 65.0))
     s0 = float(np.clip(s0, END_MARGIN, max(p.length - END_MARGIN, END_MARGIN)))
     s1 = float(np.clip(s1, min(END_MARGIN, q.length / 2), q.length - END_MARGIN))
     if p.length < 2 * END_MARGIN:

@@ -104,7 +104,7 @@ class Segfault(AutonomousAgent):
         return [{"type": "sensor.speedometer", "id": "speed"}]
 
     def run_step(self, input_data, timestamp):
-        if abs(self._global_plan_world_coord[0][0][0] + 11.14) < 1.0 and \\
+        if abs(self._global_plan_world_coord[0][0][0] - ROUTE1_X) < 1.0 and \\
                 timestamp > 0.5:
             ctypes.string_at(0)  # route 1 only: kill the worker process
         return Control(throttle=0.5)
@@ -112,7 +112,10 @@ class Segfault(AutonomousAgent):
 
 
 def test_a_crashed_worker_costs_only_its_route(tmp_path):
-    agent = write_agent(tmp_path / "segv.py", SEGFAULT)
+    from scenarios import suites
+
+    x1 = float(suites.load("smoke").routes[1].waypoints[0][0])  # route 1's start
+    agent = write_agent(tmp_path / "segv.py", f"ROUTE1_X = {x1!r}\n" + SEGFAULT)
     ckpt = tmp_path / "r.json"
     p = run_smoke(ckpt, "--workers", "2", agent=f"{agent}:Segfault")
     assert p.returncode == 0, p.stderr

@@ -129,7 +129,7 @@ def test_every_committed_route_plans(fname):
     routes = read_routes(route_sets.DATA_DIR / fname)
     assert routes and len({r.id for r in routes}) == len(routes)
     set_name = fname.removesuffix(".xml").split("_")[-1]
-    lo, hi = {"long": (500, 2200), "short": (100, 500)}.get(set_name, (30, 130))
+    lo, hi = {"long": (500, 2200), "short": (100, 500)}.get(set_name, (30, 200))
     for r in routes:
         d = plan_route(r)
         assert np.linalg.norm(d.points[0] - r.waypoints[0]) <= 2.0

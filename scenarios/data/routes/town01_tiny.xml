@@ -2,291 +2,363 @@
 <!-- mjtown routes (CARLA leaderboard-1.0 format). Frame: x east, y north, z up [m], right-handed; yaw [deg] counter-clockwise from +x. -->
 <routes>
   <route id="0" town="Town01">
-    <waypoint x="-56.02" y="-162.40" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
-    <waypoint x="-126.46" y="-162.75" z="0.00" pitch="0.0" roll="0.0" yaw="-179.6"/>
+    <waypoint x="-29.14" y="-162.32" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
+    <waypoint x="-120.19" y="-162.70" z="0.00" pitch="0.0" roll="0.0" yaw="-179.6"/>
+    <waypoint x="-154.00" y="-162.93" z="0.00" pitch="0.0" roll="0.0" yaw="-179.6"/>
   </route>
   <route id="1" town="Town01">
-    <waypoint x="-49.40" y="-162.38" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
-    <waypoint x="-89.47" y="-129.67" z="0.00" pitch="0.0" roll="0.0" yaw="90.5"/>
+    <waypoint x="-15.89" y="-162.28" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
+    <waypoint x="-89.38" y="-139.14" z="0.00" pitch="0.0" roll="0.0" yaw="90.5"/>
+    <waypoint x="-89.58" y="-117.86" z="0.00" pitch="0.0" roll="0.0" yaw="90.5"/>
   </route>
   <route id="2" town="Town01">
-    <waypoint x="-132.64" y="-166.29" z="0.00" pitch="0.0" roll="0.0" yaw="0.4"/>
-    <waypoint x="-57.37" y="-165.90" z="0.00" pitch="0.0" roll="0.0" yaw="0.2"/>
+    <waypoint x="-166.38" y="-166.52" z="0.00" pitch="0.0" roll="0.0" yaw="0.4"/>
+    <waypoint x="-62.64" y="-165.92" z="0.00" pitch="0.0" roll="0.0" yaw="0.2"/>
+    <waypoint x="-31.85" y="-165.82" z="0.00" pitch="0.0" roll="0.0" yaw="0.2"/>
   </route>
   <route id="3" town="Town01">
-    <waypoint x="-129.16" y="-166.26" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
-    <waypoint x="-89.52" y="-123.52" z="0.00" pitch="0.0" roll="0.0" yaw="90.5"/>
+    <waypoint x="-159.43" y="-166.47" z="0.00" pitch="0.0" roll="0.0" yaw="0.4"/>
+    <waypoint x="-89.38" y="-139.14" z="0.00" pitch="0.0" roll="0.0" yaw="90.5"/>
+    <waypoint x="-89.58" y="-117.86" z="0.00" pitch="0.0" roll="0.0" yaw="90.5"/>
   </route>
   <route id="4" town="Town01">
-    <waypoint x="-93.01" y="-125.52" z="0.00" pitch="0.0" roll="0.0" yaw="-89.5"/>
-    <waypoint x="-55.29" y="-165.89" z="0.00" pitch="0.0" roll="0.0" yaw="0.2"/>
+    <waypoint x="-93.08" y="-117.89" z="0.00" pitch="0.0" roll="0.0" yaw="-89.5"/>
+    <waypoint x="-38.98" y="-165.85" z="0.00" pitch="0.0" roll="0.0" yaw="0.2"/>
+    <waypoint x="-27.67" y="-165.81" z="0.00" pitch="0.0" roll="0.0" yaw="0.2"/>
   </route>
   <route id="5" town="Town01">
-    <waypoint x="-92.97" y="-129.08" z="0.00" pitch="0.0" roll="0.0" yaw="-89.5"/>
-    <waypoint x="-131.33" y="-162.78" z="0.00" pitch="0.0" roll="0.0" yaw="-179.6"/>
+    <waypoint x="-93.08" y="-117.89" z="0.00" pitch="0.0" roll="0.0" yaw="-89.5"/>
+    <waypoint x="-136.33" y="-162.81" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
+    <waypoint x="-163.75" y="-163.00" z="0.00" pitch="0.0" roll="0.0" yaw="-179.6"/>
   </route>
   <route id="6" town="Town01">
-    <waypoint x="21.10" y="-165.67" z="0.00" pitch="0.0" roll="0.0" yaw="0.2"/>
-    <waypoint x="96.28" y="-165.87" z="0.00" pitch="0.0" roll="0.0" yaw="-0.5"/>
+    <waypoint x="-8.46" y="-165.75" z="0.00" pitch="0.0" roll="0.0" yaw="0.2"/>
+    <waypoint x="88.96" y="-165.81" z="0.00" pitch="0.0" roll="0.0" yaw="-0.5"/>
+    <waypoint x="125.91" y="-166.12" z="0.00" pitch="0.0" roll="0.0" yaw="-0.5"/>
   </route>
   <route id="7" town="Town01">
-    <waypoint x="25.19" y="-165.65" z="0.00" pitch="0.0" roll="0.0" yaw="0.2"/>
-    <waypoint x="60.88" y="-128.24" z="0.00" pitch="0.0" roll="0.0" yaw="89.2"/>
+    <waypoint x="-0.28" y="-165.73" z="0.00" pitch="0.0" roll="0.0" yaw="0.2"/>
+    <waypoint x="60.74" y="-138.61" z="0.00" pitch="0.0" roll="0.0" yaw="89.3"/>
+    <waypoint x="61.03" y="-116.96" z="0.00" pitch="0.0" roll="0.0" yaw="89.3"/>
   </route>
   <route id="8" town="Town01">
-    <waypoint x="100.07" y="-162.40" z="0.00" pitch="0.0" roll="0.0" yaw="179.5"/>
-    <waypoint x="18.03" y="-162.18" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
+    <waypoint x="133.47" y="-162.69" z="0.00" pitch="0.0" roll="0.0" yaw="179.5"/>
+    <waypoint x="31.44" y="-162.13" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
+    <waypoint x="-14.60" y="-162.27" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
   </route>
   <route id="9" town="Town01">
-    <waypoint x="97.09" y="-162.38" z="0.00" pitch="0.0" roll="0.0" yaw="179.5"/>
-    <waypoint x="60.91" y="-125.57" z="0.00" pitch="0.0" roll="0.0" yaw="89.2"/>
+    <waypoint x="127.51" y="-162.64" z="0.00" pitch="0.0" roll="0.0" yaw="179.5"/>
+    <waypoint x="60.74" y="-138.61" z="0.00" pitch="0.0" roll="0.0" yaw="89.3"/>
+    <waypoint x="61.03" y="-116.96" z="0.00" pitch="0.0" roll="0.0" yaw="89.3"/>
   </route>
   <route id="10" town="Town01">
-    <waypoint x="57.35" y="-130.72" z="0.00" pitch="0.0" roll="0.0" yaw="-90.8"/>
-    <waypoint x="25.50" y="-162.15" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
+    <waypoint x="57.53" y="-116.92" z="0.00" pitch="0.0" roll="0.0" yaw="-90.8"/>
+    <waypoint x="10.43" y="-162.20" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
+    <waypoint x="0.35" y="-162.23" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
   </route>
   <route id="11" town="Town01">
-    <waypoint x="57.37" y="-129.08" z="0.00" pitch="0.0" roll="0.0" yaw="-90.7"/>
-    <waypoint x="92.90" y="-165.84" z="0.00" pitch="0.0" roll="0.0" yaw="-0.5"/>
+    <waypoint x="57.53" y="-116.92" z="0.00" pitch="0.0" roll="0.0" yaw="-90.8"/>
+    <waypoint x="108.53" y="-165.98" z="0.00" pitch="0.0" roll="0.0" yaw="-0.5"/>
+    <waypoint x="119.16" y="-166.07" z="0.00" pitch="0.0" roll="0.0" yaw="-0.5"/>
   </route>
   <route id="12" town="Town01">
-    <waypoint x="201.07" y="-81.95" z="0.00" pitch="0.0" roll="0.0" yaw="90.5"/>
-    <waypoint x="200.60" y="3.46" z="0.00" pitch="0.0" roll="0.0" yaw="90.2"/>
+    <waypoint x="201.35" y="-116.68" z="0.00" pitch="0.0" roll="0.0" yaw="90.5"/>
+    <waypoint x="200.64" y="-11.33" z="0.00" pitch="0.0" roll="0.0" yaw="90.2"/>
+    <waypoint x="200.50" y="38.13" z="0.00" pitch="0.0" roll="0.0" yaw="90.2"/>
   </route>
   <route id="13" town="Town01">
-    <waypoint x="201.02" y="-75.78" z="0.00" pitch="0.0" roll="0.0" yaw="90.5"/>
-    <waypoint x="158.64" y="-37.54" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
+    <waypoint x="201.25" y="-104.35" z="0.00" pitch="0.0" roll="0.0" yaw="90.5"/>
+    <waypoint x="171.86" y="-37.52" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
+    <waypoint x="126.32" y="-37.59" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
   </route>
   <route id="14" town="Town01">
-    <waypoint x="197.12" y="-4.90" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
-    <waypoint x="197.49" y="-72.25" z="0.00" pitch="0.0" roll="0.0" yaw="-89.5"/>
+    <waypoint x="197.05" y="21.44" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
+    <waypoint x="197.45" y="-67.24" z="0.00" pitch="0.0" roll="0.0" yaw="-89.5"/>
+    <waypoint x="197.70" y="-97.25" z="0.00" pitch="0.0" roll="0.0" yaw="-89.5"/>
   </route>
   <route id="15" town="Town01">
-    <waypoint x="197.11" y="-1.21" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
-    <waypoint x="163.59" y="-37.53" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
+    <waypoint x="197.02" y="28.82" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
+    <waypoint x="169.78" y="-37.52" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
+    <waypoint x="136.21" y="-37.58" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
   </route>
   <route id="16" town="Town01">
-    <waypoint x="163.49" y="-41.03" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
-    <waypoint x="197.54" y="-77.85" z="0.00" pitch="0.0" roll="0.0" yaw="-89.5"/>
+    <waypoint x="136.01" y="-41.08" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
+    <waypoint x="197.44" y="-65.78" z="0.00" pitch="0.0" roll="0.0" yaw="-89.5"/>
+    <waypoint x="197.79" y="-108.46" z="0.00" pitch="0.0" roll="0.0" yaw="-89.5"/>
   </route>
   <route id="17" town="Town01">
-    <waypoint x="165.90" y="-41.03" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
-    <waypoint x="200.62" y="-3.90" z="0.00" pitch="0.0" roll="0.0" yaw="90.2"/>
+    <waypoint x="140.83" y="-41.07" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
+    <waypoint x="200.64" y="-10.06" z="0.00" pitch="0.0" roll="0.0" yaw="90.2"/>
+    <waypoint x="200.54" y="23.42" z="0.00" pitch="0.0" roll="0.0" yaw="90.2"/>
   </route>
   <route id="18" town="Town01">
-    <waypoint x="200.54" y="23.01" z="0.00" pitch="0.0" roll="0.0" yaw="90.2"/>
-    <waypoint x="200.97" y="103.53" z="0.00" pitch="0.0" roll="0.0" yaw="89.3"/>
+    <waypoint x="200.63" y="-7.29" z="0.00" pitch="0.0" roll="0.0" yaw="90.1"/>
+    <waypoint x="200.78" y="89.03" z="0.00" pitch="0.0" roll="0.0" yaw="89.3"/>
+    <waypoint x="201.40" y="137.77" z="0.00" pitch="0.0" roll="0.0" yaw="89.3"/>
   </route>
   <route id="19" town="Town01">
-    <waypoint x="200.54" y="23.48" z="0.00" pitch="0.0" roll="0.0" yaw="90.2"/>
-    <waypoint x="158.25" y="62.99" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
+    <waypoint x="200.63" y="-6.35" z="0.00" pitch="0.0" roll="0.0" yaw="90.2"/>
+    <waypoint x="171.53" y="63.01" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
+    <waypoint x="125.82" y="62.94" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
   </route>
   <route id="20" town="Town01">
-    <waypoint x="197.47" y="104.01" z="0.00" pitch="0.0" roll="0.0" yaw="-90.7"/>
-    <waypoint x="197.03" y="28.29" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
+    <waypoint x="197.92" y="138.70" z="0.00" pitch="0.0" roll="0.0" yaw="-90.7"/>
+    <waypoint x="197.01" y="33.30" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
+    <waypoint x="197.10" y="3.28" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
   </route>
   <route id="21" town="Town01">
-    <waypoint x="197.41" y="99.03" z="0.00" pitch="0.0" roll="0.0" yaw="-90.7"/>
-    <waypoint x="160.16" y="63.00" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
+    <waypoint x="197.79" y="128.73" z="0.00" pitch="0.0" roll="0.0" yaw="-90.7"/>
+    <waypoint x="172.17" y="63.01" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
+    <waypoint x="129.64" y="62.95" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
   </route>
   <route id="22" town="Town01">
-    <waypoint x="160.05" y="59.50" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
-    <waypoint x="197.04" y="24.22" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
+    <waypoint x="129.41" y="59.45" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
+    <waypoint x="197.02" y="31.26" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
+    <waypoint x="197.12" y="-4.86" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
   </route>
   <route id="23" town="Town01">
-    <waypoint x="161.88" y="59.50" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
-    <waypoint x="200.97" y="104.15" z="0.00" pitch="0.0" roll="0.0" yaw="89.3"/>
+    <waypoint x="133.08" y="59.45" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
+    <waypoint x="200.78" y="89.24" z="0.00" pitch="0.0" roll="0.0" yaw="89.3"/>
+    <waypoint x="201.42" y="139.01" z="0.00" pitch="0.0" roll="0.0" yaw="89.3"/>
   </route>
   <route id="24" town="Town01">
-    <waypoint x="-52.30" y="167.87" z="0.00" pitch="0.0" roll="0.0" yaw="179.7"/>
-    <waypoint x="-127.65" y="167.60" z="0.00" pitch="0.0" roll="0.0" yaw="-179.4"/>
+    <waypoint x="-22.61" y="167.74" z="0.00" pitch="0.0" roll="0.0" yaw="179.8"/>
+    <waypoint x="-120.33" y="167.68" z="0.00" pitch="0.0" roll="0.0" yaw="-179.4"/>
+    <waypoint x="-157.28" y="167.25" z="0.00" pitch="0.0" roll="0.0" yaw="-179.3"/>
   </route>
   <route id="25" town="Town01">
-    <waypoint x="-47.28" y="167.85" z="0.00" pitch="0.0" roll="0.0" yaw="179.8"/>
-    <waypoint x="-91.34" y="132.94" z="0.00" pitch="0.0" roll="0.0" yaw="-89.3"/>
+    <waypoint x="-12.57" y="167.70" z="0.00" pitch="0.0" roll="0.0" yaw="179.7"/>
+    <waypoint x="-91.41" y="138.11" z="0.00" pitch="0.0" roll="0.0" yaw="-89.3"/>
+    <waypoint x="-91.04" y="107.61" z="0.00" pitch="0.0" roll="0.0" yaw="-89.3"/>
   </route>
   <route id="26" town="Town01">
-    <waypoint x="-124.59" y="164.13" z="0.00" pitch="0.0" roll="0.0" yaw="0.7"/>
-    <waypoint x="-55.05" y="164.39" z="0.00" pitch="0.0" roll="0.0" yaw="-0.2"/>
+    <waypoint x="-151.21" y="163.82" z="0.00" pitch="0.0" roll="0.0" yaw="0.7"/>
+    <waypoint x="-61.03" y="164.41" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
+    <waypoint x="-28.11" y="164.27" z="0.00" pitch="0.0" roll="0.0" yaw="-0.2"/>
   </route>
   <route id="27" town="Town01">
-    <waypoint x="-125.87" y="164.12" z="0.00" pitch="0.0" roll="0.0" yaw="0.7"/>
-    <waypoint x="-91.30" y="129.32" z="0.00" pitch="0.0" roll="0.0" yaw="-89.3"/>
+    <waypoint x="-153.76" y="163.79" z="0.00" pitch="0.0" roll="0.0" yaw="0.7"/>
+    <waypoint x="-91.38" y="136.29" z="0.00" pitch="0.0" roll="0.0" yaw="-89.3"/>
+    <waypoint x="-90.96" y="100.36" z="0.00" pitch="0.0" roll="0.0" yaw="-89.3"/>
   </route>
   <route id="28" town="Town01">
-    <waypoint x="-87.79" y="128.04" z="0.00" pitch="0.0" roll="0.0" yaw="90.7"/>
-    <waypoint x="-50.34" y="164.36" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
+    <waypoint x="-87.42" y="97.77" z="0.00" pitch="0.0" roll="0.0" yaw="90.7"/>
+    <waypoint x="-63.11" y="164.42" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
+    <waypoint x="-18.67" y="164.22" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
   </route>
   <route id="29" town="Town01">
-    <waypoint x="-87.77" y="126.83" z="0.00" pitch="0.0" roll="0.0" yaw="90.7"/>
-    <waypoint x="-125.53" y="167.62" z="0.00" pitch="0.0" roll="0.0" yaw="-179.3"/>
+    <waypoint x="-87.40" y="95.34" z="0.00" pitch="0.0" roll="0.0" yaw="90.7"/>
+    <waypoint x="-119.27" y="167.70" z="0.00" pitch="0.0" roll="0.0" yaw="-179.3"/>
+    <waypoint x="-153.06" y="167.30" z="0.00" pitch="0.0" roll="0.0" yaw="-179.4"/>
   </route>
   <route id="30" town="Town01">
-    <waypoint x="-202.59" y="-1.59" z="0.00" pitch="0.0" roll="0.0" yaw="-90.3"/>
-    <waypoint x="-202.51" y="-73.18" z="0.00" pitch="0.0" roll="0.0" yaw="-89.5"/>
+    <waypoint x="-202.44" y="28.97" z="0.00" pitch="0.0" roll="0.0" yaw="-90.3"/>
+    <waypoint x="-202.56" y="-68.17" z="0.00" pitch="0.0" roll="0.0" yaw="-89.5"/>
+    <waypoint x="-202.31" y="-98.19" z="0.00" pitch="0.0" roll="0.0" yaw="-89.5"/>
   </route>
   <route id="31" town="Town01">
-    <waypoint x="-202.61" y="-5.36" z="0.00" pitch="0.0" roll="0.0" yaw="-90.3"/>
-    <waypoint x="-160.97" y="-41.54" z="0.00" pitch="0.0" roll="0.0" yaw="0.5"/>
+    <waypoint x="-202.48" y="21.42" z="0.00" pitch="0.0" roll="0.0" yaw="-90.3"/>
+    <waypoint x="-174.01" y="-41.66" z="0.00" pitch="0.0" roll="0.0" yaw="0.5"/>
+    <waypoint x="-128.91" y="-41.26" z="0.00" pitch="0.0" roll="0.0" yaw="0.5"/>
   </route>
   <route id="32" town="Town01">
-    <waypoint x="-199.01" y="-73.95" z="0.00" pitch="0.0" roll="0.0" yaw="90.5"/>
-    <waypoint x="-199.09" y="-0.03" z="0.00" pitch="0.0" roll="0.0" yaw="89.7"/>
+    <waypoint x="-198.79" y="-99.76" z="0.00" pitch="0.0" roll="0.0" yaw="90.5"/>
+    <waypoint x="-199.15" y="-13.12" z="0.00" pitch="0.0" roll="0.0" yaw="89.7"/>
+    <waypoint x="-198.92" y="32.10" z="0.00" pitch="0.0" roll="0.0" yaw="89.7"/>
   </route>
   <route id="33" town="Town01">
-    <waypoint x="-198.96" y="-79.56" z="0.00" pitch="0.0" roll="0.0" yaw="90.5"/>
-    <waypoint x="-167.60" y="-41.60" z="0.00" pitch="0.0" roll="0.0" yaw="0.5"/>
+    <waypoint x="-198.70" y="-110.99" z="0.00" pitch="0.0" roll="0.0" yaw="90.5"/>
+    <waypoint x="-172.81" y="-41.65" z="0.00" pitch="0.0" roll="0.0" yaw="0.5"/>
+    <waypoint x="-142.18" y="-41.37" z="0.00" pitch="0.0" roll="0.0" yaw="0.5"/>
   </route>
   <route id="34" town="Town01">
-    <waypoint x="-158.13" y="-38.02" z="0.00" pitch="0.0" roll="0.0" yaw="-179.5"/>
-    <waypoint x="-199.09" y="-0.37" z="0.00" pitch="0.0" roll="0.0" yaw="89.7"/>
+    <waypoint x="-123.21" y="-37.71" z="0.00" pitch="0.0" roll="0.0" yaw="-179.5"/>
+    <waypoint x="-199.15" y="-13.23" z="0.00" pitch="0.0" roll="0.0" yaw="89.7"/>
+    <waypoint x="-198.93" y="31.43" z="0.00" pitch="0.0" roll="0.0" yaw="89.7"/>
   </route>
   <route id="35" town="Town01">
-    <waypoint x="-160.40" y="-38.04" z="0.00" pitch="0.0" roll="0.0" yaw="-179.5"/>
-    <waypoint x="-202.45" y="-80.41" z="0.00" pitch="0.0" roll="0.0" yaw="-89.5"/>
+    <waypoint x="-127.74" y="-37.75" z="0.00" pitch="0.0" roll="0.0" yaw="-179.5"/>
+    <waypoint x="-202.56" y="-67.25" z="0.00" pitch="0.0" roll="0.0" yaw="-89.5"/>
+    <waypoint x="-202.19" y="-112.65" z="0.00" pitch="0.0" roll="0.0" yaw="-89.5"/>
   </route>
   <route id="36" town="Town01">
-    <waypoint x="-89.39" y="-137.93" z="0.00" pitch="0.0" roll="0.0" yaw="90.5"/>
-    <waypoint x="-89.66" y="-58.59" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="-89.32" y="-146.24" z="0.00" pitch="0.0" roll="0.0" yaw="90.5"/>
+    <waypoint x="-89.68" y="-69.53" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="-89.66" y="-57.17" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
   </route>
   <route id="37" town="Town01">
-    <waypoint x="-89.37" y="-140.78" z="0.00" pitch="0.0" roll="0.0" yaw="90.5"/>
-    <waypoint x="-58.34" y="-101.42" z="0.00" pitch="0.0" roll="0.0" yaw="0.4"/>
+    <waypoint x="-89.32" y="-146.24" z="0.00" pitch="0.0" roll="0.0" yaw="90.5"/>
+    <waypoint x="-43.27" y="-101.33" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
+    <waypoint x="-33.20" y="-101.26" z="0.00" pitch="0.0" roll="0.0" yaw="0.4"/>
   </route>
   <route id="38" town="Town01">
-    <waypoint x="-93.16" y="-57.46" z="0.00" pitch="0.0" roll="0.0" yaw="-90.1"/>
-    <waypoint x="-92.91" y="-135.79" z="0.00" pitch="0.0" roll="0.0" yaw="-89.5"/>
+    <waypoint x="-93.16" y="-57.17" z="0.00" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="-92.88" y="-139.17" z="0.00" pitch="0.0" roll="0.0" yaw="-89.5"/>
+    <waypoint x="-92.82" y="-146.27" z="0.00" pitch="0.0" roll="0.0" yaw="-89.5"/>
   </route>
   <route id="39" town="Town01">
-    <waypoint x="-93.16" y="-57.61" z="0.00" pitch="0.0" roll="0.0" yaw="-90.1"/>
-    <waypoint x="-50.06" y="-101.37" z="0.00" pitch="0.0" roll="0.0" yaw="0.4"/>
+    <waypoint x="-93.16" y="-57.17" z="0.00" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="-45.06" y="-101.34" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
+    <waypoint x="-16.64" y="-101.16" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
   </route>
   <route id="40" town="Town01">
-    <waypoint x="-49.94" y="-97.87" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
-    <waypoint x="-92.90" y="-136.98" z="0.00" pitch="0.0" roll="0.0" yaw="-89.5"/>
+    <waypoint x="-16.38" y="-97.66" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
+    <waypoint x="-93.01" y="-124.98" z="0.00" pitch="0.0" roll="0.0" yaw="-89.5"/>
+    <waypoint x="-92.82" y="-146.27" z="0.00" pitch="0.0" roll="0.0" yaw="-89.5"/>
   </route>
   <route id="41" town="Town01">
-    <waypoint x="-53.37" y="-97.89" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
-    <waypoint x="-89.66" y="-57.33" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="-23.24" y="-97.70" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
+    <waypoint x="-89.68" y="-69.53" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="-89.66" y="-57.17" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
   </route>
   <route id="42" town="Town01">
-    <waypoint x="-89.70" y="-80.69" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
-    <waypoint x="-88.56" y="0.38" z="0.00" pitch="0.0" roll="0.0" yaw="88.5"/>
+    <waypoint x="-89.70" y="-81.88" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="-88.43" y="5.38" z="0.00" pitch="0.0" roll="0.0" yaw="88.5"/>
+    <waypoint x="-87.71" y="31.99" z="0.00" pitch="0.0" roll="0.0" yaw="88.5"/>
   </route>
   <route id="43" town="Town01">
-    <waypoint x="-89.70" y="-79.12" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
-    <waypoint x="-128.17" y="-37.75" z="0.00" pitch="0.0" roll="0.0" yaw="-179.5"/>
+    <waypoint x="-89.70" y="-81.88" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="-145.07" y="-37.90" z="0.00" pitch="0.0" roll="0.0" yaw="-179.5"/>
+    <waypoint x="-156.96" y="-38.01" z="0.00" pitch="0.0" roll="0.0" yaw="-179.5"/>
   </route>
   <route id="44" town="Town01">
-    <waypoint x="-91.99" y="3.29" z="0.00" pitch="0.0" roll="0.0" yaw="-91.5"/>
-    <waypoint x="-93.20" y="-78.23" z="0.00" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="-91.06" y="37.70" z="0.00" pitch="0.0" roll="0.0" yaw="-91.5"/>
+    <waypoint x="-93.18" y="-69.52" z="0.00" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="-93.20" y="-81.87" z="0.00" pitch="0.0" roll="0.0" yaw="-90.1"/>
   </route>
   <route id="45" town="Town01">
-    <waypoint x="-92.12" y="-1.67" z="0.00" pitch="0.0" roll="0.0" yaw="-91.5"/>
-    <waypoint x="-131.77" y="-37.78" z="0.00" pitch="0.0" roll="0.0" yaw="-179.5"/>
+    <waypoint x="-91.33" y="27.78" z="0.00" pitch="0.0" roll="0.0" yaw="-91.5"/>
+    <waypoint x="-118.52" y="-37.66" z="0.00" pitch="0.0" roll="0.0" yaw="-179.5"/>
+    <waypoint x="-164.15" y="-38.07" z="0.00" pitch="0.0" roll="0.0" yaw="-179.5"/>
   </route>
   <route id="46" town="Town01">
-    <waypoint x="-129.27" y="-41.26" z="0.00" pitch="0.0" roll="0.0" yaw="0.5"/>
-    <waypoint x="-93.20" y="-81.34" z="0.00" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="-159.18" y="-41.53" z="0.00" pitch="0.0" roll="0.0" yaw="0.5"/>
+    <waypoint x="-93.18" y="-69.52" z="0.00" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="-93.20" y="-81.87" z="0.00" pitch="0.0" roll="0.0" yaw="-90.1"/>
   </route>
   <route id="47" town="Town01">
-    <waypoint x="-125.93" y="-41.23" z="0.00" pitch="0.0" roll="0.0" yaw="0.5"/>
-    <waypoint x="-88.64" y="-2.63" z="0.00" pitch="0.0" roll="0.0" yaw="88.5"/>
+    <waypoint x="-152.50" y="-41.47" z="0.00" pitch="0.0" roll="0.0" yaw="0.5"/>
+    <waypoint x="-88.83" y="-9.43" z="0.00" pitch="0.0" roll="0.0" yaw="88.5"/>
+    <waypoint x="-87.88" y="25.95" z="0.00" pitch="0.0" roll="0.0" yaw="88.5"/>
   </route>
   <route id="48" town="Town01">
-    <waypoint x="-88.00" y="21.22" z="0.00" pitch="0.0" roll="0.0" yaw="88.5"/>
-    <waypoint x="-87.38" y="94.37" z="0.00" pitch="0.0" roll="0.0" yaw="90.7"/>
+    <waypoint x="-88.82" y="-9.20" z="0.00" pitch="0.0" roll="0.0" yaw="88.5"/>
+    <waypoint x="-87.31" y="88.54" z="0.00" pitch="0.0" roll="0.0" yaw="90.7"/>
+    <waypoint x="-87.70" y="121.04" z="0.00" pitch="0.0" roll="0.0" yaw="90.7"/>
   </route>
   <route id="49" town="Town01">
-    <waypoint x="-87.96" y="22.98" z="0.00" pitch="0.0" roll="0.0" yaw="88.5"/>
-    <waypoint x="-54.36" y="58.26" z="0.00" pitch="0.0" roll="0.0" yaw="0.5"/>
+    <waypoint x="-88.73" y="-5.68" z="0.00" pitch="0.0" roll="0.0" yaw="88.5"/>
+    <waypoint x="-60.03" y="58.20" z="0.00" pitch="0.0" roll="0.0" yaw="0.5"/>
+    <waypoint x="-28.02" y="58.51" z="0.00" pitch="0.0" roll="0.0" yaw="0.6"/>
   </route>
   <route id="50" town="Town01">
-    <waypoint x="-90.89" y="94.48" z="0.00" pitch="0.0" roll="0.0" yaw="-89.3"/>
-    <waypoint x="-91.52" y="20.56" z="0.00" pitch="0.0" roll="0.0" yaw="-91.5"/>
+    <waypoint x="-91.20" y="121.29" z="0.00" pitch="0.0" roll="0.0" yaw="-89.3"/>
+    <waypoint x="-91.19" y="33.01" z="0.00" pitch="0.0" roll="0.0" yaw="-91.5"/>
+    <waypoint x="-92.36" y="-10.60" z="0.00" pitch="0.0" roll="0.0" yaw="-91.5"/>
   </route>
   <route id="51" town="Town01">
-    <waypoint x="-90.98" y="102.56" z="0.00" pitch="0.0" roll="0.0" yaw="-89.3"/>
-    <waypoint x="-49.73" y="58.30" z="0.00" pitch="0.0" roll="0.0" yaw="0.5"/>
+    <waypoint x="-91.40" y="137.45" z="0.00" pitch="0.0" roll="0.0" yaw="-89.3"/>
+    <waypoint x="-62.05" y="58.19" z="0.00" pitch="0.0" roll="0.0" yaw="0.6"/>
+    <waypoint x="-18.75" y="58.59" z="0.00" pitch="0.0" roll="0.0" yaw="0.5"/>
   </route>
   <route id="52" town="Town01">
-    <waypoint x="-51.00" y="61.79" z="0.00" pitch="0.0" roll="0.0" yaw="-179.5"/>
-    <waypoint x="-91.61" y="17.41" z="0.00" pitch="0.0" roll="0.0" yaw="-91.5"/>
+    <waypoint x="-21.25" y="62.07" z="0.00" pitch="0.0" roll="0.0" yaw="-179.4"/>
+    <waypoint x="-91.22" y="31.96" z="0.00" pitch="0.0" roll="0.0" yaw="-91.5"/>
+    <waypoint x="-92.53" y="-16.91" z="0.00" pitch="0.0" roll="0.0" yaw="-91.5"/>
   </route>
   <route id="53" town="Town01">
-    <waypoint x="-49.57" y="61.80" z="0.00" pitch="0.0" roll="0.0" yaw="-179.4"/>
-    <waypoint x="-87.40" y="95.54" z="0.00" pitch="0.0" roll="0.0" yaw="90.7"/>
+    <waypoint x="-18.39" y="62.10" z="0.00" pitch="0.0" roll="0.0" yaw="-179.4"/>
+    <waypoint x="-87.32" y="89.12" z="0.00" pitch="0.0" roll="0.0" yaw="90.7"/>
+    <waypoint x="-87.73" y="123.37" z="0.00" pitch="0.0" roll="0.0" yaw="90.7"/>
   </route>
   <route id="54" town="Town01">
-    <waypoint x="19.99" y="58.96" z="0.00" pitch="0.0" roll="0.0" yaw="0.6"/>
-    <waypoint x="99.99" y="59.40" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
+    <waypoint x="-11.73" y="58.66" z="0.00" pitch="0.0" roll="0.0" yaw="0.6"/>
+    <waypoint x="86.80" y="59.38" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
+    <waypoint x="132.27" y="59.45" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
   </route>
   <route id="55" town="Town01">
-    <waypoint x="21.48" y="58.98" z="0.00" pitch="0.0" roll="0.0" yaw="0.6"/>
-    <waypoint x="57.81" y="24.84" z="0.00" pitch="0.0" roll="0.0" yaw="-90.2"/>
+    <waypoint x="-8.75" y="58.69" z="0.00" pitch="0.0" roll="0.0" yaw="0.6"/>
+    <waypoint x="57.84" y="31.47" z="0.00" pitch="0.0" roll="0.0" yaw="-90.2"/>
+    <waypoint x="57.70" y="-3.42" z="0.00" pitch="0.0" roll="0.0" yaw="-90.2"/>
   </route>
   <route id="56" town="Town01">
-    <waypoint x="93.57" y="62.89" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
-    <waypoint x="22.76" y="62.49" z="0.00" pitch="0.0" roll="0.0" yaw="-179.5"/>
+    <waypoint x="119.45" y="62.93" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
+    <waypoint x="29.73" y="62.55" z="0.00" pitch="0.0" roll="0.0" yaw="-179.4"/>
+    <waypoint x="-6.16" y="62.21" z="0.00" pitch="0.0" roll="0.0" yaw="-179.4"/>
   </route>
   <route id="57" town="Town01">
-    <waypoint x="96.29" y="62.89" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
-    <waypoint x="57.79" y="19.67" z="0.00" pitch="0.0" roll="0.0" yaw="-90.2"/>
+    <waypoint x="124.87" y="62.94" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
+    <waypoint x="57.85" y="33.62" z="0.00" pitch="0.0" roll="0.0" yaw="-90.2"/>
+    <waypoint x="57.66" y="-13.76" z="0.00" pitch="0.0" roll="0.0" yaw="-90.2"/>
   </route>
   <route id="58" town="Town01">
-    <waypoint x="61.29" y="18.93" z="0.00" pitch="0.0" roll="0.0" yaw="89.8"/>
-    <waypoint x="21.75" y="62.48" z="0.00" pitch="0.0" roll="0.0" yaw="-179.5"/>
+    <waypoint x="61.15" y="-15.22" z="0.00" pitch="0.0" roll="0.0" yaw="89.8"/>
+    <waypoint x="29.22" y="62.55" z="0.00" pitch="0.0" roll="0.0" yaw="-179.4"/>
+    <waypoint x="-8.18" y="62.19" z="0.00" pitch="0.0" roll="0.0" yaw="-179.5"/>
   </route>
   <route id="59" town="Town01">
-    <waypoint x="61.31" y="25.05" z="0.00" pitch="0.0" roll="0.0" yaw="89.8"/>
-    <waypoint x="101.46" y="59.40" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
+    <waypoint x="61.20" y="-2.97" z="0.00" pitch="0.0" roll="0.0" yaw="89.8"/>
+    <waypoint x="87.29" y="59.38" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
+    <waypoint x="135.20" y="59.46" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
   </route>
   <route id="60" town="Town01">
     <waypoint x="61.20" y="-80.94" z="0.00" pitch="0.0" roll="0.0" yaw="90.2"/>
-    <waypoint x="61.21" y="-0.95" z="0.00" pitch="0.0" roll="0.0" yaw="89.8"/>
+    <waypoint x="61.23" y="4.05" z="0.00" pitch="0.0" roll="0.0" yaw="89.8"/>
+    <waypoint x="61.33" y="29.54" z="0.00" pitch="0.0" roll="0.0" yaw="89.8"/>
   </route>
   <route id="61" town="Town01">
-    <waypoint x="61.18" y="-75.09" z="0.00" pitch="0.0" roll="0.0" yaw="90.2"/>
-    <waypoint x="97.85" y="-41.14" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
+    <waypoint x="61.20" y="-80.94" z="0.00" pitch="0.0" roll="0.0" yaw="90.2"/>
+    <waypoint x="102.85" y="-41.13" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
+    <waypoint x="128.40" y="-41.09" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
   </route>
   <route id="62" town="Town01">
-    <waypoint x="57.70" y="-3.15" z="0.00" pitch="0.0" roll="0.0" yaw="-90.2"/>
-    <waypoint x="57.68" y="-75.64" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
+    <waypoint x="57.81" y="25.14" z="0.00" pitch="0.0" roll="0.0" yaw="-90.2"/>
+    <waypoint x="57.66" y="-69.20" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
+    <waypoint x="57.70" y="-80.95" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
   </route>
   <route id="63" town="Town01">
-    <waypoint x="57.69" y="-4.43" z="0.00" pitch="0.0" roll="0.0" yaw="-90.2"/>
-    <waypoint x="94.05" y="-41.14" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
+    <waypoint x="57.80" y="22.58" z="0.00" pitch="0.0" roll="0.0" yaw="-90.2"/>
+    <waypoint x="88.18" y="-41.15" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
+    <waypoint x="120.79" y="-41.10" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
   </route>
   <route id="64" town="Town01">
-    <waypoint x="99.13" y="-37.63" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
+    <waypoint x="130.96" y="-37.58" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
+    <waypoint x="57.66" y="-69.20" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
     <waypoint x="57.70" y="-80.95" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
   </route>
   <route id="65" town="Town01">
-    <waypoint x="100.91" y="-37.63" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
-    <waypoint x="61.22" y="1.35" z="0.00" pitch="0.0" roll="0.0" yaw="89.8"/>
+    <waypoint x="134.53" y="-37.58" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
+    <waypoint x="61.16" y="-12.19" z="0.00" pitch="0.0" roll="0.0" yaw="89.8"/>
+    <waypoint x="61.35" y="34.15" z="0.00" pitch="0.0" roll="0.0" yaw="89.8"/>
   </route>
   <route id="66" town="Town01">
-    <waypoint x="60.70" y="-141.63" z="0.00" pitch="0.0" roll="0.0" yaw="89.2"/>
-    <waypoint x="61.15" y="-65.51" z="0.00" pitch="0.0" roll="0.0" yaw="90.2"/>
+    <waypoint x="60.65" y="-145.83" z="0.00" pitch="0.0" roll="0.0" yaw="89.3"/>
+    <waypoint x="61.16" y="-69.19" z="0.00" pitch="0.0" roll="0.0" yaw="90.2"/>
+    <waypoint x="61.12" y="-57.44" z="0.00" pitch="0.0" roll="0.0" yaw="90.2"/>
   </route>
   <route id="67" town="Town01">
-    <waypoint x="60.82" y="-132.67" z="0.00" pitch="0.0" roll="0.0" yaw="89.2"/>
-    <waypoint x="22.66" y="-97.42" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
+    <waypoint x="60.65" y="-145.83" z="0.00" pitch="0.0" roll="0.0" yaw="89.3"/>
+    <waypoint x="5.73" y="-97.52" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
+    <waypoint x="-6.19" y="-97.60" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
   </route>
   <route id="68" town="Town01">
-    <waypoint x="57.62" y="-58.91" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
-    <waypoint x="57.30" y="-134.25" z="0.00" pitch="0.0" roll="0.0" yaw="-90.8"/>
+    <waypoint x="57.62" y="-57.45" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
+    <waypoint x="57.24" y="-138.57" z="0.00" pitch="0.0" roll="0.0" yaw="-90.8"/>
+    <waypoint x="57.15" y="-145.78" z="0.00" pitch="0.0" roll="0.0" yaw="-90.8"/>
   </route>
   <route id="69" town="Town01">
     <waypoint x="57.62" y="-57.45" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
-    <waypoint x="23.56" y="-97.41" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
+    <waypoint x="7.08" y="-97.52" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
+    <waypoint x="-4.39" y="-97.59" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
   </route>
   <route id="70" town="Town01">
-    <waypoint x="26.11" y="-100.90" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
-    <waypoint x="57.33" y="-132.23" z="0.00" pitch="0.0" roll="0.0" yaw="-90.8"/>
+    <waypoint x="0.70" y="-101.06" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
+    <waypoint x="57.43" y="-124.13" z="0.00" pitch="0.0" roll="0.0" yaw="-90.8"/>
+    <waypoint x="57.15" y="-145.78" z="0.00" pitch="0.0" roll="0.0" yaw="-90.8"/>
   </route>
   <route id="71" town="Town01">
-    <waypoint x="17.49" y="-100.95" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
-    <waypoint x="61.14" y="-62.57" z="0.00" pitch="0.0" roll="0.0" yaw="90.2"/>
+    <waypoint x="-16.54" y="-101.16" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
+    <waypoint x="61.16" y="-69.19" z="0.00" pitch="0.0" roll="0.0" yaw="90.2"/>
+    <waypoint x="61.12" y="-57.44" z="0.00" pitch="0.0" roll="0.0" yaw="90.2"/>
   </route>
 </routes>

@@ -2,197 +2,243 @@
 <!-- mjtown routes (CARLA leaderboard-1.0 format). Frame: x east, y north, z up [m], right-handed; yaw [deg] counter-clockwise from +x. -->
 <routes>
   <route id="0" town="Town04">
-    <waypoint x="187.01" y="250.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
-    <waypoint x="108.35" y="250.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="214.02" y="250.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="121.12" y="250.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="76.69" y="250.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
   </route>
   <route id="1" town="Town04">
-    <waypoint x="194.96" y="246.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
-    <waypoint x="117.76" y="246.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
-    <waypoint x="105.52" y="246.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="229.89" y="246.06" z="0.00" pitch="0.0" roll="0.0" yaw="173.3"/>
+    <waypoint x="120.17" y="246.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="71.05" y="246.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
   </route>
   <route id="2" town="Town04">
-    <waypoint x="187.13" y="242.88" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
-    <waypoint x="109.89" y="242.88" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="214.27" y="242.88" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="121.63" y="242.88" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="79.79" y="242.88" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
   </route>
   <route id="3" town="Town04">
-    <waypoint x="190.90" y="254.12" z="1.15" pitch="0.0" roll="0.0" yaw="-180.0"/>
-    <waypoint x="107.16" y="250.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="216.19" y="268.00" z="2.97" pitch="0.0" roll="0.0" yaw="-112.5"/>
+    <waypoint x="120.72" y="250.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="74.33" y="250.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
   </route>
   <route id="4" town="Town04">
-    <waypoint x="-113.10" y="250.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
-    <waypoint x="-189.56" y="250.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-86.19" y="250.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-182.28" y="250.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-219.11" y="250.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
   </route>
   <route id="5" town="Town04">
-    <waypoint x="-108.20" y="246.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
-    <waypoint x="-185.70" y="246.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-76.40" y="246.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-180.35" y="246.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-211.39" y="246.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
   </route>
   <route id="6" town="Town04">
-    <waypoint x="-109.31" y="242.88" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
-    <waypoint x="-193.53" y="242.88" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-78.62" y="242.88" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-179.51" y="242.88" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-227.04" y="242.57" z="0.00" pitch="0.0" roll="0.0" yaw="-175.4"/>
   </route>
   <route id="7" town="Town04">
-    <waypoint x="-110.78" y="242.88" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
-    <waypoint x="-193.24" y="254.12" z="1.28" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-81.56" y="242.88" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-179.41" y="254.12" z="0.52" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-217.62" y="272.45" z="3.25" pitch="0.0" roll="0.0" yaw="100.9"/>
   </route>
   <route id="8" town="Town04">
-    <waypoint x="193.77" y="-229.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
-    <waypoint x="113.21" y="-229.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="227.53" y="-229.21" z="0.00" pitch="0.0" roll="0.0" yaw="-173.9"/>
+    <waypoint x="119.11" y="-229.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="86.43" y="-229.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
   </route>
   <route id="9" town="Town04">
-    <waypoint x="191.81" y="-233.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
-    <waypoint x="107.83" y="-233.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="223.63" y="-233.28" z="0.00" pitch="0.0" roll="0.0" yaw="-177.5"/>
+    <waypoint x="120.94" y="-233.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="75.67" y="-233.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
   </route>
   <route id="10" town="Town04">
-    <waypoint x="190.93" y="-237.12" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
-    <waypoint x="112.74" y="-237.12" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="221.87" y="-237.10" z="0.00" pitch="0.0" roll="0.0" yaw="-178.9"/>
+    <waypoint x="118.87" y="-237.12" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="85.47" y="-237.12" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
   </route>
   <route id="11" town="Town04">
-    <waypoint x="185.34" y="-237.12" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
-    <waypoint x="108.45" y="-225.88" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="210.68" y="-237.12" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="121.15" y="-225.88" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="80.57" y="-215.26" z="0.00" pitch="0.0" roll="0.0" yaw="122.2"/>
   </route>
   <route id="12" town="Town04">
-    <waypoint x="-105.53" y="-229.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
-    <waypoint x="-181.52" y="-229.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
-    <waypoint x="-193.03" y="-229.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-71.06" y="-229.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-179.34" y="-229.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-226.05" y="-229.36" z="0.00" pitch="0.0" roll="0.0" yaw="175.3"/>
   </route>
   <route id="13" town="Town04">
-    <waypoint x="-111.91" y="-233.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
-    <waypoint x="-191.66" y="-233.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-83.82" y="-233.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-178.89" y="-233.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-223.31" y="-233.30" z="0.00" pitch="0.0" roll="0.0" yaw="177.5"/>
   </route>
   <route id="14" town="Town04">
-    <waypoint x="-107.88" y="-237.12" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
-    <waypoint x="-186.94" y="-237.12" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-75.76" y="-237.12" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-180.97" y="-237.12" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-213.88" y="-237.12" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
   </route>
   <route id="15" town="Town04">
-    <waypoint x="-113.27" y="-225.88" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
-    <waypoint x="-189.30" y="-229.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-87.29" y="-222.02" z="0.00" pitch="0.0" roll="0.0" yaw="-147.2"/>
+    <waypoint x="-182.15" y="-229.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-218.60" y="-229.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
   </route>
   <route id="16" town="Town04">
-    <waypoint x="-32.55" y="-78.21" z="0.00" pitch="0.0" roll="0.0" yaw="179.6"/>
-    <waypoint x="-115.31" y="-78.09" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
+    <waypoint x="-18.37" y="-78.31" z="0.00" pitch="0.0" roll="0.0" yaw="179.6"/>
+    <waypoint x="-102.53" y="-78.03" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
+    <waypoint x="-144.63" y="-70.84" z="0.00" pitch="0.0" roll="0.0" yaw="126.6"/>
   </route>
   <route id="17" town="Town04">
-    <waypoint x="-35.00" y="-78.19" z="0.00" pitch="0.0" roll="0.0" yaw="179.6"/>
-    <waypoint x="-77.15" y="-121.67" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
+    <waypoint x="-18.37" y="-78.31" z="0.00" pitch="0.0" roll="0.0" yaw="179.6"/>
+    <waypoint x="-77.19" y="-107.50" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
+    <waypoint x="-77.07" y="-155.43" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
   </route>
   <route id="18" town="Town04">
-    <waypoint x="-116.96" y="-81.60" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
-    <waypoint x="-33.61" y="-81.70" z="0.00" pitch="0.0" roll="0.0" yaw="-0.4"/>
+    <waypoint x="-147.48" y="-72.88" z="0.00" pitch="0.0" roll="0.0" yaw="-53.4"/>
+    <waypoint x="-47.46" y="-81.61" z="0.00" pitch="0.0" roll="0.0" yaw="-0.4"/>
+    <waypoint x="-18.40" y="-81.81" z="0.00" pitch="0.0" roll="0.0" yaw="-0.4"/>
   </route>
   <route id="19" town="Town04">
-    <waypoint x="-118.09" y="-81.60" z="0.00" pitch="0.0" roll="0.0" yaw="0.2"/>
-    <waypoint x="-77.16" y="-121.14" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
+    <waypoint x="-148.73" y="-70.99" z="0.00" pitch="0.0" roll="0.0" yaw="-59.1"/>
+    <waypoint x="-77.19" y="-107.32" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
+    <waypoint x="-77.07" y="-154.37" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
   </route>
   <route id="20" town="Town04">
-    <waypoint x="-35.62" y="-81.69" z="0.00" pitch="0.0" roll="0.0" yaw="-0.4"/>
-    <waypoint x="41.64" y="-81.65" z="0.00" pitch="0.0" roll="0.0" yaw="0.4"/>
+    <waypoint x="-57.15" y="-81.54" z="0.00" pitch="0.0" roll="0.0" yaw="-0.4"/>
+    <waypoint x="27.43" y="-81.74" z="0.00" pitch="0.0" roll="0.0" yaw="0.4"/>
+    <waypoint x="56.83" y="-81.54" z="0.00" pitch="0.0" roll="0.0" yaw="0.4"/>
   </route>
   <route id="21" town="Town04">
-    <waypoint x="-41.61" y="-81.65" z="0.00" pitch="0.0" roll="0.0" yaw="-0.4"/>
-    <waypoint x="1.39" y="-40.29" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="-57.15" y="-81.54" z="0.00" pitch="0.0" roll="0.0" yaw="-0.4"/>
+    <waypoint x="1.38" y="-53.22" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="1.42" y="-8.38" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
   </route>
   <route id="22" town="Town04">
-    <waypoint x="34.17" y="-78.20" z="0.00" pitch="0.0" roll="0.0" yaw="-179.6"/>
-    <waypoint x="-42.57" y="-78.14" z="0.00" pitch="0.0" roll="0.0" yaw="179.6"/>
+    <waypoint x="56.81" y="-78.04" z="0.00" pitch="0.0" roll="0.0" yaw="-179.6"/>
+    <waypoint x="-28.06" y="-78.24" z="0.00" pitch="0.0" roll="0.0" yaw="179.6"/>
+    <waypoint x="-57.13" y="-78.04" z="0.00" pitch="0.0" roll="0.0" yaw="179.6"/>
   </route>
   <route id="23" town="Town04">
-    <waypoint x="40.00" y="-78.16" z="0.00" pitch="0.0" roll="0.0" yaw="-179.6"/>
-    <waypoint x="1.39" y="-37.83" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="56.81" y="-78.04" z="0.00" pitch="0.0" roll="0.0" yaw="-179.6"/>
+    <waypoint x="1.38" y="-52.40" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="1.42" y="-3.48" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
   </route>
   <route id="24" town="Town04">
-    <waypoint x="-2.11" y="-38.74" z="0.00" pitch="0.0" roll="0.0" yaw="-90.1"/>
-    <waypoint x="-41.89" y="-78.15" z="0.00" pitch="0.0" roll="0.0" yaw="179.6"/>
+    <waypoint x="-2.08" y="-5.29" z="0.00" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="-28.06" y="-78.24" z="0.00" pitch="0.0" roll="0.0" yaw="179.6"/>
+    <waypoint x="-57.13" y="-78.04" z="0.00" pitch="0.0" roll="0.0" yaw="179.6"/>
   </route>
   <route id="25" town="Town04">
-    <waypoint x="-2.11" y="-42.58" z="0.00" pitch="0.0" roll="0.0" yaw="-90.1"/>
-    <waypoint x="39.00" y="-81.66" z="0.00" pitch="0.0" roll="0.0" yaw="0.4"/>
+    <waypoint x="-2.09" y="-12.97" z="0.00" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="27.43" y="-81.74" z="0.00" pitch="0.0" roll="0.0" yaw="0.4"/>
+    <waypoint x="56.83" y="-81.54" z="0.00" pitch="0.0" roll="0.0" yaw="0.4"/>
   </route>
   <route id="26" town="Town04">
-    <waypoint x="32.23" y="-81.71" z="0.00" pitch="0.0" roll="0.0" yaw="0.4"/>
-    <waypoint x="110.04" y="-81.57" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
+    <waypoint x="17.62" y="-81.81" z="0.00" pitch="0.0" roll="0.0" yaw="0.4"/>
+    <waypoint x="104.17" y="-81.54" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
+    <waypoint x="136.65" y="-80.59" z="0.00" pitch="0.0" roll="0.0" yaw="18.7"/>
   </route>
   <route id="27" town="Town04">
-    <waypoint x="110.89" y="-78.07" z="0.00" pitch="0.0" roll="0.0" yaw="179.8"/>
-    <waypoint x="33.68" y="-78.20" z="0.00" pitch="0.0" roll="0.0" yaw="-179.6"/>
+    <waypoint x="138.14" y="-76.21" z="0.00" pitch="0.0" roll="0.0" yaw="-152.8"/>
+    <waypoint x="47.01" y="-78.11" z="0.00" pitch="0.0" roll="0.0" yaw="-179.6"/>
+    <waypoint x="17.60" y="-78.31" z="0.00" pitch="0.0" roll="0.0" yaw="-179.6"/>
   </route>
   <route id="28" town="Town04">
-    <waypoint x="76.93" y="-122.21" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
-    <waypoint x="39.70" y="-78.16" z="0.00" pitch="0.0" roll="0.0" yaw="-179.6"/>
+    <waypoint x="76.91" y="-156.50" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="47.01" y="-78.11" z="0.00" pitch="0.0" roll="0.0" yaw="-179.6"/>
+    <waypoint x="17.60" y="-78.31" z="0.00" pitch="0.0" roll="0.0" yaw="-179.6"/>
   </route>
   <route id="29" town="Town04">
-    <waypoint x="76.93" y="-115.81" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
-    <waypoint x="109.64" y="-81.57" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
+    <waypoint x="76.92" y="-143.70" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="103.97" y="-81.54" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
+    <waypoint x="135.88" y="-80.83" z="0.00" pitch="0.0" roll="0.0" yaw="15.8"/>
   </route>
   <route id="30" town="Town04">
-    <waypoint x="-148.30" y="-38.51" z="0.00" pitch="0.0" roll="0.0" yaw="90.1"/>
-    <waypoint x="-148.30" y="33.36" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="-144.80" y="-70.61" z="0.00" pitch="0.0" roll="0.0" yaw="126.6"/>
+    <waypoint x="-148.31" y="27.34" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="-148.27" y="60.40" z="0.00" pitch="0.0" roll="0.0" yaw="88.9"/>
   </route>
   <route id="31" town="Town04">
-    <waypoint x="-151.80" y="40.99" z="0.00" pitch="0.0" roll="0.0" yaw="-90.1"/>
-    <waypoint x="-151.80" y="-34.59" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
+    <waypoint x="-146.44" y="74.35" z="0.00" pitch="0.0" roll="0.0" yaw="-130.8"/>
+    <waypoint x="-151.81" y="-27.63" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
+    <waypoint x="-151.48" y="-63.49" z="0.00" pitch="0.0" roll="0.0" yaw="-81.8"/>
   </route>
   <route id="32" town="Town04">
-    <waypoint x="151.62" y="-34.94" z="0.00" pitch="0.0" roll="0.0" yaw="90.1"/>
-    <waypoint x="151.62" y="33.88" z="0.00" pitch="0.0" roll="0.0" yaw="89.8"/>
+    <waypoint x="151.30" y="-64.00" z="0.00" pitch="0.0" roll="0.0" yaw="78.4"/>
+    <waypoint x="151.60" y="27.51" z="0.00" pitch="0.0" roll="0.0" yaw="89.8"/>
+    <waypoint x="151.62" y="61.61" z="0.00" pitch="0.0" roll="0.0" yaw="94.0"/>
   </route>
   <route id="33" town="Town04">
-    <waypoint x="148.13" y="37.89" z="0.00" pitch="0.0" roll="0.0" yaw="-90.1"/>
-    <waypoint x="148.12" y="-35.10" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
+    <waypoint x="145.66" y="69.18" z="0.00" pitch="0.0" roll="0.0" yaw="-60.4"/>
+    <waypoint x="148.10" y="-27.98" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
+    <waypoint x="147.65" y="-64.30" z="0.00" pitch="0.0" roll="0.0" yaw="-104.5"/>
   </route>
   <route id="34" town="Town04">
-    <waypoint x="-33.31" y="82.02" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
-    <waypoint x="-108.61" y="81.93" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
+    <waypoint x="-18.26" y="81.99" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
+    <waypoint x="-102.88" y="81.96" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
+    <waypoint x="-135.01" y="81.26" z="0.00" pitch="0.0" roll="0.0" yaw="-167.8"/>
   </route>
   <route id="35" town="Town04">
-    <waypoint x="-110.26" y="78.43" z="0.00" pitch="0.0" roll="0.0" yaw="0.2"/>
-    <waypoint x="-34.40" y="78.52" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
+    <waypoint x="-138.09" y="76.45" z="0.00" pitch="0.0" roll="0.0" yaw="26.4"/>
+    <waypoint x="-47.81" y="78.54" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
+    <waypoint x="-18.27" y="78.49" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
   </route>
   <route id="36" town="Town04">
-    <waypoint x="-76.79" y="118.20" z="1.13" pitch="0.0" roll="0.0" yaw="-89.9"/>
-    <waypoint x="-35.21" y="78.52" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
+    <waypoint x="-76.81" y="148.82" z="2.82" pitch="0.0" roll="0.0" yaw="-89.9"/>
+    <waypoint x="-47.81" y="78.54" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
+    <waypoint x="-18.27" y="78.49" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
   </route>
   <route id="37" town="Town04">
-    <waypoint x="-76.79" y="115.13" z="0.97" pitch="0.0" roll="0.0" yaw="-89.9"/>
-    <waypoint x="-114.47" y="81.91" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
+    <waypoint x="-76.81" y="142.67" z="2.48" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="-101.26" y="81.97" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
+    <waypoint x="-145.17" y="75.69" z="0.00" pitch="0.0" roll="0.0" yaw="-136.5"/>
   </route>
   <route id="38" town="Town04">
-    <waypoint x="-33.85" y="78.52" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
-    <waypoint x="40.78" y="78.16" z="0.00" pitch="0.0" roll="0.0" yaw="-0.4"/>
+    <waypoint x="-57.66" y="78.56" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
+    <waypoint x="27.40" y="78.26" z="0.00" pitch="0.0" roll="0.0" yaw="-0.4"/>
+    <waypoint x="56.43" y="78.05" z="0.00" pitch="0.0" roll="0.0" yaw="-0.4"/>
   </route>
   <route id="39" town="Town04">
-    <waypoint x="-38.30" y="78.52" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
-    <waypoint x="-2.05" y="37.44" z="0.00" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="-57.66" y="78.56" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
+    <waypoint x="-2.04" y="52.29" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="-2.08" y="2.67" z="0.00" pitch="0.0" roll="0.0" yaw="-90.1"/>
   </route>
   <route id="40" town="Town04">
-    <waypoint x="32.87" y="81.72" z="0.00" pitch="0.0" roll="0.0" yaw="179.6"/>
-    <waypoint x="-35.00" y="82.02" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
+    <waypoint x="56.46" y="81.55" z="0.00" pitch="0.0" roll="0.0" yaw="179.6"/>
+    <waypoint x="-28.11" y="82.01" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
+    <waypoint x="-57.65" y="82.06" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
   </route>
   <route id="41" town="Town04">
-    <waypoint x="42.40" y="81.65" z="0.00" pitch="0.0" roll="0.0" yaw="179.6"/>
-    <waypoint x="-2.05" y="38.14" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="56.46" y="81.55" z="0.00" pitch="0.0" roll="0.0" yaw="179.6"/>
+    <waypoint x="-2.04" y="52.52" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="-2.07" y="4.06" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
   </route>
   <route id="42" town="Town04">
-    <waypoint x="1.45" y="41.28" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
-    <waypoint x="-37.67" y="82.02" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
+    <waypoint x="1.43" y="10.36" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="-28.11" y="82.01" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
+    <waypoint x="-57.65" y="82.06" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
   </route>
   <route id="43" town="Town04">
-    <waypoint x="1.46" y="46.06" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
-    <waypoint x="38.74" y="78.18" z="0.00" pitch="0.0" roll="0.0" yaw="-0.4"/>
+    <waypoint x="1.44" y="19.91" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="27.40" y="78.26" z="0.00" pitch="0.0" roll="0.0" yaw="-0.4"/>
+    <waypoint x="56.43" y="78.05" z="0.00" pitch="0.0" roll="0.0" yaw="-0.4"/>
   </route>
   <route id="44" town="Town04">
-    <waypoint x="31.51" y="78.23" z="0.00" pitch="0.0" roll="0.0" yaw="-0.4"/>
-    <waypoint x="117.36" y="78.11" z="0.00" pitch="0.0" roll="0.0" yaw="0.2"/>
+    <waypoint x="17.72" y="78.33" z="0.00" pitch="0.0" roll="0.0" yaw="-0.4"/>
+    <waypoint x="102.75" y="78.04" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
+    <waypoint x="146.92" y="66.59" z="0.00" pitch="0.0" roll="0.0" yaw="-68.9"/>
   </route>
   <route id="45" town="Town04">
-    <waypoint x="40.42" y="78.17" z="0.00" pitch="0.0" roll="0.0" yaw="-0.4"/>
-    <waypoint x="76.62" y="119.29" z="1.18" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="17.72" y="78.33" z="0.00" pitch="0.0" roll="0.0" yaw="-0.4"/>
+    <waypoint x="76.60" y="106.71" z="0.49" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="76.66" y="150.66" z="2.90" pitch="0.0" roll="0.0" yaw="89.9"/>
   </route>
   <route id="46" town="Town04">
-    <waypoint x="110.18" y="81.57" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
-    <waypoint x="40.40" y="81.67" z="0.00" pitch="0.0" roll="0.0" yaw="179.6"/>
+    <waypoint x="137.27" y="80.39" z="0.00" pitch="0.0" roll="0.0" yaw="159.5"/>
+    <waypoint x="46.78" y="81.62" z="0.00" pitch="0.0" roll="0.0" yaw="179.6"/>
+    <waypoint x="17.74" y="81.83" z="0.00" pitch="0.0" roll="0.0" yaw="179.6"/>
   </route>
   <route id="47" town="Town04">
-    <waypoint x="110.71" y="81.58" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
-    <waypoint x="76.61" y="114.88" z="0.93" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="138.27" y="80.00" z="0.00" pitch="0.0" roll="0.0" yaw="156.6"/>
+    <waypoint x="76.61" y="108.90" z="0.60" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="76.65" y="141.85" z="2.42" pitch="0.0" roll="0.0" yaw="89.9"/>
   </route>
 </routes>

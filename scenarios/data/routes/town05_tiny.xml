@@ -2,1317 +2,1601 @@
 <!-- mjtown routes (CARLA leaderboard-1.0 format). Frame: x east, y north, z up [m], right-handed; yaw [deg] counter-clockwise from +x. -->
 <routes>
   <route id="0" town="Town05">
-    <waypoint x="-113.55" y="-257.74" z="0.00" pitch="0.0" roll="0.0" yaw="179.8"/>
-    <waypoint x="-148.59" y="-224.60" z="0.00" pitch="0.0" roll="0.0" yaw="89.6"/>
+    <waypoint x="-84.54" y="-257.85" z="0.00" pitch="0.0" roll="0.0" yaw="179.8"/>
+    <waypoint x="-148.63" y="-230.47" z="0.00" pitch="0.0" roll="0.0" yaw="89.6"/>
+    <waypoint x="-148.41" y="-197.85" z="0.00" pitch="0.0" roll="0.0" yaw="89.6"/>
   </route>
   <route id="1" town="Town05">
-    <waypoint x="-110.83" y="-257.75" z="0.00" pitch="0.0" roll="0.0" yaw="179.8"/>
-    <waypoint x="-190.60" y="-257.85" z="0.00" pitch="0.0" roll="0.0" yaw="-179.6"/>
+    <waypoint x="-79.10" y="-257.87" z="0.00" pitch="0.0" roll="0.0" yaw="179.8"/>
+    <waypoint x="-177.58" y="-257.77" z="0.00" pitch="0.0" roll="0.0" yaw="-179.6"/>
+    <waypoint x="-222.62" y="-258.07" z="0.00" pitch="0.0" roll="0.0" yaw="-179.6"/>
   </route>
   <route id="2" town="Town05">
-    <waypoint x="-152.07" y="-221.43" z="0.00" pitch="0.0" roll="0.0" yaw="-90.4"/>
-    <waypoint x="-112.44" y="-261.24" z="0.00" pitch="0.0" roll="0.0" yaw="-0.2"/>
+    <waypoint x="-151.87" y="-191.53" z="0.00" pitch="0.0" roll="0.0" yaw="-90.4"/>
+    <waypoint x="-124.20" y="-261.19" z="0.00" pitch="0.0" roll="0.0" yaw="-0.2"/>
+    <waypoint x="-82.31" y="-261.36" z="0.00" pitch="0.0" roll="0.0" yaw="-0.2"/>
   </route>
   <route id="3" town="Town05">
-    <waypoint x="-152.06" y="-220.30" z="0.00" pitch="0.0" roll="0.0" yaw="-90.4"/>
-    <waypoint x="-191.64" y="-257.86" z="0.00" pitch="0.0" roll="0.0" yaw="-179.6"/>
+    <waypoint x="-151.85" y="-189.28" z="0.00" pitch="0.0" roll="0.0" yaw="-90.4"/>
+    <waypoint x="-177.93" y="-257.77" z="0.00" pitch="0.0" roll="0.0" yaw="-179.6"/>
+    <waypoint x="-224.70" y="-258.08" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
   </route>
   <route id="4" town="Town05">
-    <waypoint x="-184.07" y="-261.31" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
-    <waypoint x="-116.40" y="-261.22" z="0.00" pitch="0.0" roll="0.0" yaw="-0.2"/>
+    <waypoint x="-209.59" y="-261.48" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
+    <waypoint x="-121.99" y="-261.20" z="0.00" pitch="0.0" roll="0.0" yaw="-0.2"/>
+    <waypoint x="-90.22" y="-261.33" z="0.00" pitch="0.0" roll="0.0" yaw="-0.2"/>
   </route>
   <route id="5" town="Town05">
-    <waypoint x="-192.34" y="-261.37" z="0.00" pitch="0.0" roll="0.0" yaw="0.4"/>
-    <waypoint x="-148.58" y="-224.19" z="0.00" pitch="0.0" roll="0.0" yaw="89.6"/>
+    <waypoint x="-226.13" y="-261.56" z="0.00" pitch="0.0" roll="0.0" yaw="-1.6"/>
+    <waypoint x="-148.62" y="-230.27" z="0.00" pitch="0.0" roll="0.0" yaw="89.6"/>
+    <waypoint x="-148.40" y="-197.04" z="0.00" pitch="0.0" roll="0.0" yaw="89.6"/>
   </route>
   <route id="6" town="Town05">
-    <waypoint x="-95.29" y="-261.31" z="0.00" pitch="0.0" roll="0.0" yaw="-0.2"/>
-    <waypoint x="-48.81" y="-215.25" z="0.00" pitch="0.0" roll="0.0" yaw="90.1"/>
+    <waypoint x="-128.58" y="-261.17" z="0.00" pitch="0.0" roll="0.0" yaw="-0.2"/>
+    <waypoint x="-48.79" y="-228.91" z="0.00" pitch="0.0" roll="0.0" yaw="90.1"/>
+    <waypoint x="-48.85" y="-182.26" z="0.00" pitch="0.0" roll="0.0" yaw="90.1"/>
   </route>
   <route id="7" town="Town05">
-    <waypoint x="-91.02" y="-261.33" z="0.00" pitch="0.0" roll="0.0" yaw="-0.2"/>
+    <waypoint x="-120.04" y="-261.21" z="0.00" pitch="0.0" roll="0.0" yaw="-0.2"/>
+    <waypoint x="-25.93" y="-261.73" z="0.00" pitch="0.0" roll="0.0" yaw="-0.5"/>
     <waypoint x="-22.84" y="-261.76" z="0.00" pitch="0.0" roll="0.0" yaw="-0.6"/>
   </route>
   <route id="8" town="Town05">
-    <waypoint x="-55.81" y="-214.08" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
-    <waypoint x="-90.91" y="-257.83" z="0.00" pitch="0.0" roll="0.0" yaw="179.8"/>
+    <waypoint x="-55.85" y="-179.91" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
+    <waypoint x="-83.95" y="-257.85" z="0.00" pitch="0.0" roll="0.0" yaw="179.8"/>
+    <waypoint x="-119.82" y="-257.71" z="0.00" pitch="0.0" roll="0.0" yaw="179.8"/>
   </route>
   <route id="9" town="Town05">
-    <waypoint x="-52.31" y="-217.15" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
+    <waypoint x="-52.35" y="-186.05" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
+    <waypoint x="-25.93" y="-261.73" z="0.00" pitch="0.0" roll="0.0" yaw="-0.5"/>
     <waypoint x="-22.84" y="-261.76" z="0.00" pitch="0.0" roll="0.0" yaw="-0.6"/>
   </route>
   <route id="10" town="Town05">
     <waypoint x="-22.80" y="-258.26" z="0.00" pitch="0.0" roll="0.0" yaw="179.4"/>
-    <waypoint x="-93.87" y="-257.82" z="0.00" pitch="0.0" roll="0.0" yaw="179.8"/>
+    <waypoint x="-98.87" y="-257.79" z="0.00" pitch="0.0" roll="0.0" yaw="179.8"/>
+    <waypoint x="-125.75" y="-257.69" z="0.00" pitch="0.0" roll="0.0" yaw="179.8"/>
   </route>
   <route id="11" town="Town05">
     <waypoint x="-22.80" y="-258.26" z="0.00" pitch="0.0" roll="0.0" yaw="179.4"/>
-    <waypoint x="-45.30" y="-218.29" z="0.00" pitch="0.0" roll="0.0" yaw="90.1"/>
+    <waypoint x="-45.34" y="-188.34" z="0.00" pitch="0.0" roll="0.0" yaw="90.1"/>
   </route>
   <route id="12" town="Town05">
-    <waypoint x="94.42" y="-258.19" z="0.00" pitch="0.0" roll="0.0" yaw="179.8"/>
-    <waypoint x="55.25" y="-213.67" z="0.00" pitch="0.0" roll="0.0" yaw="89.3"/>
+    <waypoint x="127.91" y="-258.32" z="0.00" pitch="0.0" roll="0.0" yaw="179.8"/>
+    <waypoint x="55.06" y="-228.45" z="0.00" pitch="0.0" roll="0.0" yaw="89.3"/>
+    <waypoint x="55.68" y="-178.99" z="0.00" pitch="0.0" roll="0.0" yaw="89.3"/>
   </route>
   <route id="13" town="Town05">
-    <waypoint x="89.86" y="-258.18" z="0.00" pitch="0.0" roll="0.0" yaw="179.8"/>
+    <waypoint x="118.81" y="-258.28" z="0.00" pitch="0.0" roll="0.0" yaw="179.8"/>
+    <waypoint x="25.03" y="-258.25" z="0.00" pitch="0.0" roll="0.0" yaw="-179.4"/>
     <waypoint x="22.16" y="-258.28" z="0.00" pitch="0.0" roll="0.0" yaw="-179.5"/>
   </route>
   <route id="14" town="Town05">
-    <waypoint x="44.63" y="-222.81" z="0.00" pitch="0.0" roll="0.0" yaw="-90.7"/>
+    <waypoint x="44.95" y="-197.40" z="0.00" pitch="0.0" roll="0.0" yaw="-90.7"/>
     <waypoint x="22.16" y="-258.28" z="0.00" pitch="0.0" roll="0.0" yaw="-179.5"/>
   </route>
   <route id="15" town="Town05">
-    <waypoint x="48.21" y="-216.60" z="0.00" pitch="0.0" roll="0.0" yaw="-90.7"/>
-    <waypoint x="95.28" y="-261.70" z="0.00" pitch="0.0" roll="0.0" yaw="-0.2"/>
+    <waypoint x="48.61" y="-184.95" z="0.00" pitch="0.0" roll="0.0" yaw="-90.7"/>
+    <waypoint x="80.70" y="-261.64" z="0.00" pitch="0.0" roll="0.0" yaw="-0.2"/>
+    <waypoint x="129.66" y="-261.83" z="0.00" pitch="0.0" roll="0.0" yaw="-0.2"/>
   </route>
   <route id="16" town="Town05">
     <waypoint x="22.19" y="-261.78" z="0.00" pitch="0.0" roll="0.0" yaw="0.6"/>
-    <waypoint x="92.76" y="-261.69" z="0.00" pitch="0.0" roll="0.0" yaw="-0.2"/>
+    <waypoint x="97.76" y="-261.71" z="0.00" pitch="0.0" roll="0.0" yaw="-0.2"/>
+    <waypoint x="124.61" y="-261.81" z="0.00" pitch="0.0" roll="0.0" yaw="-0.2"/>
   </route>
   <route id="17" town="Town05">
     <waypoint x="22.19" y="-261.78" z="0.00" pitch="0.0" roll="0.0" yaw="0.6"/>
-    <waypoint x="51.73" y="-214.64" z="0.00" pitch="0.0" roll="0.0" yaw="89.3"/>
+    <waypoint x="52.04" y="-190.53" z="0.00" pitch="0.0" roll="0.0" yaw="89.3"/>
+    <waypoint x="52.16" y="-180.98" z="0.00" pitch="0.0" roll="0.0" yaw="89.3"/>
   </route>
   <route id="18" town="Town05">
-    <waypoint x="109.73" y="-261.75" z="0.00" pitch="0.0" roll="0.0" yaw="-0.2"/>
-    <waypoint x="151.87" y="-220.56" z="0.00" pitch="0.0" roll="0.0" yaw="90.6"/>
+    <waypoint x="76.97" y="-261.63" z="0.00" pitch="0.0" roll="0.0" yaw="-0.2"/>
+    <waypoint x="151.99" y="-233.28" z="0.00" pitch="0.0" roll="0.0" yaw="90.6"/>
+    <waypoint x="151.57" y="-188.97" z="0.00" pitch="0.0" roll="0.0" yaw="90.6"/>
   </route>
   <route id="19" town="Town05">
-    <waypoint x="116.15" y="-261.77" z="0.00" pitch="0.0" roll="0.0" yaw="-0.2"/>
-    <waypoint x="184.57" y="-261.85" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
+    <waypoint x="89.80" y="-261.68" z="0.00" pitch="0.0" roll="0.0" yaw="-0.2"/>
+    <waypoint x="179.04" y="-261.86" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
+    <waypoint x="210.64" y="-261.81" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
   </route>
   <route id="20" town="Town05">
-    <waypoint x="148.38" y="-221.54" z="0.00" pitch="0.0" roll="0.0" yaw="-89.4"/>
-    <waypoint x="114.57" y="-258.27" z="0.00" pitch="0.0" roll="0.0" yaw="179.8"/>
+    <waypoint x="148.08" y="-190.91" z="0.00" pitch="0.0" roll="0.0" yaw="-89.4"/>
+    <waypoint x="121.04" y="-258.29" z="0.00" pitch="0.0" roll="0.0" yaw="179.8"/>
+    <waypoint x="86.63" y="-258.16" z="0.00" pitch="0.0" roll="0.0" yaw="179.8"/>
   </route>
   <route id="21" town="Town05">
-    <waypoint x="148.37" y="-220.73" z="0.00" pitch="0.0" roll="0.0" yaw="-89.4"/>
-    <waypoint x="191.54" y="-261.84" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
+    <waypoint x="148.07" y="-189.29" z="0.00" pitch="0.0" roll="0.0" yaw="-89.4"/>
+    <waypoint x="177.85" y="-261.86" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
+    <waypoint x="224.58" y="-261.79" z="0.00" pitch="0.0" roll="0.0" yaw="0.2"/>
   </route>
   <route id="22" town="Town05">
-    <waypoint x="191.86" y="-258.34" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
-    <waypoint x="117.40" y="-258.28" z="0.00" pitch="0.0" roll="0.0" yaw="179.8"/>
+    <waypoint x="225.23" y="-258.29" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
+    <waypoint x="122.45" y="-258.30" z="0.00" pitch="0.0" roll="0.0" yaw="179.8"/>
+    <waypoint x="92.29" y="-258.19" z="0.00" pitch="0.0" roll="0.0" yaw="179.8"/>
   </route>
   <route id="23" town="Town05">
-    <waypoint x="184.21" y="-258.35" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
-    <waypoint x="151.90" y="-223.28" z="0.00" pitch="0.0" roll="0.0" yaw="90.6"/>
+    <waypoint x="209.91" y="-258.31" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
+    <waypoint x="151.96" y="-230.21" z="0.00" pitch="0.0" roll="0.0" yaw="90.6"/>
+    <waypoint x="151.62" y="-194.42" z="0.00" pitch="0.0" roll="0.0" yaw="90.6"/>
   </route>
   <route id="24" town="Town05">
-    <waypoint x="-210.66" y="-138.16" z="0.00" pitch="0.0" roll="0.0" yaw="-179.3"/>
-    <waypoint x="-248.38" y="-105.86" z="0.00" pitch="0.0" roll="0.0" yaw="89.2"/>
+    <waypoint x="-178.71" y="-137.78" z="0.00" pitch="0.0" roll="0.0" yaw="-179.3"/>
+    <waypoint x="-248.46" y="-111.63" z="0.00" pitch="0.0" roll="0.0" yaw="89.3"/>
+    <waypoint x="-248.03" y="-79.32" z="0.00" pitch="0.0" roll="0.0" yaw="89.2"/>
   </route>
   <route id="25" town="Town05">
-    <waypoint x="-210.22" y="-138.15" z="0.00" pitch="0.0" roll="0.0" yaw="-179.3"/>
-    <waypoint x="-252.14" y="-179.38" z="0.00" pitch="0.0" roll="0.0" yaw="-89.7"/>
+    <waypoint x="-177.83" y="-137.77" z="0.00" pitch="0.0" roll="0.0" yaw="-179.3"/>
+    <waypoint x="-252.20" y="-167.05" z="0.00" pitch="0.0" roll="0.0" yaw="-89.7"/>
+    <waypoint x="-251.99" y="-210.37" z="0.00" pitch="0.0" roll="0.0" yaw="-89.7"/>
   </route>
   <route id="26" town="Town05">
-    <waypoint x="-251.78" y="-98.04" z="0.00" pitch="0.0" roll="0.0" yaw="-90.7"/>
-    <waypoint x="-211.27" y="-141.66" z="0.00" pitch="0.0" roll="0.0" yaw="0.7"/>
+    <waypoint x="-251.36" y="-66.17" z="0.00" pitch="0.0" roll="0.0" yaw="-90.8"/>
+    <waypoint x="-223.80" y="-141.81" z="0.00" pitch="0.0" roll="0.0" yaw="0.7"/>
+    <waypoint x="-179.98" y="-141.30" z="0.00" pitch="0.0" roll="0.0" yaw="0.7"/>
   </route>
   <route id="27" town="Town05">
-    <waypoint x="-251.83" y="-101.93" z="0.00" pitch="0.0" roll="0.0" yaw="-90.7"/>
-    <waypoint x="-252.17" y="-174.10" z="0.00" pitch="0.0" roll="0.0" yaw="-89.7"/>
+    <waypoint x="-251.43" y="-71.51" z="0.00" pitch="0.0" roll="0.0" yaw="-90.7"/>
+    <waypoint x="-252.19" y="-168.74" z="0.00" pitch="0.0" roll="0.0" yaw="-89.7"/>
+    <waypoint x="-252.04" y="-199.81" z="0.00" pitch="0.0" roll="0.0" yaw="-89.7"/>
   </route>
   <route id="28" town="Town05">
-    <waypoint x="-248.63" y="-181.61" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
-    <waypoint x="-208.01" y="-141.63" z="0.00" pitch="0.0" roll="0.0" yaw="0.7"/>
+    <waypoint x="-248.47" y="-214.84" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
+    <waypoint x="-222.71" y="-141.80" z="0.00" pitch="0.0" roll="0.0" yaw="0.7"/>
+    <waypoint x="-173.45" y="-141.22" z="0.00" pitch="0.0" roll="0.0" yaw="0.7"/>
   </route>
   <route id="29" town="Town05">
-    <waypoint x="-248.66" y="-175.78" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
-    <waypoint x="-248.31" y="-100.36" z="0.00" pitch="0.0" roll="0.0" yaw="89.3"/>
+    <waypoint x="-248.53" y="-203.19" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
+    <waypoint x="-248.48" y="-113.39" z="0.00" pitch="0.0" roll="0.0" yaw="89.2"/>
+    <waypoint x="-247.89" y="-68.31" z="0.00" pitch="0.0" roll="0.0" yaw="89.3"/>
   </route>
   <route id="30" town="Town05">
-    <waypoint x="-187.62" y="-141.39" z="0.00" pitch="0.0" roll="0.0" yaw="0.7"/>
-    <waypoint x="-108.98" y="-141.61" z="0.00" pitch="0.0" roll="0.0" yaw="-1.0"/>
+    <waypoint x="-217.50" y="-141.74" z="0.00" pitch="0.0" roll="0.0" yaw="0.7"/>
+    <waypoint x="-122.53" y="-141.39" z="0.00" pitch="0.0" roll="0.0" yaw="-1.0"/>
+    <waypoint x="-76.15" y="-142.16" z="0.00" pitch="0.0" roll="0.0" yaw="-1.0"/>
   </route>
   <route id="31" town="Town05">
-    <waypoint x="-184.72" y="-141.35" z="0.00" pitch="0.0" roll="0.0" yaw="0.7"/>
-    <waypoint x="-151.80" y="-181.46" z="0.00" pitch="0.0" roll="0.0" yaw="-90.4"/>
+    <waypoint x="-211.70" y="-141.67" z="0.00" pitch="0.0" roll="0.0" yaw="0.7"/>
+    <waypoint x="-151.70" y="-166.94" z="0.00" pitch="0.0" roll="0.0" yaw="-90.4"/>
+    <waypoint x="-152.03" y="-215.75" z="0.00" pitch="0.0" roll="0.0" yaw="-90.4"/>
   </route>
   <route id="32" town="Town05">
-    <waypoint x="-184.01" y="-141.34" z="0.00" pitch="0.0" roll="0.0" yaw="0.7"/>
-    <waypoint x="-147.55" y="-98.01" z="0.00" pitch="0.0" roll="0.0" yaw="89.3"/>
+    <waypoint x="-210.28" y="-141.65" z="0.00" pitch="0.0" roll="0.0" yaw="0.7"/>
+    <waypoint x="-147.71" y="-112.32" z="0.00" pitch="0.0" roll="0.0" yaw="89.3"/>
+    <waypoint x="-147.20" y="-67.87" z="0.00" pitch="0.0" roll="0.0" yaw="89.3"/>
   </route>
   <route id="33" town="Town05">
-    <waypoint x="-109.63" y="-138.10" z="0.00" pitch="0.0" roll="0.0" yaw="179.0"/>
-    <waypoint x="-186.41" y="-137.87" z="0.00" pitch="0.0" roll="0.0" yaw="-179.3"/>
+    <waypoint x="-77.52" y="-138.63" z="0.00" pitch="0.0" roll="0.0" yaw="179.1"/>
+    <waypoint x="-179.60" y="-137.79" z="0.00" pitch="0.0" roll="0.0" yaw="-179.3"/>
+    <waypoint x="-215.02" y="-138.21" z="0.00" pitch="0.0" roll="0.0" yaw="-179.3"/>
   </route>
   <route id="34" town="Town05">
-    <waypoint x="-112.97" y="-138.05" z="0.00" pitch="0.0" roll="0.0" yaw="179.0"/>
-    <waypoint x="-151.77" y="-176.94" z="0.00" pitch="0.0" roll="0.0" yaw="-90.4"/>
+    <waypoint x="-84.20" y="-138.52" z="0.00" pitch="0.0" roll="0.0" yaw="179.0"/>
+    <waypoint x="-151.72" y="-169.56" z="0.00" pitch="0.0" roll="0.0" yaw="-90.4"/>
+    <waypoint x="-151.97" y="-206.71" z="0.00" pitch="0.0" roll="0.0" yaw="-90.4"/>
   </route>
   <route id="35" town="Town05">
-    <waypoint x="-108.54" y="-138.12" z="0.00" pitch="0.0" roll="0.0" yaw="179.0"/>
-    <waypoint x="-147.54" y="-97.38" z="0.00" pitch="0.0" roll="0.0" yaw="89.3"/>
+    <waypoint x="-75.33" y="-138.67" z="0.00" pitch="0.0" roll="0.0" yaw="179.0"/>
+    <waypoint x="-147.71" y="-112.32" z="0.00" pitch="0.0" roll="0.0" yaw="89.3"/>
+    <waypoint x="-147.20" y="-67.87" z="0.00" pitch="0.0" roll="0.0" yaw="89.3"/>
   </route>
   <route id="36" town="Town05">
-    <waypoint x="-148.31" y="-182.07" z="0.00" pitch="0.0" roll="0.0" yaw="89.6"/>
-    <waypoint x="-183.30" y="-137.83" z="0.00" pitch="0.0" roll="0.0" yaw="-179.3"/>
+    <waypoint x="-148.54" y="-216.95" z="0.00" pitch="0.0" roll="0.0" yaw="89.6"/>
+    <waypoint x="-178.04" y="-137.77" z="0.00" pitch="0.0" roll="0.0" yaw="-179.3"/>
+    <waypoint x="-208.80" y="-138.13" z="0.00" pitch="0.0" roll="0.0" yaw="-179.3"/>
   </route>
   <route id="37" town="Town05">
-    <waypoint x="-148.29" y="-179.89" z="0.00" pitch="0.0" roll="0.0" yaw="89.6"/>
-    <waypoint x="-110.25" y="-141.59" z="0.00" pitch="0.0" roll="0.0" yaw="-1.0"/>
+    <waypoint x="-148.51" y="-212.57" z="0.00" pitch="0.0" roll="0.0" yaw="89.6"/>
+    <waypoint x="-122.95" y="-141.38" z="0.00" pitch="0.0" roll="0.0" yaw="-1.0"/>
+    <waypoint x="-78.70" y="-142.11" z="0.00" pitch="0.0" roll="0.0" yaw="-1.0"/>
   </route>
   <route id="38" town="Town05">
-    <waypoint x="-148.24" y="-172.74" z="0.00" pitch="0.0" roll="0.0" yaw="89.6"/>
-    <waypoint x="-147.63" y="-105.32" z="0.00" pitch="0.0" roll="0.0" yaw="89.3"/>
+    <waypoint x="-148.41" y="-198.29" z="0.00" pitch="0.0" roll="0.0" yaw="89.6"/>
+    <waypoint x="-147.69" y="-110.77" z="0.00" pitch="0.0" roll="0.0" yaw="89.3"/>
+    <waypoint x="-147.34" y="-79.43" z="0.00" pitch="0.0" roll="0.0" yaw="89.4"/>
   </route>
   <route id="39" town="Town05">
-    <waypoint x="-151.11" y="-103.27" z="0.00" pitch="0.0" roll="0.0" yaw="-90.7"/>
-    <waypoint x="-184.64" y="-137.85" z="0.00" pitch="0.0" roll="0.0" yaw="-179.3"/>
+    <waypoint x="-150.79" y="-75.37" z="0.00" pitch="0.0" roll="0.0" yaw="-90.7"/>
+    <waypoint x="-178.72" y="-137.78" z="0.00" pitch="0.0" roll="0.0" yaw="-179.3"/>
+    <waypoint x="-211.49" y="-138.17" z="0.00" pitch="0.0" roll="0.0" yaw="-179.3"/>
   </route>
   <route id="40" town="Town05">
-    <waypoint x="-151.08" y="-101.15" z="0.00" pitch="0.0" roll="0.0" yaw="-90.6"/>
-    <waypoint x="-109.51" y="-141.60" z="0.00" pitch="0.0" roll="0.0" yaw="-1.0"/>
+    <waypoint x="-150.74" y="-71.14" z="0.00" pitch="0.0" roll="0.0" yaw="-90.6"/>
+    <waypoint x="-122.71" y="-141.39" z="0.00" pitch="0.0" roll="0.0" yaw="-1.0"/>
+    <waypoint x="-77.22" y="-142.14" z="0.00" pitch="0.0" roll="0.0" yaw="-1.0"/>
   </route>
   <route id="41" town="Town05">
-    <waypoint x="-151.06" y="-98.67" z="0.00" pitch="0.0" roll="0.0" yaw="-90.7"/>
-    <waypoint x="-151.76" y="-175.23" z="0.00" pitch="0.0" roll="0.0" yaw="-90.4"/>
+    <waypoint x="-150.70" y="-67.83" z="0.00" pitch="0.0" roll="0.0" yaw="-90.7"/>
+    <waypoint x="-151.72" y="-168.70" z="0.00" pitch="0.0" roll="0.0" yaw="-90.4"/>
+    <waypoint x="-151.95" y="-203.28" z="0.00" pitch="0.0" roll="0.0" yaw="-90.4"/>
   </route>
   <route id="42" town="Town05">
-    <waypoint x="-96.94" y="-141.81" z="0.00" pitch="0.0" roll="0.0" yaw="-1.0"/>
-    <waypoint x="-20.82" y="-142.66" z="0.00" pitch="0.0" roll="0.0" yaw="-0.2"/>
-    <waypoint x="-12.49" y="-142.68" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
+    <waypoint x="-131.69" y="-141.24" z="0.00" pitch="0.0" roll="0.0" yaw="-1.0"/>
+    <waypoint x="-18.32" y="-142.66" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
+    <waypoint x="14.19" y="-142.75" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
   </route>
   <route id="43" town="Town05">
-    <waypoint x="-96.89" y="-141.81" z="0.00" pitch="0.0" roll="0.0" yaw="-1.0"/>
-    <waypoint x="-55.85" y="-182.31" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
+    <waypoint x="-131.60" y="-141.24" z="0.00" pitch="0.0" roll="0.0" yaw="-1.0"/>
+    <waypoint x="-55.86" y="-174.82" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
+    <waypoint x="-55.81" y="-212.28" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
   </route>
   <route id="44" town="Town05">
-    <waypoint x="-96.05" y="-141.83" z="0.00" pitch="0.0" roll="0.0" yaw="-1.0"/>
-    <waypoint x="-48.07" y="-100.89" z="0.00" pitch="0.0" roll="0.0" yaw="88.8"/>
+    <waypoint x="-129.93" y="-141.27" z="0.00" pitch="0.0" roll="0.0" yaw="-1.0"/>
+    <waypoint x="-48.21" y="-107.63" z="0.00" pitch="0.0" roll="0.0" yaw="88.8"/>
+    <waypoint x="-47.47" y="-72.42" z="0.00" pitch="0.0" roll="0.0" yaw="88.8"/>
   </route>
   <route id="45" town="Town05">
-    <waypoint x="-10.15" y="-139.19" z="0.00" pitch="0.0" roll="0.0" yaw="179.8"/>
-    <waypoint x="-97.11" y="-138.31" z="0.00" pitch="0.0" roll="0.0" yaw="179.0"/>
+    <waypoint x="18.84" y="-139.26" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
+    <waypoint x="-82.06" y="-138.56" z="0.00" pitch="0.0" roll="0.0" yaw="179.0"/>
+    <waypoint x="-131.74" y="-137.74" z="0.00" pitch="0.0" roll="0.0" yaw="179.0"/>
   </route>
   <route id="46" town="Town05">
-    <waypoint x="-10.17" y="-139.19" z="0.00" pitch="0.0" roll="0.0" yaw="179.8"/>
-    <waypoint x="-52.36" y="-177.74" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
+    <waypoint x="18.81" y="-139.26" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
+    <waypoint x="-52.36" y="-172.53" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
+    <waypoint x="-52.32" y="-203.15" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
   </route>
   <route id="47" town="Town05">
-    <waypoint x="-6.54" y="-139.20" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
-    <waypoint x="-44.44" y="-94.55" z="0.00" pitch="0.0" roll="0.0" yaw="88.8"/>
+    <waypoint x="26.06" y="-139.28" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
+    <waypoint x="-44.78" y="-110.81" z="0.00" pitch="0.0" roll="0.0" yaw="88.8"/>
+    <waypoint x="-43.87" y="-67.63" z="0.00" pitch="0.0" roll="0.0" yaw="88.8"/>
   </route>
   <route id="48" town="Town05">
-    <waypoint x="-45.35" y="-179.48" z="0.00" pitch="0.0" roll="0.0" yaw="90.1"/>
-    <waypoint x="-12.81" y="-142.68" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
+    <waypoint x="-45.32" y="-206.65" z="0.00" pitch="0.0" roll="0.0" yaw="90.1"/>
+    <waypoint x="-18.49" y="-142.66" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
+    <waypoint x="13.53" y="-142.75" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
   </route>
   <route id="49" town="Town05">
-    <waypoint x="-45.35" y="-179.89" z="0.00" pitch="0.0" roll="0.0" yaw="90.1"/>
-    <waypoint x="-44.57" y="-101.13" z="0.00" pitch="0.0" roll="0.0" yaw="88.8"/>
+    <waypoint x="-45.32" y="-207.46" z="0.00" pitch="0.0" roll="0.0" yaw="90.1"/>
+    <waypoint x="-44.71" y="-107.78" z="0.00" pitch="0.0" roll="0.0" yaw="88.8"/>
+    <waypoint x="-43.98" y="-72.81" z="0.00" pitch="0.0" roll="0.0" yaw="88.8"/>
   </route>
   <route id="50" town="Town05">
-    <waypoint x="-48.86" y="-179.02" z="0.00" pitch="0.0" roll="0.0" yaw="90.1"/>
-    <waypoint x="-88.29" y="-138.45" z="0.00" pitch="0.0" roll="0.0" yaw="179.0"/>
+    <waypoint x="-48.82" y="-205.71" z="0.00" pitch="0.0" roll="0.0" yaw="90.1"/>
+    <waypoint x="-82.71" y="-138.55" z="0.00" pitch="0.0" roll="0.0" yaw="179.0"/>
+    <waypoint x="-114.46" y="-138.02" z="0.00" pitch="0.0" roll="0.0" yaw="179.0"/>
   </route>
   <route id="51" town="Town05">
-    <waypoint x="-48.85" y="-181.44" z="0.00" pitch="0.0" roll="0.0" yaw="90.1"/>
-    <waypoint x="-48.08" y="-101.54" z="0.00" pitch="0.0" roll="0.0" yaw="88.8"/>
+    <waypoint x="-48.81" y="-210.55" z="0.00" pitch="0.0" roll="0.0" yaw="90.1"/>
+    <waypoint x="-48.22" y="-107.95" z="0.00" pitch="0.0" roll="0.0" yaw="88.8"/>
+    <waypoint x="-47.50" y="-73.72" z="0.00" pitch="0.0" roll="0.0" yaw="88.8"/>
   </route>
   <route id="52" town="Town05">
-    <waypoint x="-55.13" y="-103.71" z="0.00" pitch="0.0" roll="0.0" yaw="-91.2"/>
-    <waypoint x="-92.38" y="-138.39" z="0.00" pitch="0.0" roll="0.0" yaw="179.1"/>
+    <waypoint x="-54.60" y="-78.20" z="0.00" pitch="0.0" roll="0.0" yaw="-91.2"/>
+    <waypoint x="-80.54" y="-138.58" z="0.00" pitch="0.0" roll="0.0" yaw="179.0"/>
+    <waypoint x="-122.64" y="-137.89" z="0.00" pitch="0.0" roll="0.0" yaw="179.0"/>
   </route>
   <route id="53" town="Town05">
-    <waypoint x="-55.12" y="-102.98" z="0.00" pitch="0.0" roll="0.0" yaw="-91.2"/>
-    <waypoint x="-55.85" y="-179.84" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
+    <waypoint x="-54.57" y="-76.74" z="0.00" pitch="0.0" roll="0.0" yaw="-91.2"/>
+    <waypoint x="-55.86" y="-173.59" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
+    <waypoint x="-55.82" y="-207.35" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
   </route>
   <route id="54" town="Town05">
-    <waypoint x="-51.49" y="-97.23" z="0.00" pitch="0.0" roll="0.0" yaw="-91.2"/>
-    <waypoint x="-7.82" y="-142.69" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
+    <waypoint x="-50.87" y="-67.49" z="0.00" pitch="0.0" roll="0.0" yaw="-91.2"/>
+    <waypoint x="-20.38" y="-142.66" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
+    <waypoint x="23.53" y="-142.78" z="0.00" pitch="0.0" roll="0.0" yaw="-0.2"/>
   </route>
   <route id="55" town="Town05">
-    <waypoint x="-51.64" y="-104.14" z="0.00" pitch="0.0" roll="0.0" yaw="-91.2"/>
-    <waypoint x="-52.35" y="-183.95" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
+    <waypoint x="-51.11" y="-78.98" z="0.00" pitch="0.0" roll="0.0" yaw="-91.2"/>
+    <waypoint x="-52.37" y="-171.20" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
+    <waypoint x="-52.31" y="-215.58" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
   </route>
   <route id="56" town="Town05">
-    <waypoint x="12.27" y="-142.75" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
-    <waypoint x="92.63" y="-142.13" z="0.00" pitch="0.0" roll="0.0" yaw="1.0"/>
+    <waypoint x="-14.87" y="-142.67" z="0.00" pitch="0.0" roll="0.0" yaw="-0.2"/>
+    <waypoint x="80.83" y="-142.33" z="0.00" pitch="0.0" roll="0.0" yaw="1.0"/>
+    <waypoint x="122.83" y="-141.60" z="0.00" pitch="0.0" roll="0.0" yaw="1.0"/>
   </route>
   <route id="57" town="Town05">
-    <waypoint x="5.27" y="-142.73" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
-    <waypoint x="45.12" y="-184.20" z="0.00" pitch="0.0" roll="0.0" yaw="-90.7"/>
+    <waypoint x="-28.86" y="-142.64" z="0.00" pitch="0.0" roll="0.0" yaw="-0.2"/>
+    <waypoint x="45.28" y="-171.42" z="0.00" pitch="0.0" roll="0.0" yaw="-90.7"/>
+    <waypoint x="44.72" y="-215.87" z="0.00" pitch="0.0" roll="0.0" yaw="-90.7"/>
   </route>
   <route id="58" town="Town05">
-    <waypoint x="6.75" y="-142.73" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
-    <waypoint x="52.18" y="-99.28" z="0.00" pitch="0.0" roll="0.0" yaw="90.6"/>
+    <waypoint x="-25.91" y="-142.64" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
+    <waypoint x="52.32" y="-111.15" z="0.00" pitch="0.0" roll="0.0" yaw="90.6"/>
+    <waypoint x="51.84" y="-68.99" z="0.00" pitch="0.0" roll="0.0" yaw="90.6"/>
   </route>
   <route id="59" town="Town05">
-    <waypoint x="94.11" y="-138.60" z="0.00" pitch="0.0" roll="0.0" yaw="-179.0"/>
-    <waypoint x="18.86" y="-139.26" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
-    <waypoint x="8.32" y="-139.24" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
+    <waypoint x="125.85" y="-138.05" z="0.00" pitch="0.0" roll="0.0" yaw="-179.0"/>
+    <waypoint x="20.71" y="-139.27" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
+    <waypoint x="-22.78" y="-139.15" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
   </route>
   <route id="60" town="Town05">
-    <waypoint x="92.70" y="-138.62" z="0.00" pitch="0.0" roll="0.0" yaw="-179.0"/>
-    <waypoint x="48.64" y="-182.55" z="0.00" pitch="0.0" roll="0.0" yaw="-90.7"/>
+    <waypoint x="123.02" y="-138.10" z="0.00" pitch="0.0" roll="0.0" yaw="-179.0"/>
+    <waypoint x="48.73" y="-175.06" z="0.00" pitch="0.0" roll="0.0" yaw="-90.7"/>
+    <waypoint x="48.26" y="-212.53" z="0.00" pitch="0.0" roll="0.0" yaw="-90.7"/>
   </route>
   <route id="61" town="Town05">
-    <waypoint x="97.19" y="-138.55" z="0.00" pitch="0.0" roll="0.0" yaw="-179.0"/>
-    <waypoint x="55.69" y="-99.43" z="0.00" pitch="0.0" roll="0.0" yaw="90.7"/>
+    <waypoint x="131.31" y="-137.95" z="0.00" pitch="0.0" roll="0.0" yaw="-179.0"/>
+    <waypoint x="55.82" y="-111.17" z="0.00" pitch="0.0" roll="0.0" yaw="90.7"/>
+    <waypoint x="55.35" y="-69.31" z="0.00" pitch="0.0" roll="0.0" yaw="90.6"/>
   </route>
   <route id="62" town="Town05">
-    <waypoint x="55.64" y="-181.91" z="0.00" pitch="0.0" roll="0.0" yaw="89.3"/>
-    <waypoint x="88.54" y="-142.20" z="0.00" pitch="0.0" roll="0.0" yaw="1.0"/>
+    <waypoint x="55.28" y="-211.16" z="0.00" pitch="0.0" roll="0.0" yaw="89.3"/>
+    <waypoint x="82.99" y="-142.29" z="0.00" pitch="0.0" roll="0.0" yaw="1.0"/>
+    <waypoint x="114.64" y="-141.74" z="0.00" pitch="0.0" roll="0.0" yaw="1.0"/>
   </route>
   <route id="63" town="Town05">
-    <waypoint x="55.64" y="-182.68" z="0.00" pitch="0.0" roll="0.0" yaw="89.3"/>
-    <waypoint x="55.69" y="-99.45" z="0.00" pitch="0.0" roll="0.0" yaw="90.7"/>
+    <waypoint x="55.26" y="-212.69" z="0.00" pitch="0.0" roll="0.0" yaw="89.3"/>
+    <waypoint x="55.82" y="-111.18" z="0.00" pitch="0.0" roll="0.0" yaw="90.7"/>
+    <waypoint x="55.35" y="-69.36" z="0.00" pitch="0.0" roll="0.0" yaw="90.6"/>
   </route>
   <route id="64" town="Town05">
-    <waypoint x="52.10" y="-185.34" z="0.00" pitch="0.0" roll="0.0" yaw="89.3"/>
-    <waypoint x="5.50" y="-139.23" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
+    <waypoint x="51.69" y="-218.07" z="0.00" pitch="0.0" roll="0.0" yaw="89.3"/>
+    <waypoint x="19.77" y="-139.27" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
+    <waypoint x="-28.42" y="-139.14" z="0.00" pitch="0.0" roll="0.0" yaw="179.8"/>
   </route>
   <route id="65" town="Town05">
-    <waypoint x="52.18" y="-179.36" z="0.00" pitch="0.0" roll="0.0" yaw="89.3"/>
-    <waypoint x="52.15" y="-95.90" z="0.00" pitch="0.0" roll="0.0" yaw="90.6"/>
+    <waypoint x="51.84" y="-206.10" z="0.00" pitch="0.0" roll="0.0" yaw="89.3"/>
+    <waypoint x="52.32" y="-110.81" z="0.00" pitch="0.0" roll="0.0" yaw="90.7"/>
+    <waypoint x="51.82" y="-66.94" z="0.00" pitch="0.0" roll="0.0" yaw="90.6"/>
   </route>
   <route id="66" town="Town05">
-    <waypoint x="45.16" y="-97.51" z="0.00" pitch="0.0" roll="0.0" yaw="-89.4"/>
-    <waypoint x="4.71" y="-139.23" z="0.00" pitch="0.0" roll="0.0" yaw="179.8"/>
+    <waypoint x="44.82" y="-67.02" z="0.00" pitch="0.0" roll="0.0" yaw="-89.4"/>
+    <waypoint x="19.65" y="-139.27" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
+    <waypoint x="-29.15" y="-139.13" z="0.00" pitch="0.0" roll="0.0" yaw="179.8"/>
   </route>
   <route id="67" town="Town05">
-    <waypoint x="45.14" y="-95.13" z="0.00" pitch="0.0" roll="0.0" yaw="-89.4"/>
-    <waypoint x="45.24" y="-174.65" z="0.00" pitch="0.0" roll="0.0" yaw="-90.7"/>
-    <waypoint x="45.08" y="-186.77" z="0.00" pitch="0.0" roll="0.0" yaw="-90.7"/>
+    <waypoint x="44.82" y="-67.02" z="0.00" pitch="0.0" roll="0.0" yaw="-89.4"/>
+    <waypoint x="45.26" y="-172.28" z="0.00" pitch="0.0" roll="0.0" yaw="-90.7"/>
+    <waypoint x="44.65" y="-221.01" z="0.00" pitch="0.0" roll="0.0" yaw="-90.7"/>
   </route>
   <route id="68" town="Town05">
-    <waypoint x="48.66" y="-97.00" z="0.00" pitch="0.0" roll="0.0" yaw="-89.4"/>
-    <waypoint x="88.12" y="-142.20" z="0.00" pitch="0.0" roll="0.0" yaw="1.0"/>
+    <waypoint x="48.32" y="-66.98" z="0.00" pitch="0.0" roll="0.0" yaw="-89.4"/>
+    <waypoint x="82.78" y="-142.30" z="0.00" pitch="0.0" roll="0.0" yaw="1.0"/>
+    <waypoint x="113.80" y="-141.76" z="0.00" pitch="0.0" roll="0.0" yaw="1.0"/>
   </route>
   <route id="69" town="Town05">
-    <waypoint x="48.66" y="-96.89" z="0.00" pitch="0.0" roll="0.0" yaw="-89.4"/>
-    <waypoint x="48.74" y="-174.55" z="0.00" pitch="0.0" roll="0.0" yaw="-90.7"/>
-    <waypoint x="48.59" y="-186.51" z="0.00" pitch="0.0" roll="0.0" yaw="-90.7"/>
+    <waypoint x="48.32" y="-66.98" z="0.00" pitch="0.0" roll="0.0" yaw="-89.4"/>
+    <waypoint x="48.77" y="-172.22" z="0.00" pitch="0.0" roll="0.0" yaw="-90.7"/>
+    <waypoint x="48.16" y="-220.45" z="0.00" pitch="0.0" roll="0.0" yaw="-90.7"/>
   </route>
   <route id="70" town="Town05">
-    <waypoint x="109.09" y="-141.84" z="0.00" pitch="0.0" roll="0.0" yaw="1.0"/>
-    <waypoint x="185.09" y="-141.38" z="0.00" pitch="0.0" roll="0.0" yaw="-0.4"/>
+    <waypoint x="76.82" y="-142.40" z="0.00" pitch="0.0" roll="0.0" yaw="1.0"/>
+    <waypoint x="178.71" y="-141.33" z="0.00" pitch="0.0" roll="0.0" yaw="-0.4"/>
+    <waypoint x="212.86" y="-141.56" z="0.00" pitch="0.0" roll="0.0" yaw="-0.4"/>
   </route>
   <route id="71" town="Town05">
-    <waypoint x="111.84" y="-141.79" z="0.00" pitch="0.0" roll="0.0" yaw="1.0"/>
-    <waypoint x="147.97" y="-179.42" z="0.00" pitch="0.0" roll="0.0" yaw="-89.4"/>
+    <waypoint x="82.30" y="-142.30" z="0.00" pitch="0.0" roll="0.0" yaw="1.0"/>
+    <waypoint x="147.85" y="-166.41" z="0.00" pitch="0.0" roll="0.0" yaw="-89.4"/>
+    <waypoint x="148.28" y="-211.44" z="0.00" pitch="0.0" roll="0.0" yaw="-89.4"/>
   </route>
   <route id="72" town="Town05">
-    <waypoint x="112.58" y="-141.78" z="0.00" pitch="0.0" roll="0.0" yaw="1.0"/>
-    <waypoint x="150.92" y="-101.08" z="0.00" pitch="0.0" roll="0.0" yaw="90.2"/>
+    <waypoint x="83.79" y="-142.28" z="0.00" pitch="0.0" roll="0.0" yaw="1.0"/>
+    <waypoint x="150.97" y="-112.95" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
+    <waypoint x="150.78" y="-70.78" z="0.00" pitch="0.0" roll="0.0" yaw="90.2"/>
   </route>
   <route id="73" town="Town05">
-    <waypoint x="183.74" y="-137.87" z="0.00" pitch="0.0" roll="0.0" yaw="179.6"/>
-    <waypoint x="115.81" y="-138.22" z="0.00" pitch="0.0" roll="0.0" yaw="-179.0"/>
+    <waypoint x="210.13" y="-138.04" z="0.00" pitch="0.0" roll="0.0" yaw="179.6"/>
+    <waypoint x="121.06" y="-138.13" z="0.00" pitch="0.0" roll="0.0" yaw="-179.0"/>
+    <waypoint x="90.31" y="-138.67" z="0.00" pitch="0.0" roll="0.0" yaw="-179.0"/>
   </route>
   <route id="74" town="Town05">
-    <waypoint x="188.92" y="-137.90" z="0.00" pitch="0.0" roll="0.0" yaw="179.6"/>
-    <waypoint x="147.91" y="-172.72" z="0.00" pitch="0.0" roll="0.0" yaw="-89.4"/>
+    <waypoint x="220.49" y="-138.11" z="0.00" pitch="0.0" roll="0.0" yaw="179.6"/>
+    <waypoint x="147.86" y="-167.56" z="0.00" pitch="0.0" roll="0.0" yaw="-89.4"/>
+    <waypoint x="148.15" y="-198.04" z="0.00" pitch="0.0" roll="0.0" yaw="-89.4"/>
   </route>
   <route id="75" town="Town05">
-    <waypoint x="185.68" y="-137.88" z="0.00" pitch="0.0" roll="0.0" yaw="179.6"/>
-    <waypoint x="150.90" y="-98.09" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
+    <waypoint x="214.01" y="-138.07" z="0.00" pitch="0.0" roll="0.0" yaw="179.6"/>
+    <waypoint x="150.97" y="-112.56" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
+    <waypoint x="150.77" y="-68.44" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
   </route>
   <route id="76" town="Town05">
-    <waypoint x="151.49" y="-180.64" z="0.00" pitch="0.0" roll="0.0" yaw="90.6"/>
-    <waypoint x="108.30" y="-138.35" z="0.00" pitch="0.0" roll="0.0" yaw="-179.0"/>
+    <waypoint x="151.81" y="-213.92" z="0.00" pitch="0.0" roll="0.0" yaw="90.6"/>
+    <waypoint x="121.97" y="-138.11" z="0.00" pitch="0.0" roll="0.0" yaw="-179.0"/>
+    <waypoint x="75.28" y="-138.93" z="0.00" pitch="0.0" roll="0.0" yaw="-179.0"/>
   </route>
   <route id="77" town="Town05">
-    <waypoint x="151.48" y="-180.12" z="0.00" pitch="0.0" roll="0.0" yaw="90.6"/>
-    <waypoint x="183.43" y="-141.37" z="0.00" pitch="0.0" roll="0.0" yaw="-0.4"/>
+    <waypoint x="151.80" y="-212.88" z="0.00" pitch="0.0" roll="0.0" yaw="90.6"/>
+    <waypoint x="177.88" y="-141.33" z="0.00" pitch="0.0" roll="0.0" yaw="-0.4"/>
+    <waypoint x="209.53" y="-141.54" z="0.00" pitch="0.0" roll="0.0" yaw="-0.4"/>
   </route>
   <route id="78" town="Town05">
-    <waypoint x="151.41" y="-172.72" z="0.00" pitch="0.0" roll="0.0" yaw="90.6"/>
-    <waypoint x="150.90" y="-97.90" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
+    <waypoint x="151.65" y="-198.08" z="0.00" pitch="0.0" roll="0.0" yaw="90.6"/>
+    <waypoint x="150.97" y="-112.56" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
+    <waypoint x="150.77" y="-68.44" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
   </route>
   <route id="79" town="Town05">
-    <waypoint x="147.44" y="-105.00" z="0.00" pitch="0.0" roll="0.0" yaw="-89.7"/>
-    <waypoint x="112.25" y="-138.28" z="0.00" pitch="0.0" roll="0.0" yaw="-179.0"/>
+    <waypoint x="147.32" y="-78.61" z="0.00" pitch="0.0" roll="0.0" yaw="-89.7"/>
+    <waypoint x="119.28" y="-138.16" z="0.00" pitch="0.0" roll="0.0" yaw="-179.0"/>
+    <waypoint x="83.19" y="-138.79" z="0.00" pitch="0.0" roll="0.0" yaw="-179.0"/>
   </route>
   <route id="80" town="Town05">
-    <waypoint x="147.40" y="-97.11" z="0.00" pitch="0.0" roll="0.0" yaw="-89.7"/>
-    <waypoint x="190.82" y="-141.41" z="0.00" pitch="0.0" roll="0.0" yaw="-0.4"/>
+    <waypoint x="147.27" y="-68.45" z="0.00" pitch="0.0" roll="0.0" yaw="-89.7"/>
+    <waypoint x="176.82" y="-141.32" z="0.00" pitch="0.0" roll="0.0" yaw="-0.4"/>
+    <waypoint x="224.31" y="-141.64" z="0.00" pitch="0.0" roll="0.0" yaw="-0.4"/>
   </route>
   <route id="81" town="Town05">
-    <waypoint x="147.42" y="-100.93" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
-    <waypoint x="148.00" y="-181.78" z="0.00" pitch="0.0" roll="0.0" yaw="-89.4"/>
+    <waypoint x="147.28" y="-70.47" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
+    <waypoint x="147.86" y="-167.20" z="0.00" pitch="0.0" roll="0.0" yaw="-89.4"/>
+    <waypoint x="148.33" y="-216.15" z="0.00" pitch="0.0" roll="0.0" yaw="-89.4"/>
   </route>
   <route id="82" town="Town05">
-    <waypoint x="208.52" y="-141.53" z="0.00" pitch="0.0" roll="0.0" yaw="-0.4"/>
-    <waypoint x="251.92" y="-102.50" z="0.00" pitch="0.0" roll="0.0" yaw="90.1"/>
+    <waypoint x="174.81" y="-141.31" z="0.00" pitch="0.0" roll="0.0" yaw="-0.4"/>
+    <waypoint x="251.93" y="-109.78" z="0.00" pitch="0.0" roll="0.0" yaw="90.1"/>
+    <waypoint x="251.86" y="-72.95" z="0.00" pitch="0.0" roll="0.0" yaw="90.1"/>
   </route>
   <route id="83" town="Town05">
-    <waypoint x="216.35" y="-141.59" z="0.00" pitch="0.0" roll="0.0" yaw="-0.4"/>
-    <waypoint x="248.41" y="-181.11" z="0.00" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="190.47" y="-141.41" z="0.00" pitch="0.0" roll="0.0" yaw="-0.4"/>
+    <waypoint x="248.44" y="-167.41" z="0.00" pitch="0.0" roll="0.0" yaw="-90.2"/>
+    <waypoint x="248.34" y="-214.16" z="0.00" pitch="0.0" roll="0.0" yaw="-90.1"/>
   </route>
   <route id="84" town="Town05">
-    <waypoint x="248.42" y="-106.59" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
-    <waypoint x="207.65" y="-138.03" z="0.00" pitch="0.0" roll="0.0" yaw="179.6"/>
+    <waypoint x="248.37" y="-81.12" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
+    <waypoint x="222.38" y="-138.13" z="0.00" pitch="0.0" roll="0.0" yaw="179.6"/>
+    <waypoint x="173.04" y="-137.80" z="0.00" pitch="0.0" roll="0.0" yaw="179.6"/>
   </route>
   <route id="85" town="Town05">
-    <waypoint x="248.42" y="-101.68" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
-    <waypoint x="248.41" y="-182.45" z="0.00" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="248.35" y="-71.30" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
+    <waypoint x="248.44" y="-167.86" z="0.00" pitch="0.0" roll="0.0" yaw="-90.2"/>
+    <waypoint x="248.34" y="-216.85" z="0.00" pitch="0.0" roll="0.0" yaw="-90.1"/>
   </route>
   <route id="86" town="Town05">
-    <waypoint x="251.91" y="-179.69" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
-    <waypoint x="213.42" y="-138.07" z="0.00" pitch="0.0" roll="0.0" yaw="179.6"/>
+    <waypoint x="251.85" y="-211.32" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="220.34" y="-138.11" z="0.00" pitch="0.0" roll="0.0" yaw="179.6"/>
+    <waypoint x="184.59" y="-137.87" z="0.00" pitch="0.0" roll="0.0" yaw="179.6"/>
   </route>
   <route id="87" town="Town05">
-    <waypoint x="251.91" y="-180.85" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
-    <waypoint x="251.92" y="-106.40" z="0.00" pitch="0.0" roll="0.0" yaw="90.1"/>
+    <waypoint x="251.84" y="-213.64" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="251.94" y="-111.73" z="0.00" pitch="0.0" roll="0.0" yaw="90.1"/>
+    <waypoint x="251.87" y="-80.73" z="0.00" pitch="0.0" roll="0.0" yaw="90.1"/>
   </route>
   <route id="88" town="Town05">
-    <waypoint x="-204.64" y="-40.18" z="0.00" pitch="0.0" roll="0.0" yaw="179.1"/>
-    <waypoint x="-247.59" y="-2.83" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="-171.54" y="-40.72" z="0.00" pitch="0.0" roll="0.0" yaw="179.0"/>
+    <waypoint x="-247.59" y="-11.62" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="-247.59" y="23.10" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
   </route>
   <route id="89" town="Town05">
-    <waypoint x="-209.15" y="-43.61" z="0.00" pitch="0.0" roll="0.0" yaw="179.0"/>
-    <waypoint x="-251.60" y="-84.20" z="0.00" pitch="0.0" roll="0.0" yaw="-90.7"/>
+    <waypoint x="-180.51" y="-44.08" z="0.00" pitch="0.0" roll="0.0" yaw="179.1"/>
+    <waypoint x="-251.51" y="-77.68" z="0.00" pitch="0.0" roll="0.0" yaw="-90.8"/>
+    <waypoint x="-251.96" y="-112.22" z="0.00" pitch="0.0" roll="0.0" yaw="-90.7"/>
   </route>
   <route id="90" town="Town05">
-    <waypoint x="-248.19" y="-91.07" z="0.00" pitch="0.0" roll="0.0" yaw="89.2"/>
-    <waypoint x="-212.18" y="-50.56" z="0.00" pitch="0.0" roll="0.0" yaw="-1.0"/>
+    <waypoint x="-248.60" y="-122.40" z="0.00" pitch="0.0" roll="0.0" yaw="89.3"/>
+    <waypoint x="-217.55" y="-50.47" z="0.00" pitch="0.0" roll="0.0" yaw="-1.0"/>
+    <waypoint x="-186.45" y="-50.98" z="0.00" pitch="0.0" roll="0.0" yaw="-1.0"/>
   </route>
   <route id="91" town="Town05">
-    <waypoint x="-248.07" y="-81.80" z="0.00" pitch="0.0" roll="0.0" yaw="89.3"/>
-    <waypoint x="-247.59" y="-2.11" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="-248.40" y="-107.39" z="0.00" pitch="0.0" roll="0.0" yaw="89.3"/>
+    <waypoint x="-247.59" y="-11.62" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="-247.59" y="23.10" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
   </route>
   <route id="92" town="Town05">
-    <waypoint x="-251.09" y="-1.14" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
-    <waypoint x="-208.18" y="-47.12" z="0.00" pitch="0.0" roll="0.0" yaw="-1.0"/>
+    <waypoint x="-251.09" y="23.10" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="-215.52" y="-47.00" z="0.00" pitch="0.0" roll="0.0" yaw="-1.0"/>
+    <waypoint x="-178.51" y="-47.61" z="0.00" pitch="0.0" roll="0.0" yaw="-1.0"/>
   </route>
   <route id="93" town="Town05">
-    <waypoint x="-251.09" y="-0.73" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
-    <waypoint x="-251.59" y="-83.77" z="0.00" pitch="0.0" roll="0.0" yaw="-90.7"/>
+    <waypoint x="-251.09" y="23.10" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="-251.51" y="-77.47" z="0.00" pitch="0.0" roll="0.0" yaw="-90.8"/>
+    <waypoint x="-251.95" y="-111.38" z="0.00" pitch="0.0" roll="0.0" yaw="-90.8"/>
   </route>
   <route id="94" town="Town05">
-    <waypoint x="-191.73" y="-50.89" z="0.00" pitch="0.0" roll="0.0" yaw="-1.0"/>
-    <waypoint x="-108.33" y="-51.47" z="0.00" pitch="0.0" roll="0.0" yaw="0.2"/>
+    <waypoint x="-223.17" y="-50.37" z="0.00" pitch="0.0" roll="0.0" yaw="-1.0"/>
+    <waypoint x="-115.26" y="-51.49" z="0.00" pitch="0.0" roll="0.0" yaw="0.2"/>
+    <waypoint x="-79.47" y="-51.38" z="0.00" pitch="0.0" roll="0.0" yaw="0.2"/>
   </route>
   <route id="95" town="Town05">
-    <waypoint x="-190.07" y="-50.92" z="0.00" pitch="0.0" roll="0.0" yaw="-1.0"/>
-    <waypoint x="-150.88" y="-83.72" z="0.00" pitch="0.0" roll="0.0" yaw="-90.7"/>
+    <waypoint x="-219.85" y="-50.43" z="0.00" pitch="0.0" roll="0.0" yaw="-1.0"/>
+    <waypoint x="-150.82" y="-78.28" z="0.00" pitch="0.0" roll="0.0" yaw="-90.7"/>
+    <waypoint x="-151.18" y="-109.61" z="0.00" pitch="0.0" roll="0.0" yaw="-90.7"/>
   </route>
   <route id="96" town="Town05">
-    <waypoint x="-194.48" y="-47.35" z="0.00" pitch="0.0" roll="0.0" yaw="-0.9"/>
-    <waypoint x="-119.06" y="-48.01" z="0.00" pitch="0.0" roll="0.0" yaw="0.2"/>
-    <waypoint x="-110.92" y="-47.98" z="0.00" pitch="0.0" roll="0.0" yaw="0.2"/>
+    <waypoint x="-227.86" y="-46.80" z="0.00" pitch="0.0" roll="0.0" yaw="-1.0"/>
+    <waypoint x="-116.56" y="-48.00" z="0.00" pitch="0.0" roll="0.0" yaw="0.2"/>
+    <waypoint x="-84.64" y="-47.90" z="0.00" pitch="0.0" roll="0.0" yaw="0.2"/>
   </route>
   <route id="97" town="Town05">
-    <waypoint x="-188.63" y="-47.44" z="0.00" pitch="0.0" roll="0.0" yaw="-1.0"/>
-    <waypoint x="-146.95" y="-2.00" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="-217.03" y="-46.98" z="0.00" pitch="0.0" roll="0.0" yaw="-1.0"/>
+    <waypoint x="-146.95" y="-12.73" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="-146.95" y="23.65" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
   </route>
   <route id="98" town="Town05">
-    <waypoint x="-110.98" y="-40.98" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
-    <waypoint x="-194.13" y="-40.35" z="0.00" pitch="0.0" roll="0.0" yaw="179.1"/>
+    <waypoint x="-84.74" y="-40.90" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
+    <waypoint x="-179.72" y="-40.59" z="0.00" pitch="0.0" roll="0.0" yaw="179.0"/>
+    <waypoint x="-227.75" y="-39.80" z="0.00" pitch="0.0" roll="0.0" yaw="179.0"/>
   </route>
   <route id="99" town="Town05">
-    <waypoint x="-102.83" y="-40.95" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
-    <waypoint x="-146.95" y="-5.52" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="-70.19" y="-40.85" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
+    <waypoint x="-146.95" y="-12.73" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="-146.95" y="23.65" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
   </route>
   <route id="100" town="Town05">
-    <waypoint x="-102.94" y="-44.45" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
-    <waypoint x="-178.77" y="-44.11" z="0.00" pitch="0.0" roll="0.0" yaw="179.0"/>
-    <waypoint x="-187.38" y="-43.96" z="0.00" pitch="0.0" roll="0.0" yaw="179.0"/>
+    <waypoint x="-70.18" y="-44.35" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
+    <waypoint x="-181.27" y="-44.06" z="0.00" pitch="0.0" roll="0.0" yaw="179.0"/>
+    <waypoint x="-214.58" y="-43.52" z="0.00" pitch="0.0" roll="0.0" yaw="179.0"/>
   </route>
   <route id="101" town="Town05">
-    <waypoint x="-105.63" y="-44.46" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
-    <waypoint x="-150.94" y="-88.61" z="0.00" pitch="0.0" roll="0.0" yaw="-90.7"/>
+    <waypoint x="-74.05" y="-44.36" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
+    <waypoint x="-150.80" y="-76.42" z="0.00" pitch="0.0" roll="0.0" yaw="-90.7"/>
+    <waypoint x="-151.29" y="-119.40" z="0.00" pitch="0.0" roll="0.0" yaw="-90.7"/>
   </route>
   <route id="102" town="Town05">
-    <waypoint x="-147.45" y="-89.45" z="0.00" pitch="0.0" roll="0.0" yaw="89.3"/>
-    <waypoint x="-193.67" y="-43.86" z="0.00" pitch="0.0" roll="0.0" yaw="179.0"/>
+    <waypoint x="-147.81" y="-121.03" z="0.00" pitch="0.0" roll="0.0" yaw="89.3"/>
+    <waypoint x="-179.67" y="-44.09" z="0.00" pitch="0.0" roll="0.0" yaw="179.1"/>
+    <waypoint x="-227.17" y="-43.31" z="0.00" pitch="0.0" roll="0.0" yaw="179.0"/>
   </route>
   <route id="103" town="Town05">
-    <waypoint x="-147.38" y="-83.73" z="0.00" pitch="0.0" roll="0.0" yaw="89.3"/>
-    <waypoint x="-110.67" y="-51.48" z="0.00" pitch="0.0" roll="0.0" yaw="0.2"/>
+    <waypoint x="-147.68" y="-109.58" z="0.00" pitch="0.0" roll="0.0" yaw="89.4"/>
+    <waypoint x="-116.43" y="-51.50" z="0.00" pitch="0.0" roll="0.0" yaw="0.2"/>
+    <waypoint x="-84.15" y="-51.39" z="0.00" pitch="0.0" roll="0.0" yaw="0.2"/>
   </route>
   <route id="104" town="Town05">
-    <waypoint x="-147.48" y="-91.68" z="0.00" pitch="0.0" roll="0.0" yaw="89.3"/>
-    <waypoint x="-146.95" y="-16.33" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
-    <waypoint x="-146.95" y="-7.81" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="-147.81" y="-121.21" z="0.00" pitch="0.0" roll="0.0" yaw="89.3"/>
+    <waypoint x="-146.95" y="-13.83" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="-146.95" y="19.23" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
   </route>
   <route id="105" town="Town05">
-    <waypoint x="-150.45" y="-1.57" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
-    <waypoint x="-189.18" y="-40.43" z="0.00" pitch="0.0" roll="0.0" yaw="179.0"/>
+    <waypoint x="-150.45" y="23.65" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="-182.15" y="-40.55" z="0.00" pitch="0.0" roll="0.0" yaw="179.0"/>
+    <waypoint x="-218.25" y="-39.95" z="0.00" pitch="0.0" roll="0.0" yaw="179.0"/>
   </route>
   <route id="106" town="Town05">
-    <waypoint x="-150.45" y="-2.82" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
-    <waypoint x="-111.46" y="-47.98" z="0.00" pitch="0.0" roll="0.0" yaw="0.2"/>
+    <waypoint x="-150.45" y="23.65" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="-116.83" y="-48.00" z="0.00" pitch="0.0" roll="0.0" yaw="0.2"/>
+    <waypoint x="-85.73" y="-47.90" z="0.00" pitch="0.0" roll="0.0" yaw="0.2"/>
   </route>
   <route id="107" town="Town05">
-    <waypoint x="-150.45" y="-8.71" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
-    <waypoint x="-150.99" y="-92.70" z="0.00" pitch="0.0" roll="0.0" yaw="-90.6"/>
+    <waypoint x="-150.45" y="17.44" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="-150.80" y="-76.72" z="0.00" pitch="0.0" roll="0.0" yaw="-90.7"/>
+    <waypoint x="-151.31" y="-121.17" z="0.00" pitch="0.0" roll="0.0" yaw="-90.7"/>
   </route>
   <route id="108" town="Town05">
-    <waypoint x="-93.53" y="-51.42" z="0.00" pitch="0.0" roll="0.0" yaw="0.2"/>
-    <waypoint x="-15.68" y="-51.09" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
-    <waypoint x="-4.22" y="-51.03" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
+    <waypoint x="-126.90" y="-51.53" z="0.00" pitch="0.0" roll="0.0" yaw="0.2"/>
+    <waypoint x="-17.89" y="-51.10" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
+    <waypoint x="28.36" y="-50.84" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
   </route>
   <route id="109" town="Town05">
-    <waypoint x="-90.69" y="-51.41" z="0.00" pitch="0.0" roll="0.0" yaw="0.2"/>
-    <waypoint x="-54.75" y="-85.43" z="0.00" pitch="0.0" roll="0.0" yaw="-91.2"/>
+    <waypoint x="-121.22" y="-51.51" z="0.00" pitch="0.0" roll="0.0" yaw="0.2"/>
+    <waypoint x="-54.61" y="-78.92" z="0.00" pitch="0.0" roll="0.0" yaw="-91.2"/>
+    <waypoint x="-55.33" y="-113.44" z="0.00" pitch="0.0" roll="0.0" yaw="-91.2"/>
   </route>
   <route id="110" town="Town05">
-    <waypoint x="-87.56" y="-47.91" z="0.00" pitch="0.0" roll="0.0" yaw="0.2"/>
-    <waypoint x="-10.53" y="-47.56" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
+    <waypoint x="-114.96" y="-47.99" z="0.00" pitch="0.0" roll="0.0" yaw="0.2"/>
+    <waypoint x="-16.35" y="-47.59" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
+    <waypoint x="16.10" y="-47.41" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
   </route>
   <route id="111" town="Town05">
-    <waypoint x="-86.90" y="-47.90" z="0.00" pitch="0.0" roll="0.0" yaw="0.2"/>
-    <waypoint x="-48.20" y="0.18" z="0.00" pitch="0.0" roll="0.0" yaw="91.6"/>
+    <waypoint x="-113.63" y="-47.99" z="0.00" pitch="0.0" roll="0.0" yaw="0.2"/>
+    <waypoint x="-47.86" y="-12.23" z="0.00" pitch="0.0" roll="0.0" yaw="91.6"/>
+    <waypoint x="-48.88" y="24.54" z="0.00" pitch="0.0" roll="0.0" yaw="91.6"/>
   </route>
   <route id="112" town="Town05">
-    <waypoint x="-7.17" y="-40.54" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
-    <waypoint x="-89.10" y="-40.91" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
+    <waypoint x="22.87" y="-40.37" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
+    <waypoint x="-82.15" y="-40.89" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
+    <waypoint x="-118.01" y="-41.00" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
   </route>
   <route id="113" town="Town05">
-    <waypoint x="-4.34" y="-40.53" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
-    <waypoint x="-44.64" y="-1.93" z="0.00" pitch="0.0" roll="0.0" yaw="91.6"/>
+    <waypoint x="28.30" y="-40.34" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
+    <waypoint x="-44.36" y="-12.14" z="0.00" pitch="0.0" roll="0.0" yaw="91.6"/>
+    <waypoint x="-45.38" y="24.63" z="0.00" pitch="0.0" roll="0.0" yaw="91.6"/>
   </route>
   <route id="114" town="Town05">
-    <waypoint x="-12.09" y="-44.07" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
-    <waypoint x="-94.14" y="-44.43" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
+    <waypoint x="13.01" y="-43.93" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
+    <waypoint x="-79.68" y="-44.38" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
+    <waypoint x="-127.21" y="-44.53" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
   </route>
   <route id="115" town="Town05">
-    <waypoint x="-10.96" y="-44.06" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
-    <waypoint x="-51.21" y="-83.63" z="0.00" pitch="0.0" roll="0.0" yaw="-91.2"/>
+    <waypoint x="15.27" y="-43.91" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
+    <waypoint x="-51.09" y="-78.06" z="0.00" pitch="0.0" roll="0.0" yaw="-91.2"/>
+    <waypoint x="-51.76" y="-109.76" z="0.00" pitch="0.0" roll="0.0" yaw="-91.2"/>
   </route>
   <route id="116" town="Town05">
-    <waypoint x="-44.30" y="-88.05" z="0.00" pitch="0.0" roll="0.0" yaw="88.8"/>
-    <waypoint x="-6.84" y="-51.04" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
+    <waypoint x="-44.94" y="-118.46" z="0.00" pitch="0.0" roll="0.0" yaw="88.8"/>
+    <waypoint x="-18.71" y="-51.11" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
+    <waypoint x="23.47" y="-50.87" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
   </route>
   <route id="117" town="Town05">
-    <waypoint x="-44.34" y="-89.77" z="0.00" pitch="0.0" roll="0.0" yaw="88.8"/>
-    <waypoint x="-44.47" y="-8.02" z="0.00" pitch="0.0" roll="0.0" yaw="91.6"/>
+    <waypoint x="-44.96" y="-119.44" z="0.00" pitch="0.0" roll="0.0" yaw="88.8"/>
+    <waypoint x="-44.32" y="-13.71" z="0.00" pitch="0.0" roll="0.0" yaw="91.6"/>
+    <waypoint x="-45.20" y="18.36" z="0.00" pitch="0.0" roll="0.0" yaw="91.6"/>
   </route>
   <route id="118" town="Town05">
-    <waypoint x="-47.86" y="-90.68" z="0.00" pitch="0.0" roll="0.0" yaw="88.8"/>
-    <waypoint x="-93.64" y="-44.42" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
+    <waypoint x="-48.46" y="-119.37" z="0.00" pitch="0.0" roll="0.0" yaw="88.8"/>
+    <waypoint x="-79.67" y="-44.38" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
+    <waypoint x="-127.10" y="-44.53" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
   </route>
   <route id="119" town="Town05">
-    <waypoint x="-47.88" y="-91.76" z="0.00" pitch="0.0" roll="0.0" yaw="88.8"/>
-    <waypoint x="-47.82" y="-13.70" z="0.00" pitch="0.0" roll="0.0" yaw="91.6"/>
-    <waypoint x="-48.12" y="-2.91" z="0.00" pitch="0.0" roll="0.0" yaw="91.6"/>
+    <waypoint x="-48.46" y="-119.37" z="0.00" pitch="0.0" roll="0.0" yaw="88.8"/>
+    <waypoint x="-47.86" y="-12.23" z="0.00" pitch="0.0" roll="0.0" yaw="91.6"/>
+    <waypoint x="-48.88" y="24.54" z="0.00" pitch="0.0" roll="0.0" yaw="91.6"/>
   </route>
   <route id="120" town="Town05">
-    <waypoint x="-55.21" y="0.28" z="0.00" pitch="0.0" roll="0.0" yaw="-88.4"/>
-    <waypoint x="-89.33" y="-40.91" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
+    <waypoint x="-55.87" y="24.34" z="0.00" pitch="0.0" roll="0.0" yaw="-88.4"/>
+    <waypoint x="-82.26" y="-40.89" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
+    <waypoint x="-118.48" y="-41.00" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
   </route>
   <route id="121" town="Town05">
-    <waypoint x="-55.16" y="-1.36" z="0.00" pitch="0.0" roll="0.0" yaw="-88.4"/>
-    <waypoint x="-54.61" y="-78.72" z="0.00" pitch="0.0" roll="0.0" yaw="-91.2"/>
-    <waypoint x="-54.84" y="-90.02" z="0.00" pitch="0.0" roll="0.0" yaw="-91.2"/>
+    <waypoint x="-55.87" y="24.34" z="0.00" pitch="0.0" roll="0.0" yaw="-88.4"/>
+    <waypoint x="-54.55" y="-76.05" z="0.00" pitch="0.0" roll="0.0" yaw="-91.2"/>
+    <waypoint x="-55.45" y="-119.22" z="0.00" pitch="0.0" roll="0.0" yaw="-91.2"/>
   </route>
   <route id="122" town="Town05">
-    <waypoint x="-51.48" y="-7.81" z="0.00" pitch="0.0" roll="0.0" yaw="-88.4"/>
-    <waypoint x="-5.68" y="-47.53" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
+    <waypoint x="-52.22" y="18.96" z="0.00" pitch="0.0" roll="0.0" yaw="-88.4"/>
+    <waypoint x="-18.34" y="-47.61" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
+    <waypoint x="25.79" y="-47.35" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
   </route>
   <route id="123" town="Town05">
-    <waypoint x="-51.49" y="-7.48" z="0.00" pitch="0.0" roll="0.0" yaw="-88.4"/>
-    <waypoint x="-51.27" y="-86.33" z="0.00" pitch="0.0" roll="0.0" yaw="-91.2"/>
+    <waypoint x="-52.24" y="19.62" z="0.00" pitch="0.0" roll="0.0" yaw="-88.4"/>
+    <waypoint x="-51.12" y="-79.41" z="0.00" pitch="0.0" roll="0.0" yaw="-91.2"/>
+    <waypoint x="-51.87" y="-115.17" z="0.00" pitch="0.0" roll="0.0" yaw="-91.2"/>
   </route>
   <route id="124" town="Town05">
-    <waypoint x="5.97" y="-50.97" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
-    <waypoint x="88.48" y="-50.90" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
+    <waypoint x="-26.42" y="-51.15" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
+    <waypoint x="82.39" y="-50.87" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
+    <waypoint x="115.67" y="-51.04" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
   </route>
   <route id="125" town="Town05">
-    <waypoint x="7.34" y="-50.96" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
-    <waypoint x="45.09" y="-91.07" z="0.00" pitch="0.0" roll="0.0" yaw="-89.4"/>
+    <waypoint x="-23.67" y="-51.14" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
+    <waypoint x="44.92" y="-75.80" z="0.00" pitch="0.0" roll="0.0" yaw="-89.4"/>
+    <waypoint x="45.41" y="-119.66" z="0.00" pitch="0.0" roll="0.0" yaw="-89.4"/>
   </route>
   <route id="126" town="Town05">
-    <waypoint x="11.70" y="-47.43" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
-    <waypoint x="94.94" y="-47.43" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
+    <waypoint x="-14.93" y="-47.59" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
+    <waypoint x="80.50" y="-47.36" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
+    <waypoint x="126.42" y="-47.59" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
   </route>
   <route id="127" town="Town05">
-    <waypoint x="13.31" y="-47.42" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
-    <waypoint x="51.98" y="-5.81" z="0.00" pitch="0.0" roll="0.0" yaw="89.4"/>
+    <waypoint x="-11.71" y="-47.57" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
+    <waypoint x="51.91" y="-12.40" z="0.00" pitch="0.0" roll="0.0" yaw="89.4"/>
+    <waypoint x="52.27" y="22.36" z="0.00" pitch="0.0" roll="0.0" yaw="89.4"/>
   </route>
   <route id="128" town="Town05">
-    <waypoint x="95.90" y="-40.44" z="0.00" pitch="0.0" roll="0.0" yaw="179.7"/>
-    <waypoint x="17.87" y="-40.40" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
-    <waypoint x="7.45" y="-40.46" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
+    <waypoint x="126.45" y="-40.59" z="0.00" pitch="0.0" roll="0.0" yaw="179.7"/>
+    <waypoint x="19.68" y="-40.39" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
+    <waypoint x="-23.40" y="-40.63" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
   </route>
   <route id="129" town="Town05">
-    <waypoint x="91.09" y="-40.42" z="0.00" pitch="0.0" roll="0.0" yaw="179.7"/>
-    <waypoint x="55.45" y="-8.78" z="0.00" pitch="0.0" roll="0.0" yaw="89.4"/>
+    <waypoint x="120.83" y="-40.56" z="0.00" pitch="0.0" roll="0.0" yaw="179.7"/>
+    <waypoint x="55.40" y="-13.90" z="0.00" pitch="0.0" roll="0.0" yaw="89.4"/>
+    <waypoint x="55.71" y="16.45" z="0.00" pitch="0.0" roll="0.0" yaw="89.4"/>
   </route>
   <route id="130" town="Town05">
-    <waypoint x="87.91" y="-43.90" z="0.00" pitch="0.0" roll="0.0" yaw="179.7"/>
-    <waypoint x="7.06" y="-43.96" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
+    <waypoint x="114.49" y="-44.03" z="0.00" pitch="0.0" roll="0.0" yaw="179.7"/>
+    <waypoint x="19.56" y="-43.89" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
+    <waypoint x="-24.20" y="-44.14" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
   </route>
   <route id="131" town="Town05">
-    <waypoint x="92.84" y="-43.92" z="0.00" pitch="0.0" roll="0.0" yaw="179.7"/>
-    <waypoint x="48.58" y="-90.13" z="0.00" pitch="0.0" roll="0.0" yaw="-89.4"/>
+    <waypoint x="124.35" y="-44.08" z="0.00" pitch="0.0" roll="0.0" yaw="179.7"/>
+    <waypoint x="48.42" y="-75.76" z="0.00" pitch="0.0" roll="0.0" yaw="-89.4"/>
+    <waypoint x="48.91" y="-119.62" z="0.00" pitch="0.0" roll="0.0" yaw="-89.4"/>
   </route>
   <route id="132" town="Town05">
-    <waypoint x="55.59" y="-90.68" z="0.00" pitch="0.0" roll="0.0" yaw="90.6"/>
-    <waypoint x="88.71" y="-50.90" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
+    <waypoint x="55.91" y="-119.54" z="0.00" pitch="0.0" roll="0.0" yaw="90.6"/>
+    <waypoint x="82.50" y="-50.87" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
+    <waypoint x="116.11" y="-51.04" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
   </route>
   <route id="133" town="Town05">
-    <waypoint x="55.53" y="-85.77" z="0.00" pitch="0.0" roll="0.0" yaw="90.6"/>
-    <waypoint x="55.46" y="-8.18" z="0.00" pitch="0.0" roll="0.0" yaw="89.4"/>
+    <waypoint x="55.86" y="-114.63" z="0.00" pitch="0.0" roll="0.0" yaw="90.6"/>
+    <waypoint x="55.40" y="-13.60" z="0.00" pitch="0.0" roll="0.0" yaw="89.4"/>
+    <waypoint x="55.72" y="17.66" z="0.00" pitch="0.0" roll="0.0" yaw="89.4"/>
   </route>
   <route id="134" town="Town05">
-    <waypoint x="52.00" y="-82.95" z="0.00" pitch="0.0" roll="0.0" yaw="90.6"/>
-    <waypoint x="4.45" y="-43.97" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
+    <waypoint x="52.29" y="-108.95" z="0.00" pitch="0.0" roll="0.0" yaw="90.7"/>
+    <waypoint x="19.07" y="-43.89" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
+    <waypoint x="-27.18" y="-44.16" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
   </route>
   <route id="135" town="Town05">
-    <waypoint x="52.02" y="-84.43" z="0.00" pitch="0.0" roll="0.0" yaw="90.6"/>
-    <waypoint x="52.01" y="-2.69" z="0.00" pitch="0.0" roll="0.0" yaw="89.4"/>
+    <waypoint x="52.33" y="-111.93" z="0.00" pitch="0.0" roll="0.0" yaw="90.6"/>
+    <waypoint x="51.92" y="-11.91" z="0.00" pitch="0.0" roll="0.0" yaw="89.4"/>
+    <waypoint x="52.29" y="24.33" z="0.00" pitch="0.0" roll="0.0" yaw="89.4"/>
   </route>
   <route id="136" town="Town05">
-    <waypoint x="44.97" y="-6.64" z="0.00" pitch="0.0" roll="0.0" yaw="-90.6"/>
-    <waypoint x="12.92" y="-40.43" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
+    <waypoint x="45.25" y="20.63" z="0.00" pitch="0.0" roll="0.0" yaw="-90.6"/>
+    <waypoint x="18.11" y="-40.40" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
+    <waypoint x="-12.45" y="-40.57" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
   </route>
   <route id="137" town="Town05">
-    <waypoint x="45.02" y="-1.89" z="0.00" pitch="0.0" roll="0.0" yaw="-90.6"/>
-    <waypoint x="44.94" y="-78.12" z="0.00" pitch="0.0" roll="0.0" yaw="-89.4"/>
-    <waypoint x="45.07" y="-89.22" z="0.00" pitch="0.0" roll="0.0" yaw="-89.4"/>
+    <waypoint x="45.29" y="24.40" z="0.00" pitch="0.0" roll="0.0" yaw="-90.6"/>
+    <waypoint x="44.92" y="-75.80" z="0.00" pitch="0.0" roll="0.0" yaw="-89.4"/>
+    <waypoint x="45.41" y="-119.66" z="0.00" pitch="0.0" roll="0.0" yaw="-89.4"/>
   </route>
   <route id="138" town="Town05">
-    <waypoint x="48.49" y="-5.43" z="0.00" pitch="0.0" roll="0.0" yaw="-90.6"/>
-    <waypoint x="95.12" y="-47.44" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
+    <waypoint x="48.78" y="23.09" z="0.00" pitch="0.0" roll="0.0" yaw="-90.6"/>
+    <waypoint x="80.50" y="-47.36" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
+    <waypoint x="126.42" y="-47.59" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
   </route>
   <route id="139" town="Town05">
-    <waypoint x="48.54" y="-0.09" z="0.00" pitch="0.0" roll="0.0" yaw="-90.6"/>
-    <waypoint x="48.44" y="-78.12" z="0.00" pitch="0.0" roll="0.0" yaw="-89.4"/>
-    <waypoint x="48.57" y="-89.25" z="0.00" pitch="0.0" roll="0.0" yaw="-89.4"/>
+    <waypoint x="48.79" y="24.36" z="0.00" pitch="0.0" roll="0.0" yaw="-90.6"/>
+    <waypoint x="48.42" y="-75.76" z="0.00" pitch="0.0" roll="0.0" yaw="-89.4"/>
+    <waypoint x="48.91" y="-119.62" z="0.00" pitch="0.0" roll="0.0" yaw="-89.4"/>
   </route>
   <route id="140" town="Town05">
-    <waypoint x="102.50" y="-50.97" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
-    <waypoint x="182.52" y="-50.83" z="0.00" pitch="0.0" roll="0.0" yaw="0.6"/>
-    <waypoint x="193.57" y="-50.72" z="0.00" pitch="0.0" roll="0.0" yaw="0.6"/>
+    <waypoint x="71.30" y="-50.82" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
+    <waypoint x="180.51" y="-50.86" z="0.00" pitch="0.0" roll="0.0" yaw="0.6"/>
+    <waypoint x="225.65" y="-50.37" z="0.00" pitch="0.0" roll="0.0" yaw="0.6"/>
   </route>
   <route id="141" town="Town05">
-    <waypoint x="103.58" y="-50.98" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
-    <waypoint x="147.35" y="-84.87" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
+    <waypoint x="71.30" y="-50.82" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
+    <waypoint x="147.32" y="-79.16" z="0.00" pitch="0.0" roll="0.0" yaw="-89.7"/>
+    <waypoint x="147.46" y="-111.28" z="0.00" pitch="0.0" roll="0.0" yaw="-89.7"/>
   </route>
   <route id="142" town="Town05">
-    <waypoint x="101.68" y="-47.47" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
-    <waypoint x="181.82" y="-47.34" z="0.00" pitch="0.0" roll="0.0" yaw="0.6"/>
-    <waypoint x="192.20" y="-47.23" z="0.00" pitch="0.0" roll="0.0" yaw="0.6"/>
+    <waypoint x="71.32" y="-47.32" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
+    <waypoint x="180.03" y="-47.36" z="0.00" pitch="0.0" roll="0.0" yaw="0.6"/>
+    <waypoint x="222.97" y="-46.90" z="0.00" pitch="0.0" roll="0.0" yaw="0.6"/>
   </route>
   <route id="143" town="Town05">
-    <waypoint x="101.63" y="-47.47" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
-    <waypoint x="151.33" y="-7.43" z="0.00" pitch="0.0" roll="0.0" yaw="89.0"/>
+    <waypoint x="71.32" y="-47.32" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
+    <waypoint x="151.24" y="-12.95" z="0.00" pitch="0.0" roll="0.0" yaw="89.0"/>
+    <waypoint x="151.78" y="18.62" z="0.00" pitch="0.0" roll="0.0" yaw="89.0"/>
   </route>
   <route id="144" town="Town05">
-    <waypoint x="195.83" y="-40.19" z="0.00" pitch="0.0" roll="0.0" yaw="-179.4"/>
-    <waypoint x="114.24" y="-40.53" z="0.00" pitch="0.0" roll="0.0" yaw="179.7"/>
-    <waypoint x="102.02" y="-40.47" z="0.00" pitch="0.0" roll="0.0" yaw="179.7"/>
+    <waypoint x="228.50" y="-39.84" z="0.00" pitch="0.0" roll="0.0" yaw="-179.4"/>
+    <waypoint x="117.27" y="-40.54" z="0.00" pitch="0.0" roll="0.0" yaw="179.7"/>
+    <waypoint x="71.35" y="-40.32" z="0.00" pitch="0.0" roll="0.0" yaw="179.7"/>
   </route>
   <route id="145" town="Town05">
-    <waypoint x="193.39" y="-40.22" z="0.00" pitch="0.0" roll="0.0" yaw="-179.4"/>
-    <waypoint x="151.33" y="-7.74" z="0.00" pitch="0.0" roll="0.0" yaw="89.0"/>
+    <waypoint x="225.41" y="-39.87" z="0.00" pitch="0.0" roll="0.0" yaw="-179.4"/>
+    <waypoint x="151.23" y="-13.11" z="0.00" pitch="0.0" roll="0.0" yaw="89.0"/>
+    <waypoint x="151.77" y="18.00" z="0.00" pitch="0.0" roll="0.0" yaw="89.0"/>
   </route>
   <route id="146" town="Town05">
-    <waypoint x="195.79" y="-43.69" z="0.00" pitch="0.0" roll="0.0" yaw="-179.4"/>
-    <waypoint x="118.86" y="-44.05" z="0.00" pitch="0.0" roll="0.0" yaw="179.7"/>
-    <waypoint x="111.29" y="-44.01" z="0.00" pitch="0.0" roll="0.0" yaw="179.7"/>
+    <waypoint x="228.53" y="-43.34" z="0.00" pitch="0.0" roll="0.0" yaw="-179.4"/>
+    <waypoint x="116.36" y="-44.04" z="0.00" pitch="0.0" roll="0.0" yaw="179.7"/>
+    <waypoint x="86.14" y="-43.89" z="0.00" pitch="0.0" roll="0.0" yaw="179.7"/>
   </route>
   <route id="147" town="Town05">
-    <waypoint x="188.19" y="-43.77" z="0.00" pitch="0.0" roll="0.0" yaw="-179.4"/>
-    <waypoint x="147.37" y="-89.13" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
+    <waypoint x="214.98" y="-43.48" z="0.00" pitch="0.0" roll="0.0" yaw="-179.4"/>
+    <waypoint x="147.31" y="-77.01" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
+    <waypoint x="147.50" y="-119.81" z="0.00" pitch="0.0" roll="0.0" yaw="-89.7"/>
   </route>
   <route id="148" town="Town05">
-    <waypoint x="150.85" y="-85.47" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
-    <waypoint x="104.99" y="-43.98" z="0.00" pitch="0.0" roll="0.0" yaw="179.7"/>
+    <waypoint x="150.97" y="-112.50" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
+    <waypoint x="117.62" y="-44.04" z="0.00" pitch="0.0" roll="0.0" yaw="179.7"/>
+    <waypoint x="73.55" y="-43.83" z="0.00" pitch="0.0" roll="0.0" yaw="179.7"/>
   </route>
   <route id="149" town="Town05">
-    <waypoint x="150.88" y="-93.02" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
-    <waypoint x="193.83" y="-50.71" z="0.00" pitch="0.0" roll="0.0" yaw="0.6"/>
+    <waypoint x="151.01" y="-121.38" z="0.00" pitch="0.0" roll="0.0" yaw="90.2"/>
+    <waypoint x="180.60" y="-50.86" z="0.00" pitch="0.0" roll="0.0" yaw="0.6"/>
+    <waypoint x="226.18" y="-50.36" z="0.00" pitch="0.0" roll="0.0" yaw="0.6"/>
   </route>
   <route id="150" town="Town05">
-    <waypoint x="150.86" y="-88.95" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
-    <waypoint x="151.23" y="-13.47" z="0.00" pitch="0.0" roll="0.0" yaw="89.0"/>
-    <waypoint x="151.40" y="-3.45" z="0.00" pitch="0.0" roll="0.0" yaw="89.0"/>
+    <waypoint x="151.00" y="-119.46" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
+    <waypoint x="151.25" y="-11.98" z="0.00" pitch="0.0" roll="0.0" yaw="89.0"/>
+    <waypoint x="151.84" y="22.52" z="0.00" pitch="0.0" roll="0.0" yaw="89.0"/>
   </route>
   <route id="151" town="Town05">
-    <waypoint x="147.88" y="-4.31" z="0.00" pitch="0.0" roll="0.0" yaw="-90.9"/>
-    <waypoint x="102.57" y="-40.47" z="0.00" pitch="0.0" roll="0.0" yaw="179.7"/>
+    <waypoint x="148.34" y="22.58" z="0.00" pitch="0.0" roll="0.0" yaw="-91.0"/>
+    <waypoint x="117.27" y="-40.54" z="0.00" pitch="0.0" roll="0.0" yaw="179.7"/>
+    <waypoint x="71.35" y="-40.32" z="0.00" pitch="0.0" roll="0.0" yaw="179.7"/>
   </route>
   <route id="152" town="Town05">
-    <waypoint x="147.96" y="0.30" z="0.00" pitch="0.0" roll="0.0" yaw="-91.0"/>
-    <waypoint x="194.29" y="-47.21" z="0.00" pitch="0.0" roll="0.0" yaw="0.6"/>
+    <waypoint x="148.34" y="22.58" z="0.00" pitch="0.0" roll="0.0" yaw="-91.0"/>
+    <waypoint x="180.72" y="-47.35" z="0.00" pitch="0.0" roll="0.0" yaw="0.6"/>
+    <waypoint x="227.14" y="-46.85" z="0.00" pitch="0.0" roll="0.0" yaw="0.6"/>
   </route>
   <route id="153" town="Town05">
-    <waypoint x="147.92" y="-1.92" z="0.00" pitch="0.0" roll="0.0" yaw="-91.0"/>
-    <waypoint x="147.32" y="-78.30" z="0.00" pitch="0.0" roll="0.0" yaw="-89.7"/>
-    <waypoint x="147.36" y="-88.14" z="0.00" pitch="0.0" roll="0.0" yaw="-89.7"/>
+    <waypoint x="148.34" y="22.58" z="0.00" pitch="0.0" roll="0.0" yaw="-91.0"/>
+    <waypoint x="147.33" y="-80.80" z="0.00" pitch="0.0" roll="0.0" yaw="-89.7"/>
+    <waypoint x="147.49" y="-117.82" z="0.00" pitch="0.0" roll="0.0" yaw="-89.7"/>
   </route>
   <route id="154" town="Town05">
-    <waypoint x="210.93" y="-50.53" z="0.00" pitch="0.0" roll="0.0" yaw="0.6"/>
-    <waypoint x="248.39" y="-89.92" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
+    <waypoint x="183.25" y="-50.83" z="0.00" pitch="0.0" roll="0.0" yaw="0.6"/>
+    <waypoint x="248.36" y="-75.64" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
+    <waypoint x="248.46" y="-122.07" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
   </route>
   <route id="155" town="Town05">
-    <waypoint x="211.25" y="-47.02" z="0.00" pitch="0.0" roll="0.0" yaw="0.6"/>
-    <waypoint x="251.68" y="-5.97" z="0.00" pitch="0.0" roll="0.0" yaw="90.2"/>
+    <waypoint x="183.92" y="-47.32" z="0.00" pitch="0.0" roll="0.0" yaw="0.6"/>
+    <waypoint x="251.70" y="-12.16" z="0.00" pitch="0.0" roll="0.0" yaw="90.2"/>
+    <waypoint x="251.59" y="21.42" z="0.00" pitch="0.0" roll="0.0" yaw="90.2"/>
   </route>
   <route id="156" town="Town05">
-    <waypoint x="251.88" y="-82.83" z="0.00" pitch="0.0" roll="0.0" yaw="90.1"/>
-    <waypoint x="209.73" y="-43.54" z="0.00" pitch="0.0" roll="0.0" yaw="-179.4"/>
+    <waypoint x="251.93" y="-109.30" z="0.00" pitch="0.0" roll="0.0" yaw="90.1"/>
+    <waypoint x="216.63" y="-43.47" z="0.00" pitch="0.0" roll="0.0" yaw="-179.4"/>
+    <waypoint x="180.93" y="-43.85" z="0.00" pitch="0.0" roll="0.0" yaw="-179.4"/>
   </route>
   <route id="157" town="Town05">
-    <waypoint x="251.89" y="-90.97" z="0.00" pitch="0.0" roll="0.0" yaw="90.1"/>
-    <waypoint x="251.70" y="-13.18" z="0.00" pitch="0.0" roll="0.0" yaw="90.2"/>
-    <waypoint x="251.67" y="-3.02" z="0.00" pitch="0.0" roll="0.0" yaw="90.2"/>
+    <waypoint x="251.96" y="-122.06" z="0.00" pitch="0.0" roll="0.0" yaw="90.1"/>
+    <waypoint x="251.70" y="-11.82" z="0.00" pitch="0.0" roll="0.0" yaw="90.2"/>
+    <waypoint x="251.59" y="22.77" z="0.00" pitch="0.0" roll="0.0" yaw="90.2"/>
   </route>
   <route id="158" town="Town05">
-    <waypoint x="248.17" y="-3.16" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
-    <waypoint x="206.22" y="-40.08" z="0.00" pitch="0.0" roll="0.0" yaw="-179.4"/>
+    <waypoint x="248.09" y="22.76" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
+    <waypoint x="219.40" y="-39.94" z="0.00" pitch="0.0" roll="0.0" yaw="-179.4"/>
+    <waypoint x="173.95" y="-40.43" z="0.00" pitch="0.0" roll="0.0" yaw="-179.4"/>
   </route>
   <route id="159" town="Town05">
-    <waypoint x="248.17" y="-3.17" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
-    <waypoint x="248.39" y="-87.80" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
+    <waypoint x="248.09" y="22.76" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
+    <waypoint x="248.36" y="-75.17" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
+    <waypoint x="248.45" y="-119.24" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
   </route>
   <route id="160" town="Town05">
-    <waypoint x="-208.84" y="50.07" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
-    <waypoint x="-247.84" y="86.58" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
+    <waypoint x="-179.79" y="50.23" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
+    <waypoint x="-247.77" y="74.60" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
+    <waypoint x="-248.01" y="117.04" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
   </route>
   <route id="161" town="Town05">
-    <waypoint x="-202.95" y="46.60" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
-    <waypoint x="-251.09" y="7.50" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="-170.20" y="46.78" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
+    <waypoint x="-251.09" y="12.80" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="-251.09" y="-18.10" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
   </route>
   <route id="162" town="Town05">
-    <waypoint x="-247.59" y="0.38" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
-    <waypoint x="-203.79" y="39.60" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
+    <waypoint x="-247.58" y="-23.19" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="-218.21" y="39.52" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
+    <waypoint x="-170.16" y="39.78" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
   </route>
   <route id="163" town="Town05">
-    <waypoint x="-247.59" y="2.80" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
-    <waypoint x="-247.82" y="84.24" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
+    <waypoint x="-247.58" y="-23.19" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="-247.79" y="77.67" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
+    <waypoint x="-247.98" y="112.37" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
   </route>
   <route id="164" town="Town05">
-    <waypoint x="-251.35" y="89.51" z="0.00" pitch="0.0" roll="0.0" yaw="-89.7"/>
-    <waypoint x="-206.10" y="43.08" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
+    <waypoint x="-251.54" y="122.16" z="0.00" pitch="0.0" roll="0.0" yaw="-89.6"/>
+    <waypoint x="-218.93" y="43.01" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
+    <waypoint x="-174.36" y="43.26" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
   </route>
   <route id="165" town="Town05">
-    <waypoint x="-251.36" y="90.51" z="0.00" pitch="0.0" roll="0.0" yaw="-89.7"/>
-    <waypoint x="-251.09" y="14.68" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
-    <waypoint x="-251.09" y="6.26" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="-251.54" y="122.16" z="0.00" pitch="0.0" roll="0.0" yaw="-89.6"/>
+    <waypoint x="-251.09" y="12.18" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="-251.08" y="-20.58" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
   </route>
   <route id="166" town="Town05">
-    <waypoint x="-193.98" y="39.65" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
-    <waypoint x="-118.55" y="40.16" z="0.00" pitch="0.0" roll="0.0" yaw="0.5"/>
-    <waypoint x="-109.95" y="40.23" z="0.00" pitch="0.0" roll="0.0" yaw="0.5"/>
+    <waypoint x="-227.79" y="39.46" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
+    <waypoint x="-116.05" y="40.18" z="0.00" pitch="0.0" roll="0.0" yaw="0.5"/>
+    <waypoint x="-82.75" y="40.46" z="0.00" pitch="0.0" roll="0.0" yaw="0.5"/>
   </route>
   <route id="167" town="Town05">
-    <waypoint x="-192.40" y="39.66" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
-    <waypoint x="-150.45" y="6.55" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="-224.64" y="39.48" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
+    <waypoint x="-150.45" y="12.60" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="-150.45" y="-20.56" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
   </route>
   <route id="168" town="Town05">
-    <waypoint x="-193.03" y="43.16" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
-    <waypoint x="-115.63" y="43.68" z="0.00" pitch="0.0" roll="0.0" yaw="0.5"/>
-    <waypoint x="-104.09" y="43.78" z="0.00" pitch="0.0" roll="0.0" yaw="0.5"/>
+    <waypoint x="-225.88" y="42.98" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
+    <waypoint x="-118.10" y="43.66" z="0.00" pitch="0.0" roll="0.0" yaw="0.5"/>
+    <waypoint x="-72.71" y="44.05" z="0.00" pitch="0.0" roll="0.0" yaw="0.5"/>
   </route>
   <route id="169" town="Town05">
-    <waypoint x="-189.21" y="43.18" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
-    <waypoint x="-147.92" y="84.00" z="0.00" pitch="0.0" roll="0.0" yaw="91.4"/>
+    <waypoint x="-218.24" y="43.02" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
+    <waypoint x="-147.77" y="77.84" z="0.00" pitch="0.0" roll="0.0" yaw="91.4"/>
+    <waypoint x="-148.61" y="111.32" z="0.00" pitch="0.0" roll="0.0" yaw="91.4"/>
   </route>
   <route id="170" town="Town05">
-    <waypoint x="-105.96" y="50.76" z="0.00" pitch="0.0" roll="0.0" yaw="-179.5"/>
-    <waypoint x="-190.45" y="50.17" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
+    <waypoint x="-74.68" y="51.03" z="0.00" pitch="0.0" roll="0.0" yaw="-179.5"/>
+    <waypoint x="-178.63" y="50.24" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
+    <waypoint x="-220.68" y="50.00" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
   </route>
   <route id="171" town="Town05">
-    <waypoint x="-104.19" y="50.78" z="0.00" pitch="0.0" roll="0.0" yaw="-179.5"/>
-    <waypoint x="-148.01" y="87.38" z="0.00" pitch="0.0" roll="0.0" yaw="91.5"/>
+    <waypoint x="-72.77" y="51.05" z="0.00" pitch="0.0" roll="0.0" yaw="-179.5"/>
+    <waypoint x="-147.70" y="75.25" z="0.00" pitch="0.0" roll="0.0" yaw="91.4"/>
+    <waypoint x="-148.78" y="118.07" z="0.00" pitch="0.0" roll="0.0" yaw="91.4"/>
   </route>
   <route id="172" town="Town05">
-    <waypoint x="-111.33" y="47.22" z="0.00" pitch="0.0" roll="0.0" yaw="-179.5"/>
-    <waypoint x="-188.84" y="46.68" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
+    <waypoint x="-85.45" y="47.44" z="0.00" pitch="0.0" roll="0.0" yaw="-179.5"/>
+    <waypoint x="-182.02" y="46.72" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
+    <waypoint x="-217.49" y="46.52" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
   </route>
   <route id="173" town="Town05">
-    <waypoint x="-105.61" y="47.27" z="0.00" pitch="0.0" roll="0.0" yaw="-179.5"/>
-    <waypoint x="-150.45" y="8.28" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="-74.01" y="47.54" z="0.00" pitch="0.0" roll="0.0" yaw="-179.5"/>
+    <waypoint x="-150.45" y="13.46" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="-150.45" y="-17.10" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
   </route>
   <route id="174" town="Town05">
-    <waypoint x="-146.95" y="7.35" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
-    <waypoint x="-186.61" y="46.69" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
+    <waypoint x="-146.95" y="-18.95" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="-180.91" y="46.72" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
+    <waypoint x="-213.02" y="46.55" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
   </route>
   <route id="175" town="Town05">
-    <waypoint x="-146.95" y="-1.17" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
-    <waypoint x="-105.64" y="40.27" z="0.00" pitch="0.0" roll="0.0" yaw="0.5"/>
+    <waypoint x="-146.95" y="-24.85" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="-118.31" y="40.16" z="0.00" pitch="0.0" roll="0.0" yaw="0.5"/>
+    <waypoint x="-74.13" y="40.53" z="0.00" pitch="0.0" roll="0.0" yaw="0.5"/>
   </route>
   <route id="176" town="Town05">
-    <waypoint x="-146.95" y="6.76" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
-    <waypoint x="-148.06" y="89.47" z="0.00" pitch="0.0" roll="0.0" yaw="91.4"/>
+    <waypoint x="-146.95" y="-20.12" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="-147.72" y="75.95" z="0.00" pitch="0.0" roll="0.0" yaw="91.4"/>
+    <waypoint x="-148.88" y="122.26" z="0.00" pitch="0.0" roll="0.0" yaw="91.5"/>
   </route>
   <route id="177" town="Town05">
-    <waypoint x="-151.56" y="89.63" z="0.00" pitch="0.0" roll="0.0" yaw="-88.6"/>
-    <waypoint x="-193.47" y="50.15" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
+    <waypoint x="-152.39" y="122.35" z="0.00" pitch="0.0" roll="0.0" yaw="-88.6"/>
+    <waypoint x="-179.64" y="50.23" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
+    <waypoint x="-226.73" y="49.97" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
   </route>
   <route id="178" town="Town05">
-    <waypoint x="-151.44" y="84.58" z="0.00" pitch="0.0" roll="0.0" yaw="-88.6"/>
-    <waypoint x="-109.15" y="43.74" z="0.00" pitch="0.0" roll="0.0" yaw="0.5"/>
+    <waypoint x="-152.14" y="112.55" z="0.00" pitch="0.0" roll="0.0" yaw="-88.6"/>
+    <waypoint x="-115.66" y="43.68" z="0.00" pitch="0.0" roll="0.0" yaw="0.5"/>
+    <waypoint x="-81.12" y="43.97" z="0.00" pitch="0.0" roll="0.0" yaw="0.5"/>
   </route>
   <route id="179" town="Town05">
-    <waypoint x="-151.44" y="84.91" z="0.00" pitch="0.0" roll="0.0" yaw="-88.6"/>
-    <waypoint x="-150.45" y="3.64" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="-152.16" y="113.23" z="0.00" pitch="0.0" roll="0.0" yaw="-88.6"/>
+    <waypoint x="-150.45" y="11.52" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="-150.45" y="-24.85" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
   </route>
   <route id="180" town="Town05">
-    <waypoint x="-97.03" y="40.34" z="0.00" pitch="0.0" roll="0.0" yaw="0.5"/>
-    <waypoint x="-17.96" y="40.68" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
-    <waypoint x="-6.19" y="40.67" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
+    <waypoint x="-127.15" y="40.08" z="0.00" pitch="0.0" roll="0.0" yaw="0.5"/>
+    <waypoint x="-20.22" y="40.69" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
+    <waypoint x="27.35" y="40.62" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
   </route>
   <route id="181" town="Town05">
-    <waypoint x="-97.33" y="40.34" z="0.00" pitch="0.0" roll="0.0" yaw="0.5"/>
-    <waypoint x="-55.32" y="4.16" z="0.00" pitch="0.0" roll="0.0" yaw="-88.4"/>
+    <waypoint x="-127.15" y="40.08" z="0.00" pitch="0.0" roll="0.0" yaw="0.5"/>
+    <waypoint x="-55.54" y="12.09" z="0.00" pitch="0.0" roll="0.0" yaw="-88.4"/>
+    <waypoint x="-54.52" y="-24.68" z="0.00" pitch="0.0" roll="0.0" yaw="-88.4"/>
   </route>
   <route id="182" town="Town05">
-    <waypoint x="-89.21" y="43.91" z="0.00" pitch="0.0" roll="0.0" yaw="0.5"/>
-    <waypoint x="-13.06" y="44.18" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
+    <waypoint x="-115.71" y="43.68" z="0.00" pitch="0.0" roll="0.0" yaw="0.5"/>
+    <waypoint x="-18.89" y="44.19" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
+    <waypoint x="13.60" y="44.14" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
   </route>
   <route id="183" town="Town05">
-    <waypoint x="-89.03" y="43.91" z="0.00" pitch="0.0" roll="0.0" yaw="0.5"/>
-    <waypoint x="-49.47" y="87.96" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="-115.35" y="43.68" z="0.00" pitch="0.0" roll="0.0" yaw="0.5"/>
+    <waypoint x="-49.47" y="75.97" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="-49.46" y="118.43" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
   </route>
   <route id="184" town="Town05">
-    <waypoint x="-13.73" y="51.18" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
-    <waypoint x="-94.19" y="50.86" z="0.00" pitch="0.0" roll="0.0" yaw="-179.5"/>
+    <waypoint x="12.26" y="51.14" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
+    <waypoint x="-81.57" y="50.97" z="0.00" pitch="0.0" roll="0.0" yaw="-179.5"/>
+    <waypoint x="-125.61" y="50.60" z="0.00" pitch="0.0" roll="0.0" yaw="-179.5"/>
   </route>
   <route id="185" town="Town05">
-    <waypoint x="-5.21" y="51.17" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
-    <waypoint x="-45.97" y="83.76" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="29.27" y="51.12" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
+    <waypoint x="-45.97" y="78.12" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="-45.97" y="110.04" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
   </route>
   <route id="186" town="Town05">
-    <waypoint x="-5.33" y="47.67" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
-    <waypoint x="-83.72" y="47.45" z="0.00" pitch="0.0" roll="0.0" yaw="-179.5"/>
-    <waypoint x="-94.70" y="47.36" z="0.00" pitch="0.0" roll="0.0" yaw="-179.5"/>
+    <waypoint x="29.06" y="47.62" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
+    <waypoint x="-81.72" y="47.47" z="0.00" pitch="0.0" roll="0.0" yaw="-179.5"/>
+    <waypoint x="-126.66" y="47.09" z="0.00" pitch="0.0" roll="0.0" yaw="-179.5"/>
   </route>
   <route id="187" town="Town05">
-    <waypoint x="-14.10" y="47.68" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
-    <waypoint x="-51.82" y="4.54" z="0.00" pitch="0.0" roll="0.0" yaw="-88.4"/>
+    <waypoint x="11.52" y="47.65" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
+    <waypoint x="-52.04" y="12.18" z="0.00" pitch="0.0" roll="0.0" yaw="-88.4"/>
+    <waypoint x="-51.02" y="-24.59" z="0.00" pitch="0.0" roll="0.0" yaw="-88.4"/>
   </route>
   <route id="188" town="Town05">
-    <waypoint x="-44.91" y="7.65" z="0.00" pitch="0.0" roll="0.0" yaw="91.6"/>
-    <waypoint x="-8.01" y="40.67" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
+    <waypoint x="-44.16" y="-19.33" z="0.00" pitch="0.0" roll="0.0" yaw="91.6"/>
+    <waypoint x="-20.82" y="40.69" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
+    <waypoint x="23.70" y="40.63" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
   </route>
   <route id="189" town="Town05">
-    <waypoint x="-44.81" y="4.17" z="0.00" pitch="0.0" roll="0.0" yaw="91.6"/>
-    <waypoint x="-45.97" y="84.34" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="-44.02" y="-24.39" z="0.00" pitch="0.0" roll="0.0" yaw="91.6"/>
+    <waypoint x="-45.97" y="78.41" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="-45.97" y="111.19" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
   </route>
   <route id="190" town="Town05">
-    <waypoint x="-48.29" y="3.49" z="0.00" pitch="0.0" roll="0.0" yaw="91.6"/>
-    <waypoint x="-88.34" y="47.41" z="0.00" pitch="0.0" roll="0.0" yaw="-179.5"/>
+    <waypoint x="-47.52" y="-24.49" z="0.00" pitch="0.0" roll="0.0" yaw="91.6"/>
+    <waypoint x="-83.04" y="47.46" z="0.00" pitch="0.0" roll="0.0" yaw="-179.5"/>
+    <waypoint x="-113.94" y="47.20" z="0.00" pitch="0.0" roll="0.0" yaw="-179.5"/>
   </route>
   <route id="191" town="Town05">
-    <waypoint x="-48.25" y="1.74" z="0.00" pitch="0.0" roll="0.0" yaw="91.6"/>
-    <waypoint x="-49.47" y="83.45" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="-47.52" y="-24.49" z="0.00" pitch="0.0" roll="0.0" yaw="91.6"/>
+    <waypoint x="-49.47" y="77.96" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="-49.47" y="109.41" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
   </route>
   <route id="192" town="Town05">
-    <waypoint x="-56.47" y="83.69" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
-    <waypoint x="-96.19" y="50.85" z="0.00" pitch="0.0" roll="0.0" yaw="-179.5"/>
+    <waypoint x="-56.47" y="109.91" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="-81.84" y="50.97" z="0.00" pitch="0.0" roll="0.0" yaw="-179.5"/>
+    <waypoint x="-127.24" y="50.58" z="0.00" pitch="0.0" roll="0.0" yaw="-179.5"/>
   </route>
   <route id="193" town="Town05">
-    <waypoint x="-56.47" y="86.83" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
-    <waypoint x="-55.28" y="2.75" z="0.00" pitch="0.0" roll="0.0" yaw="-88.4"/>
+    <waypoint x="-56.46" y="116.19" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="-55.54" y="12.09" z="0.00" pitch="0.0" roll="0.0" yaw="-88.4"/>
+    <waypoint x="-54.52" y="-24.68" z="0.00" pitch="0.0" roll="0.0" yaw="-88.4"/>
   </route>
   <route id="194" town="Town05">
-    <waypoint x="-52.97" y="91.79" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
-    <waypoint x="-7.58" y="44.17" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
+    <waypoint x="-52.96" y="118.93" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="-20.68" y="44.19" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
+    <waypoint x="24.57" y="44.13" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
   </route>
   <route id="195" town="Town05">
-    <waypoint x="-52.97" y="88.28" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
-    <waypoint x="-51.86" y="5.90" z="0.00" pitch="0.0" roll="0.0" yaw="-88.4"/>
+    <waypoint x="-52.96" y="118.93" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="-52.05" y="12.67" z="0.00" pitch="0.0" roll="0.0" yaw="-88.4"/>
+    <waypoint x="-51.07" y="-22.63" z="0.00" pitch="0.0" roll="0.0" yaw="-88.4"/>
   </route>
   <route id="196" town="Town05">
-    <waypoint x="8.26" y="40.65" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
-    <waypoint x="87.34" y="39.94" z="0.00" pitch="0.0" roll="0.0" yaw="-1.0"/>
+    <waypoint x="-22.73" y="40.69" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
+    <waypoint x="82.25" y="40.03" z="0.00" pitch="0.0" roll="0.0" yaw="-1.0"/>
+    <waypoint x="112.51" y="39.48" z="0.00" pitch="0.0" roll="0.0" yaw="-1.0"/>
   </route>
   <route id="197" town="Town05">
-    <waypoint x="5.82" y="40.65" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
-    <waypoint x="45.13" y="8.93" z="0.00" pitch="0.0" roll="0.0" yaw="-90.6"/>
+    <waypoint x="-27.61" y="40.70" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
+    <waypoint x="45.19" y="14.16" z="0.00" pitch="0.0" roll="0.0" yaw="-90.6"/>
+    <waypoint x="44.87" y="-16.54" z="0.00" pitch="0.0" roll="0.0" yaw="-90.6"/>
   </route>
   <route id="198" town="Town05">
-    <waypoint x="7.87" y="44.15" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
-    <waypoint x="92.58" y="43.34" z="0.00" pitch="0.0" roll="0.0" yaw="-1.0"/>
+    <waypoint x="-23.52" y="44.19" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
+    <waypoint x="80.68" y="43.56" z="0.00" pitch="0.0" roll="0.0" yaw="-1.0"/>
+    <waypoint x="122.94" y="42.80" z="0.00" pitch="0.0" roll="0.0" yaw="-1.0"/>
   </route>
   <route id="199" town="Town05">
-    <waypoint x="14.07" y="44.14" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
-    <waypoint x="51.87" y="87.61" z="0.00" pitch="0.0" roll="0.0" yaw="90.9"/>
+    <waypoint x="-11.12" y="44.18" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
+    <waypoint x="52.06" y="75.71" z="0.00" pitch="0.0" roll="0.0" yaw="90.9"/>
+    <waypoint x="51.42" y="117.40" z="0.00" pitch="0.0" roll="0.0" yaw="90.9"/>
   </route>
   <route id="200" town="Town05">
-    <waypoint x="89.55" y="50.40" z="0.00" pitch="0.0" roll="0.0" yaw="179.0"/>
-    <waypoint x="5.23" y="51.15" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
+    <waypoint x="116.75" y="49.91" z="0.00" pitch="0.0" roll="0.0" yaw="178.9"/>
+    <waypoint x="19.59" y="51.13" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
+    <waypoint x="-28.80" y="51.20" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
   </route>
   <route id="201" town="Town05">
-    <waypoint x="96.81" y="50.27" z="0.00" pitch="0.0" roll="0.0" yaw="179.0"/>
-    <waypoint x="55.39" y="86.64" z="0.00" pitch="0.0" roll="0.0" yaw="90.9"/>
+    <waypoint x="129.06" y="49.69" z="0.00" pitch="0.0" roll="0.0" yaw="179.0"/>
+    <waypoint x="55.50" y="79.53" z="0.00" pitch="0.0" roll="0.0" yaw="90.9"/>
+    <waypoint x="54.94" y="115.86" z="0.00" pitch="0.0" roll="0.0" yaw="90.9"/>
   </route>
   <route id="202" town="Town05">
-    <waypoint x="87.58" y="46.93" z="0.00" pitch="0.0" roll="0.0" yaw="179.0"/>
-    <waypoint x="11.14" y="47.65" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
+    <waypoint x="112.86" y="46.48" z="0.00" pitch="0.0" roll="0.0" yaw="179.0"/>
+    <waypoint x="17.70" y="47.64" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
+    <waypoint x="-16.98" y="47.68" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
   </route>
   <route id="203" town="Town05">
-    <waypoint x="88.54" y="46.91" z="0.00" pitch="0.0" roll="0.0" yaw="179.0"/>
-    <waypoint x="48.57" y="2.85" z="0.00" pitch="0.0" roll="0.0" yaw="-90.6"/>
+    <waypoint x="114.79" y="46.44" z="0.00" pitch="0.0" roll="0.0" yaw="178.9"/>
+    <waypoint x="48.67" y="12.29" z="0.00" pitch="0.0" roll="0.0" yaw="-90.6"/>
+    <waypoint x="48.30" y="-23.95" z="0.00" pitch="0.0" roll="0.0" yaw="-90.6"/>
   </route>
   <route id="204" town="Town05">
-    <waypoint x="55.56" y="1.82" z="0.00" pitch="0.0" roll="0.0" yaw="89.4"/>
-    <waypoint x="90.45" y="39.88" z="0.00" pitch="0.0" roll="0.0" yaw="-1.0"/>
+    <waypoint x="55.29" y="-24.02" z="0.00" pitch="0.0" roll="0.0" yaw="89.4"/>
+    <waypoint x="83.81" y="40.00" z="0.00" pitch="0.0" roll="0.0" yaw="-1.0"/>
+    <waypoint x="118.73" y="39.37" z="0.00" pitch="0.0" roll="0.0" yaw="-1.0"/>
   </route>
   <route id="205" town="Town05">
-    <waypoint x="55.62" y="7.29" z="0.00" pitch="0.0" roll="0.0" yaw="89.4"/>
-    <waypoint x="55.38" y="87.37" z="0.00" pitch="0.0" roll="0.0" yaw="90.9"/>
+    <waypoint x="55.34" y="-19.70" z="0.00" pitch="0.0" roll="0.0" yaw="89.4"/>
+    <waypoint x="55.49" y="79.90" z="0.00" pitch="0.0" roll="0.0" yaw="90.9"/>
+    <waypoint x="54.92" y="117.32" z="0.00" pitch="0.0" roll="0.0" yaw="90.9"/>
   </route>
   <route id="206" town="Town05">
-    <waypoint x="52.12" y="7.90" z="0.00" pitch="0.0" roll="0.0" yaw="89.4"/>
-    <waypoint x="6.66" y="47.65" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
+    <waypoint x="51.85" y="-18.52" z="0.00" pitch="0.0" roll="0.0" yaw="89.4"/>
+    <waypoint x="20.06" y="47.63" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
+    <waypoint x="-25.94" y="47.70" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
   </route>
   <route id="207" town="Town05">
-    <waypoint x="52.12" y="7.41" z="0.00" pitch="0.0" roll="0.0" yaw="89.4"/>
-    <waypoint x="51.89" y="86.26" z="0.00" pitch="0.0" roll="0.0" yaw="90.9"/>
+    <waypoint x="51.84" y="-19.51" z="0.00" pitch="0.0" roll="0.0" yaw="89.4"/>
+    <waypoint x="52.00" y="79.31" z="0.00" pitch="0.0" roll="0.0" yaw="90.9"/>
+    <waypoint x="51.45" y="115.14" z="0.00" pitch="0.0" roll="0.0" yaw="90.9"/>
   </route>
   <route id="208" town="Town05">
-    <waypoint x="44.81" y="91.91" z="0.00" pitch="0.0" roll="0.0" yaw="-89.1"/>
-    <waypoint x="13.02" y="51.14" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
+    <waypoint x="44.42" y="117.30" z="0.00" pitch="0.0" roll="0.0" yaw="-89.1"/>
+    <waypoint x="18.64" y="51.14" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
+    <waypoint x="-13.23" y="51.18" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
   </route>
   <route id="209" town="Town05">
-    <waypoint x="44.88" y="87.12" z="0.00" pitch="0.0" roll="0.0" yaw="-89.1"/>
-    <waypoint x="45.09" y="4.47" z="0.00" pitch="0.0" roll="0.0" yaw="-90.6"/>
+    <waypoint x="44.43" y="116.98" z="0.00" pitch="0.0" roll="0.0" yaw="-89.1"/>
+    <waypoint x="45.17" y="12.32" z="0.00" pitch="0.0" roll="0.0" yaw="-90.6"/>
+    <waypoint x="44.80" y="-23.91" z="0.00" pitch="0.0" roll="0.0" yaw="-90.6"/>
   </route>
   <route id="210" town="Town05">
-    <waypoint x="48.43" y="83.74" z="0.00" pitch="0.0" roll="0.0" yaw="-89.1"/>
-    <waypoint x="96.66" y="43.27" z="0.00" pitch="0.0" roll="0.0" yaw="-1.1"/>
+    <waypoint x="48.03" y="110.16" z="0.00" pitch="0.0" roll="0.0" yaw="-89.1"/>
+    <waypoint x="81.68" y="43.54" z="0.00" pitch="0.0" roll="0.0" yaw="-1.1"/>
+    <waypoint x="128.93" y="42.69" z="0.00" pitch="0.0" roll="0.0" yaw="-1.0"/>
   </route>
   <route id="211" town="Town05">
-    <waypoint x="48.43" y="83.87" z="0.00" pitch="0.0" roll="0.0" yaw="-89.1"/>
-    <waypoint x="48.62" y="8.14" z="0.00" pitch="0.0" roll="0.0" yaw="-90.6"/>
+    <waypoint x="48.03" y="110.43" z="0.00" pitch="0.0" roll="0.0" yaw="-89.1"/>
+    <waypoint x="48.68" y="13.75" z="0.00" pitch="0.0" roll="0.0" yaw="-90.6"/>
+    <waypoint x="48.36" y="-18.08" z="0.00" pitch="0.0" roll="0.0" yaw="-90.6"/>
   </route>
   <route id="212" town="Town05">
-    <waypoint x="113.21" y="39.47" z="0.00" pitch="0.0" roll="0.0" yaw="-1.0"/>
-    <waypoint x="187.75" y="38.88" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
+    <waypoint x="87.55" y="39.93" z="0.00" pitch="0.0" roll="0.0" yaw="-1.0"/>
+    <waypoint x="182.36" y="38.87" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
+    <waypoint x="213.53" y="38.94" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
   </route>
   <route id="213" town="Town05">
-    <waypoint x="107.84" y="39.57" z="0.00" pitch="0.0" roll="0.0" yaw="-1.0"/>
-    <waypoint x="148.08" y="7.43" z="0.00" pitch="0.0" roll="0.0" yaw="-91.0"/>
+    <waypoint x="76.80" y="40.13" z="0.00" pitch="0.0" roll="0.0" yaw="-1.0"/>
+    <waypoint x="148.17" y="12.51" z="0.00" pitch="0.0" roll="0.0" yaw="-91.0"/>
+    <waypoint x="147.66" y="-17.71" z="0.00" pitch="0.0" roll="0.0" yaw="-91.0"/>
   </route>
   <route id="214" town="Town05">
-    <waypoint x="106.86" y="43.08" z="0.00" pitch="0.0" roll="0.0" yaw="-1.0"/>
-    <waypoint x="183.58" y="42.37" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
-    <waypoint x="195.19" y="42.40" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
+    <waypoint x="74.79" y="43.66" z="0.00" pitch="0.0" roll="0.0" yaw="-1.1"/>
+    <waypoint x="181.35" y="42.37" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
+    <waypoint x="228.27" y="42.47" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
   </route>
   <route id="215" town="Town05">
-    <waypoint x="106.38" y="43.09" z="0.00" pitch="0.0" roll="0.0" yaw="-1.0"/>
-    <waypoint x="152.55" y="80.72" z="0.00" pitch="0.0" roll="0.0" yaw="89.5"/>
+    <waypoint x="73.84" y="43.68" z="0.00" pitch="0.0" roll="0.0" yaw="-1.1"/>
+    <waypoint x="152.50" y="75.63" z="0.00" pitch="0.0" roll="0.0" yaw="89.5"/>
+    <waypoint x="152.78" y="105.90" z="0.00" pitch="0.0" roll="0.0" yaw="89.5"/>
   </route>
   <route id="216" town="Town05">
-    <waypoint x="187.94" y="49.38" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
-    <waypoint x="104.79" y="50.12" z="0.00" pitch="0.0" roll="0.0" yaw="179.0"/>
+    <waypoint x="213.94" y="49.44" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
+    <waypoint x="119.61" y="49.86" z="0.00" pitch="0.0" roll="0.0" yaw="179.0"/>
+    <waypoint x="72.35" y="50.71" z="0.00" pitch="0.0" roll="0.0" yaw="179.0"/>
   </route>
   <route id="217" town="Town05">
-    <waypoint x="196.88" y="49.40" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
-    <waypoint x="152.54" y="80.56" z="0.00" pitch="0.0" roll="0.0" yaw="89.5"/>
+    <waypoint x="228.26" y="49.47" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
+    <waypoint x="152.50" y="75.55" z="0.00" pitch="0.0" roll="0.0" yaw="89.5"/>
+    <waypoint x="152.78" y="105.58" z="0.00" pitch="0.0" roll="0.0" yaw="89.5"/>
   </route>
   <route id="218" town="Town05">
-    <waypoint x="191.95" y="45.89" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
-    <waypoint x="107.21" y="46.58" z="0.00" pitch="0.0" roll="0.0" yaw="178.9"/>
+    <waypoint x="221.95" y="45.96" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
+    <waypoint x="120.07" y="46.35" z="0.00" pitch="0.0" roll="0.0" yaw="179.0"/>
+    <waypoint x="75.43" y="47.15" z="0.00" pitch="0.0" roll="0.0" yaw="179.0"/>
   </route>
   <route id="219" town="Town05">
-    <waypoint x="187.93" y="45.88" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
-    <waypoint x="148.02" y="3.41" z="0.00" pitch="0.0" roll="0.0" yaw="-91.0"/>
+    <waypoint x="213.90" y="45.94" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
+    <waypoint x="148.15" y="11.08" z="0.00" pitch="0.0" roll="0.0" yaw="-91.0"/>
+    <waypoint x="147.56" y="-23.42" z="0.00" pitch="0.0" roll="0.0" yaw="-91.0"/>
   </route>
   <route id="220" town="Town05">
-    <waypoint x="151.54" y="4.71" z="0.00" pitch="0.0" roll="0.0" yaw="89.0"/>
-    <waypoint x="106.60" y="46.59" z="0.00" pitch="0.0" roll="0.0" yaw="178.9"/>
+    <waypoint x="151.06" y="-23.10" z="0.00" pitch="0.0" roll="0.0" yaw="89.1"/>
+    <waypoint x="119.87" y="46.35" z="0.00" pitch="0.0" roll="0.0" yaw="179.0"/>
+    <waypoint x="74.22" y="47.17" z="0.00" pitch="0.0" roll="0.0" yaw="179.0"/>
   </route>
   <route id="221" town="Town05">
-    <waypoint x="151.50" y="2.13" z="0.00" pitch="0.0" roll="0.0" yaw="89.0"/>
-    <waypoint x="196.81" y="38.90" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
+    <waypoint x="151.06" y="-23.48" z="0.00" pitch="0.0" roll="0.0" yaw="89.1"/>
+    <waypoint x="181.36" y="38.87" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
+    <waypoint x="228.28" y="38.97" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
   </route>
   <route id="222" town="Town05">
-    <waypoint x="151.56" y="6.22" z="0.00" pitch="0.0" roll="0.0" yaw="89.0"/>
-    <waypoint x="152.56" y="82.54" z="0.00" pitch="0.0" roll="0.0" yaw="89.5"/>
+    <waypoint x="151.12" y="-20.08" z="0.00" pitch="0.0" roll="0.0" yaw="89.0"/>
+    <waypoint x="152.51" y="76.54" z="0.00" pitch="0.0" roll="0.0" yaw="89.5"/>
+    <waypoint x="152.81" y="109.54" z="0.00" pitch="0.0" roll="0.0" yaw="89.5"/>
   </route>
   <route id="223" town="Town05">
-    <waypoint x="149.05" y="80.81" z="0.00" pitch="0.0" roll="0.0" yaw="-90.5"/>
-    <waypoint x="110.03" y="50.03" z="0.00" pitch="0.0" roll="0.0" yaw="179.0"/>
+    <waypoint x="149.28" y="106.05" z="0.00" pitch="0.0" roll="0.0" yaw="-90.5"/>
+    <waypoint x="117.04" y="49.90" z="0.00" pitch="0.0" roll="0.0" yaw="178.9"/>
+    <waypoint x="81.00" y="50.55" z="0.00" pitch="0.0" roll="0.0" yaw="178.9"/>
   </route>
   <route id="224" town="Town05">
-    <waypoint x="149.13" y="90.32" z="0.00" pitch="0.0" roll="0.0" yaw="-90.5"/>
-    <waypoint x="189.37" y="42.39" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
+    <waypoint x="149.42" y="120.94" z="0.00" pitch="0.0" roll="0.0" yaw="-90.5"/>
+    <waypoint x="183.17" y="42.37" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
+    <waypoint x="216.78" y="42.45" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
   </route>
   <route id="225" town="Town05">
-    <waypoint x="149.11" y="88.08" z="0.00" pitch="0.0" roll="0.0" yaw="-90.5"/>
-    <waypoint x="148.15" y="11.09" z="0.00" pitch="0.0" roll="0.0" yaw="-91.0"/>
-    <waypoint x="147.95" y="-0.41" z="0.00" pitch="0.0" roll="0.0" yaw="-91.0"/>
+    <waypoint x="149.41" y="120.60" z="0.00" pitch="0.0" roll="0.0" yaw="-90.5"/>
+    <waypoint x="148.15" y="11.08" z="0.00" pitch="0.0" roll="0.0" yaw="-91.0"/>
+    <waypoint x="147.56" y="-23.42" z="0.00" pitch="0.0" roll="0.0" yaw="-91.0"/>
   </route>
   <route id="226" town="Town05">
-    <waypoint x="206.07" y="38.92" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
-    <waypoint x="248.14" y="4.91" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
+    <waypoint x="173.86" y="38.85" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
+    <waypoint x="248.12" y="11.34" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
+    <waypoint x="248.23" y="-22.93" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
   </route>
   <route id="227" town="Town05">
-    <waypoint x="208.22" y="42.43" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
-    <waypoint x="251.65" y="90.24" z="0.00" pitch="0.0" roll="0.0" yaw="89.8"/>
+    <waypoint x="178.17" y="42.36" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
+    <waypoint x="251.61" y="75.17" z="0.00" pitch="0.0" roll="0.0" yaw="89.8"/>
+    <waypoint x="251.74" y="122.23" z="0.00" pitch="0.0" roll="0.0" yaw="89.8"/>
   </route>
   <route id="228" town="Town05">
-    <waypoint x="251.64" y="4.63" z="0.00" pitch="0.0" roll="0.0" yaw="90.2"/>
-    <waypoint x="206.64" y="45.92" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
+    <waypoint x="251.73" y="-23.35" z="0.00" pitch="0.0" roll="0.0" yaw="90.2"/>
+    <waypoint x="219.39" y="45.95" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
+    <waypoint x="175.01" y="45.85" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
   </route>
   <route id="229" town="Town05">
-    <waypoint x="251.65" y="3.99" z="0.00" pitch="0.0" roll="0.0" yaw="90.2"/>
-    <waypoint x="251.65" y="90.13" z="0.00" pitch="0.0" roll="0.0" yaw="89.8"/>
+    <waypoint x="251.73" y="-23.35" z="0.00" pitch="0.0" roll="0.0" yaw="90.2"/>
+    <waypoint x="251.61" y="75.17" z="0.00" pitch="0.0" roll="0.0" yaw="89.8"/>
+    <waypoint x="251.74" y="122.23" z="0.00" pitch="0.0" roll="0.0" yaw="89.8"/>
   </route>
   <route id="230" town="Town05">
-    <waypoint x="248.13" y="84.03" z="0.00" pitch="0.0" roll="0.0" yaw="-90.2"/>
-    <waypoint x="208.17" y="49.43" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
+    <waypoint x="248.21" y="112.28" z="0.00" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="219.89" y="49.45" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
+    <waypoint x="178.08" y="49.36" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
   </route>
   <route id="231" town="Town05">
-    <waypoint x="248.13" y="85.34" z="0.00" pitch="0.0" roll="0.0" yaw="-90.1"/>
-    <waypoint x="248.15" y="1.80" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
+    <waypoint x="248.22" y="114.91" z="0.00" pitch="0.0" roll="0.0" yaw="-90.2"/>
+    <waypoint x="248.12" y="11.23" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
+    <waypoint x="248.23" y="-23.36" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
   </route>
   <route id="232" town="Town05">
-    <waypoint x="-212.19" y="142.00" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
-    <waypoint x="-251.44" y="105.28" z="0.00" pitch="0.0" roll="0.0" yaw="-89.7"/>
+    <waypoint x="-182.48" y="142.07" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
+    <waypoint x="-251.48" y="111.22" z="0.00" pitch="0.0" roll="0.0" yaw="-89.7"/>
+    <waypoint x="-251.29" y="78.39" z="0.00" pitch="0.0" roll="0.0" yaw="-89.7"/>
   </route>
   <route id="233" town="Town05">
-    <waypoint x="-216.74" y="141.99" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
-    <waypoint x="-248.17" y="174.62" z="0.00" pitch="0.0" roll="0.0" yaw="90.1"/>
+    <waypoint x="-191.58" y="142.05" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
+    <waypoint x="-248.17" y="168.90" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="-248.20" y="201.06" z="0.00" pitch="0.0" roll="0.0" yaw="90.1"/>
   </route>
   <route id="234" town="Town05">
-    <waypoint x="-247.91" y="99.20" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
-    <waypoint x="-210.78" y="138.51" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
+    <waypoint x="-247.72" y="66.21" z="0.00" pitch="0.0" roll="0.0" yaw="90.4"/>
+    <waypoint x="-223.18" y="138.48" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
+    <waypoint x="-179.66" y="138.57" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
   </route>
   <route id="235" town="Town05">
-    <waypoint x="-247.93" y="103.22" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
-    <waypoint x="-248.18" y="179.61" z="0.00" pitch="0.0" roll="0.0" yaw="90.1"/>
+    <waypoint x="-247.77" y="74.25" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
+    <waypoint x="-248.17" y="166.99" z="0.00" pitch="0.0" roll="0.0" yaw="90.1"/>
+    <waypoint x="-248.21" y="211.04" z="0.00" pitch="0.0" roll="0.0" yaw="90.1"/>
   </route>
   <route id="236" town="Town05">
-    <waypoint x="-251.68" y="182.69" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
-    <waypoint x="-211.15" y="138.51" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
+    <waypoint x="-251.71" y="217.20" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="-223.31" y="138.48" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
+    <waypoint x="-180.40" y="138.57" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
   </route>
   <route id="237" town="Town05">
-    <waypoint x="-251.68" y="181.87" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
-    <waypoint x="-251.43" y="102.13" z="0.00" pitch="0.0" roll="0.0" yaw="-89.7"/>
+    <waypoint x="-251.71" y="215.57" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
+    <waypoint x="-251.49" y="113.82" z="0.00" pitch="0.0" roll="0.0" yaw="-89.7"/>
+    <waypoint x="-251.26" y="72.10" z="0.00" pitch="0.0" roll="0.0" yaw="-89.7"/>
   </route>
   <route id="238" town="Town05">
-    <waypoint x="-184.48" y="138.56" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
-    <waypoint x="-115.15" y="138.65" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="-209.87" y="138.51" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
+    <waypoint x="-121.62" y="138.65" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="-87.20" y="138.66" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
   </route>
   <route id="239" town="Town05">
-    <waypoint x="-191.93" y="138.55" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
-    <waypoint x="-151.87" y="101.71" z="0.00" pitch="0.0" roll="0.0" yaw="-88.6"/>
+    <waypoint x="-224.77" y="138.48" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
+    <waypoint x="-152.17" y="113.80" z="0.00" pitch="0.0" roll="0.0" yaw="-88.6"/>
+    <waypoint x="-151.10" y="71.09" z="0.00" pitch="0.0" roll="0.0" yaw="-88.5"/>
   </route>
   <route id="240" town="Town05">
-    <waypoint x="-187.39" y="138.56" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
-    <waypoint x="-148.69" y="182.61" z="0.00" pitch="0.0" roll="0.0" yaw="89.1"/>
+    <waypoint x="-215.70" y="138.50" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
+    <waypoint x="-148.91" y="168.11" z="0.00" pitch="0.0" roll="0.0" yaw="89.1"/>
+    <waypoint x="-148.16" y="216.86" z="0.00" pitch="0.0" roll="0.0" yaw="89.1"/>
   </route>
   <route id="241" town="Town05">
-    <waypoint x="-114.97" y="142.15" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
-    <waypoint x="-190.62" y="142.05" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
+    <waypoint x="-86.84" y="142.16" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-177.94" y="142.08" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
+    <waypoint x="-222.15" y="141.98" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
   </route>
   <route id="242" town="Town05">
-    <waypoint x="-109.12" y="142.15" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
-    <waypoint x="-151.77" y="97.74" z="0.00" pitch="0.0" roll="0.0" yaw="-88.6"/>
+    <waypoint x="-75.14" y="142.17" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-152.15" y="113.06" z="0.00" pitch="0.0" roll="0.0" yaw="-88.6"/>
+    <waypoint x="-150.98" y="66.60" z="0.00" pitch="0.0" roll="0.0" yaw="-88.6"/>
   </route>
   <route id="243" town="Town05">
-    <waypoint x="-109.29" y="142.15" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
-    <waypoint x="-148.70" y="182.12" z="0.00" pitch="0.0" roll="0.0" yaw="89.1"/>
+    <waypoint x="-75.49" y="142.17" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-148.92" y="167.94" z="0.00" pitch="0.0" roll="0.0" yaw="89.1"/>
+    <waypoint x="-148.18" y="215.89" z="0.00" pitch="0.0" roll="0.0" yaw="89.1"/>
   </route>
   <route id="244" town="Town05">
-    <waypoint x="-148.28" y="98.46" z="0.00" pitch="0.0" roll="0.0" yaw="91.4"/>
-    <waypoint x="-192.99" y="142.05" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
+    <waypoint x="-147.48" y="66.69" z="0.00" pitch="0.0" roll="0.0" yaw="91.4"/>
+    <waypoint x="-178.73" y="142.08" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
+    <waypoint x="-226.89" y="141.97" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
   </route>
   <route id="245" town="Town05">
-    <waypoint x="-148.48" y="106.24" z="0.00" pitch="0.0" roll="0.0" yaw="91.4"/>
-    <waypoint x="-115.35" y="138.65" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="-147.82" y="80.05" z="0.00" pitch="0.0" roll="0.0" yaw="91.4"/>
+    <waypoint x="-121.72" y="138.65" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="-87.61" y="138.66" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
   </route>
   <route id="246" town="Town05">
-    <waypoint x="-148.32" y="99.86" z="0.00" pitch="0.0" roll="0.0" yaw="91.4"/>
-    <waypoint x="-148.80" y="175.76" z="0.00" pitch="0.0" roll="0.0" yaw="89.1"/>
+    <waypoint x="-147.50" y="67.28" z="0.00" pitch="0.0" roll="0.0" yaw="91.4"/>
+    <waypoint x="-148.89" y="169.56" z="0.00" pitch="0.0" roll="0.0" yaw="89.1"/>
+    <waypoint x="-148.37" y="203.16" z="0.00" pitch="0.0" roll="0.0" yaw="89.1"/>
   </route>
   <route id="247" town="Town05">
-    <waypoint x="-152.26" y="178.27" z="0.00" pitch="0.0" roll="0.0" yaw="-90.9"/>
-    <waypoint x="-189.04" y="142.05" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
+    <waypoint x="-151.80" y="208.12" z="0.00" pitch="0.0" roll="0.0" yaw="-90.9"/>
+    <waypoint x="-181.56" y="142.07" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
+    <waypoint x="-218.98" y="141.99" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
   </route>
   <route id="248" town="Town05">
-    <waypoint x="-152.28" y="177.12" z="0.00" pitch="0.0" roll="0.0" yaw="-90.9"/>
-    <waypoint x="-112.91" y="138.65" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="-151.83" y="205.83" z="0.00" pitch="0.0" roll="0.0" yaw="-90.9"/>
+    <waypoint x="-124.69" y="138.65" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="-82.72" y="138.66" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
   </route>
   <route id="249" town="Town05">
-    <waypoint x="-152.21" y="181.40" z="0.00" pitch="0.0" roll="0.0" yaw="-90.9"/>
-    <waypoint x="-152.01" y="107.26" z="0.00" pitch="0.0" roll="0.0" yaw="-88.5"/>
+    <waypoint x="-151.70" y="214.39" z="0.00" pitch="0.0" roll="0.0" yaw="-90.9"/>
+    <waypoint x="-152.13" y="112.30" z="0.00" pitch="0.0" roll="0.0" yaw="-88.6"/>
+    <waypoint x="-151.38" y="82.17" z="0.00" pitch="0.0" roll="0.0" yaw="-88.6"/>
   </route>
   <route id="250" town="Town05">
-    <waypoint x="-97.22" y="138.66" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
-    <waypoint x="-18.97" y="138.50" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
-    <waypoint x="-8.23" y="138.44" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
+    <waypoint x="-131.72" y="138.64" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="-20.89" y="138.51" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
+    <waypoint x="23.27" y="138.27" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
   </route>
   <route id="251" town="Town05">
-    <waypoint x="-91.34" y="138.66" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
-    <waypoint x="-56.47" y="103.13" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="-119.97" y="138.65" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="-56.47" y="108.53" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="-56.47" y="77.33" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
   </route>
   <route id="252" town="Town05">
-    <waypoint x="-88.22" y="138.66" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
-    <waypoint x="-48.95" y="179.45" z="0.00" pitch="0.0" roll="0.0" yaw="89.2"/>
+    <waypoint x="-113.74" y="138.65" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="-49.03" y="173.18" z="0.00" pitch="0.0" roll="0.0" yaw="89.2"/>
+    <waypoint x="-48.58" y="207.00" z="0.00" pitch="0.0" roll="0.0" yaw="89.2"/>
   </route>
   <route id="253" town="Town05">
-    <waypoint x="-6.00" y="141.93" z="0.00" pitch="0.0" roll="0.0" yaw="179.7"/>
-    <waypoint x="-88.50" y="142.16" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="26.84" y="141.75" z="0.00" pitch="0.0" roll="0.0" yaw="179.7"/>
+    <waypoint x="-83.11" y="142.16" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-114.29" y="142.15" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
   </route>
   <route id="254" town="Town05">
-    <waypoint x="-6.85" y="141.93" z="0.00" pitch="0.0" roll="0.0" yaw="179.7"/>
-    <waypoint x="-52.97" y="95.56" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="25.99" y="141.75" z="0.00" pitch="0.0" roll="0.0" yaw="179.7"/>
+    <waypoint x="-52.97" y="110.35" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="-52.97" y="67.48" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
   </route>
   <route id="255" town="Town05">
-    <waypoint x="-7.40" y="141.94" z="0.00" pitch="0.0" roll="0.0" yaw="179.7"/>
-    <waypoint x="-45.48" y="177.01" z="0.00" pitch="0.0" roll="0.0" yaw="89.2"/>
+    <waypoint x="24.91" y="141.76" z="0.00" pitch="0.0" roll="0.0" yaw="179.7"/>
+    <waypoint x="-45.55" y="171.93" z="0.00" pitch="0.0" roll="0.0" yaw="89.2"/>
+    <waypoint x="-45.15" y="202.17" z="0.00" pitch="0.0" roll="0.0" yaw="89.2"/>
   </route>
   <route id="256" town="Town05">
-    <waypoint x="-45.97" y="102.90" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
-    <waypoint x="-11.03" y="138.46" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
+    <waypoint x="-45.97" y="76.88" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="-17.88" y="138.49" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
+    <waypoint x="17.66" y="138.30" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
   </route>
   <route id="257" town="Town05">
-    <waypoint x="-45.97" y="94.65" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
-    <waypoint x="-45.55" y="171.86" z="0.00" pitch="0.0" roll="0.0" yaw="89.2"/>
-    <waypoint x="-45.41" y="181.86" z="0.00" pitch="0.0" roll="0.0" yaw="89.2"/>
+    <waypoint x="-45.97" y="67.48" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="-45.57" y="170.19" z="0.00" pitch="0.0" roll="0.0" yaw="89.2"/>
+    <waypoint x="-45.02" y="211.87" z="0.00" pitch="0.0" roll="0.0" yaw="89.2"/>
   </route>
   <route id="258" town="Town05">
-    <waypoint x="-49.47" y="100.03" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
-    <waypoint x="-94.21" y="142.16" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-49.47" y="71.14" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="-81.54" y="142.16" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-125.71" y="142.15" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
   </route>
   <route id="259" town="Town05">
-    <waypoint x="-49.47" y="100.98" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
-    <waypoint x="-48.87" y="185.34" z="0.00" pitch="0.0" roll="0.0" yaw="89.2"/>
+    <waypoint x="-49.47" y="73.03" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="-49.05" y="171.38" z="0.00" pitch="0.0" roll="0.0" yaw="89.2"/>
+    <waypoint x="-48.43" y="218.77" z="0.00" pitch="0.0" roll="0.0" yaw="89.2"/>
   </route>
   <route id="260" town="Town05">
-    <waypoint x="-55.86" y="186.10" z="0.00" pitch="0.0" roll="0.0" yaw="-90.8"/>
-    <waypoint x="-88.85" y="142.16" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-55.41" y="220.21" z="0.00" pitch="0.0" roll="0.0" yaw="-90.8"/>
+    <waypoint x="-83.28" y="142.16" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-114.99" y="142.15" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
   </route>
   <route id="261" town="Town05">
-    <waypoint x="-55.87" y="185.42" z="0.00" pitch="0.0" roll="0.0" yaw="-90.8"/>
-    <waypoint x="-56.47" y="107.11" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
-    <waypoint x="-56.47" y="95.29" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="-55.43" y="218.85" z="0.00" pitch="0.0" roll="0.0" yaw="-90.8"/>
+    <waypoint x="-56.47" y="110.35" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="-56.47" y="67.48" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
   </route>
   <route id="262" town="Town05">
-    <waypoint x="-52.47" y="177.62" z="0.00" pitch="0.0" roll="0.0" yaw="-90.8"/>
-    <waypoint x="-10.37" y="138.45" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
+    <waypoint x="-52.13" y="203.30" z="0.00" pitch="0.0" roll="0.0" yaw="-90.8"/>
+    <waypoint x="-17.55" y="138.49" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
+    <waypoint x="18.98" y="138.29" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
   </route>
   <route id="263" town="Town05">
-    <waypoint x="-52.43" y="181.09" z="0.00" pitch="0.0" roll="0.0" yaw="-90.8"/>
-    <waypoint x="-52.97" y="102.35" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="-52.04" y="210.24" z="0.00" pitch="0.0" roll="0.0" yaw="-90.8"/>
+    <waypoint x="-52.97" y="108.14" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="-52.97" y="75.76" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
   </route>
   <route id="264" town="Town05">
-    <waypoint x="2.38" y="138.38" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
-    <waypoint x="84.27" y="137.80" z="0.00" pitch="0.0" roll="0.0" yaw="-0.5"/>
-    <waypoint x="96.73" y="137.68" z="0.00" pitch="0.0" roll="0.0" yaw="-0.5"/>
+    <waypoint x="-29.72" y="138.56" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
+    <waypoint x="81.78" y="137.82" z="0.00" pitch="0.0" roll="0.0" yaw="-0.5"/>
+    <waypoint x="131.65" y="137.35" z="0.00" pitch="0.0" roll="0.0" yaw="-0.5"/>
   </route>
   <route id="265" town="Town05">
-    <waypoint x="6.37" y="138.36" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
-    <waypoint x="44.77" y="94.25" z="0.00" pitch="0.0" roll="0.0" yaw="-89.1"/>
+    <waypoint x="-24.09" y="138.53" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
+    <waypoint x="44.55" y="108.96" z="0.00" pitch="0.0" roll="0.0" yaw="-89.1"/>
+    <waypoint x="45.18" y="67.26" z="0.00" pitch="0.0" roll="0.0" yaw="-89.1"/>
   </route>
   <route id="266" town="Town05">
-    <waypoint x="6.07" y="138.36" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
-    <waypoint x="51.53" y="186.88" z="0.00" pitch="0.0" roll="0.0" yaw="89.5"/>
+    <waypoint x="-24.67" y="138.53" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
+    <waypoint x="51.39" y="172.20" z="0.00" pitch="0.0" roll="0.0" yaw="89.5"/>
+    <waypoint x="51.87" y="221.40" z="0.00" pitch="0.0" roll="0.0" yaw="89.5"/>
   </route>
   <route id="267" town="Town05">
-    <waypoint x="89.67" y="141.25" z="0.00" pitch="0.0" roll="0.0" yaw="179.5"/>
-    <waypoint x="3.99" y="141.87" z="0.00" pitch="0.0" roll="0.0" yaw="179.7"/>
+    <waypoint x="117.50" y="140.99" z="0.00" pitch="0.0" roll="0.0" yaw="179.5"/>
+    <waypoint x="17.55" y="141.80" z="0.00" pitch="0.0" roll="0.0" yaw="179.7"/>
+    <waypoint x="-28.87" y="142.05" z="0.00" pitch="0.0" roll="0.0" yaw="179.7"/>
   </route>
   <route id="268" town="Town05">
-    <waypoint x="93.12" y="141.21" z="0.00" pitch="0.0" roll="0.0" yaw="179.5"/>
-    <waypoint x="48.27" y="94.46" z="0.00" pitch="0.0" roll="0.0" yaw="-89.1"/>
+    <waypoint x="124.40" y="140.92" z="0.00" pitch="0.0" roll="0.0" yaw="179.5"/>
+    <waypoint x="48.05" y="109.01" z="0.00" pitch="0.0" roll="0.0" yaw="-89.1"/>
+    <waypoint x="48.68" y="67.31" z="0.00" pitch="0.0" roll="0.0" yaw="-89.1"/>
   </route>
   <route id="269" town="Town05">
-    <waypoint x="90.46" y="141.24" z="0.00" pitch="0.0" roll="0.0" yaw="179.5"/>
-    <waypoint x="54.99" y="182.07" z="0.00" pitch="0.0" roll="0.0" yaw="89.4"/>
+    <waypoint x="119.07" y="140.97" z="0.00" pitch="0.0" roll="0.0" yaw="179.5"/>
+    <waypoint x="54.91" y="174.70" z="0.00" pitch="0.0" roll="0.0" yaw="89.4"/>
+    <waypoint x="55.27" y="211.82" z="0.00" pitch="0.0" roll="0.0" yaw="89.5"/>
   </route>
   <route id="270" town="Town05">
-    <waypoint x="55.27" y="94.29" z="0.00" pitch="0.0" roll="0.0" yaw="90.9"/>
-    <waypoint x="96.05" y="137.69" z="0.00" pitch="0.0" roll="0.0" yaw="-0.5"/>
+    <waypoint x="55.68" y="67.42" z="0.00" pitch="0.0" roll="0.0" yaw="90.9"/>
+    <waypoint x="81.56" y="137.82" z="0.00" pitch="0.0" roll="0.0" yaw="-0.5"/>
+    <waypoint x="130.28" y="137.37" z="0.00" pitch="0.0" roll="0.0" yaw="-0.5"/>
   </route>
   <route id="271" town="Town05">
-    <waypoint x="55.24" y="96.70" z="0.00" pitch="0.0" roll="0.0" yaw="90.9"/>
-    <waypoint x="54.90" y="172.78" z="0.00" pitch="0.0" roll="0.0" yaw="89.5"/>
-    <waypoint x="55.00" y="183.24" z="0.00" pitch="0.0" roll="0.0" yaw="89.5"/>
+    <waypoint x="55.68" y="67.42" z="0.00" pitch="0.0" roll="0.0" yaw="90.9"/>
+    <waypoint x="54.88" y="170.96" z="0.00" pitch="0.0" roll="0.0" yaw="89.5"/>
+    <waypoint x="55.30" y="214.15" z="0.00" pitch="0.0" roll="0.0" yaw="89.4"/>
   </route>
   <route id="272" town="Town05">
-    <waypoint x="51.67" y="100.84" z="0.00" pitch="0.0" roll="0.0" yaw="90.9"/>
-    <waypoint x="9.55" y="141.84" z="0.00" pitch="0.0" roll="0.0" yaw="179.7"/>
+    <waypoint x="52.08" y="74.28" z="0.00" pitch="0.0" roll="0.0" yaw="90.9"/>
+    <waypoint x="15.69" y="141.81" z="0.00" pitch="0.0" roll="0.0" yaw="179.7"/>
+    <waypoint x="-17.74" y="141.99" z="0.00" pitch="0.0" roll="0.0" yaw="179.7"/>
   </route>
   <route id="273" town="Town05">
-    <waypoint x="51.78" y="93.98" z="0.00" pitch="0.0" roll="0.0" yaw="90.9"/>
-    <waypoint x="51.40" y="173.35" z="0.00" pitch="0.0" roll="0.0" yaw="89.4"/>
-    <waypoint x="51.51" y="184.34" z="0.00" pitch="0.0" roll="0.0" yaw="89.5"/>
+    <waypoint x="52.18" y="67.37" z="0.00" pitch="0.0" roll="0.0" yaw="90.9"/>
+    <waypoint x="51.38" y="171.35" z="0.00" pitch="0.0" roll="0.0" yaw="89.5"/>
+    <waypoint x="51.82" y="216.33" z="0.00" pitch="0.0" roll="0.0" yaw="89.5"/>
   </route>
   <route id="274" town="Town05">
-    <waypoint x="44.44" y="177.51" z="0.00" pitch="0.0" roll="0.0" yaw="-90.6"/>
-    <waypoint x="3.90" y="141.87" z="0.00" pitch="0.0" roll="0.0" yaw="179.7"/>
+    <waypoint x="44.68" y="202.59" z="0.00" pitch="0.0" roll="0.0" yaw="-90.6"/>
+    <waypoint x="17.52" y="141.80" z="0.00" pitch="0.0" roll="0.0" yaw="179.7"/>
+    <waypoint x="-29.04" y="142.06" z="0.00" pitch="0.0" roll="0.0" yaw="179.7"/>
   </route>
   <route id="275" town="Town05">
-    <waypoint x="44.48" y="181.76" z="0.00" pitch="0.0" roll="0.0" yaw="-90.5"/>
-    <waypoint x="44.68" y="100.17" z="0.00" pitch="0.0" roll="0.0" yaw="-89.1"/>
+    <waypoint x="44.77" y="211.10" z="0.00" pitch="0.0" roll="0.0" yaw="-90.6"/>
+    <waypoint x="44.59" y="106.23" z="0.00" pitch="0.0" roll="0.0" yaw="-89.1"/>
+    <waypoint x="45.09" y="73.04" z="0.00" pitch="0.0" roll="0.0" yaw="-89.1"/>
   </route>
   <route id="276" town="Town05">
-    <waypoint x="47.96" y="179.70" z="0.00" pitch="0.0" roll="0.0" yaw="-90.6"/>
-    <waypoint x="95.07" y="137.70" z="0.00" pitch="0.0" roll="0.0" yaw="-0.5"/>
+    <waypoint x="48.23" y="207.02" z="0.00" pitch="0.0" roll="0.0" yaw="-90.5"/>
+    <waypoint x="81.23" y="137.83" z="0.00" pitch="0.0" roll="0.0" yaw="-0.5"/>
+    <waypoint x="128.33" y="137.39" z="0.00" pitch="0.0" roll="0.0" yaw="-0.5"/>
   </route>
   <route id="277" town="Town05">
-    <waypoint x="47.95" y="178.94" z="0.00" pitch="0.0" roll="0.0" yaw="-90.5"/>
-    <waypoint x="48.17" y="100.65" z="0.00" pitch="0.0" roll="0.0" yaw="-89.1"/>
+    <waypoint x="48.21" y="205.50" z="0.00" pitch="0.0" roll="0.0" yaw="-90.5"/>
+    <waypoint x="48.09" y="106.50" z="0.00" pitch="0.0" roll="0.0" yaw="-89.1"/>
+    <waypoint x="48.58" y="73.96" z="0.00" pitch="0.0" roll="0.0" yaw="-89.1"/>
   </route>
   <route id="278" town="Town05">
-    <waypoint x="115.11" y="137.51" z="0.00" pitch="0.0" roll="0.0" yaw="-0.5"/>
-    <waypoint x="193.42" y="137.73" z="0.00" pitch="0.0" roll="0.0" yaw="0.8"/>
+    <waypoint x="86.91" y="137.77" z="0.00" pitch="0.0" roll="0.0" yaw="-0.5"/>
+    <waypoint x="179.04" y="137.54" z="0.00" pitch="0.0" roll="0.0" yaw="0.8"/>
+    <waypoint x="227.48" y="138.19" z="0.00" pitch="0.0" roll="0.0" yaw="0.8"/>
   </route>
   <route id="279" town="Town05">
-    <waypoint x="112.88" y="137.53" z="0.00" pitch="0.0" roll="0.0" yaw="-0.5"/>
-    <waypoint x="149.26" y="103.78" z="0.00" pitch="0.0" roll="0.0" yaw="-90.5"/>
+    <waypoint x="82.44" y="137.81" z="0.00" pitch="0.0" roll="0.0" yaw="-0.5"/>
+    <waypoint x="149.31" y="109.86" z="0.00" pitch="0.0" roll="0.0" yaw="-90.5"/>
+    <waypoint x="149.01" y="76.63" z="0.00" pitch="0.0" roll="0.0" yaw="-90.5"/>
   </route>
   <route id="280" town="Town05">
-    <waypoint x="109.00" y="137.57" z="0.00" pitch="0.0" roll="0.0" yaw="-0.5"/>
-    <waypoint x="152.36" y="181.62" z="0.00" pitch="0.0" roll="0.0" yaw="91.0"/>
+    <waypoint x="74.69" y="137.89" z="0.00" pitch="0.0" roll="0.0" yaw="-0.5"/>
+    <waypoint x="152.61" y="166.84" z="0.00" pitch="0.0" roll="0.0" yaw="91.0"/>
+    <waypoint x="151.78" y="216.29" z="0.00" pitch="0.0" roll="0.0" yaw="91.0"/>
   </route>
   <route id="281" town="Town05">
-    <waypoint x="187.69" y="141.16" z="0.00" pitch="0.0" roll="0.0" yaw="-179.2"/>
-    <waypoint x="109.82" y="141.06" z="0.00" pitch="0.0" roll="0.0" yaw="179.5"/>
+    <waypoint x="216.08" y="141.53" z="0.00" pitch="0.0" roll="0.0" yaw="-179.2"/>
+    <waypoint x="123.84" y="140.93" z="0.00" pitch="0.0" roll="0.0" yaw="179.5"/>
+    <waypoint x="76.30" y="141.37" z="0.00" pitch="0.0" roll="0.0" yaw="179.5"/>
   </route>
   <route id="282" town="Town05">
-    <waypoint x="192.39" y="141.22" z="0.00" pitch="0.0" roll="0.0" yaw="-179.2"/>
-    <waypoint x="149.24" y="101.49" z="0.00" pitch="0.0" roll="0.0" yaw="-90.5"/>
+    <waypoint x="225.47" y="141.66" z="0.00" pitch="0.0" roll="0.0" yaw="-179.2"/>
+    <waypoint x="149.30" y="108.71" z="0.00" pitch="0.0" roll="0.0" yaw="-90.5"/>
+    <waypoint x="148.97" y="72.03" z="0.00" pitch="0.0" roll="0.0" yaw="-90.5"/>
   </route>
   <route id="283" town="Town05">
-    <waypoint x="190.23" y="141.19" z="0.00" pitch="0.0" roll="0.0" yaw="-179.2"/>
-    <waypoint x="152.45" y="176.15" z="0.00" pitch="0.0" roll="0.0" yaw="91.0"/>
+    <waypoint x="221.16" y="141.60" z="0.00" pitch="0.0" roll="0.0" yaw="-179.2"/>
+    <waypoint x="152.57" y="169.05" z="0.00" pitch="0.0" roll="0.0" yaw="91.0"/>
+    <waypoint x="151.96" y="205.34" z="0.00" pitch="0.0" roll="0.0" yaw="91.0"/>
   </route>
   <route id="284" town="Town05">
-    <waypoint x="152.75" y="103.45" z="0.00" pitch="0.0" roll="0.0" yaw="89.5"/>
-    <waypoint x="115.55" y="141.01" z="0.00" pitch="0.0" roll="0.0" yaw="179.5"/>
+    <waypoint x="152.50" y="76.00" z="0.00" pitch="0.0" roll="0.0" yaw="89.5"/>
+    <waypoint x="121.95" y="140.95" z="0.00" pitch="0.0" roll="0.0" yaw="179.5"/>
+    <waypoint x="87.75" y="141.27" z="0.00" pitch="0.0" roll="0.0" yaw="179.5"/>
   </route>
   <route id="285" town="Town05">
-    <waypoint x="152.78" y="105.58" z="0.00" pitch="0.0" roll="0.0" yaw="89.5"/>
-    <waypoint x="184.86" y="137.62" z="0.00" pitch="0.0" roll="0.0" yaw="0.8"/>
+    <waypoint x="152.54" y="80.25" z="0.00" pitch="0.0" roll="0.0" yaw="89.5"/>
+    <waypoint x="179.61" y="137.55" z="0.00" pitch="0.0" roll="0.0" yaw="0.8"/>
+    <waypoint x="210.36" y="137.96" z="0.00" pitch="0.0" roll="0.0" yaw="0.8"/>
   </route>
   <route id="286" town="Town05">
-    <waypoint x="152.70" y="97.17" z="0.00" pitch="0.0" roll="0.0" yaw="89.5"/>
-    <waypoint x="152.49" y="173.79" z="0.00" pitch="0.0" roll="0.0" yaw="91.0"/>
+    <waypoint x="152.41" y="65.53" z="0.00" pitch="0.0" roll="0.0" yaw="89.5"/>
+    <waypoint x="152.59" y="167.87" z="0.00" pitch="0.0" roll="0.0" yaw="91.0"/>
+    <waypoint x="152.04" y="200.64" z="0.00" pitch="0.0" roll="0.0" yaw="91.0"/>
   </route>
   <route id="287" town="Town05">
-    <waypoint x="148.98" y="174.77" z="0.00" pitch="0.0" roll="0.0" yaw="-89.0"/>
-    <waypoint x="111.18" y="141.05" z="0.00" pitch="0.0" roll="0.0" yaw="179.5"/>
+    <waypoint x="148.51" y="202.65" z="0.00" pitch="0.0" roll="0.0" yaw="-89.0"/>
+    <waypoint x="124.29" y="140.92" z="0.00" pitch="0.0" roll="0.0" yaw="179.5"/>
+    <waypoint x="79.02" y="141.35" z="0.00" pitch="0.0" roll="0.0" yaw="179.5"/>
   </route>
   <route id="288" town="Town05">
-    <waypoint x="148.95" y="176.24" z="0.00" pitch="0.0" roll="0.0" yaw="-89.0"/>
-    <waypoint x="190.66" y="137.70" z="0.00" pitch="0.0" roll="0.0" yaw="0.8"/>
+    <waypoint x="148.46" y="205.59" z="0.00" pitch="0.0" roll="0.0" yaw="-89.0"/>
+    <waypoint x="178.12" y="137.53" z="0.00" pitch="0.0" roll="0.0" yaw="0.8"/>
+    <waypoint x="221.96" y="138.11" z="0.00" pitch="0.0" roll="0.0" yaw="0.8"/>
   </route>
   <route id="289" town="Town05">
-    <waypoint x="148.93" y="177.32" z="0.00" pitch="0.0" roll="0.0" yaw="-89.0"/>
-    <waypoint x="149.28" y="105.61" z="0.00" pitch="0.0" roll="0.0" yaw="-90.5"/>
+    <waypoint x="148.42" y="207.75" z="0.00" pitch="0.0" roll="0.0" yaw="-89.0"/>
+    <waypoint x="149.32" y="110.77" z="0.00" pitch="0.0" roll="0.0" yaw="-90.5"/>
+    <waypoint x="149.04" y="80.28" z="0.00" pitch="0.0" roll="0.0" yaw="-90.5"/>
   </route>
   <route id="290" town="Town05">
-    <waypoint x="210.24" y="137.96" z="0.00" pitch="0.0" roll="0.0" yaw="0.8"/>
-    <waypoint x="248.18" y="103.30" z="0.00" pitch="0.0" roll="0.0" yaw="-90.2"/>
+    <waypoint x="178.41" y="137.53" z="0.00" pitch="0.0" roll="0.0" yaw="0.8"/>
+    <waypoint x="248.20" y="110.27" z="0.00" pitch="0.0" roll="0.0" yaw="-90.2"/>
+    <waypoint x="248.10" y="74.36" z="0.00" pitch="0.0" roll="0.0" yaw="-90.1"/>
   </route>
   <route id="291" town="Town05">
-    <waypoint x="213.94" y="138.01" z="0.00" pitch="0.0" roll="0.0" yaw="0.8"/>
-    <waypoint x="251.78" y="180.31" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="185.82" y="137.63" z="0.00" pitch="0.0" roll="0.0" yaw="0.8"/>
+    <waypoint x="251.78" y="167.26" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="251.76" y="212.38" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
   </route>
   <route id="292" town="Town05">
-    <waypoint x="251.67" y="98.02" z="0.00" pitch="0.0" roll="0.0" yaw="89.8"/>
-    <waypoint x="207.39" y="141.42" z="0.00" pitch="0.0" roll="0.0" yaw="-179.2"/>
+    <waypoint x="251.58" y="65.76" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="222.14" y="141.61" z="0.00" pitch="0.0" roll="0.0" yaw="-179.2"/>
+    <waypoint x="172.76" y="140.96" z="0.00" pitch="0.0" roll="0.0" yaw="-179.2"/>
   </route>
   <route id="293" town="Town05">
-    <waypoint x="251.68" y="100.79" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
-    <waypoint x="251.78" y="181.83" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="251.59" y="69.35" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="251.78" y="167.77" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="251.76" y="215.42" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
   </route>
   <route id="294" town="Town05">
-    <waypoint x="248.28" y="175.09" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
-    <waypoint x="208.37" y="141.43" z="0.00" pitch="0.0" roll="0.0" yaw="-179.2"/>
+    <waypoint x="248.27" y="201.95" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
+    <waypoint x="222.47" y="141.62" z="0.00" pitch="0.0" roll="0.0" yaw="-179.2"/>
+    <waypoint x="174.71" y="140.98" z="0.00" pitch="0.0" roll="0.0" yaw="-179.2"/>
   </route>
   <route id="295" town="Town05">
-    <waypoint x="248.28" y="179.04" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
-    <waypoint x="248.18" y="101.00" z="0.00" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="248.27" y="209.84" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="248.21" y="113.49" z="0.00" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="248.09" y="69.76" z="0.00" pitch="0.0" roll="0.0" yaw="-90.1"/>
   </route>
   <route id="296" town="Town05">
-    <waypoint x="-111.93" y="261.91" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
-    <waypoint x="-151.56" y="223.67" z="0.00" pitch="0.0" roll="0.0" yaw="-90.9"/>
+    <waypoint x="-82.62" y="261.96" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
+    <waypoint x="-151.46" y="230.40" z="0.00" pitch="0.0" roll="0.0" yaw="-90.9"/>
+    <waypoint x="-152.00" y="195.20" z="0.00" pitch="0.0" roll="0.0" yaw="-90.9"/>
   </route>
   <route id="297" town="Town05">
-    <waypoint x="-107.32" y="261.92" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
-    <waypoint x="-184.65" y="261.82" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
+    <waypoint x="-73.38" y="261.98" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
+    <waypoint x="-178.45" y="261.82" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
+    <waypoint x="-212.04" y="261.79" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
   </route>
   <route id="298" town="Town05">
-    <waypoint x="-148.16" y="217.27" z="0.00" pitch="0.0" roll="0.0" yaw="89.1"/>
-    <waypoint x="-108.28" y="258.42" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
+    <waypoint x="-148.69" y="182.47" z="0.00" pitch="0.0" roll="0.0" yaw="89.1"/>
+    <waypoint x="-121.93" y="258.40" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
+    <waypoint x="-75.32" y="258.47" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
   </route>
   <route id="299" town="Town05">
-    <waypoint x="-148.11" y="220.16" z="0.00" pitch="0.0" roll="0.0" yaw="89.1"/>
-    <waypoint x="-191.60" y="261.81" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
+    <waypoint x="-148.60" y="188.24" z="0.00" pitch="0.0" roll="0.0" yaw="89.1"/>
+    <waypoint x="-177.03" y="261.82" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
+    <waypoint x="-225.94" y="261.75" z="0.00" pitch="0.0" roll="0.0" yaw="-178.3"/>
   </route>
   <route id="300" town="Town05">
-    <waypoint x="-185.62" y="258.31" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
-    <waypoint x="-116.19" y="258.41" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
+    <waypoint x="-214.00" y="258.29" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
+    <waypoint x="-121.22" y="258.40" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
+    <waypoint x="-91.14" y="258.45" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
   </route>
   <route id="301" town="Town05">
-    <waypoint x="-190.25" y="258.31" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
-    <waypoint x="-151.54" y="225.02" z="0.00" pitch="0.0" roll="0.0" yaw="-90.9"/>
+    <waypoint x="-223.25" y="258.28" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
+    <waypoint x="-151.45" y="231.08" z="0.00" pitch="0.0" roll="0.0" yaw="-90.9"/>
+    <waypoint x="-151.96" y="197.92" z="0.00" pitch="0.0" roll="0.0" yaw="-90.9"/>
   </route>
   <route id="302" town="Town05">
-    <waypoint x="-86.61" y="258.46" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
-    <waypoint x="-55.38" y="222.86" z="0.00" pitch="0.0" roll="0.0" yaw="-90.8"/>
+    <waypoint x="-112.09" y="258.41" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
+    <waypoint x="-55.30" y="228.35" z="0.00" pitch="0.0" roll="0.0" yaw="-90.8"/>
+    <waypoint x="-55.72" y="196.87" z="0.00" pitch="0.0" roll="0.0" yaw="-90.8"/>
   </route>
   <route id="303" town="Town05">
-    <waypoint x="-93.67" y="258.44" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
+    <waypoint x="-126.22" y="258.39" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
+    <waypoint x="-25.43" y="258.23" z="0.00" pitch="0.0" roll="0.0" yaw="-0.7"/>
     <waypoint x="-22.71" y="258.20" z="0.00" pitch="0.0" roll="0.0" yaw="-0.7"/>
   </route>
   <route id="304" town="Town05">
-    <waypoint x="-44.97" y="215.76" z="0.00" pitch="0.0" roll="0.0" yaw="89.2"/>
+    <waypoint x="-45.40" y="182.81" z="0.00" pitch="0.0" roll="0.0" yaw="89.2"/>
+    <waypoint x="-25.43" y="258.23" z="0.00" pitch="0.0" roll="0.0" yaw="-0.7"/>
     <waypoint x="-22.71" y="258.20" z="0.00" pitch="0.0" roll="0.0" yaw="-0.7"/>
   </route>
   <route id="305" town="Town05">
-    <waypoint x="-48.42" y="219.81" z="0.00" pitch="0.0" roll="0.0" yaw="89.2"/>
-    <waypoint x="-86.87" y="261.96" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
+    <waypoint x="-48.80" y="190.88" z="0.00" pitch="0.0" roll="0.0" yaw="89.2"/>
+    <waypoint x="-81.50" y="261.96" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
+    <waypoint x="-112.60" y="261.91" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
   </route>
   <route id="306" town="Town05">
     <waypoint x="-22.67" y="261.70" z="0.00" pitch="0.0" roll="0.0" yaw="179.3"/>
-    <waypoint x="-89.47" y="261.95" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
+    <waypoint x="-106.13" y="261.92" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
+    <waypoint x="-117.80" y="261.90" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
   </route>
   <route id="307" town="Town05">
     <waypoint x="-22.67" y="261.70" z="0.00" pitch="0.0" roll="0.0" yaw="179.3"/>
-    <waypoint x="-51.94" y="218.24" z="0.00" pitch="0.0" roll="0.0" yaw="-90.8"/>
+    <waypoint x="-52.23" y="196.20" z="0.00" pitch="0.0" roll="0.0" yaw="-90.8"/>
+    <waypoint x="-52.34" y="187.68" z="0.00" pitch="0.0" roll="0.0" yaw="-90.8"/>
   </route>
   <route id="308" town="Town05">
-    <waypoint x="96.01" y="261.75" z="0.00" pitch="0.0" roll="0.0" yaw="179.5"/>
-    <waypoint x="48.37" y="221.39" z="0.00" pitch="0.0" roll="0.0" yaw="-90.5"/>
+    <waypoint x="129.02" y="261.48" z="0.00" pitch="0.0" roll="0.0" yaw="179.5"/>
+    <waypoint x="48.42" y="227.14" z="0.00" pitch="0.0" roll="0.0" yaw="-90.5"/>
+    <waypoint x="48.11" y="194.89" z="0.00" pitch="0.0" roll="0.0" yaw="-90.5"/>
   </route>
   <route id="309" town="Town05">
-    <waypoint x="88.78" y="261.81" z="0.00" pitch="0.0" roll="0.0" yaw="179.6"/>
+    <waypoint x="114.54" y="261.60" z="0.00" pitch="0.0" roll="0.0" yaw="179.5"/>
+    <waypoint x="25.13" y="261.77" z="0.00" pitch="0.0" roll="0.0" yaw="-179.2"/>
     <waypoint x="22.29" y="261.73" z="0.00" pitch="0.0" roll="0.0" yaw="-179.2"/>
   </route>
   <route id="310" town="Town05">
-    <waypoint x="55.35" y="219.54" z="0.00" pitch="0.0" roll="0.0" yaw="89.5"/>
-    <waypoint x="94.64" y="258.26" z="0.00" pitch="0.0" roll="0.0" yaw="-0.5"/>
+    <waypoint x="55.08" y="191.27" z="0.00" pitch="0.0" roll="0.0" yaw="89.5"/>
+    <waypoint x="81.86" y="258.37" z="0.00" pitch="0.0" roll="0.0" yaw="-0.5"/>
+    <waypoint x="126.29" y="258.01" z="0.00" pitch="0.0" roll="0.0" yaw="-0.5"/>
   </route>
   <route id="311" town="Town05">
-    <waypoint x="51.84" y="218.78" z="0.00" pitch="0.0" roll="0.0" yaw="89.5"/>
+    <waypoint x="51.56" y="189.71" z="0.00" pitch="0.0" roll="0.0" yaw="89.5"/>
+    <waypoint x="25.13" y="261.77" z="0.00" pitch="0.0" roll="0.0" yaw="-179.2"/>
     <waypoint x="22.29" y="261.73" z="0.00" pitch="0.0" roll="0.0" yaw="-179.2"/>
   </route>
   <route id="312" town="Town05">
     <waypoint x="22.33" y="258.24" z="0.00" pitch="0.0" roll="0.0" yaw="0.8"/>
-    <waypoint x="90.14" y="258.30" z="0.00" pitch="0.0" roll="0.0" yaw="-0.5"/>
+    <waypoint x="106.22" y="258.17" z="0.00" pitch="0.0" roll="0.0" yaw="-0.4"/>
+    <waypoint x="117.30" y="258.08" z="0.00" pitch="0.0" roll="0.0" yaw="-0.5"/>
   </route>
   <route id="313" town="Town05">
     <waypoint x="22.33" y="258.24" z="0.00" pitch="0.0" roll="0.0" yaw="0.8"/>
-    <waypoint x="44.87" y="222.27" z="0.00" pitch="0.0" roll="0.0" yaw="-90.5"/>
+    <waypoint x="44.63" y="196.62" z="0.00" pitch="0.0" roll="0.0" yaw="-90.5"/>
   </route>
   <route id="314" town="Town05">
-    <waypoint x="108.58" y="258.15" z="0.00" pitch="0.0" roll="0.0" yaw="-0.5"/>
-    <waypoint x="148.26" y="217.61" z="0.00" pitch="0.0" roll="0.0" yaw="-89.0"/>
+    <waypoint x="75.86" y="258.41" z="0.00" pitch="0.0" roll="0.0" yaw="-0.5"/>
+    <waypoint x="148.02" y="231.90" z="0.00" pitch="0.0" roll="0.0" yaw="-89.0"/>
+    <waypoint x="148.83" y="183.69" z="0.00" pitch="0.0" roll="0.0" yaw="-89.0"/>
   </route>
   <route id="315" town="Town05">
-    <waypoint x="107.35" y="258.16" z="0.00" pitch="0.0" roll="0.0" yaw="-0.5"/>
-    <waypoint x="184.14" y="257.97" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
+    <waypoint x="73.42" y="258.43" z="0.00" pitch="0.0" roll="0.0" yaw="-0.5"/>
+    <waypoint x="178.22" y="257.94" z="0.00" pitch="0.0" roll="0.0" yaw="0.2"/>
+    <waypoint x="210.97" y="258.08" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
   </route>
   <route id="316" town="Town05">
-    <waypoint x="151.64" y="224.49" z="0.00" pitch="0.0" roll="0.0" yaw="91.0"/>
-    <waypoint x="112.30" y="261.62" z="0.00" pitch="0.0" roll="0.0" yaw="179.5"/>
+    <waypoint x="152.10" y="197.38" z="0.00" pitch="0.0" roll="0.0" yaw="91.0"/>
+    <waypoint x="119.31" y="261.56" z="0.00" pitch="0.0" roll="0.0" yaw="179.5"/>
+    <waypoint x="83.29" y="261.85" z="0.00" pitch="0.0" roll="0.0" yaw="179.5"/>
   </route>
   <route id="317" town="Town05">
-    <waypoint x="151.64" y="224.80" z="0.00" pitch="0.0" roll="0.0" yaw="91.0"/>
-    <waypoint x="188.64" y="257.99" z="0.00" pitch="0.0" roll="0.0" yaw="0.2"/>
+    <waypoint x="152.09" y="198.01" z="0.00" pitch="0.0" roll="0.0" yaw="91.0"/>
+    <waypoint x="176.08" y="257.94" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
+    <waypoint x="219.97" y="258.12" z="0.00" pitch="0.0" roll="0.0" yaw="0.2"/>
   </route>
   <route id="318" town="Town05">
-    <waypoint x="186.35" y="261.48" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
-    <waypoint x="114.80" y="261.60" z="0.00" pitch="0.0" roll="0.0" yaw="179.5"/>
+    <waypoint x="215.40" y="261.60" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
+    <waypoint x="120.56" y="261.55" z="0.00" pitch="0.0" roll="0.0" yaw="179.5"/>
+    <waypoint x="88.28" y="261.81" z="0.00" pitch="0.0" roll="0.0" yaw="179.6"/>
   </route>
   <route id="319" town="Town05">
-    <waypoint x="185.71" y="261.48" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
-    <waypoint x="148.24" y="218.62" z="0.00" pitch="0.0" roll="0.0" yaw="-89.0"/>
+    <waypoint x="214.14" y="261.60" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
+    <waypoint x="148.01" y="232.24" z="0.00" pitch="0.0" roll="0.0" yaw="-89.0"/>
+    <waypoint x="148.79" y="185.70" z="0.00" pitch="0.0" roll="0.0" yaw="-89.0"/>
   </route>
   <route id="320" town="Town05">
     <waypoint x="-29.02" y="-261.70" z="0.00" pitch="0.0" roll="0.0" yaw="-0.6"/>
@@ -1320,7 +1604,8 @@
   </route>
   <route id="321" town="Town05">
     <waypoint x="-29.02" y="-261.70" z="0.00" pitch="0.0" roll="0.0" yaw="-0.6"/>
-    <waypoint x="2.06" y="-214.01" z="1.30" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="2.07" y="-189.87" z="2.63" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="2.07" y="-180.29" z="3.16" pitch="0.0" roll="0.0" yaw="90.0"/>
   </route>
   <route id="322" town="Town05">
     <waypoint x="27.90" y="-258.22" z="0.00" pitch="0.0" roll="0.0" yaw="-179.5"/>
@@ -1328,14 +1613,17 @@
   </route>
   <route id="323" town="Town05">
     <waypoint x="27.90" y="-258.22" z="0.00" pitch="0.0" roll="0.0" yaw="-179.5"/>
-    <waypoint x="5.81" y="-214.65" z="1.27" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="5.82" y="-190.93" z="2.57" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="5.82" y="-181.57" z="3.09" pitch="0.0" roll="0.0" yaw="90.0"/>
   </route>
   <route id="324" town="Town05">
-    <waypoint x="-6.44" y="-219.27" z="1.02" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="-6.43" y="-190.81" z="2.58" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="-25.89" y="-258.23" z="0.00" pitch="0.0" roll="0.0" yaw="179.4"/>
     <waypoint x="-28.98" y="-258.20" z="0.00" pitch="0.0" roll="0.0" yaw="179.4"/>
   </route>
   <route id="325" town="Town05">
-    <waypoint x="-2.69" y="-218.24" z="1.07" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="-2.68" y="-188.74" z="2.69" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="25.06" y="-261.75" z="0.00" pitch="0.0" roll="0.0" yaw="0.5"/>
     <waypoint x="27.93" y="-261.72" z="0.00" pitch="0.0" roll="0.0" yaw="0.5"/>
   </route>
   <route id="326" town="Town05">
@@ -1344,7 +1632,7 @@
   </route>
   <route id="327" town="Town05">
     <waypoint x="-28.15" y="258.26" z="0.00" pitch="0.0" roll="0.0" yaw="-0.7"/>
-    <waypoint x="-6.32" y="217.93" z="1.06" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="-6.33" y="188.67" z="2.67" pitch="0.0" roll="0.0" yaw="-90.0"/>
   </route>
   <route id="328" town="Town05">
     <waypoint x="27.97" y="261.81" z="0.00" pitch="0.0" roll="0.0" yaw="-179.2"/>
@@ -1352,14 +1640,17 @@
   </route>
   <route id="329" town="Town05">
     <waypoint x="27.97" y="261.81" z="0.00" pitch="0.0" roll="0.0" yaw="-179.2"/>
-    <waypoint x="-2.57" y="220.15" z="0.94" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="-2.58" y="204.14" z="1.82" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="-2.58" y="193.12" z="2.42" pitch="0.0" roll="0.0" yaw="-90.0"/>
   </route>
   <route id="330" town="Town05">
-    <waypoint x="5.93" y="216.64" z="1.13" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="5.92" y="186.10" z="2.81" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="25.18" y="258.27" z="0.00" pitch="0.0" roll="0.0" yaw="0.8"/>
     <waypoint x="28.02" y="258.31" z="0.00" pitch="0.0" roll="0.0" yaw="0.8"/>
   </route>
   <route id="331" town="Town05">
-    <waypoint x="2.17" y="214.20" z="1.26" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="2.17" y="181.22" z="3.08" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="-25.39" y="261.73" z="0.00" pitch="0.0" roll="0.0" yaw="179.3"/>
     <waypoint x="-28.11" y="261.76" z="0.00" pitch="0.0" roll="0.0" yaw="179.3"/>
   </route>
 </routes>

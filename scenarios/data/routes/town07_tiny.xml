@@ -2,214 +2,243 @@
 <!-- mjtown routes (CARLA leaderboard-1.0 format). Frame: x east, y north, z up [m], right-handed; yaw [deg] counter-clockwise from +x. -->
 <routes>
   <route id="0" town="Town07">
-    <waypoint x="-53.71" y="-11.93" z="0.00" pitch="0.0" roll="0.0" yaw="-11.8"/>
-    <waypoint x="43.26" y="13.68" z="0.00" pitch="0.0" roll="0.0" yaw="20.0"/>
-    <waypoint x="54.42" y="17.74" z="0.00" pitch="0.0" roll="0.0" yaw="19.9"/>
+    <waypoint x="-77.31" y="6.65" z="0.00" pitch="0.0" roll="0.0" yaw="-54.5"/>
+    <waypoint x="41.11" y="12.90" z="0.00" pitch="0.0" roll="0.0" yaw="20.0"/>
+    <waypoint x="87.28" y="21.76" z="0.00" pitch="0.0" roll="0.0" yaw="-5.8"/>
   </route>
   <route id="1" town="Town07">
-    <waypoint x="-53.61" y="-11.95" z="0.00" pitch="0.0" roll="0.0" yaw="-11.8"/>
-    <waypoint x="-9.11" y="-52.70" z="0.00" pitch="0.0" roll="0.0" yaw="-97.9"/>
+    <waypoint x="-77.18" y="6.48" z="0.00" pitch="0.0" roll="0.0" yaw="-54.5"/>
+    <waypoint x="-8.16" y="-45.85" z="0.00" pitch="0.0" roll="0.0" yaw="-97.9"/>
+    <waypoint x="-15.75" y="-80.58" z="0.00" pitch="0.0" roll="0.0" yaw="-111.3"/>
   </route>
   <route id="2" town="Town07">
-    <waypoint x="-57.51" y="-10.90" z="0.00" pitch="0.0" roll="0.0" yaw="-19.5"/>
-    <waypoint x="11.59" y="40.60" z="0.00" pitch="0.0" roll="0.0" yaw="75.8"/>
-    <waypoint x="13.76" y="49.17" z="0.00" pitch="0.0" roll="0.0" yaw="75.9"/>
+    <waypoint x="-81.89" y="13.06" z="0.00" pitch="0.0" roll="0.0" yaw="-54.4"/>
+    <waypoint x="12.20" y="43.02" z="0.00" pitch="0.0" roll="0.0" yaw="75.8"/>
+    <waypoint x="19.34" y="76.21" z="0.00" pitch="0.0" roll="0.0" yaw="92.6"/>
   </route>
   <route id="3" town="Town07">
-    <waypoint x="50.18" y="19.39" z="0.00" pitch="0.0" roll="0.0" yaw="-160.0"/>
-    <waypoint x="-45.70" y="-9.53" z="0.00" pitch="0.0" roll="0.0" yaw="-176.6"/>
-    <waypoint x="-57.65" y="-7.65" z="0.00" pitch="0.0" roll="0.0" yaw="158.6"/>
+    <waypoint x="79.45" y="25.56" z="0.00" pitch="0.0" roll="0.0" yaw="174.3"/>
+    <waypoint x="-43.31" y="-9.29" z="0.00" pitch="0.0" roll="0.0" yaw="-170.9"/>
+    <waypoint x="-80.92" y="16.86" z="0.00" pitch="0.0" roll="0.0" yaw="125.5"/>
   </route>
   <route id="4" town="Town07">
-    <waypoint x="50.97" y="19.68" z="0.00" pitch="0.0" roll="0.0" yaw="-160.0"/>
-    <waypoint x="-8.23" y="-46.36" z="0.00" pitch="0.0" roll="0.0" yaw="-97.9"/>
-    <waypoint x="-9.94" y="-58.67" z="0.00" pitch="0.0" roll="0.0" yaw="-97.9"/>
+    <waypoint x="81.12" y="25.40" z="0.00" pitch="0.0" roll="0.0" yaw="174.2"/>
+    <waypoint x="-7.89" y="-43.91" z="0.00" pitch="0.0" roll="0.0" yaw="-97.9"/>
+    <waypoint x="-20.15" y="-91.81" z="0.00" pitch="0.0" roll="0.0" yaw="-111.3"/>
   </route>
   <route id="5" town="Town07">
-    <waypoint x="53.07" y="20.44" z="0.00" pitch="0.0" roll="0.0" yaw="-160.0"/>
-    <waypoint x="15.23" y="55.01" z="0.00" pitch="0.0" roll="0.0" yaw="75.9"/>
+    <waypoint x="85.56" y="24.95" z="0.00" pitch="0.0" roll="0.0" yaw="174.3"/>
+    <waypoint x="11.77" y="41.30" z="0.00" pitch="0.0" roll="0.0" yaw="75.9"/>
+    <waypoint x="16.71" y="87.89" z="0.00" pitch="0.0" roll="0.0" yaw="113.6"/>
   </route>
   <route id="6" town="Town07">
-    <waypoint x="-6.25" y="-53.89" z="0.00" pitch="0.0" roll="0.0" yaw="82.1"/>
-    <waypoint x="-44.24" y="-9.41" z="0.00" pitch="0.0" roll="0.0" yaw="-172.8"/>
-    <waypoint x="-54.87" y="-8.57" z="0.00" pitch="0.0" roll="0.0" yaw="164.4"/>
+    <waypoint x="-13.27" y="-82.48" z="0.00" pitch="0.0" roll="0.0" yaw="68.6"/>
+    <waypoint x="-42.35" y="-9.13" z="0.00" pitch="0.0" roll="0.0" yaw="-169.0"/>
+    <waypoint x="-77.50" y="12.08" z="0.00" pitch="0.0" roll="0.0" yaw="125.5"/>
   </route>
   <route id="7" town="Town07">
-    <waypoint x="-6.74" y="-57.41" z="0.00" pitch="0.0" roll="0.0" yaw="82.1"/>
-    <waypoint x="40.30" y="12.61" z="0.00" pitch="0.0" roll="0.0" yaw="19.9"/>
-    <waypoint x="48.49" y="15.59" z="0.00" pitch="0.0" roll="0.0" yaw="20.0"/>
+    <waypoint x="-15.87" y="-89.11" z="0.00" pitch="0.0" roll="0.0" yaw="68.6"/>
+    <waypoint x="42.65" y="13.46" z="0.00" pitch="0.0" roll="0.0" yaw="20.0"/>
+    <waypoint x="74.74" y="22.95" z="0.00" pitch="0.0" roll="0.0" yaw="-1.8"/>
   </route>
   <route id="8" town="Town07">
-    <waypoint x="-5.69" y="-49.88" z="0.00" pitch="0.0" roll="0.0" yaw="82.1"/>
-    <waypoint x="12.20" y="43.03" z="0.00" pitch="0.0" roll="0.0" yaw="75.8"/>
-    <waypoint x="14.99" y="54.05" z="0.00" pitch="0.0" roll="0.0" yaw="75.8"/>
+    <waypoint x="-10.33" y="-74.95" z="0.00" pitch="0.0" roll="0.0" yaw="68.6"/>
+    <waypoint x="11.68" y="40.98" z="0.00" pitch="0.0" roll="0.0" yaw="75.9"/>
+    <waypoint x="17.45" y="86.05" z="0.00" pitch="0.0" roll="0.0" yaw="109.7"/>
   </route>
   <route id="9" town="Town07">
-    <waypoint x="10.67" y="49.22" z="0.00" pitch="0.0" roll="0.0" yaw="-104.2"/>
-    <waypoint x="-41.60" y="-8.99" z="0.00" pitch="0.0" roll="0.0" yaw="-169.0"/>
-    <waypoint x="-49.62" y="-9.49" z="0.00" pitch="0.0" roll="0.0" yaw="175.8"/>
+    <waypoint x="16.35" y="75.54" z="0.00" pitch="0.0" roll="0.0" yaw="-89.3"/>
+    <waypoint x="-44.07" y="-9.39" z="0.00" pitch="0.0" roll="0.0" yaw="-172.8"/>
+    <waypoint x="-71.31" y="3.41" z="0.00" pitch="0.0" roll="0.0" yaw="125.5"/>
   </route>
   <route id="10" town="Town07">
-    <waypoint x="10.96" y="50.37" z="0.00" pitch="0.0" roll="0.0" yaw="-104.2"/>
-    <waypoint x="48.75" y="15.68" z="0.00" pitch="0.0" roll="0.0" yaw="20.0"/>
+    <waypoint x="16.23" y="77.91" z="0.00" pitch="0.0" roll="0.0" yaw="-85.5"/>
+    <waypoint x="42.77" y="13.51" z="0.00" pitch="0.0" roll="0.0" yaw="20.0"/>
+    <waypoint x="75.28" y="22.93" z="0.00" pitch="0.0" roll="0.0" yaw="-3.6"/>
   </route>
   <route id="11" town="Town07">
-    <waypoint x="12.10" y="54.88" z="0.00" pitch="0.0" roll="0.0" yaw="-104.2"/>
-    <waypoint x="-7.85" y="-43.58" z="0.00" pitch="0.0" roll="0.0" yaw="-97.9"/>
-    <waypoint x="-9.17" y="-53.10" z="0.00" pitch="0.0" roll="0.0" yaw="-97.9"/>
+    <waypoint x="13.89" y="86.86" z="0.00" pitch="0.0" roll="0.0" yaw="-66.4"/>
+    <waypoint x="-8.19" y="-46.05" z="0.00" pitch="0.0" roll="0.0" yaw="-97.9"/>
+    <waypoint x="-16.05" y="-81.35" z="0.00" pitch="0.0" roll="0.0" yaw="-111.3"/>
   </route>
   <route id="12" town="Town07">
-    <waypoint x="-115.82" y="56.23" z="0.00" pitch="0.0" roll="0.0" yaw="160.0"/>
-    <waypoint x="-143.67" y="94.38" z="0.00" pitch="0.0" roll="0.0" yaw="84.7"/>
+    <waypoint x="-96.96" y="39.32" z="0.00" pitch="0.0" roll="0.0" yaw="125.5"/>
+    <waypoint x="-144.29" y="87.68" z="0.00" pitch="0.0" roll="0.0" yaw="84.6"/>
+    <waypoint x="-141.03" y="122.73" z="0.00" pitch="0.0" roll="0.0" yaw="84.7"/>
   </route>
   <route id="13" town="Town07">
-    <waypoint x="-112.89" y="54.99" z="0.00" pitch="0.0" roll="0.0" yaw="154.4"/>
-    <waypoint x="-177.20" y="29.61" z="0.00" pitch="0.0" roll="0.0" yaw="-132.1"/>
+    <waypoint x="-93.26" y="34.15" z="0.00" pitch="0.0" roll="0.0" yaw="125.6"/>
+    <waypoint x="-167.49" y="40.36" z="0.00" pitch="0.0" roll="0.0" yaw="-132.2"/>
+    <waypoint x="-200.15" y="4.21" z="0.00" pitch="0.0" roll="0.0" yaw="-132.1"/>
   </route>
   <route id="14" town="Town07">
-    <waypoint x="-146.17" y="99.82" z="0.00" pitch="0.0" roll="0.0" yaw="-95.3"/>
-    <waypoint x="-111.87" y="51.02" z="0.00" pitch="0.0" roll="0.0" yaw="-31.4"/>
+    <waypoint x="-143.06" y="133.32" z="0.00" pitch="0.0" roll="0.0" yaw="-95.4"/>
+    <waypoint x="-123.21" y="54.93" z="0.00" pitch="0.0" roll="0.0" yaw="-6.8"/>
+    <waypoint x="-92.35" y="27.71" z="0.00" pitch="0.0" roll="0.0" yaw="-54.5"/>
   </route>
   <route id="15" town="Town07">
-    <waypoint x="-146.70" y="94.17" z="0.00" pitch="0.0" roll="0.0" yaw="-95.3"/>
-    <waypoint x="-173.52" y="33.68" z="0.00" pitch="0.0" roll="0.0" yaw="-132.1"/>
+    <waypoint x="-144.11" y="122.03" z="0.00" pitch="0.0" roll="0.0" yaw="-95.4"/>
+    <waypoint x="-168.91" y="38.78" z="0.00" pitch="0.0" roll="0.0" yaw="-132.1"/>
+    <waypoint x="-192.79" y="12.36" z="0.00" pitch="0.0" roll="0.0" yaw="-132.1"/>
   </route>
   <route id="16" town="Town07">
-    <waypoint x="-172.20" y="30.67" z="0.00" pitch="0.0" roll="0.0" yaw="47.9"/>
-    <waypoint x="-116.57" y="53.31" z="0.00" pitch="0.0" roll="0.0" yaw="-20.0"/>
+    <waypoint x="-192.37" y="8.34" z="0.00" pitch="0.0" roll="0.0" yaw="47.9"/>
+    <waypoint x="-121.58" y="54.69" z="0.00" pitch="0.0" roll="0.0" yaw="-10.5"/>
+    <waypoint x="-98.44" y="36.23" z="0.00" pitch="0.0" roll="0.0" yaw="-54.5"/>
   </route>
   <route id="17" town="Town07">
-    <waypoint x="-170.86" y="32.15" z="0.00" pitch="0.0" roll="0.0" yaw="47.9"/>
-    <waypoint x="-143.57" y="95.40" z="0.00" pitch="0.0" roll="0.0" yaw="84.7"/>
+    <waypoint x="-189.70" y="11.30" z="0.00" pitch="0.0" roll="0.0" yaw="47.9"/>
+    <waypoint x="-144.24" y="88.19" z="0.00" pitch="0.0" roll="0.0" yaw="84.7"/>
+    <waypoint x="-140.84" y="124.77" z="0.00" pitch="0.0" roll="0.0" yaw="84.7"/>
   </route>
   <route id="18" town="Town07">
-    <waypoint x="130.60" y="24.11" z="0.00" pitch="0.0" roll="0.0" yaw="28.7"/>
-    <waypoint x="166.16" y="83.93" z="0.00" pitch="0.0" roll="0.0" yaw="83.4"/>
+    <waypoint x="106.42" y="19.85" z="0.00" pitch="0.0" roll="0.0" yaw="-5.8"/>
+    <waypoint x="164.55" y="70.00" z="0.00" pitch="0.0" roll="0.0" yaw="83.4"/>
+    <waypoint x="169.86" y="117.25" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
   </route>
   <route id="19" town="Town07">
-    <waypoint x="129.34" y="23.42" z="0.00" pitch="0.0" roll="0.0" yaw="28.8"/>
-    <waypoint x="173.08" y="7.73" z="0.00" pitch="0.0" roll="0.0" yaw="-66.3"/>
+    <waypoint x="103.56" y="20.14" z="0.00" pitch="0.0" roll="0.0" yaw="-5.7"/>
+    <waypoint x="170.55" y="13.50" z="0.00" pitch="0.0" roll="0.0" yaw="-66.3"/>
+    <waypoint x="184.15" y="-17.55" z="0.00" pitch="0.0" roll="0.0" yaw="-66.3"/>
   </route>
   <route id="20" town="Town07">
-    <waypoint x="163.29" y="85.18" z="0.00" pitch="0.0" roll="0.0" yaw="-96.6"/>
-    <waypoint x="128.34" y="26.29" z="0.00" pitch="0.0" roll="0.0" yaw="-151.2"/>
+    <waypoint x="166.80" y="119.41" z="0.00" pitch="0.0" roll="0.0" yaw="-86.2"/>
+    <waypoint x="133.18" y="28.95" z="0.00" pitch="0.0" roll="0.0" yaw="-151.2"/>
+    <waypoint x="103.06" y="23.20" z="0.00" pitch="0.0" roll="0.0" yaw="174.2"/>
   </route>
   <route id="21" town="Town07">
-    <waypoint x="163.23" y="84.64" z="0.00" pitch="0.0" roll="0.0" yaw="-96.6"/>
-    <waypoint x="172.85" y="8.26" z="0.00" pitch="0.0" roll="0.0" yaw="-66.3"/>
+    <waypoint x="166.85" y="118.34" z="0.00" pitch="0.0" roll="0.0" yaw="-88.1"/>
+    <waypoint x="170.44" y="13.76" z="0.00" pitch="0.0" roll="0.0" yaw="-66.3"/>
+    <waypoint x="183.69" y="-16.49" z="0.00" pitch="0.0" roll="0.0" yaw="-66.4"/>
   </route>
   <route id="22" town="Town07">
-    <waypoint x="176.06" y="8.40" z="0.00" pitch="0.0" roll="0.0" yaw="113.6"/>
-    <waypoint x="120.26" y="23.04" z="0.00" pitch="0.0" roll="0.0" yaw="-167.1"/>
+    <waypoint x="187.37" y="-17.42" z="0.00" pitch="0.0" roll="0.0" yaw="113.6"/>
+    <waypoint x="133.70" y="29.24" z="0.00" pitch="0.0" roll="0.0" yaw="-151.2"/>
+    <waypoint x="85.67" y="24.94" z="0.00" pitch="0.0" roll="0.0" yaw="174.3"/>
   </route>
   <route id="23" town="Town07">
-    <waypoint x="175.58" y="9.49" z="0.00" pitch="0.0" roll="0.0" yaw="113.7"/>
-    <waypoint x="165.58" y="78.86" z="0.00" pitch="0.0" roll="0.0" yaw="83.4"/>
+    <waypoint x="186.41" y="-15.23" z="0.00" pitch="0.0" roll="0.0" yaw="113.6"/>
+    <waypoint x="164.80" y="72.19" z="0.00" pitch="0.0" roll="0.0" yaw="83.4"/>
+    <waypoint x="168.85" y="107.09" z="0.00" pitch="0.0" roll="0.0" yaw="83.4"/>
   </route>
   <route id="24" town="Town07">
-    <waypoint x="-28.71" y="-113.70" z="0.00" pitch="0.0" roll="0.0" yaw="-111.4"/>
-    <waypoint x="-7.83" y="-163.19" z="0.00" pitch="0.0" roll="0.0" yaw="-21.1"/>
+    <waypoint x="-17.72" y="-85.60" z="0.00" pitch="0.0" roll="0.0" yaw="-111.4"/>
+    <waypoint x="-14.35" y="-160.68" z="0.00" pitch="0.0" roll="0.0" yaw="-21.1"/>
+    <waypoint x="19.22" y="-173.60" z="0.00" pitch="0.0" roll="0.0" yaw="-21.1"/>
   </route>
   <route id="25" town="Town07">
-    <waypoint x="-27.69" y="-111.07" z="0.00" pitch="0.0" roll="0.0" yaw="-111.4"/>
-    <waypoint x="-78.57" y="-157.38" z="0.00" pitch="0.0" roll="0.0" yaw="-165.0"/>
+    <waypoint x="-15.66" y="-80.35" z="0.00" pitch="0.0" roll="0.0" yaw="-111.4"/>
+    <waypoint x="-66.25" y="-154.09" z="0.00" pitch="0.0" roll="0.0" yaw="-165.0"/>
+    <waypoint x="-109.14" y="-165.49" z="0.00" pitch="0.0" roll="0.0" yaw="-168.6"/>
   </route>
   <route id="26" town="Town07">
-    <waypoint x="-8.59" y="-159.68" z="0.00" pitch="0.0" roll="0.0" yaw="158.9"/>
-    <waypoint x="-25.98" y="-114.93" z="0.00" pitch="0.0" roll="0.0" yaw="68.6"/>
+    <waypoint x="16.61" y="-169.39" z="0.00" pitch="0.0" roll="0.0" yaw="158.9"/>
+    <waypoint x="-30.23" y="-125.81" z="0.00" pitch="0.0" roll="0.0" yaw="68.6"/>
+    <waypoint x="-15.03" y="-86.98" z="0.00" pitch="0.0" roll="0.0" yaw="68.6"/>
   </route>
   <route id="27" town="Town07">
-    <waypoint x="-2.30" y="-162.11" z="0.00" pitch="0.0" roll="0.0" yaw="158.9"/>
-    <waypoint x="-72.28" y="-155.70" z="0.00" pitch="0.0" roll="0.0" yaw="-165.0"/>
+    <waypoint x="29.21" y="-174.22" z="0.00" pitch="0.0" roll="0.0" yaw="160.3"/>
+    <waypoint x="-67.39" y="-154.40" z="0.00" pitch="0.0" roll="0.0" yaw="-165.0"/>
+    <waypoint x="-96.54" y="-162.18" z="0.00" pitch="0.0" roll="0.0" yaw="-165.0"/>
   </route>
   <route id="28" town="Town07">
-    <waypoint x="-76.66" y="-159.98" z="0.00" pitch="0.0" roll="0.0" yaw="15.0"/>
-    <waypoint x="-27.42" y="-118.63" z="0.00" pitch="0.0" roll="0.0" yaw="68.6"/>
+    <waypoint x="-106.08" y="-167.84" z="0.00" pitch="0.0" roll="0.0" yaw="15.0"/>
+    <waypoint x="-29.44" y="-123.77" z="0.00" pitch="0.0" roll="0.0" yaw="68.6"/>
+    <waypoint x="-17.93" y="-94.36" z="0.00" pitch="0.0" roll="0.0" yaw="68.7"/>
   </route>
   <route id="29" town="Town07">
-    <waypoint x="-75.99" y="-159.80" z="0.00" pitch="0.0" roll="0.0" yaw="15.0"/>
-    <waypoint x="-9.58" y="-162.52" z="0.00" pitch="0.0" roll="0.0" yaw="-21.1"/>
+    <waypoint x="-104.73" y="-167.47" z="0.00" pitch="0.0" roll="0.0" yaw="15.0"/>
+    <waypoint x="-15.23" y="-160.34" z="0.00" pitch="0.0" roll="0.0" yaw="-21.1"/>
+    <waypoint x="15.72" y="-172.26" z="0.00" pitch="0.0" roll="0.0" yaw="-21.1"/>
   </route>
   <route id="30" town="Town07">
-    <waypoint x="144.58" y="-110.28" z="0.00" pitch="0.0" roll="0.0" yaw="-131.5"/>
-    <waypoint x="81.26" y="-158.08" z="0.00" pitch="0.0" roll="0.0" yaw="-153.8"/>
+    <waypoint x="161.71" y="-90.95" z="0.00" pitch="0.0" roll="0.0" yaw="-131.5"/>
+    <waypoint x="86.93" y="-155.30" z="0.00" pitch="0.0" roll="0.0" yaw="-153.9"/>
+    <waypoint x="56.45" y="-170.26" z="0.00" pitch="0.0" roll="0.0" yaw="-153.8"/>
   </route>
   <route id="31" town="Town07">
-    <waypoint x="148.09" y="-106.33" z="0.00" pitch="0.0" roll="0.0" yaw="-131.5"/>
-    <waypoint x="122.12" y="-177.15" z="0.00" pitch="0.0" roll="0.0" yaw="-83.1"/>
-    <waypoint x="123.58" y="-189.20" z="0.00" pitch="0.0" roll="0.0" yaw="-83.1"/>
+    <waypoint x="168.72" y="-83.04" z="0.00" pitch="0.0" roll="0.0" yaw="-131.5"/>
+    <waypoint x="121.84" y="-174.78" z="0.00" pitch="0.0" roll="0.0" yaw="-83.1"/>
+    <waypoint x="115.12" y="-220.70" z="0.00" pitch="0.0" roll="0.0" yaw="-138.8"/>
   </route>
   <route id="32" town="Town07">
-    <waypoint x="81.13" y="-161.48" z="0.00" pitch="0.0" roll="0.0" yaw="26.1"/>
-    <waypoint x="144.20" y="-115.23" z="0.00" pitch="0.0" roll="0.0" yaw="48.5"/>
-    <waypoint x="152.08" y="-106.34" z="0.00" pitch="0.0" roll="0.0" yaw="48.5"/>
+    <waypoint x="54.88" y="-174.37" z="0.00" pitch="0.0" roll="0.0" yaw="26.1"/>
+    <waypoint x="142.69" y="-116.94" z="0.00" pitch="0.0" roll="0.0" yaw="48.5"/>
+    <waypoint x="174.46" y="-81.08" z="0.00" pitch="0.0" roll="0.0" yaw="48.5"/>
   </route>
   <route id="33" town="Town07">
-    <waypoint x="80.55" y="-161.77" z="0.00" pitch="0.0" roll="0.0" yaw="26.1"/>
-    <waypoint x="123.33" y="-187.13" z="0.00" pitch="0.0" roll="0.0" yaw="-83.1"/>
+    <waypoint x="53.72" y="-174.94" z="0.00" pitch="0.0" roll="0.0" yaw="26.2"/>
+    <waypoint x="121.76" y="-174.09" z="0.00" pitch="0.0" roll="0.0" yaw="-83.1"/>
+    <waypoint x="118.01" y="-217.70" z="0.00" pitch="0.0" roll="0.0" yaw="-129.3"/>
   </route>
   <route id="34" town="Town07">
-    <waypoint x="125.69" y="-181.67" z="0.00" pitch="0.0" roll="0.0" yaw="96.8"/>
-    <waypoint x="149.62" y="-109.11" z="0.00" pitch="0.0" roll="0.0" yaw="48.5"/>
+    <waypoint x="126.28" y="-208.50" z="0.00" pitch="0.0" roll="0.0" yaw="73.5"/>
+    <waypoint x="141.87" y="-117.87" z="0.00" pitch="0.0" roll="0.0" yaw="48.4"/>
+    <waypoint x="169.55" y="-86.63" z="0.00" pitch="0.0" roll="0.0" yaw="48.5"/>
   </route>
   <route id="35" town="Town07">
-    <waypoint x="125.72" y="-181.94" z="0.00" pitch="0.0" roll="0.0" yaw="96.8"/>
-    <waypoint x="82.25" y="-157.60" z="0.00" pitch="0.0" roll="0.0" yaw="-153.8"/>
+    <waypoint x="126.13" y="-209.00" z="0.00" pitch="0.0" roll="0.0" yaw="71.7"/>
+    <waypoint x="87.42" y="-155.06" z="0.00" pitch="0.0" roll="0.0" yaw="-153.8"/>
+    <waypoint x="58.43" y="-169.29" z="0.00" pitch="0.0" roll="0.0" yaw="-153.8"/>
   </route>
   <route id="36" town="Town07">
-    <waypoint x="-152.08" y="-147.47" z="0.00" pitch="0.0" roll="0.0" yaw="147.2"/>
-    <waypoint x="-208.15" y="-71.36" z="0.00" pitch="0.0" roll="0.0" yaw="101.3"/>
-    <waypoint x="-210.59" y="-59.24" z="0.00" pitch="0.0" roll="0.0" yaw="101.4"/>
+    <waypoint x="-125.40" y="-164.07" z="0.00" pitch="0.0" roll="0.0" yaw="158.9"/>
+    <waypoint x="-207.67" y="-73.76" z="0.00" pitch="0.0" roll="0.0" yaw="101.3"/>
+    <waypoint x="-215.85" y="-25.07" z="0.00" pitch="0.0" roll="0.0" yaw="81.5"/>
   </route>
   <route id="37" town="Town07">
-    <waypoint x="-153.63" y="-146.47" z="0.00" pitch="0.0" roll="0.0" yaw="147.1"/>
-    <waypoint x="-199.07" y="-173.06" z="0.00" pitch="0.0" roll="0.0" yaw="-87.2"/>
+    <waypoint x="-128.75" y="-162.48" z="0.00" pitch="0.0" roll="0.0" yaw="151.3"/>
+    <waypoint x="-199.44" y="-165.58" z="0.00" pitch="0.0" roll="0.0" yaw="-87.2"/>
+    <waypoint x="-197.02" y="-202.93" z="0.00" pitch="0.0" roll="0.0" yaw="-76.8"/>
   </route>
   <route id="38" town="Town07">
-    <waypoint x="-212.97" y="-62.59" z="0.00" pitch="0.0" roll="0.0" yaw="-78.7"/>
-    <waypoint x="-163.92" y="-143.38" z="0.00" pitch="0.0" roll="0.0" yaw="-32.9"/>
-    <waypoint x="-156.13" y="-148.42" z="0.00" pitch="0.0" roll="0.0" yaw="-32.9"/>
+    <waypoint x="-219.02" y="-31.28" z="0.00" pitch="0.0" roll="0.0" yaw="-85.1"/>
+    <waypoint x="-161.83" y="-144.74" z="0.00" pitch="0.0" roll="0.0" yaw="-32.8"/>
+    <waypoint x="-132.14" y="-163.93" z="0.00" pitch="0.0" roll="0.0" yaw="-32.5"/>
   </route>
   <route id="39" town="Town07">
-    <waypoint x="-211.62" y="-69.33" z="0.00" pitch="0.0" roll="0.0" yaw="-78.6"/>
-    <waypoint x="-199.68" y="-160.75" z="0.00" pitch="0.0" roll="0.0" yaw="-87.2"/>
-    <waypoint x="-199.31" y="-168.39" z="0.00" pitch="0.0" roll="0.0" yaw="-87.2"/>
+    <waypoint x="-216.55" y="-44.79" z="0.00" pitch="0.0" roll="0.0" yaw="-78.6"/>
+    <waypoint x="-199.56" y="-163.25" z="0.00" pitch="0.0" roll="0.0" yaw="-87.2"/>
+    <waypoint x="-198.05" y="-193.66" z="0.00" pitch="0.0" roll="0.0" yaw="-87.2"/>
   </route>
   <route id="40" town="Town07">
-    <waypoint x="-195.99" y="-174.78" z="0.00" pitch="0.0" roll="0.0" yaw="92.9"/>
-    <waypoint x="-151.13" y="-151.65" z="0.00" pitch="0.0" roll="0.0" yaw="-32.9"/>
+    <waypoint x="-192.77" y="-206.31" z="0.00" pitch="0.0" roll="0.0" yaw="112.8"/>
+    <waypoint x="-163.46" y="-143.69" z="0.00" pitch="0.0" roll="0.0" yaw="-32.9"/>
+    <waypoint x="-121.21" y="-168.44" z="0.00" pitch="0.0" roll="0.0" yaw="-11.5"/>
   </route>
   <route id="41" town="Town07">
-    <waypoint x="-196.15" y="-171.48" z="0.00" pitch="0.0" roll="0.0" yaw="92.9"/>
-    <waypoint x="-207.23" y="-75.97" z="0.00" pitch="0.0" roll="0.0" yaw="101.3"/>
-    <waypoint x="-208.73" y="-68.47" z="0.00" pitch="0.0" roll="0.0" yaw="101.4"/>
+    <waypoint x="-194.56" y="-199.96" z="0.00" pitch="0.0" roll="0.0" yaw="99.5"/>
+    <waypoint x="-207.72" y="-73.52" z="0.00" pitch="0.0" roll="0.0" yaw="101.4"/>
+    <waypoint x="-213.71" y="-43.67" z="0.00" pitch="0.0" roll="0.0" yaw="101.3"/>
   </route>
   <route id="42" town="Town07">
-    <waypoint x="0.05" y="134.35" z="0.00" pitch="0.0" roll="0.0" yaw="73.7"/>
-    <waypoint x="-25.53" y="184.14" z="0.00" pitch="0.0" roll="0.0" yaw="167.9"/>
+    <waypoint x="3.78" y="109.96" z="0.00" pitch="0.0" roll="0.0" yaw="121.0"/>
+    <waypoint x="-11.36" y="181.10" z="0.00" pitch="0.0" roll="0.0" yaw="167.9"/>
+    <waypoint x="-59.17" y="189.80" z="0.00" pitch="0.0" roll="0.0" yaw="-173.8"/>
   </route>
   <route id="43" town="Town07">
-    <waypoint x="-0.90" y="130.03" z="0.00" pitch="0.0" roll="0.0" yaw="81.3"/>
-    <waypoint x="69.34" y="180.38" z="0.00" pitch="0.0" roll="0.0" yaw="14.7"/>
-    <waypoint x="80.16" y="183.23" z="0.00" pitch="0.0" roll="0.0" yaw="14.7"/>
+    <waypoint x="8.33" y="102.36" z="0.00" pitch="0.0" roll="0.0" yaw="120.9"/>
+    <waypoint x="67.35" y="179.86" z="0.00" pitch="0.0" roll="0.0" yaw="14.7"/>
+    <waypoint x="110.71" y="178.84" z="0.00" pitch="0.0" roll="0.0" yaw="-40.0"/>
   </route>
   <route id="44" town="Town07">
-    <waypoint x="-18.82" y="179.64" z="0.00" pitch="0.0" roll="0.0" yaw="-12.1"/>
-    <waypoint x="-4.07" y="128.63" z="0.00" pitch="0.0" roll="0.0" yaw="-94.8"/>
+    <waypoint x="-44.96" y="185.24" z="0.00" pitch="0.0" roll="0.0" yaw="-12.1"/>
+    <waypoint x="0.09" y="141.93" z="0.00" pitch="0.0" roll="0.0" yaw="-119.6"/>
+    <waypoint x="7.53" y="97.86" z="0.00" pitch="0.0" roll="0.0" yaw="-59.1"/>
   </route>
   <route id="45" town="Town07">
-    <waypoint x="-23.86" y="180.72" z="0.00" pitch="0.0" roll="0.0" yaw="-12.1"/>
-    <waypoint x="68.48" y="180.15" z="0.00" pitch="0.0" roll="0.0" yaw="14.8"/>
-    <waypoint x="78.44" y="182.77" z="0.00" pitch="0.0" roll="0.0" yaw="14.7"/>
+    <waypoint x="-55.10" y="186.94" z="0.00" pitch="0.0" roll="0.0" yaw="-1.4"/>
+    <waypoint x="66.78" y="179.70" z="0.00" pitch="0.0" roll="0.0" yaw="14.8"/>
+    <waypoint x="107.85" y="180.94" z="0.00" pitch="0.0" roll="0.0" yaw="-32.5"/>
   </route>
   <route id="46" town="Town07">
-    <waypoint x="78.92" y="186.00" z="0.00" pitch="0.0" roll="0.0" yaw="-165.3"/>
-    <waypoint x="-0.54" y="140.78" z="0.00" pitch="0.0" roll="0.0" yaw="-117.7"/>
-    <waypoint x="-3.86" y="130.51" z="0.00" pitch="0.0" roll="0.0" yaw="-98.7"/>
+    <waypoint x="109.54" y="183.42" z="0.00" pitch="0.0" roll="0.0" yaw="147.5"/>
+    <waypoint x="0.42" y="142.48" z="0.00" pitch="0.0" roll="0.0" yaw="-121.5"/>
+    <waypoint x="5.58" y="101.11" z="0.00" pitch="0.0" roll="0.0" yaw="-59.0"/>
   </route>
   <route id="47" town="Town07">
-    <waypoint x="77.32" y="185.58" z="0.00" pitch="0.0" roll="0.0" yaw="-165.2"/>
-    <waypoint x="-12.32" y="181.31" z="0.00" pitch="0.0" roll="0.0" yaw="167.9"/>
-    <waypoint x="-22.81" y="183.56" z="0.00" pitch="0.0" roll="0.0" yaw="167.9"/>
+    <waypoint x="106.67" y="185.07" z="0.00" pitch="0.0" roll="0.0" yaw="153.3"/>
+    <waypoint x="-10.45" y="180.91" z="0.00" pitch="0.0" roll="0.0" yaw="167.9"/>
+    <waypoint x="-53.60" y="189.87" z="0.00" pitch="0.0" roll="0.0" yaw="174.8"/>
   </route>
 </routes>
