@@ -200,11 +200,9 @@ def test_expert_scores_the_smoke_suite(tmp_path):
     recs = d["_checkpoint"]["records"]
     # No infraction on any route: a clean expert in traffic (IP = 1).
     assert [r["scores"]["score_penalty"] for r in recs] == [1.0, 1.0, 1.0]
-    done = [r for r in recs if r["status"] == "Completed"]
-    assert len(done) >= 2
-    for r in done:
-        assert r["scores"]["score_composed"] == 100.0
-    assert d["_checkpoint"]["global_record"]["scores"]["score_composed"] > 80.0
+    assert [r["status"] for r in recs] == ["Completed"] * 3
+    assert [r["scores"]["score_composed"] for r in recs] == [100.0] * 3
+    assert d["_checkpoint"]["global_record"]["scores"]["score_composed"] == 100.0
 
 
 ROUTES_XML = """<?xml version="1.0" encoding="utf-8"?>
