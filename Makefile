@@ -6,7 +6,7 @@ STAMP := $(VENV)/.installed
 export MUJOCO_GL ?= egl
 export PYOPENGL_PLATFORM ?= egl
 
-.PHONY: setup gl run test test-slow bench worlds clean
+.PHONY: setup gl run test test-slow bench demo smoke worlds clean
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -22,11 +22,22 @@ setup: gl $(STAMP)
 worlds: setup
 	$(PY) -m worlds build all
 
+# The main job: the expert on CARLA's town05_long routes (no scenarios, ClearNoon).
 run: setup
-	$(PY) -m worlds build all
-	$(PY) -m sim.snapshot --town Town05 --out out/snapshots
-	$(PY) -m sim.snapshot --town Town03 --out out/snapshots
-	$(PY) bench/sim_speed.py --town Town05
+	$(PY) -m worlds build Town05
+	$(VENV)/bin/leaderboard run --routes town05_long --checkpoint out/town05_long.json
+
+# Score the smoke suite with the expert and compare with the committed baseline.
+smoke: setup
+	$(VENV)/bin/leaderboard run --routes smoke --checkpoint out/ci/smoke.json
+	$(VENV)/bin/leaderboard compare out/ci/smoke.json leaderboard/baselines/smoke_expert.json --max-ds-drop 5
+
+demo: setup
+	$(PY) -m sim.snapshot --town Town05 --out out/snapshots --overview
+	$(PY) -m sim.snapshot --town Town03 --out out/snapshots --overview
+	$(PY) -m sim.video --town Town05 --out out/video
+	$(PY) -m scenarios weather-sheet --town Town05 --out out/weather
+	$(PY) -m scenarios event-sheet --out out/events
 
 test: setup
 	$(PY) -m pytest
@@ -36,6 +47,8 @@ test-slow: setup
 
 bench: setup
 	$(PY) bench/sim_speed.py --town Town05
+	$(PY) bench/traffic_speed.py --town Town05
+	$(PY) bench/leaderboard_speed.py
 
 clean:
 	rm -rf $(VENV) out
