@@ -17,17 +17,7 @@ from worlds.scenery import TownStyle
 
 GENERATOR_VERSION = "2"
 
-TOWN_NAMES: tuple[str, ...] = (
-    "Town01",
-    "Town02",
-    "Town03",
-    "Town04",
-    "Town05",
-    "Town06",
-    "Town07",
-    "Town10",
-    "Tiny",
-)
+from worlds import TOWN_NAMES  # noqa: E402 - the catalogue order lives there
 
 _SPECS: dict[str, Callable[[], NetworkSpec]] = {
     "Town01": net_towns.town01,
