@@ -46,7 +46,9 @@ def run(town: str, specs, seconds: float, spawn: int) -> tuple[float, float]:
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     p.add_argument("--town", default="Town05")
-    p.add_argument("--seconds", type=float, default=20.0, help="simulated seconds per case")
+    p.add_argument(
+        "--seconds", type=float, default=20.0, help="simulated seconds per case"
+    )
     p.add_argument("--spawn", type=int, default=0)
     args = p.parse_args()
     if hasattr(os, "sched_setaffinity"):
@@ -56,7 +58,9 @@ def main() -> None:
         ("+ RGB, depth, seg 400x300 @20 Hz", suites.paper_cameras()),
         ("+ LiDAR 64 ch @10 Hz", suites.paper_cameras() + suites.lidar64()),
     ]
-    print(f"{args.town}, {args.seconds:.0f} s simulated per case, one core, 20 Hz control")
+    print(
+        f"{args.town}, {args.seconds:.0f} s simulated per case, one core, 20 Hz control"
+    )
     print(f"{'case':40s} {'frames/s':>10s} {'x real time':>12s}")
     for name, specs in cases:
         fps, rtf = run(args.town, specs, args.seconds, args.spawn)

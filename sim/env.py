@@ -108,7 +108,10 @@ class DrivingParallelEnv(ParallelEnv):
         self.render_mode = render_mode
         self.specs = _resolve_sensors(sensors)
         self.world = World(
-            town, sensors=self.specs, n_egos=n_egos, traffic=traffic,
+            town,
+            sensors=self.specs,
+            n_egos=n_egos,
+            traffic=traffic,
             world_seed=world_seed,
         )
         self.max_steps = int(max_steps)
@@ -170,7 +173,7 @@ class DrivingParallelEnv(ParallelEnv):
     def step(self, actions: dict[str, np.ndarray]):
         """See base class. Agents missing from ``actions`` follow their script."""
         controls = []
-        for i, ego in enumerate(self.ego_ids):
+        for ego in self.ego_ids:
             a = actions.get(ego)
             if ego not in self._alive_egos or a is None:
                 controls.append(Control(brake=1.0))
@@ -197,9 +200,11 @@ class DrivingParallelEnv(ParallelEnv):
             d = st.position[:2] - x_before[i].position[:2]
             fwd = float(d[0] * np.cos(st.yaw) + d[1] * np.sin(st.yaw))
             contacts = self.world.egos[i].contacts()
-            hit = bool(np.isin(contacts[:, 1], COLLISION_CLASSES).any()) if len(
-                contacts
-            ) else False
+            hit = (
+                bool(np.isin(contacts[:, 1], COLLISION_CLASSES).any())
+                if len(contacts)
+                else False
+            )
             rewards[ego] = fwd - (1.0 if hit else 0.0)
             terms[ego] = diverged or (hit and self.terminate_on_collision)
             truncs[ego] = truncated

@@ -1,4 +1,4 @@
-"""Errors raised by the simulator, each saying what was expected, what came, and the fix."""
+"""Errors raised by the simulator: each says what was expected, what came, the fix."""
 
 from __future__ import annotations
 

@@ -89,7 +89,7 @@ def _behind_busiest_npc(world, gap: float = 12.0) -> None:
         return
     heading = np.stack([np.cos(v.yaw[act]), np.sin(v.yaw[act])], 1)  # (K, 2)
     focus = v.pos[act, :2] + 20.0 * heading  # a point 20 m ahead of each
-    near = lambda pts: (np.linalg.norm(focus[:, None] - pts[None], axis=-1) < 30.0)  # noqa: E731
+    near = lambda pts: np.linalg.norm(focus[:, None] - pts[None], axis=-1) < 30.0  # noqa: E731
     busy = near(v.pos[v.active, :2]).sum(1).astype(float)
     if p is not None and len(p.pos):  # pedestrians are rarer: weigh them more
         busy += 3.0 * near(p.pos[p.pos[:, 2] > -1.0, :2]).sum(1)
@@ -159,7 +159,9 @@ def snapshot(
 
 def main(argv: list[str] | None = None) -> int:
     """Command-line entry point."""
-    p = argparse.ArgumentParser(prog="python -m sim.snapshot", description=__doc__.split("\n")[0])
+    p = argparse.ArgumentParser(
+        prog="python -m sim.snapshot", description=__doc__.split("\n")[0]
+    )
     p.add_argument("--town", default="Town05")
     p.add_argument("--spawn", type=int, default=0, help="spawn-point index")
     p.add_argument("--out", type=Path, default=Path("out/snapshots"))
@@ -171,8 +173,13 @@ def main(argv: list[str] | None = None) -> int:
     logging.basicConfig(level=logging.INFO, format="%(message)s")
     try:
         path = snapshot(
-            args.town, args.spawn, args.out, args.overview,
-            traffic=not args.no_traffic, weather=args.weather, seconds=args.seconds,
+            args.town,
+            args.spawn,
+            args.out,
+            args.overview,
+            traffic=not args.no_traffic,
+            weather=args.weather,
+            seconds=args.seconds,
         )
     except (ValueError, RuntimeError) as exc:
         print(f"snapshot: {exc}", file=sys.stderr)

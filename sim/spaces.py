@@ -23,6 +23,7 @@ NPC_STATE_SIZE = 6
 # pedestrian: x, y [m], vx, vy [m/s], yaw [rad], on a crosswalk (0/1).
 PED_STATE_SIZE = 6
 
+
 def ego_action_space() -> spaces.Box:
     """Ego action: (steer, throttle, brake) with CARLA's ranges."""
     return spaces.Box(

@@ -1,4 +1,4 @@
-"""Record videos: the ego's view in traffic, and a junction from above over a signal cycle.
+"""Record videos: the ego view in traffic, and a junction from above over a cycle.
 
 Usage::
 
@@ -31,9 +31,18 @@ log = logging.getLogger(__name__)
 def cycle_length(world, junction_id: int) -> float:
     """Duration of one full signal cycle of a junction [s]."""
     timing = world.traffic.signals.timing
-    n = len({tl.approach for tl in world.road_map.traffic_lights
-             if tl.junction_id == junction_id})
-    return n * (timing.green + timing.yellow + timing.all_red) + timing.walk + timing.all_red
+    n = len(
+        {
+            tl.approach
+            for tl in world.road_map.traffic_lights
+            if tl.junction_id == junction_id
+        }
+    )
+    return (
+        n * (timing.green + timing.yellow + timing.all_red)
+        + timing.walk
+        + timing.all_red
+    )
 
 
 def busiest_signalised_junction(world) -> int:
@@ -102,8 +111,15 @@ def _draw_lights(img: np.ndarray, top: TopDown, world, junction: int) -> None:
             (c0, r0), (c1, r1) = top.project(ends).astype(int)
             cv2.line(img, (c0, r0), (c1, r1), _LIGHT_BGR[int(states[tl.id])], 4)
     walk = bool(world.traffic.signals.walk_open[junction])
-    cv2.putText(img, f"t={world.time:5.1f}s  walk={'on' if walk else 'off'}", (8, 20),
-                cv2.FONT_HERSHEY_SIMPLEX, 0.5, (255, 255, 255), 1)
+    cv2.putText(
+        img,
+        f"t={world.time:5.1f}s  walk={'on' if walk else 'off'}",
+        (8, 20),
+        cv2.FONT_HERSHEY_SIMPLEX,
+        0.5,
+        (255, 255, 255),
+        1,
+    )
 
 
 def _writer(path: Path, fps: int, w: int, h: int) -> cv2.VideoWriter:
@@ -128,8 +144,10 @@ def record(
         # Spawn the ego on the lane nearest the junction, heading towards it.
         best = min(
             range(len(world.road_map.spawn_points)),
-            key=lambda i: np.hypot(world.road_map.spawn_points[i].x - jc[0],
-                                   world.road_map.spawn_points[i].y - jc[1]),
+            key=lambda i: np.hypot(
+                world.road_map.spawn_points[i].x - jc[0],
+                world.road_map.spawn_points[i].y - jc[1],
+            ),
         )
         obs = world.reset(seed=seed, spawn=best)
         duration = seconds if seconds is not None else cycle_length(world, j)
@@ -158,10 +176,19 @@ def record(
 
 def main(argv: list[str] | None = None) -> int:
     """Command-line entry point."""
-    p = argparse.ArgumentParser(prog="python -m sim.video", description=__doc__.split("\n")[0])
+    p = argparse.ArgumentParser(
+        prog="python -m sim.video", description=__doc__.split("\n")[0]
+    )
     p.add_argument("--town", default="Town05")
-    p.add_argument("--junction", type=int, default=None, help="junction id (default: busiest signalised)")
-    p.add_argument("--seconds", type=float, default=None, help="default: one signal cycle")
+    p.add_argument(
+        "--junction",
+        type=int,
+        default=None,
+        help="junction id (default: busiest signalised)",
+    )
+    p.add_argument(
+        "--seconds", type=float, default=None, help="default: one signal cycle"
+    )
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--out", type=Path, default=Path("out/video"))
     args = p.parse_args(argv)

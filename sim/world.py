@@ -23,8 +23,8 @@ from __future__ import annotations
 import logging
 import re
 from collections.abc import Sequence
-from pathlib import Path
 from dataclasses import dataclass
+from pathlib import Path
 
 import mujoco
 import numpy as np
@@ -112,7 +112,7 @@ class World:
         self,
         town: str,
         sensors: Sequence[SensorSpec] = (),
-        config: SimConfig = SimConfig(),
+        config: SimConfig | None = None,
         world_seed: int = 0,
         cull_distance: float = 120.0,
         n_egos: int = 1,
@@ -122,7 +122,7 @@ class World:
     ) -> None:
         if n_egos < 1:
             raise SimError(f"expected n_egos >= 1: got {n_egos!r}")
-        self.config = config
+        self.config = config = config if config is not None else SimConfig()
         self.specs = tuple(sensors)
         xml_path = catalog.ensure_built(town, world_seed)
         self.road_map: RoadMap = catalog.load_roadmap(town, world_seed)
@@ -160,7 +160,9 @@ class World:
         if traffic is not None:
             from sim.traffic import Traffic
 
-            self.traffic = Traffic(self.model, self.data, self.road_map, layout, traffic)
+            self.traffic = Traffic(
+                self.model, self.data, self.road_map, layout, traffic
+            )
         self._ground = GroundLabeler(self.road_map.surfaces)
         self._ray_scene = None
         if any(s.type.startswith("sensor.lidar") for s in self.specs):
@@ -211,7 +213,7 @@ class World:
                 raise SimError(
                     f"expected one spawn per ego ({len(self.egos)}): got {len(spawns)}"
                 )
-        for ego, sp in zip(self.egos, spawns):
+        for ego, sp in zip(self.egos, spawns, strict=True):
             ego.set_pose(self._spawn_pose(sp))
         mujoco.mj_forward(self.model, self.data)
         rng = np.random.default_rng(self._seed)
@@ -283,7 +285,7 @@ class World:
             raise SimError(
                 f"expected {len(self.egos)} controls (one per ego): got {len(controls)}"
             )
-        for ego, c in zip(self.egos, controls):
+        for ego, c in zip(self.egos, controls, strict=True):
             ego.apply(c)
         if self.traffic is not None:
             self.traffic.step(

@@ -17,7 +17,10 @@ def _random_controls(rng, n):
     steer = np.clip(np.cumsum(rng.normal(0, 0.15, n)), -1, 1)
     throttle = rng.uniform(0, 1, n)
     brake = (rng.uniform(0, 1, n) < 0.15).astype(float)
-    return [Control(float(s), float(t), float(b)) for s, t, b in zip(steer, throttle, brake)]
+    return [
+        Control(float(s), float(t), float(b))
+        for s, t, b in zip(steer, throttle, brake, strict=True)
+    ]
 
 
 @pytest.mark.parametrize("town", TOWN_NAMES)
