@@ -11,6 +11,7 @@ from worlds.roadmap import RoadMap
 
 _GRID = 8.0  # [m] grid cell of the segment index
 _REACH = 10.0  # [m] search radius before falling back to all segments
+_CHUNK = 1 << 20  # points x segments per batched distance matrix
 
 
 @dataclass(frozen=True)
@@ -75,6 +76,38 @@ class LaneIndex:
         ]
         return np.concatenate(parts) if parts else self._all
 
+    def _candidates_block(self, key: np.ndarray) -> np.ndarray:
+        """``_candidates`` of a point of cell range ``key`` (lo x, lo y, hi x, hi y)."""
+        lo0, lo1, hi0, hi1 = (int(v) for v in key)
+        parts = [
+            self._grid[(i, j)]
+            for i in range(lo0, hi0 + 1)
+            for j in range(lo1, hi1 + 1)
+            if (i, j) in self._grid
+        ]
+        return np.concatenate(parts) if parts else self._all
+
+    def _nearest_many(
+        self, p: np.ndarray, k: np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """``_nearest_one`` of each of the ``(P, 3)`` points ``p`` over ``k``.
+
+        Same arithmetic and the same tie-break (distance, then lane id, then order in
+        ``k``) as ``_nearest_one``, on a ``(P, K)`` matrix.
+        """
+        a, d, dd = self.a[k], self.d[k], self.dd[k]
+        rx = p[:, 0:1] - a[:, 0]
+        ry = p[:, 1:2] - a[:, 1]
+        t = np.clip((rx * d[:, 0] + ry * d[:, 1]) / dd, 0.0, 1.0)
+        ex, ey = rx - t * d[:, 0], ry - t * d[:, 1]
+        ez = p[:, 2:3] - (a[:, 2] + t * d[:, 2])
+        dist2 = ex * ex + ey * ey + ez * ez
+        best = dist2.min(axis=1, keepdims=True)
+        lane = np.where(dist2 == best, self.lane[k], np.iinfo(np.int64).max)
+        j = np.argmin(lane, axis=1)  # first (in k order) of the least lane at best
+        r = np.arange(len(p))
+        return k[j], t[r, j], np.sqrt(dist2[r, j])
+
     def _nearest_one(self, p: np.ndarray, k: np.ndarray) -> tuple[int, float, float]:
         a, d, dd = self.a[k], self.d[k], self.dd[k]
         rx, ry = p[0] - a[:, 0], p[1] - a[:, 1]
@@ -99,12 +132,23 @@ class LaneIndex:
         seg = np.zeros(n, dtype=np.int64)
         tt = np.zeros(n)
         dist = np.zeros(n)
-        for i in range(n):
-            k = self._candidates(p[i, :2])
-            j, t, dd = self._nearest_one(p[i], k)
-            if dd > _REACH and k is not self._all:
-                j, t, dd = self._nearest_one(p[i], self._all)
-            seg[i], tt[i], dist[i] = j, t, dd
+        if n:
+            lo = np.floor((p[:, :2] - _REACH - 2.0) / _GRID).astype(int)
+            hi = np.floor((p[:, :2] + _REACH + 2.0) / _GRID).astype(int)
+            block = np.concatenate([lo, hi], 1)
+            keys, inv = np.unique(block, axis=0, return_inverse=True)
+            inv = inv.reshape(-1)
+            for b in range(len(keys)):
+                rows = np.flatnonzero(inv == b)
+                k = self._candidates_block(keys[b])
+                step = max(1, _CHUNK // max(len(k), 1))
+                for c in range(0, len(rows), step):
+                    rc = rows[c : c + step]
+                    j, t, dd = self._nearest_many(p[rc], k)
+                    seg[rc], tt[rc], dist[rc] = j, t, dd
+                    if k is not self._all:
+                        for r in rc[dd > _REACH]:
+                            seg[r], tt[r], dist[r] = self._nearest_one(p[r], self._all)
         lane = self.lane[seg]
         return LaneQuery(
             lane=lane,

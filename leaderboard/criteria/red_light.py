@@ -18,6 +18,7 @@ from leaderboard.criteria.lanes import lane_index
 from leaderboard.record import RED
 
 DISTANCE_LIGHT = 15.0  # [m]
+_SLACK = 1e-6  # [m] pre-filter margin over DISTANCE_LIGHT (rounding)
 
 
 def _cross(o, a, b) -> float:
@@ -89,7 +90,20 @@ def red_lights(log, road_map, end: int | None = None) -> list[Infraction]:
     idx = lane_index(road_map)
     out: list[Infraction] = []
     last_red: int | None = None
-    for i in range(last + 1):
+    # Rows with a red light about 15 m away (a superset: the exact per-row test
+    # below decides), and their tail lanes in one batched query.
+    gap = np.linalg.norm(pos[: last + 1, None, :] - centres[None], axis=2)
+    red = lights[: last + 1, : len(geo)] == RED
+    rows = np.flatnonzero(((gap <= DISTANCE_LIGHT + _SLACK) & red).any(axis=1))
+    tail = np.zeros((len(rows), 3))
+    for n, i in enumerate(rows.tolist()):  # the per-row arithmetic, bit for bit
+        f = np.array([np.cos(yaw[i]), np.sin(yaw[i])])
+        tail[n] = np.r_[pos[i, :2] - (ext + 1.0) * f, pos[i, 2]]
+    tail_lanes = idx.query(tail).lane
+    # Only a tail on a light's lane can run it.
+    on = np.isin(tail_lanes, [lid for g in geo for lid, *_ in g[1]])
+    rows, tail_lanes = rows[on], tail_lanes[on]
+    for i, tail_lane in zip(rows.tolist(), tail_lanes.tolist(), strict=True):
         near = np.linalg.norm(centres - pos[i], axis=1) <= DISTANCE_LIGHT
         cand = np.flatnonzero(near & (lights[i, : len(geo)] == RED))
         if len(cand) == 0:
@@ -97,7 +111,6 @@ def red_lights(log, road_map, end: int | None = None) -> list[Infraction]:
         f = np.array([np.cos(yaw[i]), np.sin(yaw[i])])
         close = pos[i, :2] - 0.8 * ext * f
         far = pos[i, :2] - (ext + 1.0) * f
-        tail_lane = int(idx.query(np.r_[far, pos[i, 2]]).lane[0])
         for li in cand:
             if last_red is not None and int(li) == last_red:
                 continue

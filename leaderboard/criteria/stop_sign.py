@@ -22,6 +22,7 @@ PROXIMITY_THRESHOLD = 50.0  # [m]
 SPEED_THRESHOLD = 0.1  # [m/s]
 WAYPOINT_STEP = 1.0  # [m] (the dense route's spacing)
 MULTI_STEP = 20
+_SLACK = 1e-6  # [m] pre-filter margin over PROXIMITY_THRESHOLD (rounding)
 
 
 def inside_box(points: np.ndarray, corners: np.ndarray) -> np.ndarray:
@@ -74,13 +75,20 @@ def stop_signs(
         cand = np.vstack([pos[i, :2][None], ahead])
         return bool(inside_box(cand, signs[s].trigger).any())
 
+    # Rows with a sign about 50 m away (a superset: ``affected`` decides).
+    gap = np.linalg.norm(pos[: last + 1, None, :] - sign_xyz[None], axis=2)
+    near = gap <= PROXIMITY_THRESHOLD + _SLACK  # (T, S)
+    near_any = near.any(axis=1)
+
     out: list[Infraction] = []
     target: int | None = None
     stopped = entered = False
     for i in range(last + 1):
         if target is None:
+            if not near_any[i]:
+                continue
             if np.cos(yaw[i] - lane_yaw[i]) > 0:  # ignore all on a wrong lane
-                for s in range(len(signs)):
+                for s in np.flatnonzero(near[i]).tolist():
                     if affected(i, s):
                         target = s
                         break
