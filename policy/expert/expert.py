@@ -569,25 +569,78 @@ class ExpertAgent(AutonomousAgent):
             return -1
         return int(np.flatnonzero(hit)[np.argmin(dist[hit])])
 
-    def _walker_hazard(self, x, y, yaw, s1, s_ego) -> int:
-        """Index of the nearest pedestrian to brake for, or -1."""
+    def _extra_walker_ids(self) -> np.ndarray:
+        """Mocap ids of walkers outside the traffic crowd (scenario-owned, class 4)."""
+        model = self.world.model
+        if getattr(self, "_ex_key", None) == id(model):
+            return self._ex_ids
+        import mujoco
+
         tr = self.world.traffic
-        p = None if tr is None else tr.pedestrians
-        if p is None or p.n == 0:
+        crowd = set(tr.pedestrian_names) if tr is not None else set()
+        cls = model.geom_user[:, 0] if model.nuser_geom else np.zeros(model.ngeom)
+        ids = []
+        for b in range(model.nbody):
+            mid = int(model.body_mocapid[b])
+            name = mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_BODY, b)
+            if mid < 0 or name in crowd:
+                continue
+            g0, ng = int(model.body_geomadr[b]), int(model.body_geomnum[b])
+            if ng and (cls[g0 : g0 + ng] == 4).any():
+                ids.append(mid)
+        self._ex_key, self._ex_ids, self._ex_prev = id(model), np.array(ids, int), None
+        return self._ex_ids
+
+    def _walkers(self):
+        """Every walker the world has: the traffic crowd plus scenario-owned ones.
+
+        Scenario walkers (event actors) count only while they move: one waiting
+        hidden for its trigger, or standing after its crossing, must not hold the
+        ego. Their velocities come from their mocap positions between two steps.
+
+        Returns:
+            ``(pos (M, 3), vel (M, 2), yaw (M,), active (M,))`` or None.
+        """
+        tr = self.world.traffic
+        p = None if tr is None or tr.pedestrians is None else tr.pedestrians
+        crowd = None if p is None or p.n == 0 else (p.pos, p.vel, p.yaw, p.active)
+        ex = self._extra_walker_ids()
+        if not len(ex):
+            return crowd
+        xpos = self.world.data.mocap_pos[ex].copy()  # (E, 3)
+        t, prev = self.world.time, self._ex_prev
+        vel = np.zeros((len(ex), 2))
+        if prev is not None and t > prev[0]:
+            vel = (xpos[:, :2] - prev[1][:, :2]) / (t - prev[0])
+        self._ex_prev = (t, xpos)
+        moving = np.hypot(vel[:, 0], vel[:, 1]) > 0.1
+        extra = (xpos, vel, np.arctan2(vel[:, 1], vel[:, 0]), moving)
+        if crowd is None:
+            return extra
+        return tuple(np.concatenate([a, b]) for a, b in zip(crowd, extra, strict=True))
+
+    def _walker_hazard(self, x, y, yaw, s1, s_ego) -> int:
+        """Index of the nearest walker to brake for, or -1 (crowd first, then
+        scenario-owned walkers). Walkers on another level (under a viaduct the
+        ego drives on, or above it) are ignored."""
+        walkers = self._walkers()
+        if walkers is None:
             return -1
-        pos = p.pos
+        pos, vel_all, yaw_all, active = walkers
+        z_ego = float(self.world.ego.state().position[2])
+        active = active & (np.abs(pos[:, 2] - z_ego) < 3.0)
         dx, dy = pos[:, 0] - x, pos[:, 1] - y
         reach = max(s1, 10.0) + 8.0  # TF's segments reach 10 m + 5 m
         near = (dx * dx + dy * dy < reach * reach) & (
             dx * math.cos(yaw) + dy * math.sin(yaw) > -5.0
         )
-        idx = np.flatnonzero(near & p.active)
+        idx = np.flatnonzero(near & active)
         if len(idx) == 0:
             return -1
         dist = np.hypot(dx, dy)
-        vel = p.vel[idx]
+        vel = vel_all[idx]
         spd = np.hypot(vel[:, 0], vel[:, 1])
-        hit = H.walker_segments(np.array([x, y]), yaw, pos[idx], p.yaw[idx], spd)
+        hit = H.walker_segments(np.array([x, y]), yaw, pos[idx], yaw_all[idx], spd)
         path = self._path(s_ego + 1.0, s_ego + s1)
         samples = np.stack([pos[idx, :2], pos[idx, :2] + vel], axis=1)  # (C, 2, 2)
         half = 0.5 * cc.WIDTH + self.config.ped_radius + self.config.corridor_margin
