@@ -181,28 +181,14 @@ def judge(log, road_map, route=None, t_start: float = 0.0) -> Judgement:
     ev += out_ev
     if end >= 0:
         p, te = pos[end].copy(), float(t[end])
-        if StopReason.ROUTE_DEVIATION in mon.fired:
-            ev.append(
-                Infraction(
-                    InfractionType.ROUTE_DEVIATION,
-                    end,
-                    te,
-                    p,
-                    deviation_message(p),
-                    {"x": p[0], "y": p[1], "z": p[2]},
-                )
-            )
-        if StopReason.BLOCKED in mon.fired:
-            ev.append(
-                Infraction(
-                    InfractionType.VEHICLE_BLOCKED,
-                    end,
-                    te,
-                    p,
-                    blocked_message(p),
-                    {"x": p[0], "y": p[1], "z": p[2]},
-                )
-            )
+        stops = (
+            (StopReason.ROUTE_DEVIATION, InfractionType.ROUTE_DEVIATION,
+             deviation_message),
+            (StopReason.BLOCKED, InfractionType.VEHICLE_BLOCKED, blocked_message),
+        )  # fmt: skip
+        for reason, kind, message in stops:
+            if reason in mon.fired:
+                ev.append(Infraction.located(kind, end, te, p, message(p)))
         if StopReason.TIMEOUT in mon.fired:
             ev.append(
                 Infraction(

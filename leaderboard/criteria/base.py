@@ -63,6 +63,15 @@ class Infraction:
     message: str
     data: dict[str, Any] = field(default_factory=dict)
 
+    @classmethod
+    def located(
+        cls, kind: InfractionType, step: int, t: float, pos, message: str, **extra
+    ) -> Infraction:
+        """An event at ``pos`` whose data carries CARLA's ``x``, ``y``, ``z`` keys."""
+        p = np.asarray(pos, dtype=np.float64)
+        data = {"x": p[0], "y": p[1], "z": p[2], **extra}
+        return cls(kind, step, t, p, message, data)
+
 
 def _r3(v: float) -> float:
     return round(float(v), 3)

@@ -119,23 +119,12 @@ def red_lights(log, road_map, end: int | None = None) -> list[Infraction]:
                     continue
                 if segments_intersect(close, far, a, b):
                     tl = road_map.traffic_lights[int(li)]
-                    p = np.asarray(tl.position, dtype=np.float64)
                     out.append(
-                        Infraction(
-                            InfractionType.TRAFFIC_LIGHT_INFRACTION,
-                            i,
-                            float(t[i]),
-                            p,
-                            red_light_message(tl.id, p),
-                            {
-                                "id": tl.id,
-                                "x": p[0],
-                                "y": p[1],
-                                "z": p[2],
-                                "time": float(t[i]),
-                                "lane": lid,
-                            },
-                        )
+                        Infraction.located(
+                            InfractionType.TRAFFIC_LIGHT_INFRACTION, i, float(t[i]),
+                            tl.position, red_light_message(tl.id, tl.position),
+                            id=tl.id, time=float(t[i]), lane=lid,
+                        )  # fmt: skip
                     )
                     last_red = int(li)
                     break

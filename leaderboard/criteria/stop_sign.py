@@ -100,22 +100,11 @@ def stop_signs(
         if not affected(i, target):
             if entered and not stopped:
                 sg = signs[target]
-                p = np.asarray(sg.position, dtype=np.float64)
                 out.append(
-                    Infraction(
-                        InfractionType.STOP_INFRACTION,
-                        i,
-                        float(t[i]),
-                        p,
-                        stop_message(sg.id, p),
-                        {
-                            "id": sg.id,
-                            "x": p[0],
-                            "y": p[1],
-                            "z": p[2],
-                            "time": float(t[i]),
-                        },
-                    )
+                    Infraction.located(
+                        InfractionType.STOP_INFRACTION, i, float(t[i]), sg.position,
+                        stop_message(sg.id, sg.position), id=sg.id, time=float(t[i]),
+                    )  # fmt: skip
                 )
             target, stopped, entered = None, False, False
     return out
