@@ -30,7 +30,6 @@ import hashlib
 import io
 import json
 import os
-import tempfile
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -40,6 +39,7 @@ import numpy as np
 
 from scenarios.planner import DenseRoute
 from sim.errors import EpisodeFinishedError
+from sim.fileio import atomic_write
 
 RECORD_FORMAT = 1
 
@@ -158,24 +158,8 @@ class EpisodeHeader:
 
 
 def atomic_write_bytes(path: str | os.PathLike, data: bytes) -> None:
-    """Write ``data`` to ``path`` atomically: tmp file, flush, fsync, ``os.replace``.
-
-    A reader sees the old file or the new one, never a partial one; a writer killed
-    mid-way leaves the old file intact (and at most a stray ``.tmp`` file).
-    """
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=path.name + ".", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "wb") as f:
-            f.write(data)
-            f.flush()
-            os.fsync(f.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
+    """Write ``data`` to ``path`` atomically (``sim.fileio.atomic_write``)."""
+    atomic_write(path, data)
 
 
 def _control_row(control: Any) -> tuple[float, float, float]:

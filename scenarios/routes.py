@@ -22,7 +22,6 @@ from __future__ import annotations
 
 import math
 import os
-import tempfile
 import xml.parsers.expat
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
@@ -31,6 +30,7 @@ from pathlib import Path
 import numpy as np
 
 from sim.errors import SimError
+from sim.fileio import atomic_write
 from worlds import towns
 
 # CARLA's carla.WeatherParameters fields as the leaderboard route parser reads them.
@@ -140,20 +140,7 @@ def write_routes(path: str | os.PathLike, routes: Iterable[Route]) -> Path:
     Returns:
         The path written.
     """
-    path = Path(path)
-    text = dumps(routes)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as f:
-            f.write(text)
-        os.chmod(tmp, 0o644)  # mkstemp makes 0600 files
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
-    return path
+    return atomic_write(path, dumps(routes))
 
 
 class _Reader:

@@ -35,7 +35,6 @@ import json
 import math
 import os
 import re
-import tempfile
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -43,6 +42,7 @@ from pathlib import Path
 import numpy as np
 
 from sim.errors import SimError
+from sim.fileio import atomic_write
 
 DATA_DIR = Path(__file__).resolve().parent / "data" / "scenarios"
 SIDES: tuple[str, ...] = ("left", "right", "front")
@@ -211,20 +211,7 @@ def write(path: str | os.PathLike, configs: Iterable[EventConfig]) -> Path:
     Returns:
         The path written.
     """
-    path = Path(path)
-    text = dumps(configs)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as f:
-            f.write(text)
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
-    return path
+    return atomic_write(path, dumps(configs))
 
 
 # -- line numbers ---------------------------------------------------------------------
