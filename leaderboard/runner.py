@@ -395,6 +395,21 @@ class RouteRunner:
             if track == ag.Track.PRIVILEGED:
                 agent.set_world(world)
                 agent.set_route(dense)
+            set_info = getattr(agent, "set_route_info", None)
+            if callable(set_info):  # optional hook (data collection names folders)
+                set_info(
+                    {
+                        "index": job.index,
+                        "route_id": route.id,
+                        "town": route.town,
+                        "suite": self.suite.name,
+                        "routes_file": str(self.suite.origins[job.route_pos]),
+                        "repetition": job.repetition,
+                        "seed": job.seed,
+                        "weather": weather_name,
+                        "scenarios": scen,
+                    }
+                )
             pairs = dense.as_pairs()
             geo = road_map.geo.to_geodetic(dense.points)
             gps = [
