@@ -3,10 +3,11 @@ PYTHON ?= python3
 VENV := .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
+PSTAMP := $(VENV)/.installed-policy
 export MUJOCO_GL ?= egl
 export PYOPENGL_PLATFORM ?= egl
 
-.PHONY: setup gl run test test-slow bench demo smoke worlds clean
+.PHONY: setup setup-policy gl run test test-slow bench bench-models demo smoke worlds clean
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -14,10 +15,18 @@ $(STAMP): pyproject.toml
 	$(VENV)/bin/pip install -q -e '.[test]'
 	touch $(STAMP)
 
+# The policy side (torch CPU build, efficientnet-pytorch, tensorboard): tests and
+# `policy ...`; the benchmark itself (`make run`) installs and runs without it.
+$(PSTAMP): $(STAMP)
+	$(VENV)/bin/pip install -q -e '.[test,policy]'
+	touch $(PSTAMP)
+
 gl:
 	@bash tools/ensure_gl.sh
 
 setup: gl $(STAMP)
+
+setup-policy: setup $(PSTAMP)
 
 worlds: setup
 	$(PY) -m worlds build all
@@ -39,16 +48,19 @@ demo: setup
 	$(PY) -m scenarios weather-sheet --town Town05 --out out/weather
 	$(PY) -m scenarios event-sheet --out out/events
 
-test: setup
+test: setup-policy
 	$(PY) -m pytest
 
-test-slow: setup
+test-slow: setup-policy
 	$(PY) -m pytest -m slow
 
 bench: setup
 	$(PY) bench/sim_speed.py --town Town05
 	$(PY) bench/traffic_speed.py --town Town05
 	$(PY) bench/leaderboard_speed.py
+
+bench-models: setup-policy
+	$(PY) bench/model_speed.py
 
 clean:
 	rm -rf $(VENV) out
