@@ -92,6 +92,14 @@ BUILTIN_AGENTS: Mapping[str, str] = {
     "expert": "policy.expert:ExpertAgent",
     "dummy": "leaderboard.agents:DummyAgent",
     "constant": "leaderboard.agents:ConstantAgent",
+    # Learned agents (need the policy extra; --agent-config names the checkpoint).
+    "x13": "policy.agents.learned:X13Agent",
+    "s13": "policy.agents.learned:S13Agent",
+    "cilrs": "policy.agents.learned:CILRSAgent",
+    "aim": "policy.agents.learned:AIMAgent",
+    "lf": "policy.agents.learned:LFAgent",
+    "gf": "policy.agents.learned:GFAgent",
+    "tf": "policy.agents.learned:TFAgent",
 }
 
 
