@@ -212,3 +212,40 @@ def normalize_rgb(rgb: torch.Tensor, mode: str = "imagenet") -> torch.Tensor:
     std = rgb.new_tensor(IMAGENET_STD).view(1, 3, 1, 1)
     x = rgb / 255.0 if mode == "imagenet" else rgb
     return (x - mean) / std
+
+
+class ImageCNN(nn.Module):
+    """TF21's image encoder: normalise, then a ResNet with ``fc`` removed -> (B, 512).
+
+    Args:
+        features: the ResNet (``num_classes=None``); kept as ``.features`` (TF21 name).
+        rgb_norm: see ``normalize_rgb``.
+    """
+
+    def __init__(self, features: ResNet, rgb_norm: str = "imagenet") -> None:
+        super().__init__()
+        self.features = features
+        self.rgb_norm = rgb_norm
+
+    def normalize(self, rgb: torch.Tensor) -> torch.Tensor:
+        """(B, 3, H, W) 0..255 -> ImageNet-normalised."""
+        return normalize_rgb(rgb, self.rgb_norm)
+
+    def forward(self, rgb: torch.Tensor) -> torch.Tensor:
+        """(B, 3, H, W) 0..255 -> (B, 512)."""
+        return self.features(self.normalize(rgb))
+
+
+class LidarEncoder(nn.Module):
+    """TF21's LiDAR encoder: ResNet-18 with an ``in_channels`` stem (no bias), no fc.
+
+    The ResNet is kept as ``._model`` (TF21 name); it has no ImageNet weights.
+    """
+
+    def __init__(self, in_channels: int = 2) -> None:
+        super().__init__()
+        self._model = resnet18(in_channels=in_channels, num_classes=None)
+
+    def forward(self, lidar: torch.Tensor) -> torch.Tensor:
+        """(B, in_channels, H, W) -> (B, 512)."""
+        return self._model(lidar)
