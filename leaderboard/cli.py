@@ -6,6 +6,7 @@ Commands::
         [--weather NAME|all] [--agent expert|SPEC] [--agent-config FILE]
         [--track sensors|rgbd|privileged] [--repetitions N] [--seed S]
         [--checkpoint results.json] [--resume] [--workers N] [--record DIR]
+        [--backend process|ray] [--ray-address auto|HOST:PORT]
         [--scoring paper|lb1] [--protocol 1W-N|1W-A|AW-N|AW-A]
     leaderboard list
     leaderboard compare NEW.json BASELINE.json [--max-ds-drop X]
@@ -51,7 +52,16 @@ def _add_run(sub) -> None:
     p.add_argument("--checkpoint", default="results.json", help="results JSON path")
     p.add_argument("--resume", action="store_true", help="continue the checkpoint")
     p.add_argument("--workers", type=int, default=1, help="route processes")
-    p.add_argument("--backend", default="process", help="process | ray")
+    p.add_argument(
+        "--backend",
+        default="process",
+        help="process | ray (--workers N Ray actors; pip install -e '.[ray]')",
+    )
+    p.add_argument(
+        "--ray-address",
+        default=None,
+        help="ray only: 'auto' or HOST:PORT of a running cluster (default: local)",
+    )
     p.add_argument("--record", default=None, help="save logs and videos here")
     p.add_argument("--scoring", default="paper", choices=list(SCORINGS))
     p.add_argument("--protocol", default=None, choices=list(PROTOCOLS))
@@ -139,9 +149,23 @@ def _config(a) -> RunConfig:
 def _cmd_run(a) -> int:
     from leaderboard import evaluate, parallel, summary
 
+    if a.ray_address is not None:
+        if a.backend != "ray":
+            raise UsageError(
+                f"--ray-address: expected --backend ray: got --backend {a.backend}; "
+                "to fix, add --backend ray or drop --ray-address"
+            )
+        from leaderboard.ray_backend import check_address
+
+        check_address(a.ray_address)
     parallel.check_backend(a.backend)
     config = _config(a)
-    res = evaluate.run(config, show_progress=not a.quiet)
+    res = evaluate.run(
+        config,
+        show_progress=not a.quiet,
+        backend=a.backend,
+        ray_address=a.ray_address,
+    )
     summary.print_summary(res.results, config)
     return EXIT_FAIL if res.fatal else EXIT_OK
 

@@ -185,8 +185,20 @@ def check_agent(config: RunConfig) -> type:
     return ag.load_agent(config.agent)
 
 
-def run(config: RunConfig, show_progress: bool = True) -> RunOutcome:
+def run(
+    config: RunConfig,
+    show_progress: bool = True,
+    backend: str = "process",
+    ray_address: str | None = None,
+) -> RunOutcome:
     """Run (or resume) a leaderboard evaluation; see the module docstring.
+
+    Args:
+        config: the run.
+        show_progress: a progress bar on a terminal (log lines otherwise).
+        backend: "process" (``--workers`` > 1: spawned processes; 1: this
+            process) or "ray" (``--workers`` Ray actors, even for 1).
+        ray_address: None (a local Ray) or "auto" / "HOST:PORT" (``ray`` only).
 
     Raises:
         ValueError: unknown suite, bad options, a malformed routes/scenario file.
@@ -227,15 +239,27 @@ def run(config: RunConfig, show_progress: bool = True) -> RunOutcome:
             return False
         return True
 
-    try:
-        if config.workers > 1 and len(todo) > 1:
-            from leaderboard import outcome, parallel
+    def on_crash(job: Job, message: str):
+        from leaderboard import outcome
 
-            def on_crash(job: Job, message: str):
-                route = suite.routes[job.route_pos]
-                return outcome.failed(
-                    job, route, config, "Simulation crashed", message, ""
-                )
+        route = suite.routes[job.route_pos]
+        return outcome.failed(job, route, config, "Simulation crashed", message, "")
+
+    try:
+        if backend == "ray" and todo:
+            from leaderboard import ray_backend
+
+            ray_backend.run_ray(
+                config,
+                todo,
+                config.workers,
+                on_result,
+                ui.running if ui.enabled else None,
+                on_crash,
+                address=ray_address,
+            )
+        elif config.workers > 1 and len(todo) > 1:
+            from leaderboard import parallel
 
             parallel.run_parallel(
                 config, todo, config.workers, on_result, ui.running, on_crash

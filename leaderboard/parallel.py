@@ -7,8 +7,9 @@ was running: that route is recorded "Failed - Simulation crashed" and a fresh wo
 takes its place. Every job's seed depends on the job alone (``leaderboard.jobs``),
 so the records equal those of ``--workers 1``.
 
-``--backend ray`` is accepted for symmetry with other harnesses, but ray is not a
-dependency: asking for it without ray installed is a clear error.
+``--backend ray`` runs the same jobs on Ray actors (``leaderboard.ray_backend``);
+ray is an optional extra (``pip install -e '.[ray]'``): asking for it without ray
+installed is a clear error.
 """
 
 from __future__ import annotations
@@ -43,12 +44,8 @@ def check_backend(name: str) -> None:
         except ImportError as exc:
             raise BackendError(
                 "--backend ray: expected the 'ray' package: it is not installed; to "
-                "fix, `pip install ray` or use the default --backend process"
+                "fix, `pip install -e '.[ray]'` or use the default --backend process"
             ) from exc
-        raise BackendError(
-            "--backend ray: not implemented yet; to fix, use --backend process "
-            "(--workers N)"
-        )
 
 
 def _worker(conn: Connection, config: dict) -> None:

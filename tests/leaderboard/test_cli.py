@@ -128,7 +128,7 @@ def test_list_shows_the_suites():
         (["--weather", "Sunny"], "weather preset"),
         (["--scenarios", "missing.json"], "--scenarios"),
         (["--agent-config", "missing.json"], "--agent-config"),
-        (["--backend", "ray"], "ray"),
+        (["--backend", "ray", "--ray-address", "nohost"], "--ray-address"),
         (["--routes-subset", "7"], "--routes-subset"),
     ],
 )

@@ -1,6 +1,8 @@
-"""Resume after SIGKILL, determinism across runs and workers, worker crashes."""
+"""Resume after SIGKILL, determinism across runs and workers, worker crashes.
 
-import os
+(``--backend ray``, and its error without ray installed: test_ray_backend.py.)
+"""
+
 import random
 import signal
 import subprocess
@@ -131,11 +133,3 @@ def test_a_crashed_worker_costs_only_its_route(tmp_path):
     want = strip_wall(records(ref))
     got = strip_wall(recs)
     assert got[0] == want[0] and got[2] == want[2]
-
-
-def test_ray_backend_is_optional_and_lazy(tmp_path):
-    p = run_smoke(tmp_path / "r.json", "--backend", "ray")
-    assert p.returncode == 2
-    assert "ray" in p.stderr and "--backend process" in p.stderr
-    assert not (tmp_path / "r.json").exists()
-    assert "ray" not in os.environ.get("PYTHONPATH", "")
