@@ -54,10 +54,10 @@ class ResNet(nn.Module):
     """torchvision's ResNet with BasicBlocks, an ``in_channels`` stem and optional head.
 
     Args:
-        layers: blocks per stage, (2, 2, 2, 2) for ResNet-18, (3, 4, 6, 3) for ResNet-34.
-        in_channels: channels of the input (3 for RGB, 2 for the TF21 LiDAR histogram).
-        num_classes: output size of ``fc``; None replaces ``fc`` by an identity (TF21's
-            ``fc = nn.Sequential()``), so ``forward`` returns the (B, 512) pooled features.
+        layers: blocks per stage: (2, 2, 2, 2) ResNet-18, (3, 4, 6, 3) ResNet-34.
+        in_channels: input channels (3 for RGB, 2 for the TF21 LiDAR histogram).
+        num_classes: output size of ``fc``; None replaces ``fc`` by an identity
+            (TF21's ``fc = nn.Sequential()``): ``forward`` returns (B, 512) features.
     """
 
     def __init__(
@@ -108,7 +108,7 @@ class ResNet(nn.Module):
         return self.maxpool(self.relu(self.bn1(self.conv1(x))))
 
     def head(self, x: torch.Tensor) -> torch.Tensor:
-        """avgpool + flatten + fc: (B, 512, h, w) -> (B, 512 | num_classes)."""
+        """Average-pool, flatten, fc: (B, 512, h, w) -> (B, 512 | num_classes)."""
         return self.fc(torch.flatten(self.avgpool(x), 1))
 
     def forward(self, x: torch.Tensor) -> torch.Tensor:

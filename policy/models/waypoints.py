@@ -36,7 +36,8 @@ class BaselineConfig:
         camera_height: camera image height [px].
         camera_fov: horizontal field of view [deg].
         seq_len: input time steps (TF21: 1; only 1 is supported).
-        rgb_norm: "imagenet" (x/255, then mean/std) or "code" (TF21: mean/std on 0..255).
+        rgb_norm: "imagenet" (x/255, then mean/std) or "code" (TF21: mean/std on
+            0..255).
         image_weights: optional local path of a torchvision ImageNet state_dict for the
             image ResNet (TF21 uses ImageNet weights; nothing is downloaded).
         max_throttle: TF21 throttle ceiling (controls and PID).
