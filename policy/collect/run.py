@@ -1,0 +1,336 @@
+"""``collect(options)``: expert data collection through the leaderboard runner.
+
+The run is a leaderboard run of ``CollectorAgent`` (``leaderboard.jobs.plan_jobs``
+for the jobs and their seeds, ``leaderboard.runner.RouteRunner`` or
+``leaderboard.parallel.run_parallel`` for ``--workers``, background traffic on),
+driven here so that it can stop at ``max_frames`` and show frames per second:
+
+1. Jobs: the suite's routes (``routes_subset``) x ``repetitions``. ``weather="clear"``
+   runs ClearNoon everywhere; ``"all"`` gives every route one of the 14 presets,
+   drawn from its episode seed (``weather_for_seed``), so the choice survives
+   resumes and subsets (TF's switch every 10 ticks is not done: a weather change
+   rebuilds the world). Jobs are dispatched grouped by (town, weather) so the
+   runner reuses its world.
+2. Resume: a job whose route folder has ``done.json`` is skipped; a folder without
+   one (half-written) is removed and the route runs again. Re-running the same
+   command continues where it stopped.
+3. ``max_frames``: counts every finished frame under ``out``; once reached, no
+   more routes start and the running route stops at the cap (its ``done.json``
+   says ``"end": "max_frames"``; the leaderboard records it as an agent failure).
+   With ``workers > 1`` routes already running finish their own count, so the
+   total may overshoot by what they write.
+4. After each route its ``done.json`` gets the leaderboard status, and the
+   leaderboard record goes to ``<out>/collect_results.json``.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import logging
+import shutil
+import sys
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import mujoco
+import numpy as np
+
+from leaderboard import scoring
+from leaderboard.jobs import ONE_WEATHER, Job, RunConfig, load_suite, plan_jobs
+from leaderboard.results import Results, RouteRecord
+from policy.collect.collector import frames_done
+from policy.collect.writer import read_done, write_done
+from policy.data import layout
+from scenarios import weather as wx
+from sim.fileio import atomic_write
+
+log = logging.getLogger(__name__)
+
+AGENT = "policy.collect.collector:CollectorAgent"
+WEATHER_MODES = ("clear", "all")
+
+
+@dataclass(frozen=True)
+class CollectOptions:
+    """What ``policy collect`` was asked to do.
+
+    Attributes:
+        suite: suite name (``scenarios.suites``) or a routes ``.xml`` path.
+        out: output directory.
+        weather: "clear" (ClearNoon) or "all" (one of 14 presets per route).
+        workers: route processes.
+        seed: base seed (episode seeds derive from it, ``leaderboard.jobs``).
+        routes_subset: CARLA's "0,3-5" selection of route positions, or None.
+        max_frames: stop once this many frames exist under ``out`` (None: all).
+        repetitions: runs of every route.
+        traffic: spawn background traffic.
+        lidar: record the LiDAR.
+        steer_noise: the expert's execution noise std (TF 0.01).
+        step_budget: wall-clock budget of one agent step [s].
+        progress: show the progress bar (a TTY) or log lines.
+    """
+
+    suite: str
+    out: str
+    weather: str = "clear"
+    workers: int = 1
+    seed: int = 0
+    routes_subset: str | None = None
+    max_frames: int | None = None
+    repetitions: int = 1
+    traffic: bool = True
+    lidar: bool = True
+    steer_noise: float = 0.0
+    step_budget: float = 60.0
+    progress: bool = True
+
+    def __post_init__(self) -> None:
+        if self.weather not in WEATHER_MODES:
+            raise ValueError(
+                f"--weather: expected one of {list(WEATHER_MODES)}: got "
+                f"{self.weather!r}; to fix, pass clear or all"
+            )
+        if self.max_frames is not None and self.max_frames < 1:
+            raise ValueError(f"--max-frames: expected >= 1: got {self.max_frames}")
+
+
+@dataclass
+class CollectSummary:
+    """What ``collect`` did.
+
+    Attributes:
+        frames: frames written by this call.
+        frames_total: finished frames under ``out`` now.
+        routes_run: routes driven by this call; routes_skipped: already done.
+        wall: seconds spent running routes.
+        fatal: "" or the entry status that stopped the run.
+        per_route: ``[(folder, frames, status), ...]`` of the routes run.
+    """
+
+    frames: int = 0
+    frames_total: int = 0
+    routes_run: int = 0
+    routes_skipped: int = 0
+    wall: float = 0.0
+    fatal: str = ""
+    per_route: list = field(default_factory=list)
+
+    @property
+    def fps(self) -> float:
+        """Frames written per wall-clock second."""
+        return self.frames / self.wall if self.wall > 0 else 0.0
+
+
+def weather_for_seed(seed: int) -> str:
+    """The preset of a route under ``--weather all``: drawn from its episode seed."""
+    rng = np.random.default_rng(int(seed))
+    return wx.PRESET_NAMES[int(rng.integers(len(wx.PRESET_NAMES)))]
+
+
+def run_config(opts: CollectOptions) -> RunConfig:
+    """The leaderboard ``RunConfig`` of a collection (writes the agent config)."""
+    out = Path(opts.out)
+    out.mkdir(parents=True, exist_ok=True)
+    agent_cfg = {
+        "out": str(out.resolve()),
+        "max_frames": opts.max_frames,
+        "lidar": opts.lidar,
+        "steer_noise": opts.steer_noise,
+        "frame_every": layout.FRAME_EVERY,
+    }
+    path = atomic_write(out / layout.CONFIG_FILE, json.dumps(agent_cfg, indent=1))
+    return RunConfig(
+        routes=opts.suite,
+        agent=AGENT,
+        agent_config=str(path.resolve()),
+        weather=ONE_WEATHER if opts.weather == "clear" else "all",
+        seed=opts.seed,
+        checkpoint=str(out / layout.RESULTS_FILE),
+        routes_subset=opts.routes_subset,
+        workers=opts.workers,
+        repetitions=opts.repetitions,
+        traffic=opts.traffic,
+        step_budget=opts.step_budget,
+    )
+
+
+def plan(opts: CollectOptions, config: RunConfig, suite) -> list[tuple[Job, Path]]:
+    """Every job of the run with its route folder (weather set per the mode)."""
+    out = []
+    for job in plan_jobs(config, suite):
+        if opts.weather == "all":
+            job = dataclasses.replace(job, weather=weather_for_seed(job.seed))
+        origin = suite.origins[job.route_pos]
+        folder = layout.route_folder(
+            opts.out, origin, job.town, job.route_id, job.repetition
+        )
+        out.append((job, folder))
+    return out
+
+
+def _results(config: RunConfig, total: int) -> Results:
+    path = Path(config.checkpoint)
+    if path.exists():
+        try:
+            res = Results.load(path)
+            if res.progress[1] == total:
+                return res
+        except (OSError, ValueError):
+            pass
+    return Results(
+        progress=(0, total),
+        seed=config.seed,
+        mujoco_version=mujoco.__version__,
+        scoring_version=scoring.scoring_tag(config.scoring),
+        track="privileged",
+        weather=config.weather or "",
+        scenarios=config.scenario_set,
+        extra={"collect": {"routes": config.routes, "agent": config.agent}},
+    )
+
+
+class _Ui:
+    """A rich progress bar of frames (and frames per second), or log lines."""
+
+    def __init__(self, target: int | None, done: int, enabled: bool) -> None:
+        self.enabled = enabled and sys.stderr.isatty()
+        self.t0 = time.perf_counter()
+        self.base, self.frames, self.live = done, 0, {}
+        self._p = None
+        if self.enabled:
+            from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
+
+            self._p = Progress(
+                TextColumn("{task.description}"),
+                BarColumn(),
+                TextColumn("{task.completed:>6.0f}/{task.total} frames"),
+                TextColumn("{task.fields[fps]}"),
+                TimeElapsedColumn(),
+            )
+            self._task = self._p.add_task("collect", total=target, completed=done, fps="")
+            self._p.start()
+
+    def fps(self) -> float:
+        now = self.frames + sum(self.live.values())
+        return now / max(time.perf_counter() - self.t0, 1e-9)
+
+    def running(self, index: int, info: dict) -> None:
+        self.live[index] = int(float(info.get("t", 0.0)) / layout.FRAME_DT) + 1
+        self._refresh(f"routes {', '.join(f'#{i}' for i in self.live)}")
+
+    def _refresh(self, text: str) -> None:
+        if self._p is not None:
+            done = self.base + self.frames + sum(self.live.values())
+            self._p.update(
+                self._task, completed=done, description=text, fps=f"{self.fps():.2f} fps"
+            )
+
+    def finished(self, index: int, line: str, frames: int) -> None:
+        self.live.pop(index, None)
+        self.frames += frames
+        if self._p is not None:
+            self._p.console.print(line)
+            self._refresh("collect")
+        else:
+            log.info("%s", line)
+
+    def close(self) -> None:
+        if self._p is not None:
+            self._p.stop()
+
+
+def collect(opts: CollectOptions) -> CollectSummary:
+    """Run (or continue) a collection; see the module docstring.
+
+    Raises:
+        ValueError: unknown suite, bad options.
+        AgentLoadError: the collector cannot be imported.
+    """
+    config = run_config(opts)
+    suite = load_suite(config.routes)
+    jobs = plan(opts, config, suite)
+    summary = CollectSummary()
+    todo: list[Job] = []
+    folders: dict[int, Path] = {}
+    for job, folder in jobs:
+        if layout.is_done(folder):
+            summary.routes_skipped += 1
+            continue
+        if folder.exists():
+            shutil.rmtree(folder)  # half-written: redo
+        todo.append(job)
+        folders[job.index] = folder
+    todo.sort(key=lambda j: (j.town, j.weather, j.index))
+    total = frames_done(opts.out)
+    cap = opts.max_frames
+    summary.frames_total = total
+    if cap is not None and total >= cap:
+        return summary
+    state = {"res": _results(config, len(jobs)), "total": total}
+    ui = _Ui(cap, total, opts.progress)
+    t0 = time.perf_counter()
+
+    def on_result(result) -> bool:
+        rec = RouteRecord.from_json(result.record)
+        folder = folders.get(rec.index)
+        info = read_done(folder) if folder is not None else None
+        frames = 0
+        if info is not None:
+            frames = int(info.get("frames", 0))
+            info.update(
+                status=rec.status.value,
+                steps=int(result.steps),
+                route_completion=float(rec.score_route),
+            )
+            write_done(folder, info)
+        state["total"] += frames
+        state["res"] = state["res"].merge([rec], len(jobs))
+        state["res"].save(config.checkpoint)
+        summary.frames += frames
+        summary.routes_run += 1
+        summary.per_route.append((str(folder), frames, rec.status.value))
+        name = folder.name if folder is not None else str(rec.index)
+        ui.finished(
+            rec.index,
+            f"{name}: {frames} frames, {rec.status.value}, RC {rec.score_route:.1f} "
+            f"({ui.fps():.2f} fps, {state['total']} frames in all)",
+            frames,
+        )
+        if result.fatal:
+            summary.fatal = result.fatal
+            return False
+        return cap is None or state["total"] < cap
+
+    try:
+        if opts.workers > 1 and len(todo) > 1:
+            from leaderboard import outcome, parallel
+
+            def on_crash(job: Job, message: str):
+                route = suite.routes[job.route_pos]
+                return outcome.failed(
+                    job, route, config, "Simulation crashed", message, ""
+                )
+
+            parallel.run_parallel(
+                config, todo, opts.workers, on_result,
+                lambda i, f, info: ui.running(i, info), on_crash,
+            )  # fmt: skip
+        else:
+            from leaderboard.runner import RouteRunner
+
+            runner = RouteRunner(
+                config, suite, progress=lambda j, f, info: ui.running(j.index, info)
+            )
+            try:
+                for job in todo:
+                    if not on_result(runner.run_job(job)):
+                        break
+            finally:
+                runner.close()
+    finally:
+        ui.close()
+        summary.wall = time.perf_counter() - t0
+    summary.frames_total = state["total"]
+    return summary
