@@ -26,7 +26,7 @@ def register(subparsers) -> argparse.ArgumentParser:
     )
     p.add_argument("--suite", required=True, help="suite name or routes .xml")
     p.add_argument("--weather", choices=("clear", "all"), default="clear",
-                   help="clear: ClearNoon; all: one of the 14 presets per route")  # fmt: skip
+                   help="clear: ClearNoon; all: a preset per route")  # fmt: skip
     p.add_argument("--out", required=True, help="output directory")
     p.add_argument("--workers", type=int, default=1, help="route processes")
     p.add_argument("--seed", type=int, default=0, help="base seed")

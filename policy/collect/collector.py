@@ -63,9 +63,18 @@ def collector_sensors(lidar: bool = True) -> list[SensorSpec]:
     if lidar:
         out.append(
             SensorSpec(
-                type=S.LIDAR, id="lidar", x=1.3, y=0.0, z=2.5, rate_hz=RATE_HZ,
-                channels=64, range=85.0, upper_fov=10.0, lower_fov=-30.0,
-                points_per_channel=938, rotation_frequency=10.0,
+                type=S.LIDAR,
+                id="lidar",
+                x=1.3,
+                y=0.0,
+                z=2.5,
+                rate_hz=RATE_HZ,
+                channels=64,
+                range=85.0,
+                upper_fov=10.0,
+                lower_fov=-30.0,
+                points_per_channel=938,
+                rotation_frequency=10.0,
             )  # fmt: skip
         )
     out += [
@@ -103,7 +112,7 @@ def read_config(config_path: str) -> dict:
     if not isinstance(cfg, dict) or not cfg.get("out"):
         raise ValueError(
             f"collector config {config_path!r}: expected an 'out' directory: got "
-            f"{cfg!r}; to fix, add \"out\""
+            f'{cfg!r}; to fix, add "out"'
         )
     return cfg
 
@@ -161,7 +170,9 @@ class CollectorAgent(ExpertAgent):
         self.writer = FrameWriter(self.route_dir, fresh=True)
         self._rng = np.random.default_rng(int(info.get("seed", 0)))
         name = str(info.get("weather", ""))
-        self._weather_id = wx.PRESET_NAMES.index(name) if name in wx.PRESET_NAMES else -1
+        self._weather_id = (
+            wx.PRESET_NAMES.index(name) if name in wx.PRESET_NAMES else -1
+        )
 
     def set_global_plan(self, global_plan_gps, global_plan_world_coord) -> None:
         """Expert plans plus the GNSS planners of the measurements. See base class."""
@@ -211,7 +222,9 @@ class CollectorAgent(ExpertAgent):
             )
         if self.remaining is not None and self.writer.frames >= self.remaining:
             self.end = "max_frames"
-            raise FrameBudgetReached(f"max_frames reached ({self.options['max_frames']})")
+            raise FrameBudgetReached(
+                f"max_frames reached ({self.options['max_frames']})"
+            )
         control = super().run_step(input_data, timestamp)
         gps = np.asarray(input_data["gps"][1], dtype=np.float64)
         pos = G.gnss_to_xy(gps)

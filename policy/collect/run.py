@@ -209,7 +209,9 @@ class _Ui:
                 TextColumn("{task.fields[fps]}"),
                 TimeElapsedColumn(),
             )
-            self._task = self._p.add_task("collect", total=target, completed=done, fps="")
+            self._task = self._p.add_task(
+                "collect", total=target, completed=done, fps=""
+            )
             self._p.start()
 
     def fps(self) -> float:
@@ -224,7 +226,10 @@ class _Ui:
         if self._p is not None:
             done = self.base + self.frames + sum(self.live.values())
             self._p.update(
-                self._task, completed=done, description=text, fps=f"{self.fps():.2f} fps"
+                self._task,
+                completed=done,
+                description=text,
+                fps=f"{self.fps():.2f} fps",
             )
 
     def finished(self, index: int, line: str, frames: int) -> None:

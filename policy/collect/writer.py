@@ -1,4 +1,4 @@
-"""``FrameWriter``: one route folder's files (``policy.data.layout``), written off-thread.
+"""``FrameWriter``: a route folder's files (``policy.data.layout``), written off-thread.
 
 PNG encoding and file writes run on one background thread (OpenCV and file I/O
 release the GIL, so they overlap the simulation); at most ``max_pending`` frames
@@ -26,10 +26,11 @@ PNG_LEVEL = 1  # zlib level: fast; RGB 400x300 ~ 4 ms
 
 
 def encode_png(img: np.ndarray, level: int = PNG_LEVEL) -> bytes:
-    """PNG bytes of an ``(H, W)`` or ``(H, W, 3)`` uint8 image (RGB order in, RGB
-    stored as a PNG viewer shows it)."""
+    """PNG bytes of an ``(H, W)`` or ``(H, W, 3)`` uint8 RGB image (stored as RGB)."""
     arr = img[..., ::-1] if img.ndim == 3 else img
-    ok, buf = cv2.imencode(".png", np.ascontiguousarray(arr), [cv2.IMWRITE_PNG_COMPRESSION, level])
+    ok, buf = cv2.imencode(
+        ".png", np.ascontiguousarray(arr), [cv2.IMWRITE_PNG_COMPRESSION, level]
+    )
     if not ok:
         raise OSError(f"PNG encoding failed for an image of shape {img.shape}")
     return buf.tobytes()
@@ -69,8 +70,16 @@ class FrameWriter:
         lidar: np.ndarray | None,
         measurements: dict,
     ) -> None:
-        """Queue frame ``index``: RGB ``(H, W, 3)`` uint8, depth ``(H, W)`` [m], seg
-        ``(H, W)`` class ids, LiDAR ``(N, 4)`` float32 (or None), measurements."""
+        """Queue frame ``index`` (blocks while ``max_pending`` frames wait).
+
+        Args:
+            index: frame number.
+            rgb: ``(H, W, 3)`` uint8 RGB.
+            depth_m: ``(H, W)`` depth [m].
+            seg: ``(H, W)`` class ids.
+            lidar: ``(N, 4)`` float32 points, or None.
+            measurements: the frame's JSON dict.
+        """
         self._check()
         self._slots.acquire()
         args = (int(index), rgb, depth_m, seg, lidar, dict(measurements))
@@ -83,13 +92,16 @@ class FrameWriter:
         rd = self.route_dir
         _write_bytes(layout.frame_path(rd, "rgb", index), encode_png(rgb))
         _write_bytes(
-            layout.frame_path(rd, "depth", index), encode_png(carla_depth_encode(depth_m))
+            layout.frame_path(rd, "depth", index),
+            encode_png(carla_depth_encode(depth_m)),
         )
         _write_bytes(
             layout.frame_path(rd, "seg", index), encode_png(np.asarray(seg, np.uint8))
         )
         if lidar is not None:
-            np.save(layout.frame_path(rd, "lidar", index), np.asarray(lidar, np.float32))
+            np.save(
+                layout.frame_path(rd, "lidar", index), np.asarray(lidar, np.float32)
+            )
         text = json.dumps(meas, indent=1, sort_keys=False)
         _write_bytes(layout.frame_path(rd, "measurements", index), text.encode())
 

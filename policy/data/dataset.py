@@ -158,7 +158,9 @@ class DrivingDataset(Dataset):
             ego = (float(m["x"]), float(m["y"]))
             pts = np.array([[meas[k]["x"], meas[k]["y"]] for k in fut], np.float64)
             wp = to_ego(pts, ego, theta)
-            tp = to_ego(np.array([m["x_command"], m["y_command"]], np.float64), ego, theta)
+            tp = to_ego(
+                np.array([m["x_command"], m["y_command"]], np.float64), ego, theta
+            )
             row = [
                 *wp.ravel(),
                 *tp,
@@ -206,7 +208,9 @@ class DrivingDataset(Dataset):
         rgb, depth, seg, lidar = self._load(i)
         c = self._ctrl[i]
         out = {
-            "rgb": torch.from_numpy(np.ascontiguousarray(rgb.transpose(2, 0, 1))).float(),
+            "rgb": torch.from_numpy(
+                np.ascontiguousarray(rgb.transpose(2, 0, 1))
+            ).float(),
             "depth": torch.from_numpy(depth.copy())[None],
             "seg": torch.from_numpy(seg_labels(seg)),
             "speed": torch.from_numpy(self._speed[i].copy()),

@@ -1,4 +1,4 @@
-"""The on-disk layout written by ``policy collect`` (REFERENCE.md §1.6): paths, names, keys.
+"""The on-disk layout of ``policy collect`` (REFERENCE.md §1.6): paths, names, keys.
 
 ::
 
@@ -15,7 +15,7 @@
                                         the LiDAR frame (mounted at (1.3, 0, 2.5) m on
                                         the ego, yaw 0), 4th column the class id
           measurements/%04d.json        MEASUREMENT_KEYS (+ EXTRA_KEYS)
-          done.json                     written atomically when the route ends (DONE_KEYS)
+          done.json                     written atomically at the route's end
 
 One frame per 10 simulator ticks (20 Hz -> 2 Hz, 0.5 s apart), numbered from 0000.
 A route folder without ``done.json`` is half-written: collection removes it and
@@ -141,8 +141,12 @@ def route_folder(
 
 
 def frame_path(route_dir: str | Path, kind: str, index: int) -> Path:
-    """Path of frame ``index`` of ``kind`` ("rgb", "depth", "seg", "lidar",
-    "measurements") in a route folder.
+    """Path of frame ``index`` of a kind of file in a route folder.
+
+    Args:
+        route_dir: the route folder.
+        kind: "rgb", "depth", "seg", "lidar" or "measurements".
+        index: frame number.
 
     Raises:
         KeyError: an unknown kind.
@@ -177,8 +181,12 @@ def is_done(route_dir: str | Path) -> bool:
 
 
 def route_dirs(root: str | Path, done_only: bool = True) -> list[Path]:
-    """Route folders under ``root`` (an output dir, a ``<Town>_<set>`` dir or a
-    route folder itself), sorted; only finished ones by default."""
+    """Route folders under ``root``, sorted; only finished ones by default.
+
+    Args:
+        root: an output dir, a ``<Town>_<set>`` dir or a route folder itself.
+        done_only: keep only folders with ``done.json``.
+    """
     root = Path(root)
     if (root / SUBDIRS["measurements"]).is_dir():
         found = [root]

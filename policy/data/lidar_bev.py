@@ -1,4 +1,4 @@
-"""TF21's LiDAR 2-bin BEV histogram (REFERENCE.md §2.3, ``lidar_to_histogram_features``).
+"""TF21's LiDAR 2-bin histogram (REFERENCE.md §2.3, ``lidar_to_histogram_features``).
 
 Points come in the collector's LiDAR frame (x forward, y left, z up [m], the
 sensor at (1.3, 0, 2.5) m on the ego, yaw 0; ``policy.data.layout``). They are put
@@ -28,7 +28,7 @@ HIST_MAX = 5  # counts per pixel
 
 
 def tf_frame(points: np.ndarray) -> np.ndarray:
-    """``(N, >=3)`` LiDAR-frame points -> ``(N, 3)`` TF ego frame (x right, y back, z)."""
+    """``(N, >=3)`` LiDAR-frame points -> ``(N, 3)`` TF frame (x right, y back, z)."""
     p = np.asarray(points, dtype=np.float32)
     return np.stack([-p[:, 1], -p[:, 0], p[:, 2]], axis=1)
 
