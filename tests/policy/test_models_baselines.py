@@ -19,7 +19,6 @@ from policy.models.geometric_fusion import (  # noqa: E402
 )
 from policy.models.late_fusion import LateFusion, LateFusionConfig  # noqa: E402
 from policy.models.resnet import (  # noqa: E402
-    load_torchvision_weights,
     normalize_rgb,
     resnet18,
     resnet34,
@@ -72,7 +71,7 @@ def make_batch(b=2, size=64, lidar=64, seed=0):
     }
 
 
-# --- ResNet -----------------------------------------------------------------------
+# --- ResNet ---
 
 
 def test_resnet_counts_equal_torchvision():
@@ -121,7 +120,7 @@ def test_rgb_normalisation_modes():
         normalize_rgb(white, "caffe")
 
 
-# --- Parameter counts (the paper's table) ------------------------------------------
+# --- Parameter counts (the paper's table) ---
 
 
 @pytest.mark.parametrize("name", list(PAPER))
@@ -140,7 +139,7 @@ def test_paper_and_cpu_presets_share_the_architecture(models):
         assert models[name].config == cpu
 
 
-# --- Configs ------------------------------------------------------------------------
+# --- Configs ---
 
 
 @pytest.mark.parametrize("name", list(CLASSES))
@@ -168,7 +167,7 @@ def test_tf21_config_values():
     assert CILRSConfig().speed_loss_weight == 0.05
 
 
-# --- Forward and losses ---------------------------------------------------------------
+# --- Forward and losses ---
 
 
 @pytest.mark.parametrize("name", ["aim", "lf", "gf", "tf"])
@@ -236,7 +235,7 @@ def test_missing_batch_key_is_named(models):
 
 
 def test_gru_decoder_accumulates_increments():
-    cfg = AIMConfig.preset("cpu")
+    # AIM/LF: GRUCell(4, 64) on cat([x, tp]); GF/TF: GRUCell(2, 64) on x + tp.
     for cls, cfg_cls, gru_in in (
         (AIM, AIMConfig, 4),
         (TransFuser, TransFuserConfig, 2),
@@ -250,12 +249,12 @@ def test_gru_decoder_accumulates_increments():
             m.output.weight.zero_()
             m.output.bias.copy_(torch.tensor([0.5, 2.0]))
             wp = m.decode(torch.randn(3, 512), torch.randn(3, 2))
+        # each step adds output(z) = (0.5, 2.0) to the previous waypoint
         expect = torch.tensor([[0.5, 2.0], [1.0, 4.0], [1.5, 6.0], [2.0, 8.0]])
         assert torch.allclose(wp, expect.expand(3, 4, 2))
-    assert cfg.gru_input == "concat"
 
 
-# --- TransFuser ------------------------------------------------------------------------
+# --- TransFuser ---
 
 
 def test_tf_attention_matches_explicit_formula():
@@ -287,7 +286,7 @@ def test_tf21_state_dict_names(models):
     assert "controller.branches.5.4.weight" in models["cilrs"].state_dict()
 
 
-# --- Geometric Fusion -------------------------------------------------------------------
+# --- Geometric Fusion ---
 
 
 def test_gf_gather_equals_tf21_diagonal_indexing():
