@@ -70,6 +70,7 @@ class CollectOptions:
         steer_noise: the expert's execution noise std (TF 0.01).
         step_budget: wall-clock budget of one agent step [s].
         progress: show the progress bar (a TTY) or log lines.
+        agent: the agent spec (a ``CollectorAgent`` or a subclass of it).
     """
 
     suite: str
@@ -85,6 +86,7 @@ class CollectOptions:
     steer_noise: float = 0.0
     step_budget: float = 60.0
     progress: bool = True
+    agent: str = AGENT
 
     def __post_init__(self) -> None:
         if self.weather not in WEATHER_MODES:
@@ -143,7 +145,7 @@ def run_config(opts: CollectOptions) -> RunConfig:
     path = atomic_write(out / layout.CONFIG_FILE, json.dumps(agent_cfg, indent=1))
     return RunConfig(
         routes=opts.suite,
-        agent=AGENT,
+        agent=opts.agent,
         agent_config=str(path.resolve()),
         weather=ONE_WEATHER if opts.weather == "clear" else "all",
         seed=opts.seed,
