@@ -90,6 +90,11 @@ class GeometricFusionConfig(WaypointConfig):
             )
 
 
+def _bin(v: np.ndarray, lo: float, hi: float, n: int) -> np.ndarray:
+    """Histogram bin of in-range values (``lidar_bev``'s rule: last edge included)."""
+    return np.minimum(np.floor((v - lo) * (n / (hi - lo))).astype(np.int64), n - 1)
+
+
 def _pick(
     cell: np.ndarray,
     value: np.ndarray,
@@ -164,8 +169,8 @@ def bev_cam_correspondences(
         cam = np.stack([col, row], 1)
     else:  # lidar_bev layout [x bin, y bin], y backward; image [row, col]
         n = lidar_bev.N_BINS
-        xb = lidar_bev._bin(x, *lidar_bev.X_RANGE, n)
-        yb = lidar_bev._bin(-fwd, *lidar_bev.Y_RANGE, n)
+        xb = _bin(x, *lidar_bev.X_RANGE, n)
+        yb = _bin(-fwd, *lidar_bev.Y_RANGE, n)
         bx, by = xb * g // n, yb * g // n
         cam = np.stack([row, col], 1)
     bev = np.stack([bx, by], 1)

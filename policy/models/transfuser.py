@@ -17,7 +17,6 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Any, ClassVar
 
 import torch
 import torch.nn.functional as F
@@ -47,8 +46,6 @@ class TransFuserConfig(WaypointConfig):
     embd_pdrop: float = 0.1
     attn_pdrop: float = 0.1
     resid_pdrop: float = 0.1
-
-    CPU_OVERRIDES: ClassVar[dict[str, Any]] = {"image_size": 128}
 
 
 class SelfAttention(nn.Module):
