@@ -23,7 +23,7 @@ _STOP_TEXT = {
 
 def monitor_update(monitor, ep, row: int):
     """One ``OnlineMonitor`` step on the row just appended; the stop reason or None."""
-    return monitor.update(ep.row(row))
+    return monitor.update_values(*ep.motion(row))
 
 
 def fraction(monitor) -> float:
@@ -79,11 +79,17 @@ def failed(job, route, config, reason: str, message: str, fatal: str):
     return RouteResult(job.index, rec.to_json(), fatal=fatal, message=message)
 
 
-def judge(job, route, config, ep, road_map, stop, failure, message, wall: float):
-    """Judge a driven route: criteria on the log, scores, status, record."""
+def judge(
+    job, route, config, ep, road_map, stop, failure, message, wall: float, monitor=None
+):
+    """Judge a driven route: criteria on the log, scores, status, record.
+
+    ``monitor`` is the runner's ``OnlineMonitor`` (reused by ``criteria.judge`` when
+    it saw every row, instead of a replay).
+    """
     from leaderboard.runner import RouteResult
 
-    j = criteria.judge(ep, road_map)
+    j = criteria.judge(ep, road_map, monitor=monitor)
     score = scoring.score_route(ep, list(j.infractions), mode=config.scoring)
     if failure:
         status = f"Failed - {failure}"

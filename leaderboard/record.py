@@ -422,6 +422,12 @@ class EpisodeLog:
         """``(C, 3)`` contact position [m]."""
         return self._contacts()["contact_pos"]
 
+    def motion(self, i: int) -> tuple[float, np.ndarray, np.ndarray]:
+        """``(t [s], pos (3,) [m], vel (3,) [m/s])`` of row ``i`` (0-based); pos
+        and vel are views into the log (no copies; the online monitor's read)."""
+        c = self._cols
+        return float(c["t"][i]), c["pos"][i], c["vel"][i]
+
     def row(self, i: int) -> StepRow:
         """Row ``i`` (negative counts from the end) as a ``StepRow``."""
         n = self._n

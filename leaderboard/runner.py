@@ -107,21 +107,41 @@ def step_budget(seconds: float):
     Raises ``_BudgetExceeded`` inside the block; elsewhere (threads, Windows) it is a
     no-op and the caller checks the elapsed time afterwards.
     """
+    with budget_alarm() as arm:
+        arm(seconds)
+        try:
+            yield
+        finally:
+            arm(0.0)
+
+
+@contextlib.contextmanager
+def budget_alarm():
+    """Install the SIGALRM handler once; yield ``arm(seconds)`` (0 disarms).
+
+    ``arm(s)`` makes ``_BudgetExceeded`` raise in the main thread after ``s`` wall
+    seconds; a no-op where SIGALRM cannot be used (threads, Windows). The route
+    loop arms it around each ``run_step`` (one ``setitimer`` call each way).
+    """
     usable = (
         hasattr(signal, "setitimer")
         and threading.current_thread() is threading.main_thread()
     )
     if not usable:
-        yield
+        yield lambda seconds: None
         return
 
     def _alarm(signum, frame):
         raise _BudgetExceeded()
 
+    setitimer, real = signal.setitimer, signal.ITIMER_REAL
+
+    def arm(seconds: float) -> None:
+        setitimer(real, float(seconds))
+
     old = signal.signal(signal.SIGALRM, _alarm)
-    signal.setitimer(signal.ITIMER_REAL, float(seconds))
     try:
-        yield
+        yield arm
     finally:
         signal.setitimer(signal.ITIMER_REAL, 0.0)
         signal.signal(signal.SIGALRM, old)
@@ -437,6 +457,9 @@ class RouteRunner:
         ego_geoms = world.ego.geom_ids
         budget = cfg.step_budget
         last_report = -1.0
+        has_events = bool(events.events)
+        alarm = budget_alarm()  # the SIGALRM handler, installed once per route
+        arm = alarm.__enter__()
         try:
             while True:
                 input_data = {
@@ -446,8 +469,11 @@ class RouteRunner:
                 }
                 t0 = time.perf_counter()
                 try:
-                    with step_budget(budget):
+                    try:
+                        arm(budget)
                         out = agent.run_step(input_data, obs.time)
+                    finally:
+                        arm(0.0)
                 except _BudgetExceeded:
                     raise AgentError(
                         f"run_step took more than its {budget:g} s budget"
@@ -462,7 +488,7 @@ class RouteRunner:
                         f"run_step took {wall:.2f} s: more than its {budget:g} s budget"
                     )
                 control = check_control(out)
-                actions = events.step(world)
+                actions = events.step(world) if has_events else None
                 world.advance([control], actions or None)
                 frame += 1
                 obs = world.observe()
@@ -492,7 +518,8 @@ class RouteRunner:
                     actors=actors,
                     contact_pos=cpos,
                 )
-                _log_events(ep, events, row)
+                if has_events:
+                    _log_events(ep, events, row)
                 if recorder is not None and frame % REC_EVERY == 0:
                     recorder.add(obs, world)
                 if monitor is not None:
@@ -511,6 +538,7 @@ class RouteRunner:
             self.close_world()
             failure, message = SIM_CRASHED, f"{type(exc).__name__}: {exc}"
         finally:
+            alarm.__exit__(None, None, None)
             if recorder is not None:
                 recorder.close()
         ep.freeze()
@@ -528,6 +556,7 @@ class RouteRunner:
             failure,
             message,
             wall=time.perf_counter() - t_wall,
+            monitor=monitor,
         )
         if failure == SIM_CRASHED:
             result.fatal = "Crashed"

@@ -11,6 +11,7 @@ first stop, and runs the other criteria up to that row.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -84,6 +85,7 @@ class OnlineMonitor:
         self.in_route = InRouteTracker(route)
         self.blocked = BlockedTracker()
         self.step = -1
+        self.indices: list[int] = []  # dense-route index after each step
         self.fired: tuple[StopReason, ...] = ()
         self.stop: StopReason | None = None
 
@@ -104,19 +106,25 @@ class OnlineMonitor:
             row: the step's record with ``t`` [s], ``pos (3,)`` [m], ``vel (3,)``
                 [m/s] (``EpisodeLog.row(i)``).
         """
+        return self.update_values(row.t, row.pos, row.vel)
+
+    def update_values(self, t: float, pos, vel) -> StopReason | None:
+        """``update`` from the row's values: sim time [s], ``pos (3,)`` [m] and
+        ``vel (3,)`` [m/s] as logged (the runner's per-step call, O(1))."""
         if self.stop is not None:
             return self.stop
         self.step += 1
-        pos = np.asarray(row.pos, dtype=np.float64)
-        vel = np.asarray(row.vel, dtype=np.float64)
+        t = float(t)
+        vx, vy, vz = float(vel[0]), float(vel[1]), float(vel[2])
         fired = []
         if self.completion.update(pos):
             fired.append(StopReason.COMPLETED)
+        self.indices.append(self.completion.index)
         if self.in_route.update(pos):
             fired.append(StopReason.ROUTE_DEVIATION)
-        if self.blocked.update(float(row.t), float(np.sqrt(vel @ vel))):
+        if self.blocked.update(t, math.sqrt(vx * vx + vy * vy + vz * vz)):
             fired.append(StopReason.BLOCKED)
-        if float(row.t) - self.t_start >= self.timeout_s:
+        if t - self.t_start >= self.timeout_s:
             fired.append(StopReason.TIMEOUT)
         if fired:
             self.fired = tuple(r for r in _PRIORITY if r in fired)
@@ -152,7 +160,9 @@ class Judgement:
     outside_flags: np.ndarray
 
 
-def judge(log, road_map, route=None, t_start: float = 0.0) -> Judgement:
+def judge(
+    log, road_map, route=None, t_start: float = 0.0, monitor=None
+) -> Judgement:
     """Run every criterion over a log.
 
     Args:
@@ -160,19 +170,27 @@ def judge(log, road_map, route=None, t_start: float = 0.0) -> Judgement:
         road_map: the town's road map.
         route: the dense route (default ``log.route``).
         t_start: sim time at the route's start [s].
+        monitor: the ``OnlineMonitor`` the runner stepped over every row of this
+            log (until its stop); its state is used instead of a replay, which
+            would give the same (the same code on the same rows). Ignored unless
+            it saw every row (or stopped on the last one).
     """
     route = log.route if route is None else route
-    mon = OnlineMonitor(route, road_map, t_start=t_start)
     n = len(log)
     index = np.full(n, -1, dtype=np.int64)
     t, pos, vel = log.t, log.pos, log.vel
     end = n - 1
-    for i in range(n):
-        stop = mon.update(log.row(i))
-        index[i] = mon.index
-        if stop is not None:
-            end = i
-            break
+    if monitor is not None and monitor.step == n - 1 and len(monitor.indices) == n:
+        mon = monitor
+        index[:] = mon.indices
+    else:
+        mon = OnlineMonitor(route, road_map, t_start=t_start)
+        for i in range(n):
+            stop = mon.update_values(t[i], pos[i], vel[i])
+            index[i] = mon.index
+            if stop is not None:
+                end = i
+                break
     ev: list[Infraction] = []
     ev += collisions(log, end)
     ev += red_lights(log, road_map, end)

@@ -7,6 +7,8 @@ deviates when that distance is >= 30 m, or when the route distance advanced whil
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 OFFROAD_MAX = 30.0  # [m]
@@ -25,6 +27,10 @@ class InRouteTracker:
     def __init__(self, route) -> None:
         self.points = np.asarray(route.points, dtype=np.float64).reshape(-1, 3)
         self.accum = np.asarray(route.s_cum, dtype=np.float64)
+        self._px = self.points[:, 0].tolist()  # Python floats: a 6-point window
+        self._py = self.points[:, 1].tolist()
+        self._acc = self.accum.tolist()
+        self._total = float(self.accum[-1]) if len(self.accum) else 0.0
         self.index = 0
         self.out_distance = 0.0  # [m] route advanced while not in the safe band
         self.in_safe_route = True
@@ -34,20 +40,23 @@ class InRouteTracker:
         """Advance with the ego position ``(3,)`` [m]; True once deviated."""
         if self.failed or len(self.points) == 0:
             return self.failed
-        p = np.asarray(pos, dtype=np.float64)
-        lo, hi = self.index, min(self.index + WINDOW + 1, len(self.points))
-        d = np.hypot(p[0] - self.points[lo:hi, 0], p[1] - self.points[lo:hi, 1])
-        j = int(np.flatnonzero(d <= d.min())[-1])  # ties: the later point, as CARLA
-        closest, shortest = lo + j, float(d[j])
+        x, y = float(pos[0]), float(pos[1])
+        lo, hi = self.index, min(self.index + WINDOW + 1, len(self._px))
+        px, py = self._px, self._py
+        closest, shortest = lo, math.inf
+        for k in range(lo, hi):
+            d = math.hypot(x - px[k], y - py[k])
+            if d <= shortest:  # ties: the later point, as CARLA
+                closest, shortest = k, d
         off_route = True
         if shortest < OFFROAD_MAX:
             off_route = False
             self.in_safe_route = shortest < OFFROAD_MIN
         if closest != self.index:
-            new = float(self.accum[closest] - self.accum[self.index])
+            new = self._acc[closest] - self._acc[self.index]
             if not self.in_safe_route:
                 self.out_distance += new
-                total = float(self.accum[-1])
+                total = self._total
                 if (
                     total > 0
                     and 100.0 * self.out_distance / total > MAX_ROUTE_PERCENTAGE

@@ -8,6 +8,8 @@ point. Skipping more than 2 points ahead does not advance the index.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 WINDOW = 2  # extra points checked after the current one (3 in all)
@@ -28,6 +30,14 @@ class RouteCompletionTracker:
         self.forward = np.stack([np.cos(yaw), np.sin(yaw), np.zeros_like(yaw)], 1)
         self.accum = np.asarray(route.s_cum, dtype=np.float64)
         self.total = float(self.accum[-1]) if len(self.accum) else 0.0
+        # Python floats for the per-step test (a 3-point window: numpy's per-call
+        # overhead dominates). Same arithmetic order as the numpy form.
+        self._px = self.points[:, 0].tolist()
+        self._py = self.points[:, 1].tolist()
+        self._fx = self.forward[:, 0].tolist()
+        self._fy = self.forward[:, 1].tolist()
+        self._acc = self.accum.tolist()
+        self._goal = self.points[-1].tolist() if len(self.points) else [0.0] * 3
         self.index = 0
         self.rc = 0.0  # [%]
         self.completed = False
@@ -39,14 +49,18 @@ class RouteCompletionTracker:
         n = len(self.points)
         if n == 0:
             return False
-        p = np.asarray(pos, dtype=np.float64)
+        x, y, z = float(pos[0]), float(pos[1]), float(pos[2])
         lo, hi = self.index, min(self.index + WINDOW + 1, n)
-        dots = ((p - self.points[lo:hi]) * self.forward[lo:hi]).sum(1)
-        passed = np.flatnonzero(dots > 0.0)
-        if len(passed):
-            self.index = lo + int(passed[-1])
-            self.rc = 100.0 * self.accum[self.index] / self.total if self.total else 0.0
-        goal = float(np.linalg.norm(p - self.points[-1]))
+        px, py, fx, fy = self._px, self._py, self._fx, self._fy
+        last = -1
+        for k in range(lo, hi):  # the forward vectors are level (z = 0)
+            if (x - px[k]) * fx[k] + (y - py[k]) * fy[k] > 0.0:
+                last = k
+        if last >= 0:
+            self.index = last
+            self.rc = 100.0 * self._acc[last] / self.total if self.total else 0.0
+        gx, gy, gz = self._goal
+        goal = math.sqrt((x - gx) ** 2 + (y - gy) ** 2 + (z - gz) ** 2)
         if (self.rc > COMPLETION_THRESHOLD or self.total == 0.0) and (
             goal < DISTANCE_THRESHOLD
         ):
