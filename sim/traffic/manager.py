@@ -9,6 +9,7 @@ import numpy as np
 
 from sim.traffic.actors import ActorLayout
 from sim.traffic.config import TrafficConfig
+from sim.traffic.culling import CollisionCull
 from sim.traffic.signals import SignalController
 from sim.traffic.vehicles import Vehicles
 from worlds.roadmap import RoadMap
@@ -16,6 +17,7 @@ from worlds.roadmap import RoadMap
 log = logging.getLogger(__name__)
 
 PED_EVERY = 2  # pedestrians are stepped every this many control steps
+VEH_EVERY = 2  # vehicles too (between, their poses move on along their heading)
 
 
 def _states(egos) -> list:
@@ -74,7 +76,19 @@ class Traffic:
             ]
             self._ped_rows = model.body_mocapid[np.array(ids, dtype=np.int64)]
         self._tick = 0
+        self._vtick = 0
         self._ped_real: np.ndarray | None = None
+        self._veh_real: np.ndarray | None = None
+        bodies = [
+            mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, nm)
+            for nm in self.vehicle_names + self.pedestrian_names
+        ]
+        self.cull = CollisionCull(model, np.array(bodies, dtype=np.int64))
+        # An actor put somewhere by hand collides at once (before the next step).
+        nv = len(self.vehicle_names)
+        self.vehicles.on_place = self.cull.enable
+        if self.pedestrians is not None:
+            self.pedestrians.on_place = lambda i: self.cull.enable(nv + int(i))
 
     @property
     def n_vehicles(self) -> int:
@@ -95,17 +109,21 @@ class Traffic:
         """
         r_sig, r_veh, r_ped = rng.spawn(3)
         self._tick = 0
+        self._vtick = 0
         self._ped_real = None
+        self._veh_real = None
         self.signals.reset(r_sig)
         self.vehicles.reset(r_veh, _states(egos))
         if self.pedestrians is not None:
             self.pedestrians.reset(r_ped)
+        self.cull.update(self.data.mocap_pos, _states(egos))
 
     def step(self, t: float, dt: float, egos=(), actions=None) -> None:
         """Advance signals, vehicles and pedestrians by one control step.
 
         Call before the physics substeps; writes ``data.mocap_pos``/``mocap_quat``
-        of every actor and the lamp colours (``model.geom_rgba``).
+        of every actor and the lamp colours (``model.geom_rgba``), and clears the
+        collision bits of actors beyond ``culling.CULL_RADIUS`` of every ego.
 
         Args:
             t: simulated time at the start of the step [s].
@@ -119,11 +137,48 @@ class Traffic:
         if self._ped_real is not None:  # undo last step's pose extrapolation
             p.pos[:] = self._ped_real
             self._ped_real = None
+        if self._veh_real is not None:
+            self.vehicles.pos = self._veh_real
+            self._veh_real = None
         self.signals.step(t)
-        self.vehicles.step(t, dt, self.signals, egos, p, actions)
+        self._step_vehicles(t, dt, egos, p, actions)
         if p is not None:
             self._step_pedestrians(t, dt, egos, actions)
         self._tick += 1
+        # Actors far from every ego cannot touch one this step: out of the
+        # broadphase (the contacts are exactly the same; sim.traffic.culling).
+        self.cull.update(self.data.mocap_pos, egos)
+
+    def _step_vehicles(self, t: float, dt: float, egos, peds, actions) -> None:
+        """Step the vehicles every ``VEH_EVERY`` control steps (sooner when an
+        action drives one), by ``VEH_EVERY * dt`` from the start of the period.
+
+        In between, the poses written to the mocap bodies (and ``pos``) move on by
+        ``speed * dt`` along each vehicle's heading (within 4 cm of the exact pose
+        on the path in Town05, tested); the lane state is untouched and ``pos`` is
+        restored at the start of the next ``step``. The rules, leader and obstacle
+        searches keep their rates in vehicle steps (``vehicles.RULE_EVERY`` ...),
+        so they now run every 0.4 s of simulated time.
+        """
+        v = self.vehicles
+        k = self._vtick % VEH_EVERY
+        driven = bool(actions) and any(name in v.name_index for name in actions)
+        if k == VEH_EVERY - 1 or driven:
+            v.step(t - k * dt, dt * (k + 1), self.signals, egos, peds, actions)
+            self._vtick = 0
+            return
+        self._vtick += 1
+        if v.n == 0:
+            return
+        self._veh_real = real = v.pos
+        step = v.speed * (dt * (k + 1))
+        cp = np.cos(v.pitch) * step
+        pos = real.copy()
+        pos[:, 0] += cp * np.cos(v.yaw)
+        pos[:, 1] += cp * np.sin(v.yaw)
+        pos[:, 2] += np.sin(v.pitch) * step
+        v.pos = pos
+        self.data.mocap_pos[v._rows] = pos
 
     def _step_pedestrians(self, t: float, dt: float, egos, actions) -> None:
         """Step the pedestrians every ``PED_EVERY`` control steps.

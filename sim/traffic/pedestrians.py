@@ -404,6 +404,7 @@ class Pedestrians:
             raise ValueError(f"expected allow_jaywalk in [0, 1]: got {allow_jaywalk!r}")
         self.allow_jaywalk = float(allow_jaywalk)
         self.graph = WalkGraph(road_map) if road_map.walkways else None
+        self.on_place = None  # callable(i) after place(i) (Traffic's collision cull)
         self.pos = np.zeros((m, 3))
         self.pos[:, 2] = PARK_Z
         self.vel = np.zeros((m, 2))
@@ -499,6 +500,8 @@ class Pedestrians:
             self.speed[i] = 0.5 * sum(SPEED_RANGE)
         self._pose(np.array([i]), init=True)
         self._write()
+        if self.on_place is not None:
+            self.on_place(i)
 
     def park(self, i: int) -> None:
         """Take pedestrian ``i`` out of the town (parked at z = -50)."""

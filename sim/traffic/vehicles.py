@@ -143,6 +143,7 @@ class Vehicles:
         g = self.graph
         self._sib_reach = np.where(g.siblings >= 0, g.split, -np.inf).max(1)
         self.respawns = 0
+        self.on_place = None  # callable(i) after place(i) (Traffic's collision cull)
         self._alloc(n)
 
     def _alloc(self, n: int) -> None:
@@ -245,6 +246,8 @@ class Vehicles:
         """
         self._place(i, lane, s, speed, tuple(path or ()))
         self._write_poses()
+        if self.on_place is not None:
+            self.on_place(i)
 
     def _place(self, i: int, lane: int, s: float, speed=0.0, ahead=()) -> None:
         """Put vehicle ``i`` at ``(lane, s)`` with a fresh random path."""

@@ -7,6 +7,7 @@ import pytest
 from sim import semantics
 from sim.traffic import TrafficConfig, vehicle_count
 from sim.traffic.geometry import box_corners, boxes_overlap, overlapping_pairs
+from sim.traffic.manager import VEH_EVERY
 from sim.traffic.signals import RED
 from sim.traffic.spawning import _removable, _visible
 from sim.types import Control
@@ -62,7 +63,10 @@ def _simulate(world, seconds, seed, checks=False):
         if len(pairs):
             dz = np.abs(v.pos[pairs[:, 0], 2] - v.pos[pairs[:, 1], 2])
             out["overlaps"] += int((dz < 2.0).sum())
-        if k % 20 == 0:  # on their lanes: lateral offset from the centre line
+        # On their lanes: lateral offset from the centre line, on a step where the
+        # vehicles were stepped (in between, poses move on along the heading:
+        # test_poses_between_vehicle_steps_stay_on_the_path).
+        if k % 20 == VEH_EVERY - 1:
             for i in np.nonzero(v.active)[0]:
                 lane_i = world.road_map.lanes[v.lane[i]]
                 _, r = lane_i.local_coordinates(v.pos[i, :2])
@@ -75,6 +79,30 @@ def _simulate(world, seconds, seed, checks=False):
 @pytest.fixture(scope="module")
 def run5(town05):
     return _simulate(town05, 300.0, seed=0, checks=True)
+
+
+def test_poses_between_vehicle_steps_stay_on_the_path(town05):
+    """Between vehicle steps the mocap poses move on along the heading: within
+    5 cm of the exact pose on the path (lane centre line) at that time."""
+    tr = town05.traffic
+    v, g = tr.vehicles, tr.vehicles.graph
+    egos = _egos(town05)
+    tr.reset(np.random.default_rng(3), egos)
+    worst, n = 0.0, 0
+    for k in range(1200):
+        tr.step(k * DT, DT, egos)
+        if k % VEH_EVERY == VEH_EVERY - 1:
+            continue  # a stepped call: poses exact
+        s = v.s + v.speed * DT
+        over = s > v._lane_len
+        exact = g.xyz(
+            np.where(over, v.path[:, 1], v.lane), np.where(over, s - v._lane_len, s)
+        )
+        err = np.linalg.norm((v.pos - exact)[:, :2], axis=1)[v.active]
+        worst, n = max(worst, float(err.max())), n + 1
+        np.testing.assert_allclose(town05.data.mocap_pos[v.mocap], v.pos)
+    assert n == 600
+    assert worst < 0.05
 
 
 def test_default_densities():
@@ -101,6 +129,7 @@ def test_default_densities():
 def test_mjcf_actors(town05):
     m = town05.model
     v = town05.traffic.vehicles
+    town05.traffic.cull.restore()  # the bits as built (culling clears far ones)
     assert v.n == 120 and v.names[7] == "npc_7"
     assert len(set(v.kind.tolist())) == 5  # car, van, truck, motorbike, bicycle
     for name in v.names:
@@ -232,7 +261,8 @@ def test_stuck_vehicles_respawn_only_out_of_view(town05):
     near = np.nonzero(~gone)[0][0]  # in the forward view cone
     v.stuck[[far, near]] = 61.0
     before = v.pos.copy()
-    tr.step(1.0, DT, egos)
+    for k in range(VEH_EVERY):  # the vehicles step once every VEH_EVERY steps
+        tr.step(1.0 + k * DT, DT, egos)
     assert v.respawns == 1
     assert np.linalg.norm(v.pos[far, :2] - before[far, :2]) > 5.0
     assert not _visible(v, v.pos[far : far + 1, :2], egos)[0]
