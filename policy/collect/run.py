@@ -200,6 +200,7 @@ class _Ui:
         self.enabled = enabled and sys.stderr.isatty()
         self.t0 = time.perf_counter()
         self.base, self.frames, self.live = done, 0, {}
+        self.target = target
         self._p = None
         if self.enabled:
             from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
@@ -207,14 +208,17 @@ class _Ui:
             self._p = Progress(
                 TextColumn("{task.description}"),
                 BarColumn(),
-                TextColumn("{task.completed:>6.0f}/{task.total} frames"),
+                TextColumn("{task.fields[count]} frames"),
                 TextColumn("{task.fields[fps]}"),
                 TimeElapsedColumn(),
             )
             self._task = self._p.add_task(
-                "collect", total=target, completed=done, fps=""
+                "collect", total=target, completed=done, fps="", count=self._count(done)
             )
             self._p.start()
+
+    def _count(self, done: int) -> str:
+        return f"{done}" if self.target is None else f"{done}/{self.target}"
 
     def fps(self) -> float:
         now = self.frames + sum(self.live.values())
@@ -232,6 +236,7 @@ class _Ui:
                 completed=done,
                 description=text,
                 fps=f"{self.fps():.2f} fps",
+                count=self._count(done),
             )
 
     def finished(self, index: int, line: str, frames: int) -> None:
