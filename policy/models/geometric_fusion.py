@@ -145,7 +145,8 @@ def bev_cam_correspondences(
     g, k, crop = cfg.anchors, cfg.n_points, cfg.crop
     w, h = cfg.camera_width, cfg.camera_height
     f = w / (2.0 * math.tan(math.radians(cfg.camera_fov) / 2.0))
-    p = np.asarray(points, dtype=np.float64).reshape(-1, points.shape[-1])
+    p = np.asarray(points, dtype=np.float64)
+    p = p.reshape(-1, p.shape[-1])
     x, fwd = p[:, 0], p[:, 1]
     code = cfg.correspondence == "code"
     if code:
