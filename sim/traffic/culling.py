@@ -9,8 +9,9 @@ stage from ~0.11 to ~0.04 ms per control step (5 substeps). The contacts and hen
 the physics are exactly those without culling.
 
 The radius covers the largest centre-to-centre distance at which an ego and an
-actor can touch (truck half-diagonal 4.2 m + ego 2.7 m) plus what both can travel
-in one control step, with a wide margin.
+actor can touch (truck half-diagonal 4.2 m + ego 2.9 m) plus what both can travel
+in the two control steps between updates (``Traffic`` updates on vehicle steps:
+0.1 s, 6 m at a 60 m/s closing speed), with a margin of 7 m.
 """
 
 from __future__ import annotations

@@ -16,7 +16,7 @@ from worlds.roadmap import RoadMap
 
 log = logging.getLogger(__name__)
 
-PED_EVERY = 2  # pedestrians are stepped every this many control steps
+PED_EVERY = 4  # pedestrians are stepped every this many control steps
 VEH_EVERY = 2  # vehicles too (between, their poses move on along their heading)
 
 
@@ -134,20 +134,23 @@ class Traffic:
         """
         egos = _states(egos)
         p = self.pedestrians
-        if self._ped_real is not None:  # undo last step's pose extrapolation
-            p.pos[:] = self._ped_real
-            self._ped_real = None
-        if self._veh_real is not None:
+        if self._veh_real is not None:  # undo last step's pose extrapolation
             self.vehicles.pos = self._veh_real
             self._veh_real = None
         self.signals.step(t)
+        # The vehicles see the pedestrians where they are drawn now.
         self._step_vehicles(t, dt, egos, p, actions)
+        if self._ped_real is not None:
+            p.pos[:] = self._ped_real
+            self._ped_real = None
         if p is not None:
             self._step_pedestrians(t, dt, egos, actions)
         self._tick += 1
-        # Actors far from every ego cannot touch one this step: out of the
-        # broadphase (the contacts are exactly the same; sim.traffic.culling).
-        self.cull.update(self.data.mocap_pos, egos)
+        # Actors far from every ego cannot touch one before the next vehicle step:
+        # out of the broadphase (the contacts are exactly the same, the radius
+        # covers two control steps of travel; sim.traffic.culling).
+        if self._vtick == 0:
+            self.cull.update(self.data.mocap_pos, egos)
 
     def _step_vehicles(self, t: float, dt: float, egos, peds, actions) -> None:
         """Step the vehicles every ``VEH_EVERY`` control steps (sooner when an
@@ -185,8 +188,8 @@ class Traffic:
 
         They move by ``PED_EVERY * dt`` at once (sooner when an action drives one
         of them). In between, the poses written to the mocap bodies (and ``pos``)
-        advance by ``vel * dt`` per step; the walkers' own state is restored at
-        the start of the next ``step``, so the vehicles see the last stepped poses.
+        advance by ``vel * dt`` per step (the vehicles see those); the walkers' own
+        state is restored before they next move.
         """
         p = self.pedestrians
         k = self._tick % PED_EVERY
