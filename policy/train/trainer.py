@@ -161,8 +161,9 @@ def evaluate(
 def _make_mgn(model: torch.nn.Module, cfg: TrainConfig) -> MGN:
     tasks = tuple(model.TASKS)
     shared = None
-    if cfg.mgn and hasattr(model, "mgn_shared_params"):
-        shared = model.mgn_shared_params()
+    get = getattr(model, "mgn_shared_params", None)
+    if cfg.mgn and callable(get):
+        shared = get() or None  # baselines return {}: fixed weights
     return MGN(
         tasks,
         shared,
