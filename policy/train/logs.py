@@ -7,6 +7,10 @@ Columns, for x13 (E2E:x13/train.py; ``seg`` is written ``ss`` as there)::
     elapsed_time, train_samples_per_s
 
 Epoch 0 is the validation pass before training (its train columns are empty).
+``lw_*`` are the weights after the epoch's MGN step and renormalisation (the ones
+its checkpoint stores); the paper code logs the weights used during the epoch, i.e.
+our previous row's. ``train_loss`` is the weighted total, ``val_loss`` the
+unweighted one; both are sample-weighted means over the epoch.
 Other models get the same columns over their own TASKS.
 """
 
