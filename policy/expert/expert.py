@@ -324,6 +324,8 @@ class ExpertAgent(AutonomousAgent):
             route.points[:, :2], route.options, self.config.lane_change_length
         )
         self.near_planner.set_route(self._pts, route.options)
+        self._px = self._pts[:, 0].tolist()  # Python floats for _localise
+        self._py = self._pts[:, 1].tolist()
         self._idx = 0
         self._events = None
         if not self._far_ready:
@@ -444,13 +446,16 @@ class ExpertAgent(AutonomousAgent):
         pts = self._pts
         n = len(pts)
         lo, hi = max(self._idx - 5, 0), min(self._idx + 60, n)
-        w = pts[lo:hi]
-        d2 = (w[:, 0] - x) ** 2 + (w[:, 1] - y) ** 2
-        j = int(np.argmin(d2))
-        if d2[j] > 64.0:  # far from the window (pushed, teleported): search all
+        px, py = self._px, self._py
+        best, i = math.inf, lo
+        for k in range(lo, hi):  # a 65-point window: a Python loop is cheaper
+            d2 = (px[k] - x) ** 2 + (py[k] - y) ** 2
+            if d2 < best:
+                best, i = d2, k
+        if best > 64.0:  # far from the window (pushed, teleported): search all
             d2 = (pts[:, 0] - x) ** 2 + (pts[:, 1] - y) ** 2
-            lo, j = 0, int(np.argmin(d2))
-        self._idx = i = lo + j
+            i = int(np.argmin(d2))
+        self._idx = i
         h = float(r.yaw[i])
         along = (x - pts[i, 0]) * math.cos(h) + (y - pts[i, 1]) * math.sin(h)
         return float(r.s_cum[i]) + along
@@ -479,7 +484,7 @@ class ExpertAgent(AutonomousAgent):
 
         s1 = max(cfg.vehicle_min_range, cfg.vehicle_speed_gain * abs(speed))
         veh = self._vehicle_hazard(x, y, yaw, s1, s_ego)
-        ped = self._walker_hazard(x, y, yaw, s1, s_ego)
+        ped = self._walker_hazard(x, y, yaw, s1, s_ego, float(st.position[2]))
         light, light_brake, light_cap = self._light_hazard(s_ego, speed)
         yv, y_brake, y_cap = self._junction_yield(x, y, s_ego, speed, dt)
         if veh < 0 and yv >= 0:
@@ -619,7 +624,7 @@ class ExpertAgent(AutonomousAgent):
             return extra
         return tuple(np.concatenate([a, b]) for a, b in zip(crowd, extra, strict=True))
 
-    def _walker_hazard(self, x, y, yaw, s1, s_ego) -> int:
+    def _walker_hazard(self, x, y, yaw, s1, s_ego, z_ego=None) -> int:
         """Index of the nearest walker to brake for, or -1 (crowd first, then
         scenario-owned walkers). Walkers on another level (under a viaduct the
         ego drives on, or above it) are ignored."""
@@ -627,7 +632,8 @@ class ExpertAgent(AutonomousAgent):
         if walkers is None:
             return -1
         pos, vel_all, yaw_all, active = walkers
-        z_ego = float(self.world.ego.state().position[2])
+        if z_ego is None:
+            z_ego = float(self.world.ego.state().position[2])
         active = active & (np.abs(pos[:, 2] - z_ego) < 3.0)
         dx, dy = pos[:, 0] - x, pos[:, 1] - y
         reach = max(s1, 10.0) + 8.0  # TF's segments reach 10 m + 5 m

@@ -4,7 +4,7 @@ TF21 (``team_code/planner.py``, REFERENCE.md §2.4) keeps the route in a deque a
 each step pops the points within ``min_distance`` of the ego (the farthest such
 point among those whose preceding route length stays within ``max_distance``),
 then returns ``route[1]``. Here the route is an array with a head index instead
-of a deque (the same pops, in numpy), and one addition for recovery:
+of a deque (the same pops), and one addition for recovery:
 ``catch_up`` (default on) also advances the head to the window point nearest the
 ego when no point is within ``min_distance`` and that point is nearer than the
 head, so a car pushed off the route steers back onto it ahead of itself rather
@@ -60,6 +60,9 @@ class RoutePlanner:
         self.points = np.zeros((0, 2))
         self.commands = np.zeros(0, dtype=np.int64)
         self._cum = np.zeros(0)
+        self._px: list[float] = []
+        self._py: list[float] = []
+        self._cl: list[float] = []
         self.head = 0
 
     def set_route(
@@ -91,6 +94,9 @@ class RoutePlanner:
         self.commands = cmd
         seg = np.hypot(*np.diff(self.points, axis=0).T) if len(pts) > 1 else []
         self._cum = np.concatenate([[0.0], np.cumsum(seg)])
+        self._px = self.points[:, 0].tolist()  # Python floats for the step loop
+        self._py = self.points[:, 1].tolist()
+        self._cl = self._cum.tolist()
         self.head = 0
 
     def __len__(self) -> int:
@@ -112,19 +118,30 @@ class RoutePlanner:
             return self.points[k], int(self.commands[k])
         x, y = float(pos[0]), float(pos[1])
         # TF loop: point i is examined while the route length up to i-1 <= max.
-        hi = int(np.searchsorted(self._cum, self._cum[k] + self.max_distance, "right"))
-        end = min(hi + 1, n)
-        w = self.points[k + 1 : end]
-        d = np.hypot(w[:, 0] - x, w[:, 1] - y)
-        inside = d <= self.min_distance
+        # A Python loop over the window (~50 points on the dense route; numpy's
+        # per-call overhead costs more): the farthest point within min_distance
+        # (first of equals), else (catch_up) the nearest one (first of equals).
+        px, py, cl = self._px, self._py, self._cl
+        limit = cl[k] + self.max_distance
+        near_d, near_j = math.inf, -1
+        in_d, in_j = -math.inf, -1
+        lo_d = self.min_distance
+        hypot = math.hypot
+        for j in range(k + 1, n):
+            if cl[j - 1] > limit:
+                break
+            d = hypot(px[j] - x, py[j] - y)
+            if d <= lo_d:
+                if d > in_d:
+                    in_d, in_j = d, j
+            elif d < near_d:
+                near_d, near_j = d, j
         to_pop = 0
-        if inside.any():
-            to_pop = int(np.argmax(np.where(inside, d, -np.inf))) + 1
-        elif self.catch_up:
-            j = int(np.argmin(d))
-            hx, hy = self.points[k]
-            if d[j] < math.hypot(hx - x, hy - y):
-                to_pop = j + 1
+        if in_j >= 0:
+            to_pop = in_j - k
+        elif self.catch_up and near_j >= 0:
+            if near_d < hypot(px[k] - x, py[k] - y):
+                to_pop = near_j - k
         self.head = min(k + to_pop, max(n - 2, k))
         i = self.head + 1
         return self.points[i], int(self.commands[i])
