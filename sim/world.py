@@ -21,6 +21,7 @@ Example::
 from __future__ import annotations
 
 import logging
+import math
 import re
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -170,6 +171,8 @@ class World:
                 self.model, root.to_xml_string(), root.get_assets()
             )
         self._cull = cull_distance
+        self._warn_key = None
+        self._state_cache: dict[int, tuple] = {}
         self._suites: list[SensorSuite] = []
         self._seed = 0
         self._done = False
@@ -291,15 +294,22 @@ class World:
             self.traffic.step(
                 self.time,
                 self.config.control_dt,
-                [e.state() for e in self.egos],
+                [self._ego_state(i) for i in range(len(self.egos))],
                 npc_actions,
             )
         mujoco.mj_step(self.model, self.data, nstep=self.config.substeps)
         self._check_divergence()
 
     def _check_divergence(self) -> None:
-        bad = self.data.warning[mujoco.mjtWarning.mjWARN_BADQACC].number
-        if bad or not np.isfinite(self.data.qpos).all():
+        key = self._warn_key
+        if key is None or key[0] is not self.data:  # views into this MjData
+            key = self._warn_key = (
+                self.data,
+                self.data.warning[mujoco.mjtWarning.mjWARN_BADQACC],
+                self.data.qpos,
+            )
+        # A NaN or inf anywhere makes the sum non-finite (one reduction).
+        if key[1].number or not math.isfinite(key[2].sum()):
             self._done = True
             raise PhysicsDivergedError(
                 f"expected a stable simulation: got bad accelerations at t="
@@ -312,10 +322,22 @@ class World:
         suite = self._suites[index] if self._suites else None
         return Observation(
             time=self.time,
-            ego=ego.state(),
+            ego=self._ego_state(index),
             sensors=suite.read(self.time) if suite is not None else {},
             contacts=ego.contacts(),
         )
+
+    def _ego_state(self, index: int):
+        """``egos[index].state()``, reused while the physics state is unchanged
+        (``observe`` and the next ``advance`` read it at the same state)."""
+        d = self.data
+        key = (d.time, d.qpos.tobytes(), d.qvel.tobytes(), d.qacc.tobytes())
+        hit = self._state_cache.get(index)
+        if hit is not None and hit[0] == key:
+            return hit[1]
+        st = self.egos[index].state()
+        self._state_cache[index] = (key, st)
+        return st
 
     def observe_all(self) -> list[Observation]:
         """Observations of every ego, in ``ego_names`` order."""
