@@ -325,7 +325,7 @@ def test_one_batch_overfit_x13(x13_small):
     for _ in range(30):
         losses = model.losses(model(batch), batch)
         total = sum(losses.values())
-        totals.append(float(total))
+        totals.append(float(total.detach()))
         opt.zero_grad()
         total.backward()
         opt.step()
