@@ -10,8 +10,9 @@ the physics are exactly those without culling.
 
 The radius covers the largest centre-to-centre distance at which an ego and an
 actor can touch (truck half-diagonal 4.2 m + ego 2.9 m) plus what both can travel
-in the two control steps between updates (``Traffic`` updates on vehicle steps:
-0.1 s, 6 m at a 60 m/s closing speed), with a margin of 7 m.
+in the control steps between updates (``Traffic`` updates on vehicle and
+pedestrian steps: at most 3 control steps, 0.15 s, 7.5 m at a 50 m/s closing
+speed), with a margin of 5 m.
 """
 
 from __future__ import annotations

@@ -17,7 +17,7 @@ from worlds.roadmap import RoadMap
 log = logging.getLogger(__name__)
 
 PED_EVERY = 4  # pedestrians are stepped every this many control steps
-VEH_EVERY = 2  # vehicles too (between, their poses move on along their heading)
+VEH_EVERY = 3  # vehicles too (between, drawn further along their paths)
 
 
 def _states(egos) -> list:
@@ -78,7 +78,7 @@ class Traffic:
         self._tick = 0
         self._vtick = 0
         self._ped_real: np.ndarray | None = None
-        self._veh_real: np.ndarray | None = None
+        self._veh_real: tuple[np.ndarray, ...] | None = None
         bodies = [
             mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, nm)
             for nm in self.vehicle_names + self.pedestrian_names
@@ -135,7 +135,8 @@ class Traffic:
         egos = _states(egos)
         p = self.pedestrians
         if self._veh_real is not None:  # undo last step's pose extrapolation
-            self.vehicles.pos = self._veh_real
+            v = self.vehicles
+            v.pos, v.yaw, v.pitch = self._veh_real
             self._veh_real = None
         self.signals.step(t)
         # The vehicles see the pedestrians where they are drawn now.
@@ -143,25 +144,26 @@ class Traffic:
         if self._ped_real is not None:
             p.pos[:] = self._ped_real
             self._ped_real = None
+        ped_moved = False
         if p is not None:
-            self._step_pedestrians(t, dt, egos, actions)
+            ped_moved = self._step_pedestrians(t, dt, egos, actions)
         self._tick += 1
-        # Actors far from every ego cannot touch one before the next vehicle step:
-        # out of the broadphase (the contacts are exactly the same, the radius
-        # covers two control steps of travel; sim.traffic.culling).
-        if self._vtick == 0:
+        # Actors far from every ego cannot touch one before the next vehicle or
+        # pedestrian step: out of the broadphase (the contacts are exactly the
+        # same, the radius covers VEH_EVERY control steps; sim.traffic.culling).
+        if self._vtick == 0 or ped_moved:
             self.cull.update(self.data.mocap_pos, egos)
 
     def _step_vehicles(self, t: float, dt: float, egos, peds, actions) -> None:
         """Step the vehicles every ``VEH_EVERY`` control steps (sooner when an
         action drives one), by ``VEH_EVERY * dt`` from the start of the period.
 
-        In between, the poses written to the mocap bodies (and ``pos``) move on by
-        ``speed * dt`` along each vehicle's heading (within 4 cm of the exact pose
-        on the path in Town05, tested); the lane state is untouched and ``pos`` is
-        restored at the start of the next ``step``. The rules, leader and obstacle
-        searches keep their rates in vehicle steps (``vehicles.RULE_EVERY`` ...),
-        so they now run every 0.4 s of simulated time.
+        In between, the poses written to the mocap bodies (and ``pos``, ``yaw``,
+        ``pitch``) are drawn ``speed * (time since the step)`` further along each
+        path (``Vehicles.draw_ahead``: no rules, leaders or integration); the lane
+        state is untouched and the poses are restored at the start of the next
+        ``step``. The rules, leader and obstacle searches keep their rates in
+        vehicle steps (``vehicles.RULE_EVERY`` ...).
         """
         v = self.vehicles
         k = self._vtick % VEH_EVERY
@@ -171,25 +173,16 @@ class Traffic:
             self._vtick = 0
             return
         self._vtick += 1
-        if v.n == 0:
-            return
-        self._veh_real = real = v.pos
-        step = v.speed * (dt * (k + 1))
-        cp = np.cos(v.pitch) * step
-        pos = real.copy()
-        pos[:, 0] += cp * np.cos(v.yaw)
-        pos[:, 1] += cp * np.sin(v.yaw)
-        pos[:, 2] += np.sin(v.pitch) * step
-        v.pos = pos
-        self.data.mocap_pos[v._rows] = pos
+        self._veh_real = (v.pos, v.yaw, v.pitch)
+        v.draw_ahead(dt * (k + 1))
 
-    def _step_pedestrians(self, t: float, dt: float, egos, actions) -> None:
+    def _step_pedestrians(self, t: float, dt: float, egos, actions) -> bool:
         """Step the pedestrians every ``PED_EVERY`` control steps.
 
         They move by ``PED_EVERY * dt`` at once (sooner when an action drives one
         of them). In between, the poses written to the mocap bodies (and ``pos``)
         advance by ``vel * dt`` per step (the vehicles see those); the walkers' own
-        state is restored before they next move.
+        state is restored before they next move. Returns True on a real step.
         """
         p = self.pedestrians
         k = self._tick % PED_EVERY
@@ -197,7 +190,8 @@ class Traffic:
         if k == PED_EVERY - 1 or driven:
             p.step(t, dt * (k + 1), self.signals, self.vehicles, egos, actions)
             self._tick = -1  # the next step starts a new period
-            return
+            return True
         self._ped_real = p.pos.copy()
         p.pos[:, :2] += p.vel * (dt * (k + 1))
         self.data.mocap_pos[self._ped_rows] = p.pos
+        return False

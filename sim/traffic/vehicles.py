@@ -727,29 +727,38 @@ class Vehicles:
         into = (self.blocked[np.maximum(nxt, 0)] | (nxt < 0)).all(1)
         return self.blocked | (g.is_conn & into)
 
-    def _write_poses(self) -> None:
-        """Poses from the lane positions to the mocap bodies.
+    def draw_ahead(self, tau: float) -> None:
+        """Draw every vehicle ``speed * tau`` further along its path (between steps).
 
-        The heading (and pitch) is the chord between the path points ``0.3 L``
-        ahead and behind, as a car's body spans its axles: entering a curve the
-        rear still follows the lane behind.
+        ``pos``, ``yaw``, ``pitch`` and the mocap poses become those of ``s +
+        speed * tau`` (on this lane or the next), drawn as ``_write_poses`` does
+        (heading from the chord over the body span); the lane state is untouched.
+        The caller keeps the previous ``pos``/``yaw``/``pitch`` to restore them.
+
+        Args:
+            tau: time since the last vehicle step [s].
         """
         if self.n == 0:
             return
-        g, s, lane, n = self.graph, self.s, self.lane, self.n
+        g, n = self.graph, self.n
+        s = self.s + self.speed * tau
+        lane, nxt, length = self.lane, self.path[:, 1], self._lane_len
         dw = self._dw
-        sf, sr = s + dw, s - dw
-        ahead = sf > self._lane_len
-        behind = sr < 0.0
-        ln3 = self._ln3
-        ln3[:n] = lane
-        ln3[n : 2 * n] = np.where(ahead, self.path[:, 1], lane)
-        ln3[2 * n :] = np.where(behind, self.prev, lane)
-        s3 = self._s3
-        s3[:n] = s
-        s3[n : 2 * n] = sf - ahead * self._lane_len
-        s3[2 * n :] = sr + behind * self._prev_len
-        xyz = g.xyz(ln3, s3)
+        ln3, s3 = self._ln3, self._s3
+        sa, sb = s + dw, s - dw
+        over, ahead, behind, past = s > length, sa > length, sb < 0.0, sb > length
+        ln3[:n] = np.where(over, nxt, lane)
+        ln3[n : 2 * n] = np.where(ahead, nxt, lane)
+        ln3[2 * n :] = np.where(behind, self.prev, np.where(past, nxt, lane))
+        s3[:n] = s - over * length
+        s3[n : 2 * n] = sa - ahead * length
+        s3[2 * n :] = sb + behind * self._prev_len - past * length
+        self._draw(g.xyz(ln3, s3))
+
+    def _draw(self, xyz: np.ndarray) -> None:
+        """Poses from ``(3N, 3)`` centre, ahead and behind points to ``pos``,
+        ``yaw``, ``pitch`` and the mocap bodies."""
+        n = self.n
         d = xyz[n : 2 * n] - xyz[2 * n :]
         self.yaw = np.arctan2(d[:, 1], d[:, 0])
         pos = xyz[:n]
@@ -778,6 +787,30 @@ class Vehicles:
             quat[:, 3] = np.sin(h)
         self.data.mocap_pos[self._rows] = pos
         self.data.mocap_quat[self._rows] = quat
+
+    def _write_poses(self) -> None:
+        """Poses from the lane positions to the mocap bodies.
+
+        The heading (and pitch) is the chord between the path points ``0.3 L``
+        ahead and behind, as a car's body spans its axles: entering a curve the
+        rear still follows the lane behind.
+        """
+        if self.n == 0:
+            return
+        g, s, lane, n = self.graph, self.s, self.lane, self.n
+        dw = self._dw
+        sf, sr = s + dw, s - dw
+        ahead = sf > self._lane_len
+        behind = sr < 0.0
+        ln3 = self._ln3
+        ln3[:n] = lane
+        ln3[n : 2 * n] = np.where(ahead, self.path[:, 1], lane)
+        ln3[2 * n :] = np.where(behind, self.prev, lane)
+        s3 = self._s3
+        s3[:n] = s
+        s3[n : 2 * n] = sf - ahead * self._lane_len
+        s3[2 * n :] = sr + behind * self._prev_len
+        self._draw(g.xyz(ln3, s3))
 
 
 def _route_table(g, blocked: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

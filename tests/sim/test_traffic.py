@@ -66,7 +66,7 @@ def _simulate(world, seconds, seed, checks=False):
         # On their lanes: lateral offset from the centre line, on a step where the
         # vehicles were stepped (in between, poses move on along the heading:
         # test_poses_between_vehicle_steps_stay_on_the_path).
-        if k % 20 == VEH_EVERY - 1:
+        if (k + 1) % (10 * VEH_EVERY) == 0:
             for i in np.nonzero(v.active)[0]:
                 lane_i = world.road_map.lanes[v.lane[i]]
                 _, r = lane_i.local_coordinates(v.pos[i, :2])
@@ -82,27 +82,35 @@ def run5(town05):
 
 
 def test_poses_between_vehicle_steps_stay_on_the_path(town05):
-    """Between vehicle steps the mocap poses move on along the heading: within
-    5 cm of the exact pose on the path (lane centre line) at that time."""
+    """Between vehicle steps the poses are drawn further along the path at each
+    vehicle's speed: the centre on the lane point there and the heading of the
+    chord over the body span, as a vehicle step draws them."""
     tr = town05.traffic
     v, g = tr.vehicles, tr.vehicles.graph
     egos = _egos(town05)
     tr.reset(np.random.default_rng(3), egos)
-    worst, n = 0.0, 0
+    worst, worst_yaw, n = 0.0, 0.0, 0
     for k in range(1200):
         tr.step(k * DT, DT, egos)
         if k % VEH_EVERY == VEH_EVERY - 1:
             continue  # a stepped call: poses exact
-        s = v.s + v.speed * DT
+        s = v.s + v.speed * DT * (k % VEH_EVERY + 1)
         over = s > v._lane_len
-        exact = g.xyz(
-            np.where(over, v.path[:, 1], v.lane), np.where(over, s - v._lane_len, s)
-        )
+        lane = np.where(over, v.path[:, 1], v.lane)
+        s = np.where(over, s - v._lane_len, s)
+        exact = g.xyz(lane, s)
         err = np.linalg.norm((v.pos - exact)[:, :2], axis=1)[v.active]
+        # Chord heading of the body span there (as Vehicles._write_poses draws).
+        a, b = g.xyz(lane, s + v._dw), g.xyz(lane, np.maximum(s - v._dw, 0.0))
+        inside = (s + v._dw < g.length[lane]) & (s - v._dw > 0.0) & v.active
+        chord = np.arctan2(a[:, 1] - b[:, 1], a[:, 0] - b[:, 0])
+        dyaw = np.abs(np.mod(v.yaw - chord + np.pi, 2 * np.pi) - np.pi)[inside]
         worst, n = max(worst, float(err.max())), n + 1
+        worst_yaw = max(worst_yaw, float(dyaw.max(initial=0.0)))
         np.testing.assert_allclose(town05.data.mocap_pos[v.mocap], v.pos)
-    assert n == 600
-    assert worst < 0.05
+    assert n == 1200 - 1200 // VEH_EVERY
+    assert worst < 1e-9
+    assert worst_yaw < 1e-9
 
 
 def test_default_densities():
@@ -241,7 +249,7 @@ def test_driven_npc_follows_its_action(town05):
     tr = town05.traffic
     tr.reset(np.random.default_rng(0), _egos(town05))
     v = tr.vehicles
-    for _ in range(100):
+    for _ in range(VEH_EVERY * 34):  # whole vehicle periods: the next step is 1 dt
         tr.step(0.0, DT, _egos(town05))
     i = int(np.argmax(v.speed))
     v0 = v.speed[i]
