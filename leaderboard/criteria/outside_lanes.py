@@ -57,24 +57,28 @@ def outside_route_lanes(log, road_map, route=None, end=None):
     ryaw = np.asarray(route.yaw, dtype=np.float64)
     fwd = np.stack([np.cos(ryaw), np.sin(ryaw), np.zeros_like(ryaw)], 1)
     npts = len(pts)
-    pre_junction, pre_yaw = bool(q.junction[0]), float(q.yaw[0])
+    # Python floats for the per-row loop (the same arithmetic, no numpy calls).
+    lanes, junction, qyaw = q.lane.tolist(), q.junction.tolist(), q.yaw.tolist()
+    eyaw, out_l = yaw[: last + 1].tolist(), outside.tolist()
+    P, F = pts.tolist(), fwd.tolist()  # noqa: N806
+    pre_junction, pre_yaw = bool(junction[0]), float(qyaw[0])
     last_lane: int | None = None
     wrong = False
     current = 0
     total = wrong_dist = 0.0
-    for i in range(last + 1):
-        lane = int(q.lane[i])
-        if q.junction[i]:
+    for i, (x, y, z) in enumerate(pos[: last + 1].tolist()):
+        lane = int(lanes[i])
+        if junction[i]:
             wrong = False
         elif lane != last_lane:
             if pre_junction:
-                a = math.degrees(q.yaw[i] - yaw[i]) % 360.0
+                a = math.degrees(qyaw[i] - eyaw[i]) % 360.0
                 wrong = not (
                     a < MAX_ALLOWED_VEHICLE_ANGLE
                     or a > 360.0 - MAX_ALLOWED_VEHICLE_ANGLE
                 )
             else:
-                a = math.degrees(pre_yaw - q.yaw[i]) % 360.0
+                a = math.degrees(pre_yaw - qyaw[i]) % 360.0
                 if (
                     MAX_ALLOWED_WAYPOINT_ANGLE
                     <= a
@@ -83,12 +87,16 @@ def outside_route_lanes(log, road_map, route=None, end=None):
                     wrong = not wrong
                 else:
                     wrong = False
-        last_lane, pre_junction, pre_yaw = lane, bool(q.junction[i]), float(q.yaw[i])
-        bad = bool(outside[i]) or wrong
+        last_lane, pre_junction, pre_yaw = lane, bool(junction[i]), float(qyaw[i])
+        bad = bool(out_l[i]) or wrong
         flags[i] = bad
         for k in range(current + 1, min(current + WINDOW + 1, npts)):
-            if float((pos[i] - pts[k]) @ fwd[k]) > 0.0:
-                d = float(np.linalg.norm(pts[k] - pts[current]))
+            pk, fk = P[k], F[k]
+            if (x - pk[0]) * fk[0] + (y - pk[1]) * fk[1] + (z - pk[2]) * fk[2] > 0.0:
+                pc = P[current]
+                d = math.sqrt(
+                    (pk[0] - pc[0]) ** 2 + (pk[1] - pc[1]) ** 2 + (pk[2] - pc[2]) ** 2
+                )
                 current = k
                 total += d
                 if bad:
