@@ -153,10 +153,12 @@ def evaluate_run(model, dataset, batch_size: int = 8) -> dict[str, np.ndarray]:
 
 def _route_keys(dataset) -> list | None:
     """The route of each dataset item (to reset the PID per route), if known."""
-    for attr in ("item_routes", "routes_of_items"):
-        keys = getattr(dataset, attr, None)
-        if keys is not None:
-            return list(keys() if callable(keys) else keys)
+    samples = getattr(dataset, "samples", None)
+    if samples is not None:  # DrivingDataset: (route folder, frame) per item
+        return [str(rd) for rd, _ in samples]
+    inner = getattr(dataset, "dataset", None)  # torch Subset
+    if inner is not None and getattr(inner, "samples", None) is not None:
+        return [str(inner.samples[i][0]) for i in dataset.indices]
     return None
 
 
@@ -240,14 +242,16 @@ def run(args: argparse.Namespace) -> int:
                 file=sys.stderr,
             )
             return 2
-        ds = DrivingDataset(
-            [path],
-            image_size=int(getattr(cfg, "image_size", 256)),
-            pred_len=4,
-            with_lidar="lidar" in getattr(model, "INPUTS", ()),
-        )
-        if len(ds) == 0:
-            print(f"policy evaluate: --data {root}: no usable frames", file=sys.stderr)
+        try:
+            ds = DrivingDataset(
+                [path],
+                image_size=int(getattr(cfg, "image_size", 256)),
+                pred_len=4,
+                with_lidar="lidar" in getattr(model, "INPUTS", ()),
+                cache=False,
+            )
+        except ValueError as exc:
+            print(f"policy evaluate: --data {root}: {exc}", file=sys.stderr)
             return 2
         if args.max_frames:
             ds = torch.utils.data.Subset(ds, range(min(len(ds), args.max_frames)))

@@ -28,6 +28,7 @@ the last outputs in between; the PID runs every tick.
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import math
 from pathlib import Path
@@ -128,6 +129,7 @@ class LearnedAgent(AutonomousAgent):
         self.step = -1
         self.last_out: dict | None = None
         self.planner = None
+        self.command = 4  # RoadOption.LANEFOLLOW until the planner says otherwise
         self.debug: dict = {}
 
     def _make_controller(self) -> None:
@@ -156,13 +158,14 @@ class LearnedAgent(AutonomousAgent):
     # ----------------------------------------------------------------- sensors
     def sensors(self) -> list[dict]:
         """Front cameras (and LiDAR) the model reads, plus GNSS, IMU, speed."""
-        from policy.collect.collector import lidar_spec
+        from policy.collect.collector import collector_sensors
 
-        out = [{"type": S.CAMERA_RGB, "id": "rgb", **CAMERA}]
+        out: list = [{"type": S.CAMERA_RGB, "id": "rgb", **CAMERA}]
         if "depth" in self.inputs:
             out.append({"type": S.CAMERA_DEPTH, "id": "depth", **CAMERA})
-        if "lidar" in self.inputs:
-            out.append(lidar_spec("lidar"))
+        if "lidar" in self.inputs:  # the collection rig's LiDAR, a sweep per 0.1 s
+            rig = {s.id: s for s in collector_sensors(lidar=True)}
+            out.append(dataclasses.replace(rig["lidar"], rate_hz=10.0))
         return out + [dict(d) for d in NAV]
 
     def set_global_plan(self, global_plan_gps, global_plan_world_coord) -> None:
@@ -177,23 +180,24 @@ class LearnedAgent(AutonomousAgent):
     def _batch(self, input_data: dict, speed: float, target: np.ndarray) -> dict:
         import torch
 
+        from policy.data.dataset import command_index
         from policy.data.lidar_bev import lidar_to_histogram
         from policy.data.preprocess import prepare_camera
 
         rgb = input_data["rgb"][1][..., :3]
         depth = input_data["depth"][1] if "depth" in self.inputs else None
-        cam = prepare_camera(rgb, depth, None, size=self.image_size)
+        rgb_c, dep_c, _ = prepare_camera(rgb, depth, None, size=self.image_size)
         batch = {
             "rgb": torch.from_numpy(
-                np.ascontiguousarray(cam["rgb"].transpose(2, 0, 1), dtype=np.float32)
+                np.ascontiguousarray(rgb_c.transpose(2, 0, 1), dtype=np.float32)
             )[None],
             "speed": torch.tensor([[speed]], dtype=torch.float32),
-            "target_point": torch.tensor([target], dtype=torch.float32),
-            "command": torch.tensor([self._command()], dtype=torch.long),
+            "target_point": torch.from_numpy(np.asarray(target, np.float32))[None],
+            "command": torch.tensor([command_index(self.command)], dtype=torch.long),
         }
-        if depth is not None:
+        if dep_c is not None:
             batch["depth"] = torch.from_numpy(
-                np.ascontiguousarray(cam["depth"], dtype=np.float32)
+                np.ascontiguousarray(dep_c, dtype=np.float32)
             )[None, None]
         if "lidar" in self.inputs:
             bev = lidar_to_histogram(np.asarray(input_data["lidar"][1]))
@@ -201,10 +205,6 @@ class LearnedAgent(AutonomousAgent):
                 None
             ]
         return batch
-
-    def _command(self) -> int:
-        cmd = int(getattr(self.planner, "command", 4) or 4)
-        return 3 if cmd < 1 else cmd - 1
 
     def run_step(self, input_data, timestamp) -> Control:
         """One tick: localise, (re)run the network, control. See base class."""
@@ -220,7 +220,7 @@ class LearnedAgent(AutonomousAgent):
             compass = 0.0
         pos = gnss_to_xy(gps[None, :2])[0]
         theta = compass_to_theta(compass)
-        far = self.planner.run_step(pos)
+        far, self.command = self.planner.run_step(pos)
         target = to_ego(np.asarray(far, dtype=np.float64)[None, :2], pos, theta)[0]
         if self.last_out is None or self.step % self.model_every == 0:
             batch = self._batch(input_data, speed, target)
