@@ -87,6 +87,23 @@ def compile_model(root: mjcf.RootElement) -> mujoco.MjModel:
         raise SimError(f"MJCF of {root.model!r} failed to compile: {exc}") from exc
 
 
+def _static_kinematics_once(model: mujoco.MjModel) -> None:
+    """Let MuJoCo skip the static geoms' kinematics in every substep.
+
+    With ``mjENBL_SLEEP`` MuJoCo computes the poses of static geoms (the town:
+    ~1,600 in Town05) once instead of in every ``mj_kinematics``, which is most
+    of a substep's kinematics; every tree gets ``mjSLEEP_NEVER``, so nothing ever
+    sleeps and the dynamics, contacts and renders are bit-for-bit those without
+    the flag (tests/sim/test_world.py). A no-op on MuJoCo builds without sleep.
+    """
+    flag = getattr(getattr(mujoco, "mjtEnableBit", None), "mjENBL_SLEEP", None)
+    never = getattr(getattr(mujoco, "mjtSleepPolicy", None), "mjSLEEP_NEVER", None)
+    if flag is None or never is None or not hasattr(model, "tree_sleep_policy"):
+        return
+    model.tree_sleep_policy[:] = int(never)
+    model.opt.enableflags |= int(flag)
+
+
 class World:
     """A town with one or more ego cars, their sensors, and optional traffic.
 
@@ -151,6 +168,7 @@ class World:
         self.mjcf_root = root
         self.model = compile_model(root)
         self.model.opt.timestep = config.physics_dt
+        _static_kinematics_once(self.model)
         self.data = mujoco.MjData(self.model)
         self.weather_state = None
         if self.weather is not None:

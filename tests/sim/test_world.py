@@ -56,6 +56,44 @@ def test_same_seed_same_trajectory_bit_for_bit():
     assert np.array_equal(a, b)
 
 
+def test_static_kinematics_once_changes_no_physics_contact_or_render():
+    """World turns on MuJoCo's sleep mode (static geoms' kinematics once) with no
+    tree allowed to sleep: the same states, geom poses, contacts and pixels as
+    the plain model, with traffic pushing NPCs into the ego."""
+    from sim.sensors import SensorSpec
+    from sim.traffic import TrafficConfig
+
+    spec = SensorSpec(type="sensor.camera.semantic_segmentation", id="seg",
+                      width=64, height=48)  # fmt: skip
+
+    def run(sleep: bool):
+        world = World("Tiny", sensors=[spec], traffic=TrafficConfig(n_vehicles=6))
+        m = world.model
+        assert m.opt.enableflags & mujoco.mjtEnableBit.mjENBL_SLEEP
+        assert (m.tree_sleep_policy == mujoco.mjtSleepPolicy.mjSLEEP_NEVER).all()
+        if not sleep:
+            m.opt.enableflags &= ~int(mujoco.mjtEnableBit.mjENBL_SLEEP)
+        world.reset(seed=2, spawn=0)
+        ego = world.ego.state()
+        lane, s, _ = world.road_map.locate(ego.position[:2], ego.yaw)
+        v = world.traffic.vehicles
+        v.place(0, lane, s + 0.5 * (4.9 + v.length[0]) + 2.0)  # 2 m ahead
+        q, g, contacts = [], [], 0
+        for _ in range(200):  # full throttle into its rear
+            obs = world.step(Control(throttle=1.0))
+            q.append(world.data.qpos.copy())
+            g.append(world.data.geom_xpos.copy())
+            contacts += len(obs.contacts)
+        seg = obs.sensors["seg"].copy()
+        world.close()
+        return np.array(q), np.array(g), contacts, seg
+
+    a, b = run(True), run(False)
+    assert np.array_equal(a[0], b[0]) and np.array_equal(a[1], b[1])
+    assert a[2] == b[2] > 0
+    assert np.array_equal(a[3], b[3])
+
+
 def test_reset_restores_the_spawn_pose():
     world = World("Tiny")
     obs0 = world.reset(seed=0, spawn=2)
