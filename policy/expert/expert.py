@@ -562,14 +562,17 @@ class ExpertAgent(AutonomousAgent):
         else:
             ahead = dx * math.cos(yaw) + dy * math.sin(yaw) > 0.0
             cand = np.flatnonzero(v.active & (dist <= s1) & ahead)
-            hit = np.zeros(v.n, dtype=bool)
-            if len(cand):
-                path = self._path(s_ego + 1.0, s_ego + s1 + 1.0)
-                samples = H.footprint_samples(
-                    pos[cand], v.yaw[cand], v.length[cand], v.width[cand]
-                )
-                half = 0.5 * cc.WIDTH + self.config.corridor_margin
-                hit[cand] = H.in_corridor(samples, path, half)
+            if not len(cand):
+                return -1
+            path = self._path(s_ego + 1.0, s_ego + s1 + 1.0)
+            samples = H.footprint_samples(
+                pos[cand], v.yaw[cand], v.length[cand], v.width[cand]
+            )
+            half = 0.5 * cc.WIDTH + self.config.corridor_margin
+            sel = cand[H.in_corridor(samples, path, half)]  # ascending, as hit's
+            if not len(sel):
+                return -1
+            return int(sel[np.argmin(dist[sel])])
         if not hit.any():
             return -1
         return int(np.flatnonzero(hit)[np.argmin(dist[hit])])

@@ -24,6 +24,7 @@ import math
 import numpy as np
 
 _COS15, _COS30, _COS60 = (math.cos(math.radians(a)) for a in (15.0, 30.0, 60.0))
+_U: dict[int, np.ndarray] = {}  # footprint_samples' fractions along the length
 
 
 def vehicle_cone(
@@ -73,7 +74,9 @@ def footprint_samples(
     Returns:
         ``(C, 3 m, 2)`` points [m]: left edge, axis and right edge.
     """
-    u = np.linspace(-0.5, 0.5, m)  # (m,)
+    u = _U.get(m)
+    if u is None:
+        u = _U[m] = np.linspace(-0.5, 0.5, m)  # (m,)
     c, s = np.cos(yaw)[:, None], np.sin(yaw)[:, None]
     along = u[None, :] * length[:, None]  # (C, m)
     half = 0.5 * width[:, None]
