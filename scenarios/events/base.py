@@ -67,6 +67,7 @@ class ScenarioEvent:
         s_trigger: route arc length of the trigger [m].
         t_trigger: simulated time it fired [s] (None before).
         s_fired: the ego's route arc length when it fired [m].
+        s_ego: the ego's route arc length at the latest ``update`` [m].
         vehicle: index of the NPC vehicle the event controls (-1: none).
     """
 
@@ -96,6 +97,7 @@ class ScenarioEvent:
         self.state = EventState.WAITING
         self.t_trigger: float | None = None
         self.s_fired: float | None = None
+        self.s_ego = 0.0
         self.vehicle = -1
         self._taken: set[int] = set()
         self._plan()
@@ -133,6 +135,7 @@ class ScenarioEvent:
         """
         self.state = EventState.WAITING
         self.t_trigger = self.s_fired = None
+        self.s_ego = 0.0
         self.vehicle = -1
         self._taken = set() if taken is None else taken
         self._setup(world)
@@ -151,6 +154,7 @@ class ScenarioEvent:
         """
         if self.state == EventState.DONE:
             return {}
+        self.s_ego = float(s_ego)
         if self.state == EventState.WAITING:
             if not self.trigger.fired(s_ego, ego.position[:2]):
                 return {}

@@ -7,7 +7,18 @@ lights (``_signals``) and an NPC is placed on the other incoming lane so that, a
 desired speed, its front reaches the crossing point ``LEAD`` seconds before the ego's
 (the ego assumed at its speed, at least ``EGO_MIN_SPEED``). The NPC then drives
 itself (IDM, with the subclass's ``law_abiding``); the event is DONE once it has left
-the junction.
+the junction (or at the ``timeout``).
+
+Two rules keep a mistimed crossing from locking the junction (an NPC and the ego
+stopped nose to side in each other's way, each yielding to the other for ever):
+
+* late NPC: while the ego's front is past its junction entry and its rear not yet
+  past the crossing point, an NPC that has not reached its stop line (and can still
+  stop there, at most ``HOLD_DECEL``) is braked to wait at the line; it goes on,
+  under IDM, once the ego has passed.
+* clean-up (CARLA's scenarios destroy their actors when they end): an NPC still
+  standing inside the junction when the event ends is removed (parked out of
+  sight), not handed back to the traffic script where it stands.
 
 ``other_actors`` of the configuration, when given, choose the other incoming lane:
 the first actor transform that snaps to a suitable lane wins.
@@ -15,6 +26,7 @@ the first actor transform that snaps to a suitable lane wins.
 
 from __future__ import annotations
 
+import logging
 from typing import ClassVar
 
 import numpy as np
@@ -23,9 +35,15 @@ from scenarios.events import geometry
 from scenarios.events.base import EventNotApplicable, ScenarioEvent
 from scenarios.scenario_file import Transform
 
+log = logging.getLogger(__name__)
+
 MAX_AHEAD = 60.0  # [m] from the trigger to the junction entry
 EGO_MIN_SPEED = 5.0  # [m/s] assumed for timing when the ego is slower
 LEAD = 0.8  # [s] the NPC reaches the crossing this much before the ego
+HOLD_DECEL = 6.0  # [m/s^2] a late NPC is held at its line if it can stop this hard
+LINE_MARGIN = 0.5  # [m] the held NPC's front stops this far before its line
+EGO_HALF_LENGTH = 2.45  # [m]
+STUCK_SPEED = 0.5  # [m/s] an NPC slower than this in the junction at the end: removed
 
 
 class CrossingEvent(ScenarioEvent):
@@ -132,6 +150,7 @@ class CrossingEvent(ScenarioEvent):
         self.clear_lane(world, self.other_lane, s, ln.length + 1.0)
         self.t_expected = t + t_e
         self.crossed_on: list[tuple[float, int]] = []  # (t, light state) at the line
+        self.held = False  # a late NPC waiting at its line for the ego
 
     def _act(self, world, t: float, ego) -> dict[str, np.ndarray]:
         veh = world.traffic.vehicles
@@ -144,4 +163,37 @@ class CrossingEvent(ScenarioEvent):
         left = lane == self.exit_lane and veh.s[i] > 0.5 * veh.length[i]
         if left or not veh.active[i]:
             self.finish(world)
-        return {}
+            return {}
+        a = self._late_hold(veh, i, lane)
+        return {} if a is None else {self.name_of(world, i): np.array([a])}
+
+    def _ego_committed(self) -> bool:
+        """The ego's front is in the junction and its rear not past the crossing."""
+        front = self.s_ego + EGO_HALF_LENGTH
+        return front > self.entry.s and self.s_ego - EGO_HALF_LENGTH < self.s_ego_cross
+
+    def _late_hold(self, veh, i: int, lane: int) -> float | None:
+        """Braking [m/s^2] that holds a late NPC at its line, or None (IDM drives)."""
+        if lane != self.other_lane or not self._ego_committed():
+            self.held = False
+            return None
+        ln = self.road_map.lanes[self.other_lane]
+        d = ln.length - float(veh.s[i]) - 0.5 * float(veh.length[i]) - LINE_MARGIN
+        v = float(veh.speed[i])
+        if not self.held and (d <= 0.0 or v * v > 2.0 * HOLD_DECEL * d):
+            return None  # too close to stop: it crosses (the ego must cope)
+        self.held = True
+        if v < 1e-3:
+            return 0.0
+        return -min(v * v / (2.0 * max(d, 0.05)), 8.0)
+
+    def finish(self, world) -> None:
+        """DONE; an NPC still standing inside the junction is removed (clean-up)."""
+        i = self.vehicle
+        if i >= 0 and world.traffic is not None:
+            veh = world.traffic.vehicles
+            inside = int(veh.lane[i]) == self.other_connector
+            if veh.active[i] and inside and float(veh.speed[i]) < STUCK_SPEED:
+                log.info("%s: NPC %d stuck in the junction: removed", self.name, i)
+                veh.park(i)
+        super().finish(world)

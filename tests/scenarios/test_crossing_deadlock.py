@@ -1,0 +1,91 @@
+"""Crossing events never lock the junction: a late NPC waits at its line, and an
+NPC left standing inside the junction when the event ends is removed.
+
+Staged on the demo route in Tiny (``event_sheet.demo``): the ego drives straight
+through the signalised junction at 7 m/s ignoring everything.
+"""
+
+import numpy as np
+import pytest
+
+from scenarios.event_sheet import demo
+from scenarios.events import EventState
+from scenarios.events.crossing import EGO_HALF_LENGTH, LINE_MARGIN
+
+
+@pytest.mark.parametrize("name", ["DoubleGreen", "Scenario7"])
+def test_a_late_npc_waits_at_its_line_until_the_ego_has_passed(name):
+    d = demo(name)
+    w, ev = d.world, d.event
+    veh = w.traffic.vehicles
+    try:
+        while ev.state == EventState.WAITING:
+            d.step()
+        i = ev.vehicle
+        ln = ev.road_map.lanes[ev.other_lane]
+        half = 0.5 * float(veh.length[i])
+        path = (ev.other_connector, ev.exit_lane)
+        # Late: out of the way until the ego's front is in the junction, then 12 m
+        # before its line at 7 m/s (a stop needs ~2.1 m/s^2 < HOLD_DECEL).
+        veh.place(i, ev.other_lane, ln.length - 60.0, speed=0.0, path=path)
+        while not ev._ego_committed():
+            actions = d.events.step(w)
+            actions[veh.names[i]] = np.array([0.0])  # waits there
+            w.advance([d.driver(w.ego.state())], actions)
+        veh.place(i, ev.other_lane, ln.length - 12.0 - half, speed=7.0, path=path)
+        front_gap, held_v, t_passed, t_entered = [], [], None, None
+        for _ in range(int(30.0 / w.config.control_dt)):
+            d.step()
+            if ev.state == EventState.DONE:
+                break
+            lane, s = int(veh.lane[i]), float(veh.s[i])
+            passed = ev.s_ego - EGO_HALF_LENGTH >= ev.s_ego_cross
+            if t_passed is None and passed:
+                t_passed = w.time
+            if lane == ev.other_lane and ev._ego_committed():
+                front_gap.append(ln.length - s - half)
+                held_v.append(float(veh.speed[i]))
+            if t_entered is None and lane == ev.other_connector:
+                t_entered = w.time
+        assert t_passed is not None and t_entered is not None
+        assert t_entered > t_passed  # the NPC crossed only after the ego
+        assert min(front_gap) > 0.0  # never over its line while the ego crossed
+        assert min(front_gap) == pytest.approx(LINE_MARGIN, abs=0.6)
+        assert min(held_v) < 2.0  # it braked from 7 m/s to wait there
+        assert ev.state == EventState.DONE  # ... and then left the junction
+    finally:
+        w.close()
+
+
+def test_an_npc_standing_in_the_junction_at_the_end_is_removed():
+    d = demo("DoubleGreen")
+    w, ev = d.world, d.event
+    veh = w.traffic.vehicles
+    try:
+        while ev.state == EventState.WAITING:
+            d.step()
+        i = ev.vehicle
+        veh.place(i, ev.other_connector, 3.0, speed=0.0, path=(ev.exit_lane,))
+        ev.finish(w)
+        assert ev.state == EventState.DONE
+        assert not veh.active[i]  # removed, not handed back where it stands
+        assert i not in ev._taken
+    finally:
+        w.close()
+
+
+def test_a_moving_npc_in_the_junction_at_the_end_is_handed_back():
+    d = demo("DoubleGreen")
+    w, ev = d.world, d.event
+    veh = w.traffic.vehicles
+    try:
+        while ev.state == EventState.WAITING:
+            d.step()
+        i = ev.vehicle
+        veh.place(i, ev.other_connector, 3.0, speed=4.0, path=(ev.exit_lane,))
+        ev.finish(w)
+        assert veh.active[i]
+        assert np.isclose(veh.speed[i], 4.0)
+        assert bool(veh.law_abiding[i]) == bool(w.traffic.config.law_abiding)
+    finally:
+        w.close()
