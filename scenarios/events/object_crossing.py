@@ -1,8 +1,10 @@
 """Scenario3 (CARLA DynamicObjectCrossing): a pedestrian steps out from behind a car.
 
 Description:
-    A car is parked at the right edge of the ego's road ``CAR_AHEAD`` metres past
-    the trigger; a pedestrian stands hidden just beyond it. When the ego reaches the
+    A car is parked at the right edge of the ego's road (beyond the rightmost lane
+    of the ego's direction, as CARLA's blocker, so it never stands in a lane the
+    ego or the traffic drives) ``CAR_AHEAD`` metres past the trigger; a pedestrian
+    stands hidden just beyond it. When the ego reaches the
     trigger, the pedestrian walks across the road (perpendicular to the lane, at
     1.8-2.4 m/s), reaching the ego's path about 1 s later, and stops on the far
     side. Tests: pedestrian collisions (the ego must brake).
@@ -23,6 +25,22 @@ CAR_AHEAD = 16.0  # [m] from the trigger to the parked car's centre
 CAR_OFFSET = 1.2  # [m] gap from the lane edge to the car's centre line side
 WALKER_GAP = 0.7  # [m] from the car's front to the walker
 HOLD = 1.5  # [s] standing on the far side before DONE
+
+
+def _right_edge(road_map, lane: int) -> float:
+    """Distance [m] from ``lane``'s centre line to its road's right edge.
+
+    The edge of the rightmost same-direction neighbour; half the lane's width when
+    it is the rightmost itself.
+    """
+    lanes = road_map.lanes
+    d, seen = 0.5 * lanes[lane].width, {lane}
+    j = lanes[lane].right
+    while j >= 0 and j not in seen:
+        d += lanes[j].width
+        seen.add(j)
+        j = lanes[j].right
+    return d
 
 
 @register_event
@@ -65,12 +83,14 @@ class ObjectCrossing(ScenarioEvent):
         half = 0.5 * lanes[self.lane].width
         yaw = float(r.yaw[k_car])
         n = geometry.right_normal(yaw)
-        off = half + CAR_OFFSET + 0.5 * props.CAR_SIZE[1] - 0.4
+        edge_car = _right_edge(self.road_map, int(r.lanes[k_car]))
+        off = edge_car + CAR_OFFSET + 0.5 * props.CAR_SIZE[1] - 0.4
         self.car_xyz = r.points[k_car] + np.array([*(off * n), 0.0])
         self.car_yaw = yaw
         yaw_w = float(r.yaw[k_walk])
         nw = np.array([*geometry.right_normal(yaw_w), 0.0])
-        self.start = r.points[k_walk] + (half + CAR_OFFSET) * nw
+        edge = _right_edge(self.road_map, self.lane)
+        self.start = r.points[k_walk] + (edge + CAR_OFFSET) * nw
         self.target = r.points[k_walk] - (3.0 * half + 1.0) * nw
         self.walk_yaw = math.atan2(-nw[1], -nw[0])
         self.speed = float(self.rng.uniform(1.8, 2.4))
