@@ -345,6 +345,15 @@ class World:
             contacts=ego.contacts(),
         )
 
+    def ego_state(self, index: int = 0) -> VehicleState:
+        """``egos[index].state()``, read once per physics state.
+
+        ``observe``, ``advance`` and agents reading the ego between two steps
+        share one read while time, qpos, qvel and qacc are unchanged. Treat the
+        returned arrays as read-only.
+        """
+        return self._ego_state(index)
+
     def _ego_state(self, index: int):
         """``egos[index].state()``, reused while the physics state is unchanged
         (``observe`` and the next ``advance`` read it at the same state)."""

@@ -95,17 +95,16 @@ def red_lights(log, road_map, end: int | None = None) -> list[Infraction]:
     gap = np.linalg.norm(pos[: last + 1, None, :] - centres[None], axis=2)
     red = lights[: last + 1, : len(geo)] == RED
     rows = np.flatnonzero(((gap <= DISTANCE_LIGHT + _SLACK) & red).any(axis=1))
-    tail = np.zeros((len(rows), 3))
-    for n, i in enumerate(rows.tolist()):  # the per-row arithmetic, bit for bit
-        f = np.array([np.cos(yaw[i]), np.sin(yaw[i])])
-        tail[n] = np.r_[pos[i, :2] - (ext + 1.0) * f, pos[i, 2]]
+    tail = np.empty((len(rows), 3))
+    tail[:, 0] = pos[rows, 0] - (ext + 1.0) * np.cos(yaw[rows])
+    tail[:, 1] = pos[rows, 1] - (ext + 1.0) * np.sin(yaw[rows])
+    tail[:, 2] = pos[rows, 2]
     tail_lanes = idx.query(tail).lane
     # Only a tail on a light's lane can run it.
     on = np.isin(tail_lanes, [lid for g in geo for lid, *_ in g[1]])
     rows, tail_lanes = rows[on], tail_lanes[on]
     for i, tail_lane in zip(rows.tolist(), tail_lanes.tolist(), strict=True):
-        near = np.linalg.norm(centres - pos[i], axis=1) <= DISTANCE_LIGHT
-        cand = np.flatnonzero(near & (lights[i, : len(geo)] == RED))
+        cand = np.flatnonzero((gap[i] <= DISTANCE_LIGHT) & red[i])
         if len(cand) == 0:
             continue
         f = np.array([np.cos(yaw[i]), np.sin(yaw[i])])

@@ -468,7 +468,8 @@ class ExpertAgent(AutonomousAgent):
         t = float(timestamp)
         dt = 0.05 if self._last_t is None else max(t - self._last_t, 0.0)
         self._last_t = t
-        st = self.world.ego.state()
+        read = getattr(self.world, "ego_state", None)  # World's cached read
+        st = read() if callable(read) else self.world.ego.state()
         x, y = float(st.position[0]), float(st.position[1])
         yaw, speed = float(st.yaw), float(st.speed)
         s_ego = self._localise(x, y)

@@ -41,6 +41,9 @@ class CollisionCull:
         self.radius2 = float(radius) ** 2
         self.bodies = b
         self.mocap = model.body_mocapid[b] if len(b) else np.zeros(0, np.int64)
+        m0 = int(self.mocap[0]) if len(b) else 0
+        consecutive = np.array_equal(self.mocap, np.arange(m0, m0 + len(b)))
+        self._rows = slice(m0, m0 + len(b)) if consecutive else self.mocap
         num = model.body_geomnum[b]
         adr = model.body_geomadr[b]
         self.owner = np.repeat(np.arange(len(b)), num)
@@ -79,12 +82,17 @@ class CollisionCull:
         if not egos:
             near = np.ones(len(self.bodies), dtype=bool)
         else:
-            xy = mocap_pos[self.mocap, :2]
-            near = np.zeros(len(self.bodies), dtype=bool)
+            rows = mocap_pos[self._rows]
+            x, y = rows[:, 0], rows[:, 1]
+            near = None
             for e in egos:
                 p = e.position
-                d = xy - (float(p[0]), float(p[1]))
-                near |= np.einsum("ij,ij->i", d, d) < self.radius2
+                dx, dy = x - float(p[0]), y - float(p[1])
+                dx *= dx
+                dy *= dy
+                dx += dy
+                hit = dx < self.radius2
+                near = hit if near is None else near | hit
         self._set(near)
 
     def _set(self, near: np.ndarray) -> None:
