@@ -154,6 +154,19 @@ def check_control(control: Any) -> Control:
     (CARLA's ``VehicleControl``). Rejects NaN/inf and values outside steer [-1, 1],
     throttle and brake [0, 1].
     """
+    if type(control) is Control:  # the common case, checked without copies
+        st, th, br = control.steer, control.throttle, control.brake
+        if (
+            type(st) is float
+            and type(th) is float
+            and type(br) is float
+            and -1.0 <= st <= 1.0
+            and 0.0 <= th <= 1.0
+            and 0.0 <= br <= 1.0
+            and type(control.hand_brake) is bool
+            and type(control.reverse) is bool
+        ):
+            return control  # in range, hence finite
     try:
         vals = [float(getattr(control, k)) for k in ("steer", "throttle", "brake")]
     except (AttributeError, TypeError, ValueError) as exc:
