@@ -35,6 +35,8 @@ log = logging.getLogger(__name__)
 
 HIDDEN_DISTANCE = 60.0  # [m] an NPC taken for an event should be this far ...
 HIDDEN_HALF_ANGLE = math.radians(60.0)  # ... or outside the ego's forward cone
+RELEASE_BACKSTOP = 5.0  # [s] a held light's override ends on its own this late
+_RED, _YELLOW = 0, 1  # sim.traffic.signals.LightState values
 
 
 class EventState(enum.IntEnum):
@@ -137,6 +139,7 @@ class ScenarioEvent:
         self.t_trigger = self.s_fired = None
         self.s_ego = 0.0
         self.vehicle = -1
+        self._held_lights: list[tuple[int, int, float]] = []
         self._taken = set() if taken is None else taken
         self._setup(world)
 
@@ -153,6 +156,7 @@ class ScenarioEvent:
             Per-actor actions by body name (empty when the event is idle).
         """
         if self.state == EventState.DONE:
+            self._release_lights(world, t)
             return {}
         self.s_ego = float(s_ego)
         if self.state == EventState.WAITING:
@@ -169,7 +173,39 @@ class ScenarioEvent:
         actions = self._act(world, t, ego)
         if self.state != EventState.DONE and t - self.t_trigger > self.timeout:
             self.finish(world)
+        self._release_lights(world, t)
         return actions if self.state != EventState.DONE else {}
+
+    # ------------------------------------------------------------------ lights
+    def hold_light(self, world, light: int, state, until: float) -> None:
+        """Force ``light`` to ``state`` until ``until`` [s], then hand it back.
+
+        The hand-back is a real signal change: a light forced green (or yellow)
+        whose own plan is red by then shows yellow for the plan's yellow time
+        first (a bare override end would jump from green to red under the ego).
+        The override itself expires ``RELEASE_BACKSTOP`` s later on its own, should
+        the event stop being stepped.
+        """
+        if light < 0:
+            return
+        sig = world.traffic.signals
+        sig.override(light, state, until=until + RELEASE_BACKSTOP)
+        self._held_lights = [h for h in self._held_lights if h[0] != light]
+        self._held_lights.append((int(light), int(state), float(until)))
+
+    def _release_lights(self, world, t: float) -> None:
+        if not self._held_lights or world.traffic is None:
+            return
+        sig = world.traffic.signals
+        keep = []
+        for light, state, until in self._held_lights:
+            if t < until:
+                keep.append((light, state, until))
+                continue
+            sig.override(light, None)
+            if state != _RED and int(sig.states[light]) == _RED:
+                sig.override(light, _YELLOW, until=t + float(sig.timing.yellow))
+        self._held_lights = keep
 
     def finish(self, world) -> None:
         """Mark DONE and give controlled NPCs back to the traffic script."""

@@ -31,6 +31,5 @@ class DoubleGreen(CrossingEvent):
         return other and light >= 0 and light != self.ego_light
 
     def _signals(self, world, t: float) -> None:
-        sig = world.traffic.signals
-        sig.override(self.ego_light, LightState.GREEN, until=t + self.hold)
-        sig.override(self.other_light, LightState.GREEN, until=t + self.hold)
+        self.hold_light(world, self.ego_light, LightState.GREEN, t + self.hold)
+        self.hold_light(world, self.other_light, LightState.GREEN, t + self.hold)

@@ -32,6 +32,5 @@ class RedLightRunner(CrossingEvent):
         return straight and light >= 0 and light != self.ego_light
 
     def _signals(self, world, t: float) -> None:
-        sig = world.traffic.signals
-        sig.override(self.ego_light, LightState.GREEN, until=t + self.hold)
-        sig.override(self.other_light, LightState.RED, until=t + self.hold)
+        self.hold_light(world, self.ego_light, LightState.GREEN, t + self.hold)
+        self.hold_light(world, self.other_light, LightState.RED, t + self.hold)

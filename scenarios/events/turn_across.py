@@ -42,7 +42,5 @@ class TurnAcross(CrossingEvent):
         return abs(abs(dh) - math.pi) < math.radians(35.0)
 
     def _signals(self, world, t: float) -> None:
-        sig = world.traffic.signals
         for light in (self.ego_light, self.other_light):
-            if light >= 0:
-                sig.override(light, LightState.GREEN, until=t + self.hold)
+            self.hold_light(world, light, LightState.GREEN, t + self.hold)

@@ -89,3 +89,32 @@ def test_a_moving_npc_in_the_junction_at_the_end_is_handed_back():
         assert bool(veh.law_abiding[i]) == bool(w.traffic.config.law_abiding)
     finally:
         w.close()
+
+
+def test_a_held_green_is_handed_back_through_yellow_not_straight_to_red():
+    d = demo("DoubleGreen")
+    w, ev = d.world, d.event
+    sig = w.traffic.signals
+    dt = w.config.control_dt
+    try:
+        while ev.state == EventState.WAITING:
+            d.step()
+        t_end = ev.t_trigger + ev.hold
+        states = []
+        while w.time < t_end + sig.timing.yellow + 2.0:
+            d.step()
+            states.append((w.time, int(sig.states[ev.ego_light])))
+        t = np.array([s[0] for s in states])
+        st = np.array([s[1] for s in states])
+        held = t < t_end - dt
+        assert (st[held] == 2).all()  # green for the whole hold
+        # Every change after the hold is green -> yellow -> red (never green -> red).
+        for a, b in zip(st[:-1], st[1:], strict=True):
+            assert not (a == 2 and b == 0)
+        after = st[t >= t_end + dt]
+        assert (after == 0).any()  # seed 0: the plan is red by then
+        k = int(np.flatnonzero(after == 0)[0])  # ... and 3 s of yellow came first
+        yellow_s = (after[:k] == 1).sum() * dt
+        assert yellow_s == pytest.approx(sig.timing.yellow, abs=2 * dt)
+    finally:
+        w.close()
