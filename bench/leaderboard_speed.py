@@ -40,9 +40,12 @@ RGBD = [
 ]  # fmt: skip
 
 
-def run(args: list[str], out: Path, cpu: int) -> tuple[float, float, float, float, dict]:
-    """Run the CLI on core ``cpu``; return (wall s, CPU s, summed game s, summed
-    system s, results)."""
+def run(args: list[str], out: Path, cpu: int) -> tuple:
+    """Run the CLI on core ``cpu``.
+
+    Returns:
+        ``(wall s, CPU s, summed game s, summed system s, results)``.
+    """
     env = dict(os.environ, MUJOCO_GL=os.environ.get("MUJOCO_GL", "egl"))
     env.setdefault("OPENBLAS_NUM_THREADS", "1")
     env.setdefault("LP_NUM_THREADS", "1")

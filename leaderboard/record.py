@@ -423,8 +423,11 @@ class EpisodeLog:
         return self._contacts()["contact_pos"]
 
     def motion(self, i: int) -> tuple[float, np.ndarray, np.ndarray]:
-        """``(t [s], pos (3,) [m], vel (3,) [m/s])`` of row ``i`` (0-based); pos
-        and vel are views into the log (no copies; the online monitor's read)."""
+        """``(t [s], pos (3,) [m], vel (3,) [m/s])`` of row ``i`` (0-based).
+
+        ``pos`` and ``vel`` are views into the log (no copies; the online
+        monitor's per-step read).
+        """
         c = self._cols
         return float(c["t"][i]), c["pos"][i], c["vel"][i]
 

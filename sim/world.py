@@ -355,8 +355,10 @@ class World:
         return self._ego_state(index)
 
     def _ego_state(self, index: int):
-        """``egos[index].state()``, reused while the physics state is unchanged
-        (``observe`` and the next ``advance`` read it at the same state)."""
+        """``egos[index].state()``, reused while the physics state is unchanged.
+
+        ``observe`` and the next ``advance`` read it at the same state.
+        """
         d = self.data
         key = (d.time, d.qpos.tobytes(), d.qvel.tobytes(), d.qacc.tobytes())
         hit = self._state_cache.get(index)

@@ -109,8 +109,13 @@ class OnlineMonitor:
         return self.update_values(row.t, row.pos, row.vel)
 
     def update_values(self, t: float, pos, vel) -> StopReason | None:
-        """``update`` from the row's values: sim time [s], ``pos (3,)`` [m] and
-        ``vel (3,)`` [m/s] as logged (the runner's per-step call, O(1))."""
+        """``update`` from the row's values (the runner's per-step call, O(1)).
+
+        Args:
+            t: sim time [s].
+            pos: ``(3,)`` position [m], as logged.
+            vel: ``(3,)`` velocity [m/s], as logged.
+        """
         if self.stop is not None:
             return self.stop
         self.step += 1
@@ -160,9 +165,7 @@ class Judgement:
     outside_flags: np.ndarray
 
 
-def judge(
-    log, road_map, route=None, t_start: float = 0.0, monitor=None
-) -> Judgement:
+def judge(log, road_map, route=None, t_start: float = 0.0, monitor=None) -> Judgement:
     """Run every criterion over a log.
 
     Args:

@@ -629,9 +629,12 @@ class ExpertAgent(AutonomousAgent):
         return tuple(np.concatenate([a, b]) for a, b in zip(crowd, extra, strict=True))
 
     def _walker_hazard(self, x, y, yaw, s1, s_ego, z_ego=None) -> int:
-        """Index of the nearest walker to brake for, or -1 (crowd first, then
-        scenario-owned walkers). Walkers on another level (under a viaduct the
-        ego drives on, or above it) are ignored."""
+        """Index of the nearest walker to brake for, or -1.
+
+        Crowd first, then scenario-owned walkers. Walkers on another level (under
+        a viaduct the ego drives on, or above it) are ignored; ``z_ego`` is the
+        ego's height [m] (read from the world when None).
+        """
         walkers = self._walkers()
         if walkers is None:
             return -1

@@ -53,7 +53,10 @@ class CollisionCull:
             model.geom_contype[self.geoms].copy(),
             model.geom_conaffinity[self.geoms].copy(),
         )
-        self.body_bits = (model.body_contype[b].copy(), model.body_conaffinity[b].copy())
+        self.body_bits = (
+            model.body_contype[b].copy(),
+            model.body_conaffinity[b].copy(),
+        )
         self.on = np.ones(len(b), dtype=bool)
 
     def enable(self, k: int) -> None:

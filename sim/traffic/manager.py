@@ -155,8 +155,10 @@ class Traffic:
             self.cull.update(self.data.mocap_pos, egos)
 
     def _step_vehicles(self, t: float, dt: float, egos, peds, actions) -> None:
-        """Step the vehicles every ``VEH_EVERY`` control steps (sooner when an
-        action drives one), by ``VEH_EVERY * dt`` from the start of the period.
+        """Step the vehicles every ``VEH_EVERY`` control steps.
+
+        By ``VEH_EVERY * dt`` from the start of the period (sooner, by the time
+        since the last vehicle step, when an action drives one).
 
         In between, the poses written to the mocap bodies (and ``pos``, ``yaw``,
         ``pitch``) are drawn ``speed * (time since the step)`` further along each

@@ -756,8 +756,10 @@ class Vehicles:
         self._draw(g.xyz(ln3, s3))
 
     def _draw(self, xyz: np.ndarray) -> None:
-        """Poses from ``(3N, 3)`` centre, ahead and behind points to ``pos``,
-        ``yaw``, ``pitch`` and the mocap bodies."""
+        """Poses from ``(3N, 3)`` centre, ahead and behind points.
+
+        Sets ``pos``, ``yaw``, ``pitch`` and the mocap bodies' poses.
+        """
         n = self.n
         d = xyz[n : 2 * n] - xyz[2 * n :]
         self.yaw = np.arctan2(d[:, 1], d[:, 0])
