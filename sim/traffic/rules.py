@@ -65,6 +65,9 @@ class RuleState:
 def claims(veh) -> tuple[np.ndarray, np.ndarray]:
     """Connector lanes held by vehicles (occupied by body or tail, or granted).
 
+    The connectors under an ego's box count as held too (owner -1), so no NPC is
+    granted a connector that crosses the path of an ego already in the junction.
+
     Returns:
         ``(lanes, owners)``, both ``(C,)`` int.
     """
@@ -73,8 +76,10 @@ def claims(veh) -> tuple[np.ndarray, np.ndarray]:
     on = (act & g.is_conn[veh.lane]).nonzero()[0]
     tail = (act & g.is_conn[veh.prev] & (veh.s < 0.5 * veh.length + 1.0)).nonzero()[0]
     nx = (act & (st.claim >= 0)).nonzero()[0]
-    lanes = np.concatenate([veh.lane[on], veh.prev[tail], st.claim[nx]])
-    return lanes, np.concatenate([on, tail, nx])
+    ego = np.asarray(getattr(veh, "ego_connectors", ()), dtype=np.int64)
+    lanes = np.concatenate([veh.lane[on], veh.prev[tail], st.claim[nx], ego])
+    owners = np.concatenate([on, tail, nx, np.full(len(ego), -1, dtype=np.int64)])
+    return lanes, owners
 
 
 def apply(veh, t: float, signals, d: np.ndarray, gap_lead, v_lead) -> np.ndarray:
@@ -142,11 +147,12 @@ def apply(veh, t: float, signals, d: np.ndarray, gap_lead, v_lead) -> np.ndarray
     if len(el):
         e, ce = a[el], c[el]
         cl_lane, cl_own = claims(veh)
+        own_len = np.where(cl_own >= 0, veh.length[np.maximum(cl_own, 0)], 0.0)
         long_e = veh.length[e] > LONG_VEHICLE
         conf = g.conflict[ce]  # (E, n_lanes)
         sw = g.swing[ce]
         c_cl = conf[:, cl_lane] | (
-            sw[:, cl_lane] & (long_e[:, None] | (veh.length[cl_own] > LONG_VEHICLE))
+            sw[:, cl_lane] & (long_e[:, None] | (own_len > LONG_VEHICLE))
         )
         blocked = (c_cl & (cl_own[None, :] != e[:, None])).any(1)
         room = gap_lead[e] >= da[el] + g.length[ce] + veh.length[e] + 1.0

@@ -175,6 +175,8 @@ class Vehicles:
         self._tick = 0
         self._ego_key = None
         self._ego_hits = self._ped_hits = self._ped_pos = self._table = None
+        # Junction connectors under an ego's box: held for the grant rule.
+        self.ego_connectors = np.zeros(0, dtype=np.int64)
         self._ego_still: list[float] = []
         self.blocked = np.zeros(g.n, dtype=bool)  # lanes held by a parked ego
         self._succ_pick, self._n_pick = g.succ, g.n_succ
@@ -406,8 +408,11 @@ class Vehicles:
                     g, pos, yaw, (0.5 * EGO_LENGTH, 0.5 * EGO_WIDTH)
                 )
                 self._ego_hits = (pt, d, q)
+                lanes = g.pt_lane[pt[d <= 0.0]]
+                self.ego_connectors = np.unique(lanes[g.is_conn[lanes]])
             else:
                 self._ego_hits = None
+                self.ego_connectors = np.zeros(0, dtype=np.int64)
             self._table = None
         pp = None
         if peds is not None and len(getattr(peds, "pos", ())):
