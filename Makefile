@@ -15,10 +15,11 @@ $(STAMP): pyproject.toml
 	$(VENV)/bin/pip install -q -e '.[test]'
 	touch $(STAMP)
 
-# The policy side (torch CPU build, efficientnet-pytorch, tensorboard): tests and
-# `policy ...`; the benchmark itself (`make run`) installs and runs without it.
+# The policy side (torch CPU build, efficientnet-pytorch, tensorboard) and the Ray
+# backend: tests and `policy ...`; the benchmark itself (`make run`) installs and
+# runs without them.
 $(PSTAMP): $(STAMP)
-	$(VENV)/bin/pip install -q -e '.[test,policy]'
+	$(VENV)/bin/pip install -q -e '.[test,policy,ray]'
 	touch $(PSTAMP)
 
 gl:

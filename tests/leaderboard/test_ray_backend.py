@@ -73,6 +73,7 @@ class Mixed(AutonomousAgent):
 """
 
 
+@pytest.mark.skipif(NO_RAY, reason=WHY)
 def test_a_dead_actor_costs_only_its_route(tmp_path, reference):
     agent = write_agent(tmp_path / "mixed.py", MIXED)
     ckpt = tmp_path / "r.json"
