@@ -317,7 +317,9 @@ class GeoReference:
         scale = math.cos(math.radians(self.latitude))
         mx = scale * math.radians(self.longitude) * EARTH_RADIUS + p[..., 0]
         my = (
-            scale * EARTH_RADIUS * math.log(math.tan(math.radians(90 + self.latitude) / 2))
+            scale
+            * EARTH_RADIUS
+            * math.log(math.tan(math.radians(90 + self.latitude) / 2))
             + p[..., 1]
         )
         lon = np.degrees(mx / (EARTH_RADIUS * scale))
@@ -329,8 +331,10 @@ class GeoReference:
         g = np.asarray(geo, dtype=np.float64)
         scale = math.cos(math.radians(self.latitude))
         mx0 = scale * math.radians(self.longitude) * EARTH_RADIUS
-        my0 = scale * EARTH_RADIUS * math.log(
-            math.tan(math.radians(90 + self.latitude) / 2)
+        my0 = (
+            scale
+            * EARTH_RADIUS
+            * math.log(math.tan(math.radians(90 + self.latitude) / 2))
         )
         mx = np.radians(g[..., 1]) * EARTH_RADIUS * scale
         my = scale * EARTH_RADIUS * np.log(np.tan(np.radians(90 + g[..., 0]) / 2))
@@ -505,7 +509,9 @@ class RoadMap:
                     break
         return out
 
-    def locate(self, xy: Sequence[float], yaw: float | None = None) -> tuple[int, float, float]:
+    def locate(
+        self, xy: Sequence[float], yaw: float | None = None
+    ) -> tuple[int, float, float]:
         """Find the lane a point is on.
 
         Args:

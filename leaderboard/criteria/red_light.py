@@ -120,9 +120,14 @@ def red_lights(log, road_map, end: int | None = None) -> list[Infraction]:
                     tl = road_map.traffic_lights[int(li)]
                     out.append(
                         Infraction.located(
-                            InfractionType.TRAFFIC_LIGHT_INFRACTION, i, float(t[i]),
-                            tl.position, red_light_message(tl.id, tl.position),
-                            id=tl.id, time=float(t[i]), lane=lid,
+                            InfractionType.TRAFFIC_LIGHT_INFRACTION,
+                            i,
+                            float(t[i]),
+                            tl.position,
+                            red_light_message(tl.id, tl.position),
+                            id=tl.id,
+                            time=float(t[i]),
+                            lane=lid,
                         )  # fmt: skip
                     )
                     last_red = int(li)

@@ -102,8 +102,13 @@ def stop_signs(
                 sg = signs[target]
                 out.append(
                     Infraction.located(
-                        InfractionType.STOP_INFRACTION, i, float(t[i]), sg.position,
-                        stop_message(sg.id, sg.position), id=sg.id, time=float(t[i]),
+                        InfractionType.STOP_INFRACTION,
+                        i,
+                        float(t[i]),
+                        sg.position,
+                        stop_message(sg.id, sg.position),
+                        id=sg.id,
+                        time=float(t[i]),
                     )  # fmt: skip
                 )
             target, stopped, entered = None, False, False

@@ -48,8 +48,12 @@ def test_scripted_npcs_move_unless_driven():
     obs, _ = env.reset(seed=1)
     x0 = {a: obs[a][:2].copy() for a in env.npc_ids}
     for _ in range(60):  # 3 s; npc_0 is held at zero acceleration from rest
-        obs, *_ = env.step({"ego_0": np.array([0, 0, 1], np.float32),
-                            "npc_0": np.array([-8.0], np.float32)})
+        obs, *_ = env.step(
+            {
+                "ego_0": np.array([0, 0, 1], np.float32),
+                "npc_0": np.array([-8.0], np.float32),
+            }
+        )
     moved = [np.linalg.norm(obs[a][:2] - x0[a]) for a in env.npc_ids]
     assert moved[0] < 0.5  # braked hard the whole time
     assert max(moved[1:]) > 3.0  # scripted ones drive

@@ -24,8 +24,12 @@ def test_ray_scene_matches_the_full_model():
     assert scene.model.nmesh == 0
     with_scene = lidar.sweep()
     full = Lidar(
-        world.model, world.data, lidar.spec, lidar.site_id,
-        world.model.geom_user[:, 0].astype(np.int32), lidar.exclude_body,
+        world.model,
+        world.data,
+        lidar.spec,
+        lidar.site_id,
+        world.model.geom_user[:, 0].astype(np.int32),
+        lidar.exclude_body,
         lidar.labeler,
     )
     without = full.sweep()
