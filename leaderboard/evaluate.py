@@ -118,6 +118,23 @@ def _load_checkpoint(config: RunConfig, total: int) -> Results:
     ).merge(keep, total)
 
 
+def progress_bar(*fields: str):
+    """A rich bar: description, bar, one text column per field format, elapsed time.
+
+    Args:
+        *fields: rich ``TextColumn`` formats, e.g. ``"{task.fields[ds]}"``.
+    """
+    from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
+
+    return Progress(
+        TextColumn("{task.description}"),
+        BarColumn(),
+        *(TextColumn(f) for f in fields),
+        TimeElapsedColumn(),
+        transient=False,
+    )
+
+
 class _Progress:
     """The rich progress bar (route, % complete, live DS), or log lines."""
 
@@ -128,16 +145,7 @@ class _Progress:
         self.frac: dict[int, float] = {}
         self._p = None
         if self.enabled:
-            from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
-
-            self._p = Progress(
-                TextColumn("{task.description}"),
-                BarColumn(),
-                TextColumn("{task.percentage:>5.1f}%"),
-                TextColumn("{task.fields[ds]}"),
-                TimeElapsedColumn(),
-                transient=False,
-            )
+            self._p = progress_bar("{task.percentage:>5.1f}%", "{task.fields[ds]}")
             self._task = self._p.add_task("routes", total=total, completed=done, ds="")
             self._p.start()
 

@@ -203,15 +203,9 @@ class _Ui:
         self.target = target
         self._p = None
         if self.enabled:
-            from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
+            from leaderboard.evaluate import progress_bar
 
-            self._p = Progress(
-                TextColumn("{task.description}"),
-                BarColumn(),
-                TextColumn("{task.fields[count]} frames"),
-                TextColumn("{task.fields[fps]}"),
-                TimeElapsedColumn(),
-            )
+            self._p = progress_bar("{task.fields[count]} frames", "{task.fields[fps]}")
             self._task = self._p.add_task(
                 "collect", total=target, completed=done, fps="", count=self._count(done)
             )

@@ -118,6 +118,18 @@ class ResNet(nn.Module):
         return self.head(x)
 
 
+def _resnet(
+    layers: tuple[int, int, int, int],
+    in_channels: int,
+    num_classes: int | None,
+    weights: str | None,
+) -> ResNet:
+    model = ResNet(layers, in_channels, num_classes)
+    if weights is not None:
+        load_torchvision_weights(model, weights)
+    return model
+
+
 def resnet18(
     in_channels: int = 3,
     num_classes: int | None = 1000,
@@ -130,10 +142,7 @@ def resnet18(
         num_classes: ``fc`` size, or None for an identity head (512-d features).
         weights: optional path of a torchvision ``resnet18`` state_dict file.
     """
-    model = ResNet((2, 2, 2, 2), in_channels, num_classes)
-    if weights is not None:
-        load_torchvision_weights(model, weights)
-    return model
+    return _resnet((2, 2, 2, 2), in_channels, num_classes, weights)
 
 
 def resnet34(
@@ -148,10 +157,7 @@ def resnet34(
         num_classes: ``fc`` size, or None for an identity head (512-d features).
         weights: optional path of a torchvision ``resnet34`` state_dict file.
     """
-    model = ResNet((3, 4, 6, 3), in_channels, num_classes)
-    if weights is not None:
-        load_torchvision_weights(model, weights)
-    return model
+    return _resnet((3, 4, 6, 3), in_channels, num_classes, weights)
 
 
 def load_torchvision_weights(model: ResNet, path: str) -> None:

@@ -8,47 +8,9 @@ the paper does not list s13's count.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from policy.models.x13 import X13, S13Config
 
-from policy.models.x13 import PRESETS, X13, _check_common
-
-
-@dataclass(frozen=True)
-class S13Config:
-    """s13 configuration (x13's fields without the sdc_* ones); JSON-able.
-
-    Attributes: as `policy.models.x13.X13Config`.
-    """
-
-    image_size: int = 256
-    crop: int = 256
-    camera_width: int = 400
-    camera_fov: float = 100.0
-    n_classes: int = 23
-    pred_len: int = 3
-    max_throttle: float = 0.75
-    rgb_norm: str = "imagenet"
-    rgb_weights: str | None = None
-    encoder_padding: str = "symmetric"
-    drop_connect_rate: float = 0.2
-    batch_size: int = 20
-    lr: float = 1e-4
-    weight_decay: float = 1e-3
-
-    def __post_init__(self) -> None:
-        _check_common(self)
-
-    @classmethod
-    def preset(cls, name: str = "paper") -> S13Config:
-        """The preset: "paper" (256 px, batch 20) or "cpu" (128 px, batch 8)."""
-        if name == "paper":
-            return cls()
-        if name == "cpu":
-            return cls(image_size=128, batch_size=8)
-        raise ValueError(
-            f"expected preset in {list(PRESETS)}: got {name!r}; to fix, use 'paper' "
-            "or 'cpu'"
-        )
+__all__ = ["S13", "S13Config"]
 
 
 class S13(X13):

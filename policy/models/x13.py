@@ -21,6 +21,7 @@ The s13 ablation (no SDC) lives in `policy.models.s13`.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import ClassVar
 
 import torch
 import torch.nn.functional as F
@@ -65,8 +66,10 @@ def _check_common(cfg) -> None:
 
 
 @dataclass(frozen=True)
-class X13Config:
-    """x13 configuration; every field is JSON-able (`X13Config(**asdict(c))` rebuilds).
+class S13Config:
+    """The fields x13 and its s13 ablation share; the s13 configuration itself.
+
+    Every field is JSON-able (`S13Config(**asdict(c))` rebuilds).
 
     Attributes:
         image_size: model input side [px] (centre crop `crop` of the camera, resized).
@@ -80,12 +83,6 @@ class X13Config:
         rgb_weights: optional local path of ImageNet B3 weights (never downloaded).
         encoder_padding: "symmetric" (torchvision, the paper code) or "tf".
         drop_connect_rate: EfficientNet stochastic depth at the last block.
-        sdc_cells: SDC grid side C [cells].
-        sdc_range: SDC coverage [m] ahead (and across).
-        sdc_fx: focal length [px of the model image] for the SDC; None = derived
-            true focal (camera_width/2)/tan(fov/2) * image_size/crop; 160 = paper code.
-        sdc_mode: "highest" (paper) or "multi_hot" (paper code).
-        sdc_max_depth: depths >= this [m] are ignored by the SDC.
         batch_size: training batch hint (20 paper, 8 cpu).
         lr: AdamW learning-rate hint.
         weight_decay: AdamW weight-decay hint.
@@ -102,14 +99,49 @@ class X13Config:
     rgb_weights: str | None = None
     encoder_padding: str = "symmetric"
     drop_connect_rate: float = 0.2
+    batch_size: int = 20
+    lr: float = 1e-4
+    weight_decay: float = 1e-3
+
+    # Fields the "cpu" preset changes (same architecture, smaller input).
+    CPU_PRESET: ClassVar[dict] = {"image_size": 128, "batch_size": 8}
+
+    def __post_init__(self) -> None:
+        _check_common(self)
+
+    @classmethod
+    def preset(cls, name: str = "paper"):
+        """The preset: "paper" (256 px, batch 20) or "cpu" (128 px, batch 8)."""
+        if name == "paper":
+            return cls()
+        if name == "cpu":
+            return cls(**cls.CPU_PRESET)
+        raise ValueError(
+            f"expected preset in {list(PRESETS)}: got {name!r}; to fix, use 'paper' "
+            "or 'cpu'"
+        )
+
+
+@dataclass(frozen=True)
+class X13Config(S13Config):
+    """x13 configuration: the shared fields (`S13Config`) plus the SDC's.
+
+    Attributes:
+        sdc_cells: SDC grid side C [cells] (256 paper, 128 in the cpu preset).
+        sdc_range: SDC coverage [m] ahead (and across).
+        sdc_fx: focal length [px of the model image] for the SDC; None = derived
+            true focal (camera_width/2)/tan(fov/2) * image_size/crop; 160 = paper code.
+        sdc_mode: "highest" (paper) or "multi_hot" (paper code).
+        sdc_max_depth: depths >= this [m] are ignored by the SDC.
+    """
+
     sdc_cells: int = 256
     sdc_range: float = 64.0
     sdc_fx: float | None = None
     sdc_mode: str = "highest"
     sdc_max_depth: float = 1000.0
-    batch_size: int = 20
-    lr: float = 1e-4
-    weight_decay: float = 1e-3
+
+    CPU_PRESET: ClassVar[dict] = {"image_size": 128, "sdc_cells": 128, "batch_size": 8}
 
     def __post_init__(self) -> None:
         _check_common(self)
@@ -131,18 +163,6 @@ class X13Config:
             return float(self.sdc_fx)
         return derived_fx(
             self.image_size, self.crop, self.camera_width, self.camera_fov
-        )
-
-    @classmethod
-    def preset(cls, name: str = "paper") -> X13Config:
-        """The preset: "paper" (256 px and cells, batch 20) or "cpu" (128, batch 8)."""
-        if name == "paper":
-            return cls()
-        if name == "cpu":
-            return cls(image_size=128, sdc_cells=128, batch_size=8)
-        raise ValueError(
-            f"expected preset in {list(PRESETS)}: got {name!r}; to fix, use 'paper' "
-            "or 'cpu'"
         )
 
 

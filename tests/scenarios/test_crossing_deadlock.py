@@ -57,16 +57,23 @@ def test_a_late_npc_waits_at_its_line_until_the_ego_has_passed(name):
         w.close()
 
 
-def test_an_npc_standing_in_the_junction_at_the_end_is_removed():
+def _finish_with_npc_in_junction(speed: float):
+    """DoubleGreen triggered, its NPC put on the crossing connector at ``speed``,
+    then the event finished: returns (world, event, vehicles, npc index)."""
     d = demo("DoubleGreen")
     w, ev = d.world, d.event
     veh = w.traffic.vehicles
+    while ev.state == EventState.WAITING:
+        d.step()
+    i = ev.vehicle
+    veh.place(i, ev.other_connector, 3.0, speed=speed, path=(ev.exit_lane,))
+    ev.finish(w)
+    return w, ev, veh, i
+
+
+def test_an_npc_standing_in_the_junction_at_the_end_is_removed():
+    w, ev, veh, i = _finish_with_npc_in_junction(speed=0.0)
     try:
-        while ev.state == EventState.WAITING:
-            d.step()
-        i = ev.vehicle
-        veh.place(i, ev.other_connector, 3.0, speed=0.0, path=(ev.exit_lane,))
-        ev.finish(w)
         assert ev.state == EventState.DONE
         assert not veh.active[i]  # removed, not handed back where it stands
         assert i not in ev._taken
@@ -75,15 +82,8 @@ def test_an_npc_standing_in_the_junction_at_the_end_is_removed():
 
 
 def test_a_moving_npc_in_the_junction_at_the_end_is_handed_back():
-    d = demo("DoubleGreen")
-    w, ev = d.world, d.event
-    veh = w.traffic.vehicles
+    w, ev, veh, i = _finish_with_npc_in_junction(speed=4.0)
     try:
-        while ev.state == EventState.WAITING:
-            d.step()
-        i = ev.vehicle
-        veh.place(i, ev.other_connector, 3.0, speed=4.0, path=(ev.exit_lane,))
-        ev.finish(w)
         assert veh.active[i]
         assert np.isclose(veh.speed[i], 4.0)
         assert bool(veh.law_abiding[i]) == bool(w.traffic.config.law_abiding)
