@@ -18,8 +18,8 @@ from pathlib import Path
 import mujoco
 
 from leaderboard import agents as ag
-from leaderboard import scoring
-from leaderboard.jobs import Job, RunConfig, load_suite, plan_jobs
+from leaderboard import parallel, scoring
+from leaderboard.jobs import RunConfig, load_suite, plan_jobs
 from leaderboard.results import EntryStatus, Results, RouteRecord, RouteStatus
 
 log = logging.getLogger(__name__)
@@ -247,43 +247,16 @@ def run(
             return False
         return True
 
-    def on_crash(job: Job, message: str):
-        from leaderboard import outcome
-
-        route = suite.routes[job.route_pos]
-        return outcome.failed(job, route, config, "Simulation crashed", message, "")
-
     try:
-        if backend == "ray" and todo:
-            from leaderboard import ray_backend
-
-            ray_backend.run_ray(
-                config,
-                todo,
-                config.workers,
-                on_result,
-                ui.running if ui.enabled else None,
-                on_crash,
-                address=ray_address,
-            )
-        elif config.workers > 1 and len(todo) > 1:
-            from leaderboard import parallel
-
-            parallel.run_parallel(
-                config, todo, config.workers, on_result, ui.running, on_crash
-            )
-        else:
-            from leaderboard.runner import RouteRunner
-
-            runner = RouteRunner(
-                config, suite, progress=lambda j, f, i: ui.running(j.index, f, i)
-            )
-            try:
-                for job in todo:
-                    if not on_result(runner.run_job(job)):
-                        break
-            finally:
-                runner.close()
+        parallel.run_jobs(
+            config,
+            suite,
+            todo,
+            on_result,
+            ui.running if (ui.enabled or backend != "ray") else None,
+            backend=backend,
+            ray_address=ray_address,
+        )
     finally:
         ui.close()
     res = state["res"].finalize(

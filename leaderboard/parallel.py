@@ -172,3 +172,63 @@ def run_parallel(
         for s in slots:
             if s.proc.is_alive():
                 s.stop()
+
+
+def run_jobs(
+    config: RunConfig,
+    suite,
+    jobs: Sequence[Job],
+    on_result: Callable[[object], bool],
+    on_progress: Callable[[int, float, dict], None] | None = None,
+    backend: str = "process",
+    ray_address: str | None = None,
+) -> None:
+    """Run ``jobs`` on the chosen backend: Ray actors, worker processes, or in-process.
+
+    ``config.workers > 1`` (and more than one job) uses worker processes; one worker
+    runs the jobs here, in order, with one ``RouteRunner``. A job whose worker or
+    actor dies is recorded "Failed - Simulation crashed".
+
+    Args:
+        config: the run's configuration.
+        suite: the loaded suite the jobs index into.
+        jobs: the jobs, in dispatch order.
+        on_result: called with each ``RouteResult``; return False to stop.
+        on_progress: ``(index, fraction, info)`` from the running routes.
+        backend: "process" or "ray".
+        ray_address: the cluster to join (ray only; None starts a local one).
+    """
+    from leaderboard import outcome
+
+    def on_crash(job: Job, message: str):
+        route = suite.routes[job.route_pos]
+        return outcome.failed(job, route, config, "Simulation crashed", message, "")
+
+    if backend == "ray" and jobs:
+        from leaderboard import ray_backend
+
+        ray_backend.run_ray(
+            config,
+            jobs,
+            config.workers,
+            on_result,
+            on_progress,
+            on_crash,
+            address=ray_address,
+        )
+    elif config.workers > 1 and len(jobs) > 1:
+        run_parallel(config, jobs, config.workers, on_result, on_progress, on_crash)
+    else:
+        from leaderboard.runner import RouteRunner
+
+        def progress(job, frac, info):
+            if on_progress is not None:
+                on_progress(job.index, frac, info)
+
+        runner = RouteRunner(config, suite, progress=progress)
+        try:
+            for job in jobs:
+                if not on_result(runner.run_job(job)):
+                    break
+        finally:
+            runner.close()

@@ -310,31 +310,11 @@ def collect(opts: CollectOptions) -> CollectSummary:
         return cap is None or state["total"] < cap
 
     try:
-        if opts.workers > 1 and len(todo) > 1:
-            from leaderboard import outcome, parallel
+        from leaderboard import parallel
 
-            def on_crash(job: Job, message: str):
-                route = suite.routes[job.route_pos]
-                return outcome.failed(
-                    job, route, config, "Simulation crashed", message, ""
-                )
-
-            parallel.run_parallel(
-                config, todo, opts.workers, on_result,
-                lambda i, f, info: ui.running(i, info), on_crash,
-            )  # fmt: skip
-        else:
-            from leaderboard.runner import RouteRunner
-
-            runner = RouteRunner(
-                config, suite, progress=lambda j, f, info: ui.running(j.index, info)
-            )
-            try:
-                for job in todo:
-                    if not on_result(runner.run_job(job)):
-                        break
-            finally:
-                runner.close()
+        parallel.run_jobs(
+            config, suite, todo, on_result, lambda i, f, info: ui.running(i, info)
+        )
     finally:
         ui.close()
         summary.wall = time.perf_counter() - t0
