@@ -2,7 +2,9 @@
 
 The runner calls ``judge`` with the frozen ``EpisodeLog`` (or ``failed`` when there
 is nothing to judge); both return a ``runner.RouteResult`` whose ``record`` is the
-``RouteRecord`` JSON (CARLA 1.0 keys plus mjtown's).
+``RouteRecord`` JSON (CARLA 1.0 keys plus mjtown's). The status comes from
+``status.route_status`` alone; a route that never drove scores RC 0, IP 1.0, DS 0
+(CARLA's statistics manager on a route with no scenario).
 """
 
 from __future__ import annotations
@@ -10,15 +12,9 @@ from __future__ import annotations
 import logging
 
 from leaderboard import criteria, results, scoring
-from leaderboard.criteria import StopReason
+from leaderboard.status import RouteStatus, route_status
 
 log = logging.getLogger(__name__)
-
-_STOP_TEXT = {
-    StopReason.ROUTE_DEVIATION: "Agent deviated from the route",
-    StopReason.BLOCKED: "Agent got blocked",
-    StopReason.TIMEOUT: "Agent timed out",
-}
 
 
 def monitor_update(monitor, ep, row: int):
@@ -65,13 +61,12 @@ def failed(job, route, config, reason: str, message: str, fatal: str):
     """
     from leaderboard.runner import RouteResult
 
-    rec = results.RouteRecord(
-        route_id=f"RouteScenario_{route.id}",
-        index=int(job.index),
-        status=results.RouteStatus(f"Failed - {reason}"),
-        infractions={k: [] for k in scoring.INFRACTION_KEYS},
-        route_length=float(route.keypoint_length),
-        rc_distance=0.0,
+    length = scoring.keypoint_length(route.waypoints)
+    rec = results.RouteRecord.from_score(
+        route.id,
+        job.index,
+        RouteStatus(f"Failed - {reason}"),
+        scoring.score_infractions((), length, config.scoring),
         extra=_extra(job, message),
         **_ids(job, route, config),
     )
@@ -91,17 +86,11 @@ def judge(
 
     j = criteria.judge(ep, road_map, monitor=monitor)
     score = scoring.score_route(ep, list(j.infractions), mode=config.scoring)
-    if failure:
-        status = f"Failed - {failure}"
-    elif j.completed:
-        status = "Completed"
-    else:
-        status = "Failed - " + _STOP_TEXT.get(j.stop, "Agent timed out")
     h = ep.state_hash()
     rec = results.RouteRecord.from_score(
         route.id,
         job.index,
-        results.RouteStatus(status),
+        route_status(j, failure),
         score,
         duration_system=float(wall),
         duration_game=float(ep.duration),

@@ -3,7 +3,8 @@
 ``Results`` holds ``_checkpoint`` {progress, records, global_record}, ``values`` /
 ``labels`` (12 each), ``entry_status``, ``eligible`` and ``sensors`` as CARLA writes
 them (indent 4, sorted keys), and adds ``seed``, ``mujoco_version``,
-``scoring_version``, ``track``, ``weather``, ``scenarios`` at the top level and
+``scoring_version``, ``track``, ``weather``, ``scenarios``, ``per_km`` (the
+per-km rule; absent: ``scoring.PER_KM_DEFAULT``) at the top level and
 ``state_hash`` (and town, seed, weather, physics_diverged, ...) per record.
 Typed records, explicit ``to_json`` / ``from_json``; written atomically after every
 route; ``merge`` resumes (a finished route is never lost or repeated; re-running an
@@ -12,7 +13,6 @@ index overwrites its record). ``Results.load`` also reads CARLA-produced files.
 
 from __future__ import annotations
 
-import enum
 import json
 import math
 import os
@@ -22,7 +22,20 @@ from pathlib import Path
 from typing import Any
 
 from leaderboard.record import atomic_write_bytes
-from leaderboard.scoring import INFRACTION_KEYS, RouteScore, aggregate
+from leaderboard.scoring import (
+    INFRACTION_KEYS,
+    PER_KM_DEFAULT,
+    RouteScore,
+    aggregate,
+    check_per_km,
+)
+from leaderboard.status import (  # noqa: F401 (re-exported)
+    ELIGIBLE,
+    EntryStatus,
+    RouteStatus,
+    entry_status,
+    route_status,
+)
 
 RESULTS_FORMAT = 1
 
@@ -51,82 +64,6 @@ _VALUE_KEYS = (
     "route_timeout",
     "vehicle_blocked",
 )
-
-
-class RouteStatus(str, enum.Enum):
-    """A route's status, CARLA leaderboard 1.0's strings (plus physics divergence)."""
-
-    STARTED = "Started"
-    COMPLETED = "Completed"
-    FAILED = "Failed"
-    TIMED_OUT = "Failed - Agent timed out"
-    DEVIATED = "Failed - Agent deviated from the route"
-    BLOCKED = "Failed - Agent got blocked"
-    AGENT_CRASHED = "Failed - Agent crashed"
-    AGENT_SETUP = "Failed - Agent couldn't be set up"
-    SENSORS_INVALID = "Failed - Agent's sensors were invalid"
-    SIM_CRASHED = "Failed - Simulation crashed"
-    PHYSICS_DIVERGED = "Failed - Physics diverged"
-    REJECTED = "Rejected"
-    CRASHED = "Crashed"
-
-    @property
-    def is_agent_error(self) -> bool:
-        """True for statuses CARLA counts as agent errors (they contain "Agent")."""
-        return self in (
-            RouteStatus.AGENT_CRASHED,
-            RouteStatus.AGENT_SETUP,
-            RouteStatus.SENSORS_INVALID,
-        )
-
-
-class EntryStatus(str, enum.Enum):
-    """The entry's status; eligibility derives from it (``ELIGIBLE``)."""
-
-    STARTED = "Started"
-    FINISHED = "Finished"
-    FINISHED_MISSING_DATA = "Finished with missing data"
-    FINISHED_AGENT_ERRORS = "Finished with agent errors"
-    REJECTED = "Rejected"
-    CRASHED = "Crashed"
-    INVALID = "Invalid"
-
-    @property
-    def eligible(self) -> bool:
-        """CARLA's ``ELIGIBLE_VALUES``."""
-        return ELIGIBLE[self]
-
-
-ELIGIBLE: Mapping[EntryStatus, bool] = {
-    EntryStatus.STARTED: False,
-    EntryStatus.FINISHED: True,
-    EntryStatus.FINISHED_MISSING_DATA: False,
-    EntryStatus.FINISHED_AGENT_ERRORS: True,
-    EntryStatus.REJECTED: False,
-    EntryStatus.CRASHED: False,
-    EntryStatus.INVALID: False,
-}
-
-
-def route_status(judgement) -> RouteStatus:
-    """A judged route's status (``criteria.Judgement``): CARLA's precedence.
-
-    Completed if the goal was reached; else "Failed - " the last stop reason in
-    CARLA's order (timeout, deviation, blocked); plain "Failed" if the log just ended.
-    """
-    from leaderboard.criteria import StopReason
-
-    if judgement.completed:
-        return RouteStatus.COMPLETED
-    fired = set(judgement.fired)
-    for reason, status in (
-        (StopReason.BLOCKED, RouteStatus.BLOCKED),
-        (StopReason.ROUTE_DEVIATION, RouteStatus.DEVIATED),
-        (StopReason.TIMEOUT, RouteStatus.TIMED_OUT),
-    ):
-        if reason in fired:
-            return status
-    return RouteStatus.FAILED
 
 
 def _status(cls, value: str, what: str):
@@ -344,10 +281,13 @@ class GlobalRecord:
 
     @classmethod
     def from_records(
-        cls, records: Sequence[RouteRecord], total_routes: int | None = None
+        cls,
+        records: Sequence[RouteRecord],
+        total_routes: int | None = None,
+        per_km: str = PER_KM_DEFAULT,
     ) -> GlobalRecord:
         """Compute the global record (``scoring.aggregate`` on the records)."""
-        g = aggregate([r.to_score() for r in records], total_routes)
+        g = aggregate([r.to_score() for r in records], total_routes, per_km)
         exc = tuple(
             (r.route_id, r.index, r.status.value)
             for r in records
@@ -461,6 +401,11 @@ class Results:
     def eligible(self) -> bool:
         """Derived from ``entry_status``."""
         return self.entry_status.eligible
+
+    @property
+    def per_km_rule(self) -> str:
+        """The per-km rule of the run (top-level "per_km"; CARLA files: default)."""
+        return check_per_km(str(self.extra.get("per_km", PER_KM_DEFAULT)))
 
     @property
     def done_indices(self) -> frozenset[int]:
@@ -579,26 +524,23 @@ class Results:
             self,
             records=recs,
             progress=(nxt, total),
-            global_record=GlobalRecord.from_records(recs, total) if recs else None,
+            global_record=(
+                GlobalRecord.from_records(recs, total, self.per_km_rule)
+                if recs
+                else None
+            ),
         )
 
     def finalize(self, crashed: bool = False, rejected: bool = False) -> Results:
         """Set the final entry status (CARLA's rules) and the global record.
 
         Crashed or Rejected if so; "Finished with missing data" if fewer records
-        than routes; "Finished with agent errors" if any route failed on the agent;
-        else "Finished".
+        than routes; "Finished with agent errors" if any route's status contains "Agent"
+        (eligible all the same); else "Finished".
         """
         total = self.progress[1]
-        if rejected:
-            st = EntryStatus.REJECTED
-        elif crashed:
-            st = EntryStatus.CRASHED
-        elif len(self.records) != total or self.progress[0] < total:
-            st = EntryStatus.FINISHED_MISSING_DATA
-        elif any(r.status.is_agent_error for r in self.records):
-            st = EntryStatus.FINISHED_AGENT_ERRORS
-        else:
-            st = EntryStatus.FINISHED
-        g = GlobalRecord.from_records(self.records, total) if self.records else None
+        statuses = [r.status for r in self.records]
+        st = entry_status(statuses, self.progress, crashed, rejected)
+        recs, rule = self.records, self.per_km_rule
+        g = GlobalRecord.from_records(recs, total, rule) if recs else None
         return replace(self, entry_status=st, global_record=g)

@@ -9,15 +9,35 @@ Two modes, the same driving score:
   carries the off-lane share as a factor ``(1 - p/100)``.
 
 Here ``RC_dist`` is the route completion of the criteria (100 once the goal is
-reached) and ``p`` the outside-route-lanes percentage. Per route
-``DS_i = max(RC_i x IP_i, 0)``; globally the mean of each score over the routes, the
-sample standard deviation (n - 1; None for one route, "NaN" in the JSON, as CARLA),
-and infractions per km as leaderboard 1.0's final revision: the sum over routes with
-RC > 0 of ``count_i / km_i``, ``km_i = RC_dist_i / 100 x keypoint length_i / 1000``.
+reached) and ``p`` the outside-route-lanes percentage. IP is the product of the
+factors in CARLA's order (the criteria's: outside lanes, collisions, red lights,
+stop signs; by time within each), so it agrees with CARLA's to the last bit. A
+route that never drove (set-up failed) scores RC 0, IP 1.0, DS 0, as CARLA's
+statistics manager gives it. Per route ``DS_i = max(RC_i x IP_i, 0)``;
+globally the mean of each score over the routes (summed in index order, as CARLA),
+the sample standard deviation (n - 1; None for one route, "NaN" in the JSON) and
+the infractions per km, ``sum_i count_i / km_i`` under one of three revisions of
+CARLA's rule (``PER_KM_RULES``), with ``RC_dist`` as CARLA's ``score_route``:
+
+- ``"lb1-0.9.10"`` (default; the statistics manager of the CARLA 0.9.10-era
+  leaderboard, which TransFuser and the paper's code ship): ``km_i = max(RC_i x
+  L_i / 1000, 0.001)`` with RC in percent (no /100, so every rate of a driven route
+  is 100x too small) and every route counted: an infraction on an RC 0 route adds
+  1000 to its rate.
+- ``"lb1-2021"`` (the leaderboard-1.0 branch from January 2021): ``km_i =
+  max(RC_i / 100 x L_i / 1000, 0.001)``, every route counted.
+- ``"lb1-final"`` (the branch's final revision, June 2023): routes with RC 0 are
+  skipped, ``km_i = RC_i / 100 x L_i / 1000``.
+
+``L_i`` is the keypoint-polyline length of route i [m].
 
 Version History:
     1: first version: LB1.0 penalties (pedestrian 0.50, vehicle 0.60, static 0.65,
        red light 0.70, stop 0.80), paper and lb1 modes, LB1-final per-km rates.
+    2: IP 1.0 for never-driven routes; IP multiplied in CARLA's order; sums in
+       index order; the per-km rule chosen from ``PER_KM_RULES`` (default
+       lb1-0.9.10); the route timeout fires when more than T has passed since the
+       route's first tick (was: T since t = 0, two ticks early).
 """
 
 from __future__ import annotations
@@ -30,8 +50,11 @@ import numpy as np
 
 from leaderboard.criteria.base import Infraction, InfractionType
 
-SCORING_VERSION = 1
+SCORING_VERSION = 2
 SCORING_MODES = ("paper", "lb1")
+PER_KM_RULES = ("lb1-0.9.10", "lb1-2021", "lb1-final")
+PER_KM_DEFAULT = "lb1-0.9.10"
+MIN_KM = 0.001  # [km] the floor of a route's km in the lb1-0.9.10 / lb1-2021 rules
 
 PENALTIES: Mapping[InfractionType, float] = {
     InfractionType.COLLISION_PEDESTRIAN: 0.50,
@@ -73,7 +96,7 @@ PAPER_COLUMNS = (
 
 
 def scoring_tag(mode: str = "paper") -> str:
-    """The ``scoring_version`` string written to results, e.g. ``"paper-v1"``."""
+    """The ``scoring_version`` string written to results, e.g. ``"paper-v2"``."""
     check_mode(mode)
     return f"{mode}-v{SCORING_VERSION}"
 
@@ -88,12 +111,32 @@ def check_mode(mode: str) -> str:
     return mode
 
 
+def check_per_km(rule: str) -> str:
+    """Return ``rule`` or raise ``ValueError`` listing ``PER_KM_RULES``."""
+    if rule not in PER_KM_RULES:
+        raise ValueError(
+            f"per-km rule: expected one of {list(PER_KM_RULES)}: got {rule!r}; to "
+            f"fix, pass --per-km {PER_KM_DEFAULT} (the paper's) or lb1-final"
+        )
+    return rule
+
+
 def keypoint_length(keypoints: np.ndarray) -> float:
-    """CARLA's ``compute_route_length``: 3D polyline length of the keypoints [m]."""
+    """CARLA's ``compute_route_length``: 3D polyline length of the keypoints [m].
+
+    As CARLA: the coordinates as ``carla.Location`` holds them (float32), the
+    segment lengths summed in order in double precision.
+
+    Args:
+        keypoints: ``(K, 3)`` [m].
+    """
     k = np.asarray(keypoints, dtype=np.float64).reshape(-1, 3)
-    return (
-        float(np.linalg.norm(np.diff(k, axis=0), axis=1).sum()) if len(k) > 1 else 0.0
-    )
+    k = k.astype(np.float32).astype(np.float64).tolist()
+    length = 0.0
+    for (ax, ay, az), (bx, by, bz) in zip(k[:-1], k[1:], strict=True):
+        dx, dy, dz = bx - ax, by - ay, bz - az
+        length += math.sqrt(dx * dx + dy * dy + dz * dz)
+    return length
 
 
 @dataclass(frozen=True)
@@ -130,41 +173,61 @@ class RouteScore:
         return self.rc_distance / 100.0 * self.route_length / 1000.0
 
 
+# CARLA's criteria order (route_scenario's ``_create_test_criteria``: completion,
+# outside lanes, collisions, red lights, stop signs, deviation, blocked): the IP
+# product runs over the events criterion by criterion, each one's events by time.
+_CRITERION_ORDER: Mapping[InfractionType, int] = {
+    InfractionType.ROUTE_COMPLETION: 0,
+    InfractionType.ROUTE_COMPLETED: 0,
+    InfractionType.OUTSIDE_ROUTE_LANES_INFRACTION: 1,
+    InfractionType.COLLISION_STATIC: 2,
+    InfractionType.COLLISION_VEHICLE: 2,
+    InfractionType.COLLISION_PEDESTRIAN: 2,
+    InfractionType.TRAFFIC_LIGHT_INFRACTION: 3,
+    InfractionType.STOP_INFRACTION: 4,
+    InfractionType.ROUTE_DEVIATION: 5,
+    InfractionType.VEHICLE_BLOCKED: 6,
+}
+
+
 def score_infractions(
     infractions: Sequence[Infraction], route_length: float, mode: str = "paper"
 ) -> RouteScore:
     """Score a route from its traffic events (as CARLA's statistics manager).
 
+    With no events (a route that never drove) RC is 0, IP 1.0 and DS 0.
+
     Args:
-        infractions: the route's events (``criteria.detect_all``), including the
-            ROUTE_COMPLETION summary and ROUTE_COMPLETED when reached.
+        infractions: the route's events (``criteria.detect_all``, in step order),
+            including the ROUTE_COMPLETION summary and ROUTE_COMPLETED when reached.
         route_length: keypoint polyline length [m].
         mode: "paper" or "lb1".
     """
     check_mode(mode)
-    factor = 1.0
+    ordered = sorted(infractions, key=lambda e: _CRITERION_ORDER.get(e.type, 7))
+    ip = 1.0
     rc_dist = 0.0
     completed = False
     pct = 0.0
     messages: dict[str, list[str]] = {k: [] for k in INFRACTION_KEYS}
     for ev in infractions:
-        if ev.type in PENALTIES:
-            factor *= PENALTIES[ev.type]
-        if ev.type == InfractionType.OUTSIDE_ROUTE_LANES_INFRACTION:
-            pct += float(ev.data["percentage"])
         if ev.type in KEY_OF:
             messages[KEY_OF[ev.type]].append(ev.message)
-        if ev.type == InfractionType.ROUTE_COMPLETED:
+    for ev in ordered:
+        if ev.type in PENALTIES:
+            ip *= PENALTIES[ev.type]
+        elif ev.type == InfractionType.OUTSIDE_ROUTE_LANES_INFRACTION:
+            p = float(ev.data["percentage"])
+            pct += p
+            if mode == "lb1":
+                ip *= 1 - p / 100
+        elif ev.type == InfractionType.ROUTE_COMPLETED:
             completed = True
         elif ev.type == InfractionType.ROUTE_COMPLETION and not completed:
             rc_dist = float(ev.data.get("route_completed", 0.0))
     if completed:
         rc_dist = 100.0
-    keep = 1.0 - pct / 100.0
-    if mode == "lb1":
-        rc, ip = rc_dist, factor * keep
-    else:
-        rc, ip = rc_dist * keep, factor
+    rc = rc_dist if mode == "lb1" else rc_dist * (1.0 - pct / 100.0)
     return RouteScore(
         rc=rc,
         ip=ip,
@@ -193,10 +256,11 @@ class GlobalScore:
     Attributes:
         ds, rc, ip: means of the routes' scores.
         ds_std, rc_std, ip_std: sample standard deviations (n - 1), None for n < 2.
-        per_km: CARLA key -> infractions per km (LB1 final).
+        per_km: CARLA key -> infractions per km (under ``per_km_rule``).
         n_routes: number of routes.
         total_length: summed keypoint lengths [m].
-        km_driven: summed km driven.
+        km_driven: summed km driven (``RC_dist / 100 x L / 1000`` per route).
+        per_km_rule: the per-km rule (one of ``PER_KM_RULES``).
     """
 
     ds: float
@@ -209,6 +273,7 @@ class GlobalScore:
     n_routes: int
     total_length: float
     km_driven: float
+    per_km_rule: str = PER_KM_DEFAULT
 
     def paper_table(self) -> dict[str, float]:
         """The paper's table columns: DS, RC, IP and the per-km rates."""
@@ -221,51 +286,91 @@ class GlobalScore:
         return {name: float(vals[key]) for name, key in PAPER_COLUMNS}
 
 
-def _std(x: np.ndarray) -> float | None:
-    return float(np.std(x, ddof=1)) if len(x) > 1 else None
+def route_km(score: RouteScore, rule: str = PER_KM_DEFAULT) -> float | None:
+    """The km a route's infractions are divided by, None if the rule skips it.
+
+    Args:
+        score: the route's scores (``rc_distance`` [%] is CARLA's ``score_route``).
+        rule: one of ``PER_KM_RULES``.
+    """
+    rc, length = score.rc_distance, score.route_length
+    if rule == "lb1-0.9.10":
+        return max(rc * length / 1000.0, MIN_KM)
+    if rule == "lb1-2021":
+        return max(rc / 100 * length / 1000.0, MIN_KM)
+    check_per_km(rule)
+    km = rc / 100 * length / 1000.0
+    return km if rc != 0 and km > 0 else None
+
+
+def per_km_rates(
+    scores: Sequence[RouteScore], rule: str = PER_KM_DEFAULT
+) -> dict[str, float]:
+    """CARLA key -> the sum over routes of ``count_i / km_i`` (``route_km``)."""
+    check_per_km(rule)
+    out = {k: 0.0 for k in INFRACTION_KEYS}
+    for s in scores:
+        km = route_km(s, rule)
+        if km is None:
+            continue
+        for k in INFRACTION_KEYS:
+            out[k] += s.counts.get(k, 0) / km
+    return out
+
+
+def _mean_std(x: Sequence[float], n: int) -> tuple[float, float | None]:
+    """CARLA's mean over ``n`` routes and sample std, summed in order.
+
+    Missing routes (``len(x) < n``) count as 0 in the mean and not in the std's sum
+    of squares, as CARLA's ``compute_global_statistics``.
+    """
+    total = 0.0
+    for v in x:
+        total += v
+    mean = total / float(n)
+    if n < 2:
+        return mean, None
+    sq = 0.0
+    for v in x:
+        sq += math.pow(v - mean, 2)
+    return mean, math.sqrt(sq / float(n - 1))
 
 
 def aggregate(
-    scores: Sequence[RouteScore], total_routes: int | None = None
+    scores: Sequence[RouteScore],
+    total_routes: int | None = None,
+    per_km: str = PER_KM_DEFAULT,
 ) -> GlobalScore:
     """Global scores over routes (CARLA's ``compute_global_statistics``).
 
     Args:
-        scores: the routes' scores.
+        scores: the routes' scores, in index order.
         total_routes: divisor of the means (default ``len(scores)``).
+        per_km: the per-km rule (one of ``PER_KM_RULES``).
     """
     n = len(scores) if total_routes is None else int(total_routes)
     if n <= 0:
         raise ValueError(
             "aggregate: expected at least one route: got 0; to fix, score routes first"
         )
-    rc = np.array([s.rc for s in scores], dtype=np.float64)
-    ip = np.array([s.ip for s in scores], dtype=np.float64)
-    ds = np.array([s.ds for s in scores], dtype=np.float64)
-    per_km = {k: 0.0 for k in INFRACTION_KEYS}
+    ds, ds_std = _mean_std([s.ds for s in scores], n)
+    rc, rc_std = _mean_std([s.rc for s in scores], n)
+    ip, ip_std = _mean_std([s.ip for s in scores], n)
+    total_length = 0.0
+    km_driven = 0.0
     for s in scores:
-        km = s.km_driven
-        if s.rc_distance > 0 and km > 0:
-            for k in INFRACTION_KEYS:
-                per_km[k] += s.counts.get(k, 0) / km
-    std = (lambda x: _std(x)) if n == len(scores) else (lambda x: _std_n(x, n))
+        total_length += s.route_length
+        km_driven += s.km_driven
     return GlobalScore(
-        ds=float(ds.sum() / n),
-        rc=float(rc.sum() / n),
-        ip=float(ip.sum() / n),
-        ds_std=std(ds),
-        rc_std=std(rc),
-        ip_std=std(ip),
-        per_km=per_km,
+        ds=ds,
+        rc=rc,
+        ip=ip,
+        ds_std=ds_std,
+        rc_std=rc_std,
+        ip_std=ip_std,
+        per_km=per_km_rates(scores, per_km),
         n_routes=n,
-        total_length=float(sum(s.route_length for s in scores)),
-        km_driven=float(sum(s.km_driven for s in scores)),
+        total_length=total_length,
+        km_driven=km_driven,
+        per_km_rule=per_km,
     )
-
-
-def _std_n(x: np.ndarray, n: int) -> float | None:
-    """CARLA's std with the mean over ``n`` routes (missing routes count as 0)."""
-    if n < 2:
-        return None
-    mean = x.sum() / n
-    return math.sqrt(float(((x - mean) ** 2).sum()) / (n - 1))

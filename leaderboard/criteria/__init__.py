@@ -33,7 +33,7 @@ from leaderboard.criteria.outside_lanes import outside_route_lanes
 from leaderboard.criteria.red_light import red_lights
 from leaderboard.criteria.route_completion import RouteCompletionTracker
 from leaderboard.criteria.stop_sign import stop_signs
-from leaderboard.criteria.timeout import route_timeout_seconds
+from leaderboard.criteria.timeout import route_timeout_seconds, timed_out
 
 __all__ = [
     "Infraction",
@@ -71,16 +71,17 @@ class OnlineMonitor:
         route: the dense route.
         road_map: the town's road map (unused by these criteria; kept for symmetry).
         timeout_s: the time budget [s]; default ``route_timeout_seconds(route)``.
-        t_start: sim time at the route's start [s].
+            The route times out on the first row more than ``timeout_s`` after
+            the first row it sees (CARLA's ``TimeOut`` node).
     """
 
-    def __init__(self, route, road_map=None, timeout_s=None, t_start=0.0) -> None:
+    def __init__(self, route, road_map=None, timeout_s=None) -> None:
         self.route = route
         self.road_map = road_map
         self.timeout_s = (
             route_timeout_seconds(route) if timeout_s is None else timeout_s
         )
-        self.t_start = float(t_start)
+        self.t_first: float | None = None  # sim time of the first row [s]
         self.completion = RouteCompletionTracker(route)
         self.in_route = InRouteTracker(route)
         self.blocked = BlockedTracker()
@@ -120,6 +121,8 @@ class OnlineMonitor:
             return self.stop
         self.step += 1
         t = float(t)
+        if self.t_first is None:
+            self.t_first = t
         vx, vy, vz = float(vel[0]), float(vel[1]), float(vel[2])
         fired = []
         if self.completion.update(pos):
@@ -129,7 +132,7 @@ class OnlineMonitor:
             fired.append(StopReason.ROUTE_DEVIATION)
         if self.blocked.update(t, math.sqrt(vx * vx + vy * vy + vz * vz)):
             fired.append(StopReason.BLOCKED)
-        if t - self.t_start >= self.timeout_s:
+        if timed_out(t, self.t_first, self.timeout_s):
             fired.append(StopReason.TIMEOUT)
         if fired:
             self.fired = tuple(r for r in _PRIORITY if r in fired)
@@ -165,14 +168,13 @@ class Judgement:
     outside_flags: np.ndarray
 
 
-def judge(log, road_map, route=None, t_start: float = 0.0, monitor=None) -> Judgement:
+def judge(log, road_map, route=None, monitor=None) -> Judgement:
     """Run every criterion over a log.
 
     Args:
         log: an ``EpisodeLog``.
         road_map: the town's road map.
         route: the dense route (default ``log.route``).
-        t_start: sim time at the route's start [s].
         monitor: the ``OnlineMonitor`` the runner stepped over every row of this
             log (until its stop); its state is used instead of a replay, which
             would give the same (the same code on the same rows). Ignored unless
@@ -187,7 +189,7 @@ def judge(log, road_map, route=None, t_start: float = 0.0, monitor=None) -> Judg
         mon = monitor
         index[:] = mon.indices
     else:
-        mon = OnlineMonitor(route, road_map, t_start=t_start)
+        mon = OnlineMonitor(route, road_map)
         for i in range(n):
             stop = mon.update_values(t[i], pos[i], vel[i])
             index[i] = mon.index

@@ -50,7 +50,7 @@ def test_run_writes_carla_shaped_results(smoke_results):
     assert len(d["values"]) == len(d["labels"]) == 12
     assert d["labels"][0] == "Avg. driving score"
     assert d["sensors"] == ["carla_speedometer"]
-    assert d["seed"] == 0 and d["mujoco_version"] and d["scoring_version"] == "paper-v1"
+    assert d["seed"] == 0 and d["mujoco_version"] and d["scoring_version"] == "paper-v2"
     recs = d["_checkpoint"]["records"]
     assert [r["route_id"] for r in recs] == [f"RouteScenario_{i}" for i in range(3)]
     for r in recs:

@@ -19,6 +19,7 @@ from leaderboard.results import (
     Results,
     RouteRecord,
     RouteStatus,
+    entry_status,
     route_status,
 )
 from leaderboard.scoring import INFRACTION_KEYS, score_route
@@ -69,27 +70,40 @@ def test_record_carla_keys(three):
 
 
 def test_global_three_routes(three):
-    res = Results(progress=(0, 3)).merge(three).finalize()
+    res = Results(progress=(0, 3), extra={"per_km": "lb1-final"}).merge(three)
+    res = res.finalize()
+    assert res.per_km_rule == "lb1-final"
     g = res.global_record
-    # DS 100, 42, 81.818 (= 100 x 162 / 198)
-    ds = [100.0, 42.0, 100 * 162 / 198]
-    mean = sum(ds) / 3  # 74.606
+    # DS 100, 42, 82.323 (= 100 x 163 / 198)
+    ds = [100.0, 42.0, 100 * 163 / 198]
+    mean = sum(ds) / 3  # 74.774
     assert g.score_composed == pytest.approx(mean)
     assert g.std_composed == pytest.approx(
         math.sqrt(sum((x - mean) ** 2 for x in ds) / 2)
     )
-    assert g.std_composed == pytest.approx(29.6650, abs=1e-4)  # sum sq 1760.02 / 2
-    # per km: the two completed routes drove 0.198 km each, the timeout 0.162 km
+    # deviations 25.226, -32.774, 7.549: sum sq 636.33 + 1074.16 + 56.98 = 1767.47
+    assert g.std_composed == pytest.approx(29.7277, abs=1e-4)  # sqrt(1767.47 / 2)
+    # per km: the two completed routes drove 0.198 km each, the timeout 0.163 km
     assert g.infractions["collisions_vehicle"] == pytest.approx(1 / 0.198)
-    assert g.infractions["route_timeout"] == pytest.approx(1 / 0.162)
+    assert g.infractions["route_timeout"] == pytest.approx(1 / 0.163)
     assert g.status == "Failed"
     assert g.exceptions == (("RouteScenario_timeout", 2, "Failed - Agent timed out"),)
-    assert res.entry_status == EntryStatus.FINISHED and res.eligible
+    # CARLA: a status containing "Agent" (here a timeout) -> agent errors, eligible
+    assert res.entry_status == EntryStatus.FINISHED_AGENT_ERRORS and res.eligible
     d = res.to_json()
+    assert d["per_km"] == "lb1-final"
     assert d["labels"] == list(LABELS) and len(d["values"]) == 12
-    assert d["values"][0] == f"{mean:.3f}" == "74.606"
+    assert d["values"][0] == f"{mean:.3f}" == "74.774"
     assert d["values"][4] == "5.051"  # collisions with vehicles per km
     assert d["_checkpoint"]["progress"] == [3, 3]
+    # The default rule (the paper's code): km = RC [%] x L / 1000, 100x larger.
+    old = Results(progress=(0, 3)).merge(three).finalize()
+    assert old.per_km_rule == "lb1-0.9.10" and "per_km" not in old.extra
+    go = old.global_record
+    assert go.score_composed == g.score_composed
+    assert go.infractions["collisions_vehicle"] == pytest.approx(1 / 19.8)  # 0.0505
+    assert go.infractions["route_timeout"] == pytest.approx(1 / 16.3)  # 0.0613
+    assert old.to_json()["values"][4] == "0.051"
 
 
 def test_json_round_trip(three, tmp_path):
@@ -141,13 +155,62 @@ def test_merge_resume(three):
     assert full.progress == (3, 3)
 
 
-def test_agent_errors_entry_status(three):
-    bad = RouteRecord("RouteScenario_9", 3, RouteStatus.AGENT_SETUP)
-    res = Results(progress=(0, 4)).merge([*three, bad]).finalize()
+def test_entry_status_carla_rule(three):
+    clean = three[0]
+    bad = RouteRecord("RouteScenario_9", 1, RouteStatus.AGENT_SETUP)
+    res = Results(progress=(0, 2)).merge([clean, bad]).finalize()
     assert res.entry_status == EntryStatus.FINISHED_AGENT_ERRORS and res.eligible
+    assert res.to_json()["entry_status"] == "Finished with agent errors"
+    # Every status with "Agent" in it counts, a plain "Failed" or a crash does not.
+    agent = {s for s in RouteStatus if "Agent" in s.value}
+    assert agent == {
+        RouteStatus.TIMED_OUT,
+        RouteStatus.DEVIATED,
+        RouteStatus.BLOCKED,
+        RouteStatus.AGENT_CRASHED,
+        RouteStatus.AGENT_SETUP,
+        RouteStatus.SENSORS_INVALID,
+    }
+    for st in RouteStatus:
+        got = entry_status([RouteStatus.COMPLETED, st], (2, 2))
+        want = "Finished with agent errors" if st in agent else "Finished"
+        assert got.value == want, st
+    assert entry_status([RouteStatus.COMPLETED], (1, 2)).value == (
+        "Finished with missing data"
+    )
+    assert entry_status([RouteStatus.COMPLETED], (1, 1), crashed=True).value == (
+        "Crashed"
+    )
+    assert entry_status([], (0, 1), rejected=True).value == "Rejected"
+    assert not EntryStatus.FINISHED_MISSING_DATA.eligible
     assert Results(progress=(0, 4)).merge(three).finalize(
         crashed=True
     ).entry_status == (EntryStatus.CRASHED)
+
+
+def test_route_status_carla_precedence():
+    from leaderboard.criteria import StopReason as R
+
+    class J:  # a Judgement's two fields route_status reads
+        def __init__(self, completed, fired):
+            self.completed, self.fired = completed, tuple(fired)
+
+    assert route_status(J(True, [R.COMPLETED, R.TIMEOUT]), "Agent crashed") == (
+        RouteStatus.COMPLETED
+    )
+    assert route_status(J(False, [])) == RouteStatus.FAILED
+    assert route_status(J(False, []), "Agent crashed") == RouteStatus.AGENT_CRASHED
+    assert route_status(J(False, [R.TIMEOUT])) == RouteStatus.TIMED_OUT
+    # CARLA assigns the timeout, then the criteria in order: the last wins.
+    assert route_status(J(False, [R.ROUTE_DEVIATION, R.TIMEOUT])) == (
+        RouteStatus.DEVIATED
+    )
+    assert route_status(J(False, [R.BLOCKED, R.ROUTE_DEVIATION, R.TIMEOUT])) == (
+        RouteStatus.BLOCKED
+    )
+    assert route_status(J(False, [R.TIMEOUT]), "Simulation crashed") == (
+        RouteStatus.TIMED_OUT
+    )
 
 
 def test_atomic_write_killed_before_replace(three, tmp_path):
@@ -182,12 +245,15 @@ def test_carla_sample_loads():
     g = res.global_record
     assert g.std_composed is None and g.score_composed == pytest.approx(46.71)
     # re-aggregating CARLA's records: per km with RC as the km driven
-    g2 = GlobalRecord.from_records(res.records)
+    g2 = GlobalRecord.from_records(res.records, per_km="lb1-final")
     assert g2.score_composed == pytest.approx(41.0)
     assert g2.infractions["vehicle_blocked"] == pytest.approx(
         1 / (0.4 * 0.862)
     )  # 2.900
     assert g2.values()[11] == "2.900"
+    g3 = GlobalRecord.from_records(res.records)  # lb1-0.9.10: RC 40 x 0.862 km
+    assert g3.infractions["vehicle_blocked"] == pytest.approx(1 / (40 * 0.862))
+    assert g3.values()[11] == "0.029"
 
 
 def test_unknown_status_is_an_error():

@@ -1,0 +1,128 @@
+"""Route and entry statuses: CARLA leaderboard 1.0's strings and rules, made here only.
+
+``route_status`` turns a judged route (and a run-time failure, if any) into its
+status as CARLA's statistics manager does; ``entry_status`` gives the run's status
+at the end as CARLA's ``save_global_record`` and evaluator do. ``results`` re-exports
+both enums.
+"""
+
+from __future__ import annotations
+
+import enum
+from collections.abc import Iterable, Mapping
+
+
+class RouteStatus(str, enum.Enum):
+    """A route's status, CARLA leaderboard 1.0's strings (plus physics divergence)."""
+
+    STARTED = "Started"
+    COMPLETED = "Completed"
+    FAILED = "Failed"
+    TIMED_OUT = "Failed - Agent timed out"
+    DEVIATED = "Failed - Agent deviated from the route"
+    BLOCKED = "Failed - Agent got blocked"
+    AGENT_CRASHED = "Failed - Agent crashed"
+    AGENT_SETUP = "Failed - Agent couldn't be set up"
+    SENSORS_INVALID = "Failed - Agent's sensors were invalid"
+    SIM_CRASHED = "Failed - Simulation crashed"
+    PHYSICS_DIVERGED = "Failed - Physics diverged"
+    REJECTED = "Rejected"
+    CRASHED = "Crashed"
+
+    @property
+    def is_agent_error(self) -> bool:
+        """CARLA's entry-status test: the status contains "Agent".
+
+        True for a timeout, a deviation or a block as well as for a crash, a
+        set-up failure or invalid sensors.
+        """
+        return "Agent" in self.value
+
+
+class EntryStatus(str, enum.Enum):
+    """The entry's status; eligibility derives from it (``ELIGIBLE``)."""
+
+    STARTED = "Started"
+    FINISHED = "Finished"
+    FINISHED_MISSING_DATA = "Finished with missing data"
+    FINISHED_AGENT_ERRORS = "Finished with agent errors"
+    REJECTED = "Rejected"
+    CRASHED = "Crashed"
+    INVALID = "Invalid"
+
+    @property
+    def eligible(self) -> bool:
+        """CARLA's ``ELIGIBLE_VALUES``."""
+        return ELIGIBLE[self]
+
+
+ELIGIBLE: Mapping[EntryStatus, bool] = {
+    EntryStatus.STARTED: False,
+    EntryStatus.FINISHED: True,
+    EntryStatus.FINISHED_MISSING_DATA: False,
+    EntryStatus.FINISHED_AGENT_ERRORS: True,
+    EntryStatus.REJECTED: False,
+    EntryStatus.CRASHED: False,
+    EntryStatus.INVALID: False,
+}
+
+
+def route_status(judgement, failure: str = "") -> RouteStatus:
+    """A route's status, CARLA's statistics-manager rule.
+
+    "Completed" if the goal was reached, whatever else happened. Otherwise
+    "Failed", then " - " and the last assigned of: ``failure`` (the run-time
+    failure), the timeout, a route deviation, a block (CARLA assigns the crash
+    message, then the timeout node, then the criteria in order; the last wins).
+    Plain "Failed" when none applies (the log just ended).
+
+    Args:
+        judgement: the route's ``criteria.Judgement`` (``completed``, ``fired``).
+        failure: "" or the text after "Failed - " of a run-time failure
+            ("Agent crashed", "Simulation crashed", "Physics diverged").
+    """
+    from leaderboard.criteria import StopReason
+
+    if judgement.completed:
+        return RouteStatus.COMPLETED
+    fired = set(judgement.fired)
+    status = RouteStatus(f"Failed - {failure}") if failure else RouteStatus.FAILED
+    for reason, st in (
+        (StopReason.TIMEOUT, RouteStatus.TIMED_OUT),
+        (StopReason.ROUTE_DEVIATION, RouteStatus.DEVIATED),
+        (StopReason.BLOCKED, RouteStatus.BLOCKED),
+    ):
+        if reason in fired:
+            status = st
+    return status
+
+
+def entry_status(
+    statuses: Iterable[RouteStatus],
+    progress: tuple[int, int],
+    crashed: bool = False,
+    rejected: bool = False,
+) -> EntryStatus:
+    """The entry's status at the end of a run (CARLA's rules).
+
+    Rejected or Crashed if the run stopped so; "Finished with missing data" if
+    fewer records than routes or progress short of the total; "Finished with agent
+    errors" if any route's status contains "Agent"; else "Finished".
+
+    Args:
+        statuses: the records' route statuses.
+        progress: ``(next route index, total routes)``.
+        crashed: the run stopped on a simulation crash.
+        rejected: the run stopped on invalid sensors.
+    """
+    statuses = list(statuses)
+    if rejected:
+        return EntryStatus.REJECTED
+    if crashed:
+        return EntryStatus.CRASHED
+    total = progress[1]
+    if len(statuses) != total or progress[0] != total:
+        return EntryStatus.FINISHED_MISSING_DATA
+    if any(RouteStatus(s).is_agent_error for s in statuses):
+        return EntryStatus.FINISHED_AGENT_ERRORS
+    return EntryStatus.FINISHED
