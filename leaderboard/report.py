@@ -1,10 +1,20 @@
 """``leaderboard report``: a static HTML page of a results file, pictures by OpenCV.
 
-The page has the global scores, a per-route bar chart of DS / RC / IP
-(``scores.png``), and per route its status, scores and infraction messages; where
-the run was recorded (``--record DIR``, found with ``--logs``), a top-down plot of
-the dense route, the driven trajectory and every infraction (criteria re-run on the
-saved log), and a link to the route's mp4.
+The page has the run's scores and, per route, its status and scores and every
+infraction of the results file. Where the run was recorded (``--record DIR``, found
+from the results or with ``--logs``) each route also gets:
+
+* a top-down plot (``route_<i>.png``): roads, sidewalks, buildings and props, the
+  planned route, the driven trajectory and a numbered marker per infraction, with a
+  legend panel and a scale bar;
+* the infractions with their simulation time (from the saved log re-judged) and a
+  thumbnail, the video frame nearest that time (``route_<i>_inf<n>.jpg``);
+* the video in a ``<video>`` player (``videos/``, H.264; an mp4v recording is
+  transcoded when an H.264 encoder exists, else linked with a note); clicking a
+  time seeks the player there.
+
+A run of one route gets that route's page alone; several get an overview table and
+a bar chart of DS / RC / IP first, linking to each route's section.
 """
 
 from __future__ import annotations
@@ -12,17 +22,23 @@ from __future__ import annotations
 import html
 import logging
 import os
+import shutil
+from dataclasses import dataclass
 from pathlib import Path
 
 import cv2
 import numpy as np
 
+from leaderboard import topdown, video
 from leaderboard.results import Results
-from leaderboard.scoring import KEY_OF
+from leaderboard.scoring import INFRACTION_KEYS, KEY_OF
+from sim.fileio import atomic_write
 
 log = logging.getLogger(__name__)
 
 _CHART_BGR = {"DS": (180, 90, 30), "RC": (60, 160, 60), "IP": (40, 40, 200)}
+PLOT_SIZE = 720  # longest side of a route's map [px]
+THUMB_QUALITY = 88  # JPEG quality of infraction thumbnails
 
 
 def load_results(path) -> Results:
@@ -44,74 +60,346 @@ def score_chart(rows: list[tuple[str, float, float, float]], path: Path) -> Path
         path: output PNG.
     """
     n = max(len(rows), 1)
-    group, bar, h, top, left = 60, 16, 260, 20, 40
-    w = left + n * group + 20
-    img = np.full((h + top + 40, w, 3), 255, dtype=np.uint8)
+    group, bar, h, top, left = 60, 16, 200, 20, 40
+    w = max(left + n * group + 20, 260)
+    img = np.full((h + top + 44, w, 3), 255, dtype=np.uint8)
+    font, grey = cv2.FONT_HERSHEY_SIMPLEX, (90, 90, 90)
     for v in range(0, 101, 25):
         y = top + h - int(h * v / 100)
         cv2.line(img, (left, y), (w - 10, y), (225, 225, 225), 1)
-        cv2.putText(
-            img,
-            str(v),
-            (4, y + 4),
-            cv2.FONT_HERSHEY_SIMPLEX,
-            0.35,
-            (90, 90, 90),
-            1,
-            cv2.LINE_AA,
-        )
+        cv2.putText(img, str(v), (4, y + 4), font, 0.4, grey, 1, cv2.LINE_AA)
     for i, (label, ds, rc, ip) in enumerate(rows):
         x0 = left + i * group + 6
         for k, (name, val) in enumerate((("DS", ds), ("RC", rc), ("IP", ip * 100))):
             y = top + h - int(h * max(0.0, min(val, 100.0)) / 100)
             x = x0 + k * bar
             cv2.rectangle(img, (x, y), (x + bar - 3, top + h), _CHART_BGR[name], -1)
-        cv2.putText(
-            img,
-            label[:8],
-            (x0, top + h + 16),
-            cv2.FONT_HERSHEY_SIMPLEX,
-            0.35,
-            (40, 40, 40),
-            1,
-            cv2.LINE_AA,
-        )
+        org = (x0, top + h + 16)
+        cv2.putText(img, label[:8], org, font, 0.4, (40, 40, 40), 1, cv2.LINE_AA)
     for k, name in enumerate(_CHART_BGR):
-        x = left + k * 50
-        cv2.rectangle(
-            img, (x, top + h + 24), (x + 10, top + h + 34), _CHART_BGR[name], -1
-        )
-        cv2.putText(
-            img,
-            name if name != "IP" else "IPx100",
-            (x + 14, top + h + 33),
-            cv2.FONT_HERSHEY_SIMPLEX,
-            0.35,
-            (40, 40, 40),
-            1,
-            cv2.LINE_AA,
-        )
+        x, y = left + k * 70, top + h + 26
+        cv2.rectangle(img, (x, y), (x + 12, y + 12), _CHART_BGR[name], -1)
+        label = name if name != "IP" else "IP x100"
+        cv2.putText(img, label, (x + 16, y + 11), font, 0.4, (40, 40, 40), 1)
     cv2.imwrite(str(path), img)
     return path
 
 
-def trajectory_plot(npz: Path, out: Path) -> Path:
-    """Top-down PNG of a recorded route: route, trajectory, infraction markers."""
-    from leaderboard import criteria
-    from leaderboard.record import EpisodeLog
-    from leaderboard.video import trajectory_image
-    from scenarios import planner
+@dataclass
+class Item:
+    """One infraction of a route as the report lists it.
 
-    ep = EpisodeLog.load(npz)
-    road_map = planner.road_map_for(ep.header.town)
-    marks = []
-    for ev in criteria.detect_all(ep, road_map):
-        key = KEY_OF.get(ev.type)
-        if key is not None:
-            marks.append((key, np.asarray(ev.pos), key.replace("_", " ")))
-    img = trajectory_image(road_map, ep.route.points, ep.pos, marks)
-    cv2.imwrite(str(out), img)
-    return out
+    Attributes:
+        number: its marker number on the route's map (1-based).
+        key: CARLA infraction key ("collisions_vehicle", ...).
+        message: CARLA's message, as in the results file.
+        t: simulation time from the route's start [s]; None without a log.
+        pos: ``(3,)`` where [m]; None without a log.
+        t_end: for outside-route-lanes, the last time off the route lanes [s].
+        thumb: thumbnail file name in the report directory ("" for none).
+        frame: video frame index of the thumbnail (-1 for none).
+    """
+
+    number: int
+    key: str
+    message: str
+    t: float | None = None
+    pos: np.ndarray | None = None
+    t_end: float | None = None
+    thumb: str = ""
+    frame: int = -1
+
+
+def route_items(rec, ep=None, road_map=None) -> list[Item]:
+    """The infractions of a route record, timed from its log when there is one.
+
+    Every message of the results record is listed once, in time order when timed.
+    A message is timed by the re-judged log's event with the same key and
+    message; outside-route-lanes (one summary event at the end) takes the first
+    and last rows the ego was off its route lanes.
+
+    Args:
+        rec: the ``RouteRecord``.
+        ep: its ``EpisodeLog`` (None: messages only).
+        road_map: the town (needed with ``ep``).
+    """
+    events: dict[tuple[str, str], list] = {}
+    flags = None
+    if ep is not None:
+        from leaderboard import criteria
+
+        j = criteria.judge(ep, road_map)
+        flags = np.asarray(j.outside_flags, dtype=bool)
+        for ev in j.infractions:
+            key = KEY_OF.get(ev.type)
+            if key is not None:
+                events.setdefault((key, ev.message), []).append(ev)
+    items: list[Item] = []
+    for key in INFRACTION_KEYS:
+        for msg in rec.infractions.get(key, ()):
+            it = Item(0, key, msg)
+            same = events.get((key, msg))
+            if same:
+                ev = same.pop(0)
+                it.t, it.pos = float(ev.t), np.asarray(ev.pos, dtype=np.float64)
+                if key == "outside_route_lanes" and flags is not None and flags.any():
+                    rows = np.flatnonzero(flags)
+                    it.t, it.t_end = float(ep.t[rows[0]]), float(ep.t[rows[-1]])
+                    it.pos = np.array(ep.pos[rows[0]])
+            items.append(it)
+    items.sort(key=lambda i: (i.t is None, i.t if i.t is not None else 0.0))
+    for n, it in enumerate(items, 1):
+        it.number = n
+    return items
+
+
+THUMB_PANELS = ("camera", "map")  # the panels of a video frame a thumbnail keeps
+
+
+def thumbnails(
+    items: list[Item], mp4: Path, times, out: Path, prefix: str, panels=None
+) -> None:
+    """Save the video frame nearest each timed item as ``<prefix>_inf<n>.jpg``.
+
+    The thumbnail is the frame's ``THUMB_PANELS`` side by side at full
+    resolution (``PANEL_H`` high) when the frame layout is known, else the
+    whole frame.
+
+    Args:
+        items: the route's items (``thumb`` and ``frame`` are filled in).
+        mp4: the route's video.
+        times: ``(F,)`` simulation time of each frame [s].
+        out: the report directory.
+        prefix: file name prefix, e.g. "route_000".
+        panels: ``[[name, x0, x1], ...]`` of the frame (``frames.json``).
+    """
+    keep = [(x0, x1) for name, x0, x1 in panels or () if name in THUMB_PANELS]
+    for it in items:
+        if it.t is not None:
+            it.frame = video.nearest_frame(times, it.t)
+    frames = video.read_frames(mp4, [it.frame for it in items])
+    for it in items:
+        img = frames.get(it.frame)
+        if img is None:
+            continue
+        if keep:
+            img = np.concatenate([img[:, x0:x1] for x0, x1 in keep], axis=1)
+        name = f"{prefix}_inf{it.number}.jpg"
+        ok, buf = cv2.imencode(".jpg", img, [cv2.IMWRITE_JPEG_QUALITY, THUMB_QUALITY])
+        if ok:
+            atomic_write(out / name, buf.tobytes())
+            it.thumb = name
+
+
+def _frame_times(mp4: Path, ep) -> np.ndarray:
+    t = video.load_frame_times(mp4)
+    if t is not None:
+        return t
+    from leaderboard.runner import REC_EVERY  # recordings without frames.json
+
+    return np.asarray(ep.t)[REC_EVERY - 1 :: REC_EVERY]
+
+
+def _place_video(mp4: Path, out: Path) -> tuple[str, str]:
+    """Put a route's video in ``out/videos``; returns (relative src, note)."""
+    dst_dir = out / "videos"
+    dst_dir.mkdir(exist_ok=True)
+    dst = dst_dir / mp4.name
+    info = video.probe(mp4)
+    if info.browser_playable:
+        if not dst.exists() or dst.stat().st_size != mp4.stat().st_size:
+            dst.unlink(missing_ok=True)
+            try:
+                os.link(mp4, dst)
+            except OSError:
+                shutil.copyfile(mp4, dst)
+        return f"videos/{mp4.name}", ""
+    if video.transcode_h264(mp4, dst) is not None:
+        return f"videos/{mp4.name}", f"transcoded from {info.codec} to H.264"
+    return "", (
+        f"{info.codec} video, which browsers do not play; to fix, pip install "
+        "'mjtown[video]' and make the report again"
+    )
+
+
+class _Towns:
+    """Road maps and static primitives per town, loaded once."""
+
+    def __init__(self) -> None:
+        self._maps: dict = {}
+        self._statics: dict = {}
+
+    def road_map(self, town: str):
+        from scenarios import planner
+
+        if town not in self._maps:
+            self._maps[town] = planner.road_map_for(town)
+        return self._maps[town]
+
+    def statics(self, town: str, seed: int):
+        key = (town, seed)
+        if key not in self._statics:
+            try:
+                self._statics[key] = topdown.statics_for_town(town, seed)
+            except Exception as exc:  # the plot still shows roads
+                log.warning("%s: no buildings or props on the map: %s", town, exc)
+                self._statics[key] = None
+        return self._statics[key]
+
+
+def _esc(x) -> str:
+    return html.escape(str(x))
+
+
+def _time(it: Item) -> str:
+    if it.t is None:
+        return "—"
+    if it.t_end is not None and it.t_end > it.t:
+        return f"{it.t:.2f}–{it.t_end:.2f} s"
+    return f"{it.t:.2f} s"
+
+
+def route_section(rec, logs: Path | None, out: Path, towns: _Towns) -> str:
+    """The HTML section of one route (and its pictures in ``out``)."""
+    stem = f"route_{rec.index:03d}_{rec.route_id.removeprefix('RouteScenario_')}"
+    prefix = f"route_{rec.index:03d}"
+    npz = _find(logs, stem, ".npz")
+    mp4 = _find(logs, stem, ".mp4")
+    ep = road_map = None
+    if npz is not None:
+        try:
+            from leaderboard.record import EpisodeLog
+
+            ep = EpisodeLog.load(npz)
+            road_map = towns.road_map(ep.header.town)
+        except Exception as exc:  # a broken log must not sink the report
+            log.warning("route %d: log %s unreadable: %s", rec.index, npz, exc)
+            ep = None
+    items = route_items(rec, ep, road_map)
+    plot = legend = ""
+    if ep is not None:
+        try:
+            marks = [(it.key, it.pos, it.number) for it in items if it.pos is not None]
+            end = None
+            if len(ep):
+                h = ep.header
+                end = (*ep.pos[-1][:2], float(ep.yaw[-1]), h.ego_length, h.ego_width)
+            img, labels = topdown.route_plot(
+                road_map,
+                ep.route.points,
+                ep.pos,
+                marks,
+                towns.statics(ep.header.town, ep.header.world_seed),
+                size=PLOT_SIZE,
+                end_pose=end,
+            )
+            cv2.imwrite(str(out / f"{prefix}.png"), img)
+            plot = f"{prefix}.png"
+            legend = ", ".join(labels)
+        except Exception as exc:
+            log.warning("route %d: no top-down plot: %s", rec.index, exc)
+    src, note = "", ""
+    if mp4 is not None:
+        try:
+            src, note = _place_video(mp4, out)
+            if ep is not None:
+                meta = video.load_frames_meta(mp4) or {}
+                times = _frame_times(mp4, ep)
+                thumbnails(items, mp4, times, out, prefix, meta.get("panels"))
+        except Exception as exc:
+            log.warning("route %d: video %s unusable: %s", rec.index, mp4, exc)
+            note = f"video unreadable: {exc}"
+    vid = f"v{rec.index}"
+    fps = _fps(mp4) if mp4 is not None else 10.0
+    parts = [
+        f'<section id="route-{rec.index}"><h2>Route {rec.index} · '
+        f"{_esc(rec.route_id)} · {_esc(rec.town)} · {_esc(rec.weather)}</h2>",
+        '<div class="facts">',
+        f'<span class="status {_status_class(rec.status.value)}">'
+        f"{_esc(rec.status.value)}</span>",
+        f"<b>DS {rec.score_composed:.2f}</b> · RC {rec.score_route:.2f} · "
+        f"IP {rec.score_penalty:.3f} · {rec.route_length:.0f} m · "
+        f"{rec.duration_game:.1f} s simulated ({rec.duration_system:.1f} s wall)",
+        "</div>",
+        '<div class="media">',
+    ]
+    if plot:
+        parts.append(
+            f'<figure class="map"><img src="{plot}" alt="top-down map; legend: '
+            f'{_esc(legend)}"><figcaption>Top-down, north up; the numbers are the '
+            "infractions listed below.</figcaption></figure>"
+        )
+    elif ep is None:
+        parts.append(
+            '<p class="note">No recording of this route (run with '
+            "<code>--record DIR</code> for a map, times and video).</p>"
+        )
+    if src:
+        parts.append(
+            f'<figure class="video"><video id="{vid}" controls preload="metadata" '
+            f'src="{_esc(src)}"><a href="{_esc(src)}">{_esc(mp4.name)}</a></video>'
+            f"<figcaption>Camera | segmentation | map, {fps:g} fps. "
+            f"{_esc(note)}</figcaption></figure>"
+        )
+    elif mp4 is not None:
+        rel = os.path.relpath(mp4, out)
+        parts.append(
+            f'<p class="note">Video: <a href="{_esc(rel)}">{_esc(mp4.name)}</a> '
+            f"({_esc(note)})</p>"
+        )
+    parts.append("</div>")
+    parts.append(_items_table(items, vid if src else "", fps))
+    if ep is not None and ep.events:
+        evs = ", ".join(
+            f"{_esc(name)} at {float(ep.t[min(s, len(ep) - 1)]):.2f} s"
+            for s, name in ep.events
+        )
+        parts.append(f'<p class="note">Scenario events: {evs}.</p>')
+    parts.append("</section>")
+    return "\n".join(parts)
+
+
+def _fps(mp4: Path) -> float:
+    try:
+        return float(video.load_frames_meta(mp4)["fps"])
+    except (KeyError, TypeError, ValueError):
+        return 10.0
+
+
+def _items_table(items: list[Item], vid: str, fps: float) -> str:
+    if not items:
+        return '<p class="none">No infractions.</p>'
+    rows = []
+    for it in items:
+        label, bgr = topdown.MARK_STYLE.get(it.key, (it.key, (0, 0, 0)))
+        colour = "#{2:02x}{1:02x}{0:02x}".format(*bgr)
+        when = _esc(_time(it))
+        if vid and it.frame >= 0:
+            when = (
+                f'<a href="#{vid}" onclick="return seek(\'{vid}\', '
+                f'{it.frame / fps:.3f})">{when}</a>'
+            )
+        thumb = ""
+        if it.thumb:
+            thumb = (
+                f'<a href="{it.thumb}"><img class="thumb" src="{it.thumb}" '
+                f'alt="frame at {_esc(_time(it))}"></a>'
+            )
+        rows.append(
+            f'<tr><td><span class="num" style="background:{colour}">{it.number}'
+            f'</span></td><td class="t">{when}</td><td>{_esc(label)}</td>'
+            f"<td>{_esc(it.message)}</td><td>{thumb}</td></tr>"
+        )
+    return (
+        '<table class="items"><tr><th>#</th><th>time</th><th>infraction</th>'
+        "<th>details</th><th>frame</th></tr>\n" + "\n".join(rows) + "</table>"
+    )
+
+
+def _status_class(status: str) -> str:
+    if status.startswith("Completed") or status == "Perfect":
+        return "ok"
+    return "bad" if "crash" in status.lower() else "fail"
 
 
 def _find(logs: Path | None, stem: str, ext: str) -> Path | None:
@@ -121,8 +409,46 @@ def _find(logs: Path | None, stem: str, ext: str) -> Path | None:
     return p if p.is_file() else None
 
 
+_CSS = """
+body{font-family:system-ui,-apple-system,Segoe UI,Roboto,sans-serif;margin:0;
+color:#222;background:#f6f7f9}
+main{max-width:1320px;margin:0 auto;padding:16px 24px}
+h1{font-size:22px;margin:8px 0}h2{font-size:18px;margin:0 0 8px}
+.meta{color:#555;font-size:13px;margin-bottom:10px}
+.cards{display:flex;gap:12px;flex-wrap:wrap;margin:10px 0}
+.card{background:#fff;border:1px solid #dde;border-radius:6px;padding:8px 14px}
+.card b{display:block;font-size:22px}.card span{color:#666;font-size:12px}
+section{background:#fff;border:1px solid #dde;border-radius:6px;padding:14px;
+margin:16px 0}
+.facts{margin-bottom:10px;font-size:14px}
+.status{display:inline-block;padding:2px 8px;border-radius:10px;color:#fff;
+margin-right:8px;font-size:13px}
+.status.ok{background:#2e7d32}.status.fail{background:#c62828}
+.status.bad{background:#6a1b9a}
+.media{display:grid;grid-template-columns:minmax(0,5fr) minmax(0,6fr);gap:16px;
+align-items:start}
+@media (max-width:1000px){.media{grid-template-columns:minmax(0,1fr)}}
+figure{margin:0}figure img,figure video{width:100%;display:block}
+figure.map img{border:1px solid #ccd}figure.video video{background:#000}
+figcaption{font-size:12px;color:#555;margin-top:4px}
+.overview{display:flex;gap:16px;flex-wrap:wrap;align-items:flex-start}
+table{border-collapse:collapse;font-size:13px;margin-top:12px}
+td,th{border:1px solid #dde;padding:5px 8px;vertical-align:middle;text-align:left}
+th{background:#f0f2f5}td.t{white-space:nowrap}
+.num{display:inline-block;min-width:20px;height:20px;border-radius:10px;
+color:#fff;text-align:center;font-weight:bold;line-height:20px}
+img.thumb{width:560px;max-width:100%;display:block}
+.note,.none{font-size:13px;color:#555}
+"""
+
+_JS = """
+function seek(id, t){var v=document.getElementById(id); if(!v) return true;
+v.currentTime=t; v.pause(); v.scrollIntoView({block:'nearest'}); return false;}
+"""
+
+
 def write_report(results_path, out=None, logs=None) -> Path:
-    """Write ``index.html`` (+ PNGs) for a results file; returns the HTML path.
+    """Write ``index.html`` (+ PNGs, thumbnails, videos); returns the HTML path.
 
     Args:
         results_path: the results JSON.
@@ -138,60 +464,92 @@ def write_report(results_path, out=None, logs=None) -> Path:
         rec = (res.extra.get("run") or {}).get("record")
         logs = rec if rec and Path(rec).is_dir() else None
     logs = Path(logs) if logs else None
-    rows, chart = [], []
-    for r in res.records:
-        stem = f"route_{r.index:03d}_{r.route_id.removeprefix('RouteScenario_')}"
-        chart.append((f"#{r.index}", r.score_composed, r.score_route, r.score_penalty))
-        img_html = ""
-        npz = _find(logs, stem, ".npz")
-        if npz is not None:
-            try:
-                png = trajectory_plot(npz, out / f"route_{r.index:03d}.png")
-                img_html = f'<img src="{png.name}" width="320">'
-            except Exception as exc:  # a broken log must not sink the report
-                log.warning("route %d: no trajectory plot: %s", r.index, exc)
-        mp4 = _find(logs, stem, ".mp4")
-        video = ""
-        if mp4 is not None:
-            rel = os.path.relpath(mp4, out)
-            video = f'<a href="{html.escape(rel)}">{html.escape(mp4.name)}</a>'
-        msgs = "<br>".join(
-            html.escape(f"{k}: {m}") for k, v in r.infractions.items() for m in v
+    towns = _Towns()
+    sections = [route_section(r, logs, out, towns) for r in res.records]
+    run = res.extra.get("run") or {}
+    meta = " · ".join(
+        _esc(x)
+        for x in (
+            f"agent {run.get('agent', '?')}",
+            f"routes {run.get('routes', '?')}",
+            f"track {res.track}",
+            f"entry status {res.entry_status.value}",
+            f"routes {len(res.records)}/{res.progress[1]}",
+            f"scoring {res.scoring_version}",
+            f"seed {res.seed}",
+            f"mujoco {res.mujoco_version}",
         )
-        rows.append(
-            f"<tr><td>{r.index}</td><td>{html.escape(r.route_id)}</td>"
-            f"<td>{html.escape(r.town)}</td><td>{html.escape(r.weather)}</td>"
-            f"<td>{html.escape(r.status.value)}</td><td>{r.score_composed:.2f}</td>"
-            f"<td>{r.score_route:.2f}</td><td>{r.score_penalty:.3f}</td>"
-            f"<td>{msgs}</td><td>{img_html}</td><td>{video}</td></tr>"
-        )
-    score_chart(chart, out / "scores.png")
+    )
     g = res.global_record
-    head = "<p>no routes</p>"
+    cards = ""
     if g is not None:
         sd = "" if g.std_composed is None else f" ± {g.std_composed:.2f}"
-        per_km = ", ".join(f"{k} {v:.3f}/km" for k, v in g.infractions.items())
-        head = (
-            f"<p><b>DS {g.score_composed:.2f}{sd}</b>, RC {g.score_route:.2f}, "
-            f"IP {g.score_penalty:.3f}; {html.escape(per_km)}</p>"
+        cards = (
+            '<div class="cards">'
+            f'<div class="card"><b>{g.score_composed:.2f}{sd}</b><span>driving score '
+            "DS</span></div>"
+            f'<div class="card"><b>{g.score_route:.2f}</b><span>route completion RC'
+            "</span></div>"
+            f'<div class="card"><b>{g.score_penalty:.3f}</b><span>infraction penalty '
+            "IP</span></div></div>"
         )
+    overview = ""
+    if len(res.records) > 1:
+        chart = [
+            (f"#{r.index}", r.score_composed, r.score_route, r.score_penalty)
+            for r in res.records
+        ]
+        score_chart(chart, out / "scores.png")
+        overview = _overview(res)
     page = f"""<!doctype html>
-<html><head><meta charset="utf-8"><title>mjtown leaderboard report</title>
-<style>body{{font-family:sans-serif}} td,th{{border:1px solid #ccc;padding:4px;
-vertical-align:top;font-size:12px}} table{{border-collapse:collapse}}</style></head>
-<body><h1>{html.escape(results_path.name)}</h1>
-<p>entry status: {html.escape(res.entry_status.value)}; routes
-{len(res.records)}/{res.progress[1]}; track {html.escape(res.track)}; scoring
-{html.escape(res.scoring_version)}; seed {res.seed}; mujoco
-{html.escape(res.mujoco_version)}</p>
-{head}
-<img src="scores.png">
-<table><tr><th>index</th><th>route</th><th>town</th><th>weather</th><th>status</th>
-<th>DS</th><th>RC</th><th>IP</th><th>infractions</th><th>top-down</th><th>video</th>
-</tr>
-{chr(10).join(rows)}
-</table></body></html>
+<html lang="en"><head><meta charset="utf-8">
+<meta name="viewport" content="width=device-width, initial-scale=1">
+<title>{_esc(results_path.name)} · mjtown leaderboard report</title>
+<style>{_CSS}</style><script>{_JS}</script></head>
+<body><main>
+<h1>{_esc(results_path.name)}</h1>
+<div class="meta">{meta}</div>
+{cards}
+{overview}
+{chr(10).join(sections)}
+</main></body></html>
 """
     path = out / "index.html"
-    path.write_text(page, encoding="utf-8")
+    atomic_write(path, page)
     return path
+
+
+def _overview(res) -> str:
+    g = res.global_record
+    per_km = ""
+    if g is not None:
+        cells = "".join(
+            f"<td>{g.infractions.get(k, 0.0):.3f}</td>" for k in INFRACTION_KEYS
+        )
+        head = "".join(
+            f"<th>{_esc(topdown.MARK_STYLE[k][0])}</th>" for k in INFRACTION_KEYS
+        )
+        per_km = (
+            f"<table><tr><th>per km</th>{head}</tr><tr><td>all routes</td>{cells}"
+            "</tr></table>"
+        )
+    rows = []
+    for r in res.records:
+        n = sum(len(v) for v in r.infractions.values())
+        rows.append(
+            f'<tr><td><a href="#route-{r.index}">{r.index}</a></td>'
+            f"<td>{_esc(r.route_id)}</td><td>{_esc(r.town)}</td>"
+            f"<td>{_esc(r.weather)}</td><td>{_esc(r.status.value)}</td>"
+            f"<td>{r.score_composed:.2f}</td><td>{r.score_route:.2f}</td>"
+            f"<td>{r.score_penalty:.3f}</td><td>{n}</td></tr>"
+        )
+    return (
+        '<section><h2>Routes</h2><div class="overview"><div>'
+        "<table><tr><th>#</th><th>route</th><th>town</th><th>weather</th>"
+        "<th>status</th><th>DS</th><th>RC</th><th>IP</th><th>infractions</th></tr>"
+        + "\n".join(rows)
+        + "</table>"
+        + per_km
+        + '</div><img src="scores.png" alt="DS, RC and IP per route"></div>'
+        + "</section>"
+    )

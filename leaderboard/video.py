@@ -1,140 +1,369 @@
-"""Pictures of a route with OpenCV only: top-down maps and the ``--record`` video.
+"""The ``--record`` video of a route: H.264 mp4 files that browsers play.
 
-``TopDown`` rasterises a road map (lane centre lines and widths) into a BGR image
-once, then draws routes, trajectories, cars and infraction markers on copies of it.
-``RouteVideo`` writes ``ego RGB | segmentation | top-down`` side by side, one frame
-per ``runner.REC_EVERY`` control steps, to an mp4 (``mp4v``).
+``RouteVideo`` writes ``camera | segmentation | map`` frames side by side, one per
+``runner.REC_EVERY`` control steps, and a ``<stem>.frames.json`` beside the mp4 with
+the simulation time of every frame (the report picks infraction thumbnails and
+seek times from it).
+
+Encoding: an ffmpeg binary with an H.264 encoder (``libx264`` or ``libopenh264``)
+is looked up in the ``imageio-ffmpeg`` package (``pip install 'mjtown[video]'``),
+then ``$PATH``; frames are piped to it as raw BGR and encoded to ``yuv420p`` with
+``+faststart``, the form every browser plays. Without one, OpenCV writes MPEG-4
+Part 2 (``mp4v``), which browsers do not play; that is logged once per process and
+the report says so next to the file.
 """
 
 from __future__ import annotations
 
-import math
+import copy
+import functools
+import json
+import logging
+import os
+import re
+import shutil
+import subprocess
+import tempfile
+from dataclasses import dataclass
 from pathlib import Path
 
 import cv2
 import numpy as np
 
+from leaderboard import topdown
 from sim import semantics
+from sim.fileio import atomic_write
 
-ROAD_BGR = (70, 70, 70)
-BG_BGR = (235, 240, 235)
-ROUTE_BGR = (220, 160, 40)
-TRAJ_BGR = (40, 40, 220)
-EGO_BGR = (200, 80, 30)
-NPC_BGR = (40, 140, 40)
-PED_BGR = (0, 140, 255)
-# Infraction markers by CARLA key (BGR).
-MARK_BGR = {
-    "collisions_pedestrian": (0, 0, 255),
-    "collisions_vehicle": (0, 0, 180),
-    "collisions_layout": (0, 90, 200),
-    "red_light": (0, 0, 255),
-    "stop_infraction": (0, 200, 255),
-    "outside_route_lanes": (200, 0, 200),
-    "route_dev": (120, 0, 120),
-    "route_timeout": (90, 90, 90),
-    "vehicle_blocked": (30, 30, 30),
-}
+log = logging.getLogger(__name__)
+
+FRAMES_FORMAT = 1
+PANEL_H = 240  # frame height [px]
+MAP_SPAN = 80.0  # width of the ego-centred map panel [m]
+_H264 = ("libx264", "libopenh264")
+_warned_no_h264 = False
 
 
-class TopDown:
-    """A road-map raster with a world <-> pixel transform.
-
-    Args:
-        road_map: the town (``worlds.roadmap.RoadMap``).
-        bounds: ``(xmin, ymin, xmax, ymax)`` to show [m]; default the map's.
-        size: longest image side [px].
-        margin: extra world margin around ``bounds`` [m].
-    """
-
-    def __init__(self, road_map, bounds=None, size: int = 640, margin: float = 10.0):
-        x0, y0, x1, y1 = bounds if bounds is not None else road_map.bounds
-        x0, y0, x1, y1 = x0 - margin, y0 - margin, x1 + margin, y1 + margin
-        self.scale = size / max(x1 - x0, y1 - y0, 1.0)  # [px/m]
-        self.x0, self.y1 = x0, y1
-        self.w = max(int(math.ceil((x1 - x0) * self.scale)), 1)
-        self.h = max(int(math.ceil((y1 - y0) * self.scale)), 1)
-        img = np.full((self.h, self.w, 3), BG_BGR, dtype=np.uint8)
-        for lane in road_map.lanes:
-            pts = self.px(np.asarray(lane.centerline)[:, :2])
-            wid = float(lane.width)
-            thick = max(int(round(wid * self.scale)), 1)
-            cv2.polylines(img, [pts], False, ROAD_BGR, thick, cv2.LINE_AA)
-        self.base = img
-
-    def px(self, xy: np.ndarray) -> np.ndarray:
-        """World ``(N, 2)`` [m] to int32 pixel ``(N, 2)`` (x right, y down = south)."""
-        xy = np.asarray(xy, dtype=np.float64).reshape(-1, 2)
-        u = (xy[:, 0] - self.x0) * self.scale
-        v = (self.y1 - xy[:, 1]) * self.scale
-        return np.stack([u, v], axis=1).round().astype(np.int32)
-
-    def polyline(self, img, xy, bgr, thick: int = 2) -> None:
-        """Draw a world polyline."""
-        if len(xy) > 1:
-            cv2.polylines(img, [self.px(xy)], False, bgr, thick, cv2.LINE_AA)
-
-    def box(self, img, x, y, yaw, length, width, bgr) -> None:
-        """Draw an oriented box (a car) [m, rad]."""
-        c, s = math.cos(yaw), math.sin(yaw)
-        hl, hw = length / 2, width / 2
-        corners = np.array([[hl, hw], [hl, -hw], [-hl, -hw], [-hl, hw]])
-        rot = corners @ np.array([[c, s], [-s, c]]) + (x, y)
-        cv2.fillPoly(img, [self.px(rot)], bgr, cv2.LINE_AA)
-
-    def mark(self, img, xy, bgr, label: str = "") -> None:
-        """An infraction marker: a ringed cross, with an optional label."""
-        (u, v), r = self.px(xy)[0], 7
-        cv2.circle(img, (int(u), int(v)), r, bgr, 2, cv2.LINE_AA)
-        cv2.line(img, (u - r, v - r), (u + r, v + r), bgr, 2, cv2.LINE_AA)
-        cv2.line(img, (u - r, v + r), (u + r, v - r), bgr, 2, cv2.LINE_AA)
-        if label:
-            cv2.putText(
-                img,
-                label,
-                (int(u) + 9, int(v) - 6),
-                cv2.FONT_HERSHEY_SIMPLEX,
-                0.4,
-                bgr,
-                1,
-                cv2.LINE_AA,
-            )
+# -- ffmpeg ----------------------------------------------------------------------------
 
 
-def route_bounds(points: np.ndarray, pad: float = 25.0):
-    """``(xmin, ymin, xmax, ymax)`` around route points [m]."""
-    p = np.asarray(points)[:, :2]
-    (x0, y0), (x1, y1) = p.min(axis=0) - pad, p.max(axis=0) + pad
-    return float(x0), float(y0), float(x1), float(y1)
+@functools.cache
+def ffmpeg_exe() -> str | None:
+    """An ffmpeg binary: imageio-ffmpeg's, else ``ffmpeg`` on PATH, else None."""
+    try:
+        import imageio_ffmpeg
+
+        exe = imageio_ffmpeg.get_ffmpeg_exe()
+        if exe and Path(exe).is_file():
+            return str(exe)
+    except (ImportError, RuntimeError):
+        pass
+    return shutil.which("ffmpeg")
 
 
-def trajectory_image(road_map, route_points, traj, marks=(), size=640) -> np.ndarray:
-    """A BGR top-down of a route, the driven trajectory and infraction markers.
-
-    Args:
-        road_map: the town.
-        route_points: ``(N, 3)`` dense route [m].
-        traj: ``(T, 3)`` ego positions [m].
-        marks: ``[(key, (3,) pos, label), ...]`` with CARLA infraction keys.
-        size: longest side [px].
-    """
-    pts = np.concatenate([np.asarray(route_points)[:, :2], np.asarray(traj)[:, :2]])
-    td = TopDown(road_map, route_bounds(pts), size=size, margin=0.0)
-    img = td.base.copy()
-    td.polyline(img, np.asarray(route_points)[:, :2], ROUTE_BGR, 3)
-    td.polyline(img, np.asarray(traj)[:, :2], TRAJ_BGR, 2)
-    if len(traj):
-        cv2.circle(img, tuple(int(v) for v in td.px(traj[0][:2])[0]), 5, EGO_BGR, -1)
-    for key, pos, label in marks:
-        td.mark(img, np.asarray(pos)[:2], MARK_BGR.get(key, (0, 0, 0)), label)
-    return img
+@functools.cache
+def h264_encoder() -> str | None:
+    """The first H.264 encoder of ``ffmpeg_exe()`` (``libx264``, ``libopenh264``)."""
+    exe = ffmpeg_exe()
+    if exe is None:
+        return None
+    try:
+        out = subprocess.run(
+            [exe, "-hide_banner", "-encoders"],
+            capture_output=True,
+            text=True,
+            timeout=30,
+            check=False,
+        ).stdout
+    except (OSError, subprocess.SubprocessError):
+        return None
+    names = {ln.split()[1] for ln in out.splitlines() if len(ln.split()) > 1}
+    return next((e for e in _H264 if e in names), None)
 
 
-class RouteVideo:
-    """``ego RGB | segmentation | top-down`` frames of one route into an mp4.
+def _warn_no_h264() -> None:
+    global _warned_no_h264
+    if not _warned_no_h264:
+        _warned_no_h264 = True
+        log.warning(
+            "no ffmpeg with an H.264 encoder: writing mp4v videos, which browsers do "
+            "not play; to fix, pip install 'mjtown[video]' (imageio-ffmpeg)"
+        )
+
+
+class VideoWriter:
+    """An mp4 writer: H.264 through ffmpeg when it can, else OpenCV's mp4v.
+
+    The file appears at ``path`` only when ``close()`` succeeds (written beside it
+    under a temporary name, then renamed).
 
     Args:
         path: output ``.mp4``.
+        fps: frames per second of the file.
+        crf: H.264 constant rate factor (lower is better quality, larger file).
+        h264: use H.264 when an encoder exists; False forces mp4v.
+    """
+
+    def __init__(self, path, fps: float = 10.0, crf: int = 23, h264: bool = True):
+        self.path = Path(path)
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        self.fps, self.crf = float(fps), int(crf)
+        self.codec = "h264" if h264 and h264_encoder() else "mp4v"
+        if self.codec == "mp4v":
+            _warn_no_h264()
+        self.size: tuple[int, int] | None = None  # (width, height)
+        self.frames = 0
+        self._tmp = self.path.with_name(f".{self.path.stem}.part.mp4")
+        self._proc: subprocess.Popen | None = None
+        self._err = None
+        self._cv = None
+
+    def _open(self, w: int, h: int) -> None:
+        self.size = (w, h)
+        if self.codec == "mp4v":
+            fourcc = cv2.VideoWriter_fourcc(*"mp4v")
+            self._cv = cv2.VideoWriter(str(self._tmp), fourcc, self.fps, (w, h))
+            return
+        enc = h264_encoder()
+        opts = (
+            ["-preset", "veryfast", "-crf", str(self.crf)] if enc == "libx264" else []
+        )
+        cmd = [
+            ffmpeg_exe(), "-hide_banner", "-loglevel", "error", "-y",
+            "-f", "rawvideo", "-pix_fmt", "bgr24", "-s", f"{w}x{h}",
+            "-r", f"{self.fps:g}", "-i", "-",
+            "-an", "-c:v", enc, *opts, "-threads", "1", "-pix_fmt", "yuv420p",
+            "-movflags", "+faststart", "-f", "mp4", str(self._tmp),
+        ]  # fmt: skip
+        self._err = tempfile.TemporaryFile()
+        self._proc = subprocess.Popen(
+            cmd, stdin=subprocess.PIPE, stdout=subprocess.DEVNULL, stderr=self._err
+        )
+
+    def write(self, frame: np.ndarray) -> None:
+        """Append one ``(H, W, 3)`` uint8 BGR frame (odd sizes are padded to even).
+
+        Raises:
+            ValueError: a frame of another size than the first.
+        """
+        frame = _even(np.asarray(frame, dtype=np.uint8))
+        h, w = frame.shape[:2]
+        if self.size is None:
+            self._open(w, h)
+        elif (w, h) != self.size:
+            raise ValueError(
+                f"video {self.path}: expected {self.size[0]}x{self.size[1]} frames: "
+                f"got {w}x{h}; to fix, keep the frame size of a video constant"
+            )
+        if self._cv is not None:
+            self._cv.write(np.ascontiguousarray(frame))
+        else:
+            try:
+                self._proc.stdin.write(np.ascontiguousarray(frame).tobytes())
+            except BrokenPipeError:
+                raise OSError(
+                    f"video {self.path}: ffmpeg exited: {self._stderr()}"
+                ) from None
+        self.frames += 1
+
+    def _stderr(self) -> str:
+        if self._err is None:
+            return ""
+        self._err.seek(0)
+        return " ".join(self._err.read().decode(errors="replace").split())[-400:]
+
+    def close(self) -> Path | None:
+        """Finish the file; returns its path (None when no frame was written)."""
+        ok = True
+        if self._cv is not None:
+            self._cv.release()
+            self._cv = None
+        if self._proc is not None:
+            try:
+                self._proc.stdin.close()
+            except BrokenPipeError:
+                pass
+            rc = self._proc.wait(timeout=120)
+            self._proc = None
+            if rc != 0:
+                ok = False
+                log.warning(
+                    "video %s: ffmpeg failed (%d): %s", self.path, rc, self._stderr()
+                )
+            self._err.close()
+            self._err = None
+        if not self.frames or not ok:
+            self._tmp.unlink(missing_ok=True)
+            return None
+        os.replace(self._tmp, self.path)
+        return self.path
+
+
+def _even(frame: np.ndarray) -> np.ndarray:
+    h, w = frame.shape[:2]
+    if h % 2 or w % 2:
+        frame = np.pad(frame, ((0, h % 2), (0, w % 2), (0, 0)), mode="edge")
+    return frame
+
+
+@dataclass(frozen=True)
+class VideoInfo:
+    """What a video file holds.
+
+    Attributes:
+        codec: codec name as ffmpeg says it ("h264", "mpeg4", ...), or the
+            four-character code OpenCV reads when no ffmpeg exists.
+        pix_fmt: pixel format ("yuv420p"), "" when unknown.
+        width, height: frame size [px].
+        fps: frame rate [1/s].
+        frames: frame count (OpenCV's).
+    """
+
+    codec: str
+    pix_fmt: str
+    width: int
+    height: int
+    fps: float
+    frames: int
+
+    @property
+    def browser_playable(self) -> bool:
+        """H.264 in 4:2:0, which every browser's <video> plays."""
+        return self.codec in ("h264", "avc1") and self.pix_fmt in ("yuv420p", "")
+
+
+def probe(path) -> VideoInfo:
+    """Codec, pixel format, size, rate and frame count of a video file.
+
+    Raises:
+        ValueError: not a readable video.
+    """
+    path = Path(path)
+    cap = cv2.VideoCapture(str(path))
+    try:
+        if not cap.isOpened():
+            raise ValueError(
+                f"video {str(path)!r}: expected a readable video file; to fix, "
+                "re-record the route"
+            )
+        n = int(cap.get(cv2.CAP_PROP_FRAME_COUNT))
+        fourcc = int(cap.get(cv2.CAP_PROP_FOURCC))
+        cc = "".join(chr((fourcc >> (8 * i)) & 0xFF) for i in range(4)).strip()
+        w, h = (
+            int(cap.get(cv2.CAP_PROP_FRAME_WIDTH)),
+            int(cap.get(cv2.CAP_PROP_FRAME_HEIGHT)),
+        )
+        fps = float(cap.get(cv2.CAP_PROP_FPS))
+    finally:
+        cap.release()
+    codec, pix = cc.lower(), ""
+    exe = ffmpeg_exe()
+    if exe is not None:
+        err = subprocess.run(
+            [exe, "-hide_banner", "-i", str(path)],
+            capture_output=True,
+            text=True,
+            timeout=60,
+            check=False,
+        ).stderr
+        m = re.search(r"Stream #\S+.*?Video: (\w+)[^,]*, (\w+)", err)
+        if m:
+            codec, pix = m.group(1), m.group(2)
+    return VideoInfo(codec, pix, w, h, fps, n)
+
+
+def transcode_h264(src, dst, crf: int = 26) -> Path | None:
+    """Re-encode a video as browser-playable H.264; None when no encoder exists."""
+    enc = h264_encoder()
+    if enc is None:
+        return None
+    dst = Path(dst)
+    tmp = dst.with_name(f".{dst.stem}.part.mp4")
+    opts = ["-preset", "veryfast", "-crf", str(crf)] if enc == "libx264" else []
+    cmd = [
+        ffmpeg_exe(), "-hide_banner", "-loglevel", "error", "-y", "-i", str(src),
+        "-an", "-c:v", enc, *opts, "-pix_fmt", "yuv420p",
+        "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-movflags", "+faststart",
+        "-f", "mp4", str(tmp),
+    ]  # fmt: skip
+    r = subprocess.run(cmd, capture_output=True, text=True, timeout=600, check=False)
+    if r.returncode != 0:
+        tmp.unlink(missing_ok=True)
+        log.warning("transcode %s: ffmpeg failed: %s", src, r.stderr[-400:])
+        return None
+    os.replace(tmp, dst)
+    return dst
+
+
+def read_frames(path, indices) -> dict[int, np.ndarray]:
+    """Frames ``indices`` of a video as BGR arrays, decoded in order (exact)."""
+    want = sorted({int(i) for i in indices if int(i) >= 0})
+    out: dict[int, np.ndarray] = {}
+    if not want:
+        return out
+    cap = cv2.VideoCapture(str(path))
+    try:
+        k = 0
+        for i in want:
+            while k < i and cap.grab():
+                k += 1
+            if k != i:
+                break
+            ok, frame = cap.read()
+            if not ok:
+                break
+            out[i] = frame
+            k += 1
+    finally:
+        cap.release()
+    return out
+
+
+# -- frame times -----------------------------------------------------------------------
+
+
+def frames_path(mp4) -> Path:
+    """The ``<stem>.frames.json`` beside an mp4."""
+    mp4 = Path(mp4)
+    return mp4.with_name(mp4.stem + ".frames.json")
+
+
+def load_frames_meta(mp4) -> dict | None:
+    """The ``frames.json`` of a recorded mp4 (fps, codec, panels, times), if any."""
+    try:
+        d = json.loads(frames_path(mp4).read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return None
+    return d if isinstance(d, dict) else None
+
+
+def load_frame_times(mp4) -> np.ndarray | None:
+    """``(F,)`` simulation time of every frame of a recorded mp4 [s], if known."""
+    d = load_frames_meta(mp4)
+    try:
+        return np.asarray(d["t"], dtype=np.float64)
+    except (KeyError, TypeError, ValueError):
+        return None
+
+
+def nearest_frame(times: np.ndarray, t: float) -> int:
+    """Index of the frame whose time is nearest ``t`` [s] (-1 for no frames)."""
+    if not len(times):
+        return -1
+    return int(np.argmin(np.abs(np.asarray(times) - float(t))))
+
+
+# -- the route video -------------------------------------------------------------------
+
+
+class RouteVideo:
+    """``camera | segmentation | map`` frames of one route into an H.264 mp4.
+
+    The map panel is ego-centred, north up, ``MAP_SPAN`` metres wide: roads,
+    sidewalks, buildings and props, the planned route, the driven trajectory, the
+    NPCs, pedestrians and the ego.
+
+    Args:
+        path: output ``.mp4``; the frame times go to ``frames_path(path)``.
         world: the ``sim.world.World`` (its recorder cameras ``_rec_rgb``/``_rec_seg``).
         route: the dense route.
         fps: frames per second of the file.
@@ -142,56 +371,100 @@ class RouteVideo:
 
     def __init__(self, path, world, route, fps: float = 10.0) -> None:
         self.path = Path(path)
-        self.path.parent.mkdir(parents=True, exist_ok=True)
         self.route = route
-        self.td = TopDown(world.road_map, route_bounds(route.points, 40.0), size=240)
         self.fps = fps
-        self._writer = None
-        self._traj: list[np.ndarray] = []
+        self._writer = VideoWriter(self.path, fps)
+        self._times: list[float] = []
+        self._panels: list[list] = []  # [name, x0, x1] of each panel [px]
+        ppm = PANEL_H / MAP_SPAN
+        bounds = topdown.route_bounds(route.points, MAP_SPAN)
+        x0, y0, x1, y1 = bounds
+        self.td = topdown.TopDown(
+            world.road_map,
+            bounds,
+            size=int(round(max(x1 - x0, y1 - y0) * ppm)),
+            margin=0.0,
+            statics=topdown.statics_from_model(world.model),
+        )
+        self.td.route(self.td.base, np.asarray(route.points)[:, :2])
+        self._last_xy: np.ndarray | None = None
 
     def add(self, obs, world) -> None:
         """Append one frame from an observation (and the world's actors)."""
         rgb = obs.sensors.get("_rec_rgb")
         seg = obs.sensors.get("_rec_seg")
-        h = 240
-        panels = []
+        h = PANEL_H
+        panels: list[tuple[str, np.ndarray]] = []
         if rgb is not None:
-            panels.append(cv2.cvtColor(_fit(rgb, h), cv2.COLOR_RGB2BGR))
+            panels.append(("camera", cv2.cvtColor(_fit(rgb, h), cv2.COLOR_RGB2BGR)))
         if seg is not None:
             col = semantics.colorize(np.asarray(seg)).astype(np.uint8)
-            panels.append(cv2.cvtColor(_fit(col, h), cv2.COLOR_RGB2BGR))
+            bgr = cv2.cvtColor(_fit(col, h), cv2.COLOR_RGB2BGR)
+            panels.append(("segmentation", bgr))
         st = obs.ego
-        self._traj.append(np.asarray(st.position[:2]))
-        img = self.td.base.copy()
-        self.td.polyline(img, self.route.points[:, :2], ROUTE_BGR, 2)
-        self.td.polyline(img, np.asarray(self._traj), TRAJ_BGR, 1)
+        xy = np.asarray(st.position[:2], dtype=np.float64)
+        td = self.td
+        if self._last_xy is not None:  # the trajectory, drawn once into the base
+            td.polyline(td.base, np.stack([self._last_xy, xy]), topdown.TRAJ_BGR, 2)
+        self._last_xy = xy
+        panels.append(("map", self._map(world, st)))
+        for name, p in panels:
+            _text(p, name, (6, 16))
+        frame = np.concatenate([p for _, p in panels], axis=1)
+        if not self._panels:
+            x = 0
+            for name, p in panels:
+                self._panels.append([name, x, x + p.shape[1]])
+                x += p.shape[1]
+        text = f"t = {obs.time:6.2f} s   v = {st.speed * 3.6:5.1f} km/h"
+        _text(frame, text, (6, h - 10), 0.45)
+        self._writer.write(frame)
+        self._times.append(float(obs.time))
+
+    def _map(self, world, st) -> np.ndarray:
+        td, n = self.td, PANEL_H
+        (u, v) = td.px(st.position[:2])[0]
+        u0 = int(np.clip(u - n // 2, 0, max(td.w - n, 0)))
+        v0 = int(np.clip(v - n // 2, 0, max(td.h - n, 0)))
+        img = np.full((n, n, 3), topdown.BG_BGR, dtype=np.uint8)
+        crop = td.base[v0 : v0 + n, u0 : u0 + n]
+        img[: crop.shape[0], : crop.shape[1]] = crop
+        view = copy.copy(td)  # the same transform, shifted to the crop
+        view.x0, view.y1 = td.x0 + u0 / td.scale, td.y1 - v0 / td.scale
         tr = world.traffic
         if tr is not None:
-            v = tr.vehicles
-            for i in np.flatnonzero(v.pos[:, 2] > -10.0):  # parked ones at z = -50
-                x, y = v.pos[i, :2]
-                ln, wd = float(v.length[i]), float(v.width[i])
-                self.td.box(img, x, y, float(v.yaw[i]), ln, wd, NPC_BGR)
+            veh = tr.vehicles
+            near = np.flatnonzero(
+                (veh.pos[:, 2] > -10.0)  # parked ones wait at z = -50
+                & (np.abs(veh.pos[:, :2] - st.position[:2]).max(axis=1) < MAP_SPAN)
+            )
+            for i in near:
+                x, y = veh.pos[i, :2]
+                ln, wd = float(veh.length[i]), float(veh.width[i])
+                view.box(img, x, y, float(veh.yaw[i]), ln, wd, topdown.NPC_BGR)
             if tr.pedestrians is not None:
-                for p in self.td.px(tr.pedestrians.pos[:, :2]):
-                    cv2.circle(img, (int(p[0]), int(p[1])), 2, PED_BGR, -1)
-        self.td.box(img, st.position[0], st.position[1], st.yaw, 4.9, 2.1, EGO_BGR)
-        panels.append(_fit(img, h))
-        frame = np.concatenate(panels, axis=1)
-        text = f"t={obs.time:6.1f}s v={st.speed:4.1f}m/s"
-        font = cv2.FONT_HERSHEY_SIMPLEX
-        cv2.putText(frame, text, (6, 16), font, 0.45, (255, 255, 255), 1, cv2.LINE_AA)
-        if self._writer is None:
-            fourcc = cv2.VideoWriter_fourcc(*"mp4v")
-            size = (frame.shape[1], frame.shape[0])
-            self._writer = cv2.VideoWriter(str(self.path), fourcc, self.fps, size)
-        self._writer.write(np.ascontiguousarray(frame))
+                for p in view.px(tr.pedestrians.pos[:, :2]):
+                    cv2.circle(img, (int(p[0]), int(p[1])), 3, topdown.PED_BGR, -1)
+        white = (255, 255, 255)
+        x, y = st.position[0], st.position[1]
+        view.box(img, x, y, st.yaw, 4.9, 2.1, topdown.EGO_BGR, outline=white)
+        return img
 
-    def close(self) -> None:
-        """Finish the file."""
-        if self._writer is not None:
-            self._writer.release()
-            self._writer = None
+    def close(self) -> Path | None:
+        """Finish the mp4 and write its frame times; returns the mp4 path."""
+        out = self._writer.close()
+        if out is not None:
+            meta = {
+                "format": FRAMES_FORMAT,
+                "fps": self.fps,
+                "codec": self._writer.codec,
+                "width": self._writer.size[0],
+                "height": self._writer.size[1],
+                "panels": self._panels,
+                "t": [round(t, 4) for t in self._times],
+            }
+            atomic_write(frames_path(out), json.dumps(meta))
+        return out
 
 
 def _fit(img: np.ndarray, h: int) -> np.ndarray:
@@ -201,3 +474,10 @@ def _fit(img: np.ndarray, h: int) -> np.ndarray:
         return img
     w = max(int(round(img.shape[1] * h / img.shape[0])), 1)
     return cv2.resize(img, (w, h), interpolation=cv2.INTER_NEAREST)
+
+
+def _text(img, text, org, scale=0.4) -> None:
+    """White text with a dark outline (readable on any background)."""
+    font = topdown.FONT
+    cv2.putText(img, text, org, font, scale, (0, 0, 0), 3, cv2.LINE_AA)
+    cv2.putText(img, text, org, font, scale, (255, 255, 255), 1, cv2.LINE_AA)
