@@ -11,9 +11,12 @@ scenario, ``scenarios.authoring``), or a ``.json`` file (a scenario JSON, checke
 by ``scenarios.scenario_file.check``).
 
 Routes checks (all collected, not just the first): well-formed XML, missing or
-non-numeric attributes, unknown towns, routes with fewer than two waypoints,
-duplicate ids, waypoints more than ``OFF_ROAD_TOLERANCE`` from the nearest lane's
-edge (on the town's road map), and legs the ``GlobalRoutePlanner`` cannot plan.
+non-numeric (NaN, infinite) attributes, unknown towns, a file without routes,
+routes with fewer than two waypoints, duplicate ids, ``<weather>`` values out of
+CARLA's ranges, waypoints more than ``OFF_ROAD_TOLERANCE`` from the nearest lane's
+edge (on the town's road map), legs the ``GlobalRoutePlanner`` cannot plan, and
+routes shorter than ``MIN_ROUTE_LENGTH`` once planned. MJCF scenarios also get
+every NaN or infinite number in an attribute or in the metadata reported.
 """
 
 from __future__ import annotations
@@ -29,6 +32,7 @@ from pathlib import Path
 import numpy as np
 
 OFF_ROAD_TOLERANCE = 3.0  # [m] beyond the nearest lane's edge
+MIN_ROUTE_LENGTH = 1.0  # [m] planned; a shorter route would score without driving
 
 
 @dataclass(frozen=True)
@@ -126,7 +130,8 @@ def check(path: str | os.PathLike) -> list[Problem]:
     if tag == "mujoco":
         from scenarios.authoring_check import check_file
 
-        return check_file(path)[1]
+        # NaN or inf make MuJoCo's compile checks meaningless: those first.
+        return non_finite_problems(data, name) or check_file(path)[1]
     if tag is None:
         return xml_syntax_problems(data, name) or [
             Problem(
@@ -168,6 +173,74 @@ def xml_syntax_problems(data: bytes, name: str) -> list[Problem]:
     return []
 
 
+# Attributes that hold names or words, never numbers (a geom may be named "inf").
+_WORD_ATTRS = frozenset(
+    {"name", "class", "childclass", "type", "material", "mesh", "texture", "hfield",
+     "file", "content_type", "joint", "body", "site", "geom", "target", "objname",
+     "prefix", "model", "mode", "builtin", "data", "key", "tendon", "actuator"}
+)  # fmt: skip
+
+
+def non_finite_problems(data: bytes, name: str) -> list[Problem]:
+    """Every NaN or infinite number of an MJCF document, with its line.
+
+    Numeric attributes (every space-separated token a number) and the JSON metadata
+    block (``<text name="mjtown" data='...'>``) are searched; MuJoCo itself accepts
+    "nan" in a ``pos``, which then poisons the whole simulation.
+    """
+    import json
+
+    from scenarios.scenario_file import non_finite_values
+
+    found: list[Problem] = []
+    parser = xml.parsers.expat.ParserCreate()
+    fix = "write a finite number (NaN and inf are not positions or sizes)"
+
+    def start(tag: str, attrs: dict) -> None:
+        line = parser.CurrentLineNumber
+        for key, text in attrs.items():
+            if key == "data" and tag == "text" and attrs.get("name") == "mjtown":
+                try:
+                    doc = json.loads(text)
+                except ValueError:
+                    continue  # the metadata check reports the syntax
+                for path, v in non_finite_values(doc, ()):
+                    where = ".".join(map(str, path)) or "<document>"
+                    found.append(
+                        Problem(
+                            name,
+                            line,
+                            f"metadata {where}",
+                            f"expected a finite number: got {json.dumps(v)}",
+                            fix,
+                        )
+                    )
+                continue
+            if key in _WORD_ATTRS:
+                continue
+            try:
+                vals = [float(t) for t in text.split()]
+            except ValueError:
+                continue  # not a numeric attribute
+            if vals and not all(math.isfinite(v) for v in vals):
+                found.append(
+                    Problem(
+                        name,
+                        line,
+                        f"<{tag}> {key}",
+                        f"expected finite numbers: got {text!r}",
+                        fix,
+                    )
+                )
+
+    parser.StartElementHandler = start
+    try:
+        parser.Parse(data, True)
+    except xml.parsers.expat.ExpatError:
+        pass  # the syntax problem is reported by the MJCF check
+    return found
+
+
 def check_scenario_json(path: str | os.PathLike) -> list[Problem]:
     """Problems of a scenario JSON file, from ``scenarios.scenario_file.check``."""
     name = str(path)
@@ -200,6 +273,7 @@ class _RoutesLint:
         self.ids: dict[int, int] = {}
         self.cur: dict | None = None
         self.routes: list[dict] = []
+        self.root_line = 1
 
     def bad(self, field: str, message: str, fix: str, line: int | None = None) -> None:
         ln = self.parser.CurrentLineNumber if line is None else line
@@ -226,6 +300,7 @@ class _RoutesLint:
         parent = self.stack[-1] if self.stack else None
         self.stack.append(tag)
         if parent is None:
+            self.root_line = self.parser.CurrentLineNumber
             return  # the root is <routes> (see check)
         if tag == "route" and parent == "routes":
             self.open_route(attrs)
@@ -245,7 +320,10 @@ class _RoutesLint:
                     "remove or rename it",
                 )
             for k in sorted(set(attrs) & set(WEATHER_FIELDS)):
-                self.number(tag, attrs, k, "give weather values as numbers")
+                v = self.number(tag, attrs, k, "give weather values as numbers")
+                problem = None if v is None else weather_problem(k, v)
+                if problem is not None:
+                    self.bad(f"<weather> {k}", *problem)
         elif "scenarios" in self.stack[1:]:
             pass  # leaderboard-2.0 <scenarios> blocks: not checked here
         else:
@@ -337,6 +415,13 @@ def check_routes_bytes(data: bytes, name: str) -> list[Problem]:
             )
         )
         return lint.problems
+    if not lint.routes:
+        lint.bad(
+            "<routes>",
+            "has no <route>: expected at least one",
+            'add <route id="0" town="..."> with its <waypoint>s',
+            lint.root_line,
+        )
     by_town: dict[str, list[dict]] = {}
     for r in lint.routes:
         if r["town"] is not None:
@@ -344,6 +429,38 @@ def check_routes_bytes(data: bytes, name: str) -> list[Problem]:
     for town, rs in by_town.items():
         lint.problems.extend(_check_on_map(name, town, rs))
     return sorted(lint.problems, key=lambda p: p.line)
+
+
+def weather_problem(field: str, value: float) -> tuple[str, str] | None:
+    """``(message, fix)`` if one ``<weather>`` value is out of CARLA's range."""
+    from scenarios.weather import Weather, WeatherError
+
+    try:
+        Weather(**{field: value})
+    except WeatherError as exc:
+        message, _, fix = str(exc).partition("; to fix, ")
+        return message, fix or "pass a value in range"
+    return None
+
+
+def route_lines(data: bytes) -> dict[int, int]:
+    """Line of each ``<route id=N>`` of a well-formed routes document (id -> line)."""
+    parser = xml.parsers.expat.ParserCreate()
+    out: dict[int, int] = {}
+
+    def start(tag: str, attrs: dict) -> None:
+        if tag == "route":
+            try:
+                out.setdefault(int(attrs.get("id", "")), parser.CurrentLineNumber)
+            except ValueError:
+                pass
+
+    parser.StartElementHandler = start
+    try:
+        parser.Parse(data, True)
+    except xml.parsers.expat.ExpatError:
+        pass
+    return out
 
 
 def off_road_distance(road_map, xy: np.ndarray) -> np.ndarray:
@@ -390,14 +507,17 @@ def _check_on_map(name: str, town: str, routes: Sequence[dict]) -> Iterable[Prob
             )
     for r in routes:
         w = r["points"]
+        length, planned = 0.0, len(w) >= 2
         for i in range(len(w) - 1):
             a, b = w[i], w[i + 1]
             if None in a[0] or None in b[0] or {(id(r), i), (id(r), i + 1)} & bad:
+                planned = False
                 continue
             yaws = None if a[1] is None or b[1] is None else np.radians([a[1], b[1]])
             try:
-                planner.plan([a[0], b[0]], yaws)
+                length += planner.plan([a[0], b[0]], yaws).length
             except RoutePlanningError as exc:
+                planned = False
                 msg = re.sub(
                     r"keypoint (\d+)",
                     lambda m, i=i: f"waypoint {i + int(m.group(1))}",
@@ -411,6 +531,15 @@ def _check_on_map(name: str, town: str, routes: Sequence[dict]) -> Iterable[Prob
                     "check the driving direction (yaw) or add a waypoint on the "
                     "intended road",
                 )
+        if planned and length < MIN_ROUTE_LENGTH:
+            yield Problem(
+                name,
+                r["line"],
+                "<route>",
+                f"route {r['id']} is {length:.1f} m long once planned: expected at "
+                f"least {MIN_ROUTE_LENGTH:g} m",
+                "give a goal waypoint farther along the road than the start",
+            )
 
 
 # ---------------------------------------------------------------- command line

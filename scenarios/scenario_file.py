@@ -29,7 +29,6 @@ is what the leaderboard's ``--scenarios`` option takes.
 
 from __future__ import annotations
 
-import bisect
 import functools
 import json
 import math
@@ -41,6 +40,7 @@ from pathlib import Path
 
 import numpy as np
 
+from scenarios.json_lines import LineScanner, field_name
 from sim.errors import SimError
 from sim.fileio import atomic_write
 
@@ -214,77 +214,6 @@ def write(path: str | os.PathLike, configs: Iterable[EventConfig]) -> Path:
     return atomic_write(path, dumps(configs))
 
 
-# -- line numbers ---------------------------------------------------------------------
-
-_WS = re.compile(r"[ \t\n\r]*")
-_NUMBER = re.compile(r"-?(?:0|[1-9]\d*)(?:\.\d+)?(?:[eE][-+]?\d+)?")
-_DECODER = json.JSONDecoder()
-
-
-class _LineScanner:
-    """Line (1-based) of every value of a valid JSON text, keyed by path.
-
-    A path is a tuple of object keys and array indices; an object member's line is
-    its key's. Only run on text that ``json.loads`` accepted.
-    """
-
-    def __init__(self, text: str) -> None:
-        self.text = text
-        self.starts = [0] + [m.end() for m in re.finditer("\n", text)]
-        self.lines: dict[tuple, int] = {}
-        self.value(self.ws(0), ())
-
-    def line(self, i: int) -> int:
-        return bisect.bisect_right(self.starts, i)
-
-    def ws(self, i: int) -> int:
-        return _WS.match(self.text, i).end()
-
-    def value(self, i: int, path: tuple, line: int | None = None) -> int:
-        self.lines[path] = self.line(i) if line is None else line
-        c = self.text[i]
-        if c == "{":
-            return self.members(i + 1, path, "}")
-        if c == "[":
-            return self.members(i + 1, path, "]")
-        if c == '"':
-            return _DECODER.raw_decode(self.text, i)[1]
-        m = _NUMBER.match(self.text, i)
-        if m and m.end() > i:
-            return m.end()
-        return i + (4 if c in "tn" else 5)  # true, null, false
-
-    def members(self, i: int, path: tuple, close: str) -> int:
-        i, k = self.ws(i), 0
-        if self.text[i] == close:
-            return i + 1
-        while True:
-            if close == "}":
-                key, j = _DECODER.raw_decode(self.text, i)
-                key_line = self.line(i)
-                j = self.ws(self.ws(j) + 1)  # past the colon
-                j = self.ws(self.value(j, (*path, key), key_line))
-            else:
-                j = self.ws(self.value(i, (*path, k)))
-            if self.text[j] == close:
-                return j + 1
-            i, k = self.ws(j + 1), k + 1
-
-    def at(self, path: tuple) -> int:
-        """Line of ``path`` or of its closest ancestor."""
-        p = tuple(path)
-        while p and p not in self.lines:
-            p = p[:-1]
-        return self.lines.get(p, 1)
-
-
-def _field(path: tuple) -> str:
-    out = ""
-    for p in path:
-        out += f"[{p}]" if isinstance(p, int) else (f".{p}" if out else str(p))
-    return out or "<document>"
-
-
 # -- reading ------------------------------------------------------------------------
 
 
@@ -320,12 +249,20 @@ class _Parser:
                 )
             )
             return
-        self.where = _LineScanner(text)
+        self.where = LineScanner(text)
         self.types = set(_event_types())
+        self.non_finite: set[tuple] = set()
+        for path, v in non_finite_values(self.doc, ()):
+            self.non_finite.add(path)
+            self.bad(
+                path,
+                f"expected a finite number: got {json.dumps(v)}",
+                "write a finite number (NaN and Infinity are not valid JSON)",
+            )
 
     def bad(self, path: tuple, message: str, fix: str) -> None:
         self.problems.append(
-            Problem(self.name, self.where.at(path), _field(path), message, fix)
+            Problem(self.name, self.where.at(path), field_name(path), message, fix)
         )
 
     def run(self) -> None:
@@ -479,7 +416,9 @@ class _Parser:
                 ok = False
                 continue
             v = _number(t[k])
-            if v is None:
+            if v is None and (*path, k) in self.non_finite:
+                ok = False  # reported once, where it was found
+            elif v is None:
                 self.bad(
                     (*path, k),
                     f"expected a finite number: got {t[k]!r}",
@@ -500,6 +439,18 @@ class _Parser:
                     "move it onto a lane centre line",
                 )
         return tf
+
+
+def non_finite_values(v, path: tuple):
+    """``(path, value)`` of every NaN or infinite number in a parsed JSON value."""
+    if isinstance(v, float) and not math.isfinite(v):
+        yield path, v
+    elif isinstance(v, dict):
+        for k, x in v.items():
+            yield from non_finite_values(x, (*path, k))
+    elif isinstance(v, list):
+        for k, x in enumerate(v):
+            yield from non_finite_values(x, (*path, k))
 
 
 def _kind(v) -> str:

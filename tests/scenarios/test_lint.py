@@ -84,7 +84,13 @@ MJCF_CASES = [
         13,
         "<joint>",
     ),
+    # MuJoCo compiles a NaN position; the linter refuses it (and infinities).
+    ("nan in a pos", 'pos="0 0 0.4"', 'pos="nan 0 0.4"', 11, "<geom> pos"),
+    ("inf in a size", 'size="0.2 0.5"', 'size="0.2 inf"', 13, "<geom> size"),
+    ("NaN in the metadata", '"s": 10.0', '"s": NaN', 3, "metadata placement.s"),
 ]
+# The MJCF cases whose problem the scenario loader does not raise (lint only).
+LINT_ONLY = {"nan in a pos", "inf in a size", "NaN in the metadata"}
 
 
 def _write(tmp_path, name, text):
@@ -111,9 +117,10 @@ def test_each_malformed_mjcf_gives_one_clear_problem(
     p = problems[0]
     assert (p.file, p.line, p.field) == (str(path), line, field)
     assert p.message and p.fix
-    with pytest.raises(ScenarioFileError) as err:
-        load_scenario(path)
-    assert (err.value.line, err.value.field) == (line, field)
+    if case not in LINT_ONLY:
+        with pytest.raises(ScenarioFileError) as err:
+            load_scenario(path)
+        assert (err.value.line, err.value.field) == (line, field)
     assert main(["check", str(path)]) == 1
     out = capsys.readouterr().out.splitlines()
     assert len(out) == 1
@@ -177,6 +184,14 @@ def _routes_case(kind):
         t[3] = re.sub(r'y="[^"]*"', 'y="500.0"', t[3])
     elif kind == "unplannable leg":
         t[3] = t[3].replace('z="0.0"', 'z="30.0"')
+    elif kind == "NaN waypoint":
+        t[3] = re.sub(r'y="[^"]*"', 'y="NaN"', t[3])
+    elif kind == "no routes":
+        t = [t[0], t[-1]]
+    elif kind == "weather out of range":
+        t[1] += '    <weather cloudiness="150.0" sun_altitude_angle="60.0"/>\n'
+    elif kind == "zero-length route":
+        t[3] = t[2]  # the goal is the start
     return "".join(t)
 
 
@@ -189,6 +204,10 @@ ROUTE_CASES = [
     ("duplicate id", 6, "<route> id"),
     ("off road", 4, "<waypoint> x, y"),
     ("unplannable leg", 4, "<waypoint>"),
+    ("NaN waypoint", 4, "<waypoint> y"),
+    ("no routes", 1, "<routes>"),
+    ("weather out of range", 3, "<weather> cloudiness"),
+    ("zero-length route", 2, "<route>"),
 ]
 
 
@@ -216,6 +235,12 @@ def test_each_malformed_routes_file_gives_one_clear_problem(
         )
     if kind == "unplannable leg":
         assert "leg 0 -> 1 cannot be planned" in p.message and "waypoint 1" in p.message
+    if kind == "weather out of range":
+        assert p.message == "expected cloudiness in [0, 100]: got 150.0"
+    if kind == "zero-length route":
+        assert p.message == (
+            "route 0 is 0.0 m long once planned: expected at least 1 m"
+        )
 
 
 def test_every_routes_problem_is_collected(tmp_path):
@@ -269,6 +294,25 @@ def test_cli_exit_codes(tmp_path):
     r = run(tmp_path / "missing.xml")
     assert r.returncode == 2
     assert r.stdout.startswith(f"{tmp_path / 'missing.xml'}:0: file: cannot read")
+
+
+def test_cli_reports_nan_in_scenario_json_without_a_traceback(tmp_path):
+    path = _write(
+        tmp_path,
+        "s.json",
+        '{"available_scenarios": [{"Tiny": [{"scenario_type": "Scenario3",\n'
+        '"available_event_configurations": [{"transform": {"x": NaN, "y": 2.4,\n'
+        '"z": 0.0, "yaw": Infinity, "pitch": 0.0}}]}]}]}\n',
+    )
+    r = subprocess.run(
+        [sys.executable, "-m", "scenarios", "check", str(path)],
+        cwd=ROOT, capture_output=True, text=True, timeout=120,
+    )  # fmt: skip
+    assert r.returncode == 1 and r.stderr == ""
+    lines = r.stdout.splitlines()
+    assert [LINE.match(x)["line"] for x in lines] == ["2", "3"]
+    assert [LINE.match(x)["field"].rsplit(".", 1)[1] for x in lines] == ["x", "yaw"]
+    assert "got NaN" in lines[0] and "got Infinity" in lines[1]
 
 
 def lint_names():

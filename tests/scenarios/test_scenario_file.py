@@ -129,6 +129,16 @@ MALFORMED = [
         CFG + ".other_actors.behind",
         "expected a side",
     ),
+    # NaN and +-Infinity: Python's json reads them; the file is refused, no traceback.
+    (('"x": 30.19', '"x": NaN'), 5, CFG + ".transform.x", "got NaN"),
+    (('"z": 0.0, "yaw"', '"z": Infinity, "yaw"'), 5, CFG + ".transform.z", "Infinity"),
+    (('"pitch": 0.0}', '"pitch": -Infinity}'), 6, CFG + ".transform.pitch", "-Inf"),
+    (
+        ('"pitch": 0.0}}', '"pitch": 0.0}, "weight": NaN}'),
+        6,
+        CFG + ".weight",
+        "expected a finite number: got NaN",
+    ),
 ]
 
 
