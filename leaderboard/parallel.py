@@ -17,7 +17,6 @@ from __future__ import annotations
 import dataclasses
 import logging
 import multiprocessing as mp
-import os
 import traceback
 from collections import deque
 from collections.abc import Callable, Sequence
@@ -50,7 +49,9 @@ def check_backend(name: str) -> None:
 
 def _worker(conn: Connection, config: dict) -> None:
     """Worker entry point: run the jobs sent over ``conn`` until told to stop."""
-    os.environ.setdefault("MUJOCO_GL", "egl")
+    from worlds import gl
+
+    gl.default_egl()  # MUJOCO_GL / PYOPENGL_PLATFORM, before mujoco is imported
     from leaderboard.runner import RouteRunner
 
     cfg = RunConfig(**config)

@@ -59,7 +59,9 @@ class _RouteActor:
     """
 
     def __init__(self, config: dict, cwd: str, sink=None) -> None:
-        os.environ.setdefault("MUJOCO_GL", "egl")
+        from worlds import gl
+
+        gl.default_egl()  # MUJOCO_GL / PYOPENGL_PLATFORM, before mujoco is imported
         if os.path.isdir(cwd):
             os.chdir(cwd)
         from leaderboard.jobs import RunConfig

@@ -42,6 +42,9 @@ def _parser() -> argparse.ArgumentParser:
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the ``policy`` command line; returns the exit code."""
+    from worlds import gl
+
+    gl.default_egl()  # before the sub-commands import mujoco or dm_control
     args = _parser().parse_args(argv)
     func = getattr(args, "func", None)
     if func is None:

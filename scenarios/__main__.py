@@ -198,6 +198,9 @@ def _event_sheet(ns: argparse.Namespace) -> int:
 
 def main(argv: list[str] | None = None) -> int:
     """Parse ``argv`` and run the sub-command; returns the exit code."""
+    from worlds import gl
+
+    gl.default_egl()  # before any sub-command imports mujoco or dm_control
     parser = argparse.ArgumentParser(prog="python -m scenarios", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
     for name, (help_, add, _) in COMMANDS.items():

@@ -17,13 +17,17 @@ import logging
 import sys
 from pathlib import Path
 
-import cv2
-import mujoco
-import numpy as np
+from worlds import gl
 
-from sim import suites
-from sim.semantics import colorize
-from sim.types import Control
+gl.default_egl()  # an entry point: mujoco reads MUJOCO_GL when imported
+
+import cv2  # noqa: E402
+import mujoco  # noqa: E402
+import numpy as np  # noqa: E402
+
+from sim import suites  # noqa: E402
+from sim.semantics import colorize  # noqa: E402
+from sim.types import Control  # noqa: E402
 
 log = logging.getLogger(__name__)
 
@@ -170,6 +174,7 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--weather", default=None, help="a CARLA weather preset name")
     p.add_argument("--seconds", type=float, default=3.0, help="traffic run-in time [s]")
     args = p.parse_args(argv)
+    gl.exit_if_no_egl("snapshot")
     logging.basicConfig(level=logging.INFO, format="%(message)s")
     try:
         path = snapshot(

@@ -17,13 +17,17 @@ import logging
 import sys
 from pathlib import Path
 
-import cv2
-import mujoco
-import numpy as np
+from worlds import gl
 
-from sim import suites
-from sim.lane_follower import LaneFollower
-from sim.semantics import RENDER_GEOMGROUP, colorize
+gl.default_egl()  # an entry point: mujoco reads MUJOCO_GL when imported
+
+import cv2  # noqa: E402
+import mujoco  # noqa: E402
+import numpy as np  # noqa: E402
+
+from sim import suites  # noqa: E402
+from sim.lane_follower import LaneFollower  # noqa: E402
+from sim.semantics import RENDER_GEOMGROUP, colorize  # noqa: E402
 
 log = logging.getLogger(__name__)
 
@@ -192,6 +196,7 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--out", type=Path, default=Path("out/video"))
     args = p.parse_args(argv)
+    gl.exit_if_no_egl("video")
     logging.basicConfig(level=logging.INFO, format="%(message)s")
     try:
         paths = record(args.town, args.out, args.junction, args.seconds, args.seed)

@@ -19,8 +19,13 @@ import tempfile
 import time
 from pathlib import Path
 
-from sim.errors import SimError
-from worlds import catalog, towns
+from worlds import gl
+
+gl.default_egl()  # an entry point: before the builder imports dm_control
+gl.exit_if_no_egl("worlds")
+
+from sim.errors import SimError  # noqa: E402
+from worlds import catalog, towns  # noqa: E402
 
 
 def _names(args: list[str]) -> list[str]:
