@@ -7,9 +7,11 @@ Commands::
         [--track sensors|rgbd|privileged] [--repetitions N] [--seed S]
         [--checkpoint results.json] [--resume] [--workers N] [--record DIR]
         [--backend process|ray] [--ray-address auto|HOST:PORT]
-        [--scoring paper|lb1] [--protocol 1W-N|1W-A|AW-N|AW-A]
+        [--scoring paper|lb1] [--per-km lb1-0.9.10|lb1-2021|lb1-final]
+        [--protocol 1W-N|1W-A|AW-N|AW-A]
     leaderboard list
     leaderboard compare NEW.json BASELINE.json [--max-ds-drop X]
+        [--format text|markdown|json|junit] [--output FILE]
     leaderboard report results.json [--out DIR]
 
 Exit codes: 0 success; 1 a regression (``compare``) or a run whose entry ended
@@ -64,6 +66,12 @@ def _add_run(sub) -> None:
     )
     p.add_argument("--record", default=None, help="save logs and videos here")
     p.add_argument("--scoring", default="paper", choices=list(SCORINGS))
+    p.add_argument(
+        "--per-km",
+        default="lb1-0.9.10",
+        choices=["lb1-0.9.10", "lb1-2021", "lb1-final"],
+        help="infractions-per-km rule (default: the paper's code's, CARLA 0.9.10 era)",
+    )
     p.add_argument("--protocol", default=None, choices=list(PROTOCOLS))
     p.add_argument(
         "--agent-budget",
@@ -85,21 +93,9 @@ def _parser() -> argparse.ArgumentParser:
     sub = ap.add_subparsers(dest="command", required=True)
     _add_run(sub)
     sub.add_parser("list", help="list the route suites")
-    c = sub.add_parser("compare", help="per-route diff of two results files")
-    c.add_argument("new")
-    c.add_argument("baseline")
-    c.add_argument(
-        "--max-ds-drop",
-        type=float,
-        default=0.0,
-        help="allowed drop of the mean DS [points] before exit 1",
-    )
-    c.add_argument(
-        "--max-route-ds-drop",
-        type=float,
-        default=None,
-        help="also fail when one route's DS drops by more than this",
-    )
+    from leaderboard.compare import add_arguments as add_compare
+
+    add_compare(sub.add_parser("compare", help="paired DS diff of two results files"))
     r = sub.add_parser("report", help="static HTML report of a results file")
     r.add_argument("results")
     r.add_argument("--out", default=None, help="output directory")
@@ -136,6 +132,7 @@ def _config(a) -> RunConfig:
         resume=a.resume,
         record=a.record,
         scoring=a.scoring,
+        per_km=a.per_km,
         protocol=a.protocol,
         step_budget=a.agent_budget,
         traffic=not a.no_traffic,
@@ -185,9 +182,9 @@ def _cmd_list(a) -> int:
 
 
 def _cmd_compare(a) -> int:
-    from leaderboard import summary
+    from leaderboard import compare
 
-    return summary.compare(a.new, a.baseline, a.max_ds_drop, a.max_route_ds_drop)
+    return compare.run(a)
 
 
 def _cmd_report(a) -> int:

@@ -45,6 +45,7 @@ _RUN_KEYS = (
     "repetitions",
     "track",
     "scoring",
+    "per_km",
     "routes_subset",
 )
 
@@ -79,7 +80,8 @@ def _fresh(config: RunConfig, total: int) -> Results:
         scenarios=config.scenario_set,
         extra={
             "run": {k: getattr(config, k) for k in _RUN_KEYS}
-            | {"record": str(Path(config.record).resolve()) if config.record else None}
+            | {"record": str(Path(config.record).resolve()) if config.record else None},
+            "per_km": config.per_km,
         },
     )
 

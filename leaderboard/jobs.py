@@ -43,6 +43,7 @@ class RunConfig:
         resume: continue the checkpoint instead of starting over.
         record: directory for per-route logs and videos (None: no recording).
         scoring: "paper" or "lb1".
+        per_km: the infractions-per-km rule (``scoring.PER_KM_RULES``).
         protocol: None or one of ``PROTOCOLS``.
         step_budget: wall-clock budget of one ``run_step`` call [s].
         traffic: spawn the town's background traffic.
@@ -63,6 +64,7 @@ class RunConfig:
     resume: bool = False
     record: str | None = None
     scoring: str = "paper"
+    per_km: str = "lb1-0.9.10"
     protocol: str | None = None
     step_budget: float = 20.0
     traffic: bool = True
@@ -80,6 +82,9 @@ class RunConfig:
             raise ValueError(
                 f"--scoring: expected one of {list(SCORINGS)}: got {self.scoring!r}"
             )
+        from leaderboard.scoring import check_per_km
+
+        check_per_km(self.per_km)
         if self.protocol is not None and self.protocol not in PROTOCOLS:
             raise ValueError(
                 f"--protocol: expected one of {list(PROTOCOLS)}: got {self.protocol!r}"

@@ -1,4 +1,7 @@
-"""The end-of-run table (the paper's columns), protocol statistics and ``compare``."""
+"""The end-of-run table (the paper's columns) and protocol statistics.
+
+``leaderboard compare`` lives in ``leaderboard.compare``.
+"""
 
 from __future__ import annotations
 
@@ -10,7 +13,7 @@ from collections.abc import Sequence
 import numpy as np
 
 from leaderboard.results import Results, RouteRecord
-from leaderboard.scoring import INFRACTION_KEYS, aggregate
+from leaderboard.scoring import INFRACTION_KEYS, PER_KM_DEFAULT, aggregate
 
 # (header, CARLA key) of the per-km columns, in the paper's order.
 PER_KM_COLUMNS = (
@@ -27,8 +30,14 @@ def _std(x: Sequence[float]) -> float:
     return float(np.std(x, ddof=1)) if len(x) > 1 else math.nan
 
 
-def condition_rows(records: Sequence[RouteRecord]) -> list[dict]:
+def condition_rows(
+    records: Sequence[RouteRecord], per_km: str = PER_KM_DEFAULT
+) -> list[dict]:
     """Per condition (protocol run): its DS, RC, IP and per-km rates.
+
+    Args:
+        records: the run's records.
+        per_km: the per-km rule (``scoring.PER_KM_RULES``).
 
     Returns:
         One dict per condition number, sorted: ``condition``, ``weather``,
@@ -40,7 +49,7 @@ def condition_rows(records: Sequence[RouteRecord]) -> list[dict]:
     rows = []
     for c in sorted(groups):
         recs = groups[c]
-        g = aggregate([r.to_score() for r in recs])
+        g = aggregate([r.to_score() for r in recs], per_km=per_km)
         row = {
             "condition": c,
             "weather": recs[0].weather,
@@ -64,7 +73,7 @@ def table_rows(results: Results) -> list[tuple[str, list[str]]]:
     recs = list(results.records)
     if not recs:
         return []
-    conds = condition_rows(recs)
+    conds = condition_rows(recs, results.per_km_rule)
 
     def cells(ds, ds_sd, rc, ip, km):
         sd = "" if math.isnan(ds_sd) else f" ± {ds_sd:.2f}"
@@ -108,7 +117,8 @@ def print_summary(results: Results, config=None, file=None) -> None:
     rows = table_rows(results)
     title = (
         f"{results.entry_status.value}: {len(results.records)}/"
-        f"{results.progress[1]} routes, scoring {results.scoring_version}"
+        f"{results.progress[1]} routes, scoring {results.scoring_version}, per km "
+        f"{results.per_km_rule}"
     )
     table = Table(title=title)
     for h in ("run", "DS", "RC", "IP", *(h for h, _ in PER_KM_COLUMNS)):
@@ -125,73 +135,3 @@ def print_summary(results: Results, config=None, file=None) -> None:
             "not completed: "
             + ", ".join(f"{k}: {v}" for k, v in sorted(counts.items()))
         )
-
-
-def _records(path: str) -> tuple[Results, dict[tuple[str, int], RouteRecord]]:
-    from leaderboard.report import load_results
-
-    res = load_results(path)
-    return res, {(r.route_id, r.index): r for r in res.records}
-
-
-def compare(
-    new: str,
-    baseline: str,
-    max_ds_drop: float = 0.0,
-    max_route_ds_drop: float | None = None,
-    file=None,
-) -> int:
-    """Per-route DS diff of two results files; the exit code (1 on a regression).
-
-    A regression is a mean-DS drop larger than ``max_ds_drop`` [DS points], a
-    route of the baseline missing from ``new``, or (if given) one route's DS
-    dropping by more than ``max_route_ds_drop``.
-    """
-    out = file or sys.stdout
-    res_n, rec_n = _records(new)
-    res_b, rec_b = _records(baseline)
-    print(
-        f"{'route':28s} {'index':>5s} {'base DS':>8s} {'new DS':>8s} {'diff':>8s}",
-        file=out,
-    )
-    worst = 0.0
-    missing = []
-    for key in sorted(rec_b, key=lambda k: k[1]):
-        b = rec_b[key]
-        n = rec_n.get(key)
-        if n is None:
-            missing.append(key)
-            print(
-                f"{key[0]:28s} {key[1]:5d} {b.score_composed:8.2f} {'-':>8s}", file=out
-            )
-            continue
-        d = n.score_composed - b.score_composed
-        worst = min(worst, d)
-        flag = (
-            "  <-" if max_route_ds_drop is not None and -d > max_route_ds_drop else ""
-        )
-        print(
-            f"{key[0]:28s} {key[1]:5d} {b.score_composed:8.2f} "
-            f"{n.score_composed:8.2f} {d:+8.2f}{flag}",
-            file=out,
-        )
-    mean_b = res_b.global_record.score_composed if res_b.global_record else 0.0
-    mean_n = res_n.global_record.score_composed if res_n.global_record else 0.0
-    drop = mean_b - mean_n
-    print(
-        f"mean DS: baseline {mean_b:.2f}, new {mean_n:.2f} ({-drop:+.2f}); "
-        f"allowed drop {max_ds_drop:g}",
-        file=out,
-    )
-    regress = []
-    if drop > max_ds_drop + 1e-9:
-        regress.append(f"mean DS dropped by {drop:.2f} > {max_ds_drop:g}")
-    if missing:
-        regress.append(f"{len(missing)} baseline route(s) missing from {new}")
-    if max_route_ds_drop is not None and -worst > max_route_ds_drop + 1e-9:
-        regress.append(f"a route's DS dropped by {-worst:.2f} > {max_route_ds_drop:g}")
-    if regress:
-        print("REGRESSION: " + "; ".join(regress), file=out)
-        return 1
-    print("OK: no regression", file=out)
-    return 0

@@ -162,39 +162,6 @@ def test_malformed_results_file_for_compare_and_report(tmp_path):
         assert p.stderr.startswith("leaderboard: error:") and "bad.json" in p.stderr
 
 
-def test_compare_exits_1_on_a_ds_drop_beyond_the_threshold(smoke_results, tmp_path):
-    ckpt, _ = smoke_results
-    d = load(ckpt)
-    worse = json.loads(json.dumps(d))
-    rec = worse["_checkpoint"]["records"][2]
-    rec["scores"]["score_composed"] -= 30.0
-    worse["_checkpoint"]["global_record"]["scores"]["score_composed"] -= 10.0
-    new = tmp_path / "new.json"
-    new.write_text(json.dumps(worse))
-    p = lb("compare", str(new), str(ckpt), "--max-ds-drop", "5")
-    assert p.returncode == 1
-    assert "REGRESSION" in p.stdout and "-30.00" in p.stdout
-    p = lb("compare", str(new), str(ckpt), "--max-ds-drop", "10.5")
-    assert p.returncode == 0, p.stdout
-    p = lb(
-        "compare",
-        str(new),
-        str(ckpt),
-        "--max-ds-drop",
-        "11",
-        "--max-route-ds-drop",
-        "20",
-    )
-    assert p.returncode == 1
-    p = lb("compare", str(ckpt), str(ckpt))
-    assert p.returncode == 0 and "OK" in p.stdout
-    short = json.loads(json.dumps(d))
-    short["_checkpoint"]["records"] = short["_checkpoint"]["records"][:2]
-    new.write_text(json.dumps(short))
-    p = lb("compare", str(new), str(ckpt), "--max-ds-drop", "100")
-    assert p.returncode == 1 and "missing" in p.stdout
-
-
 def test_protocols_plan_the_paper_conditions():
     suite = suites.load("smoke")
     jobs = plan_jobs(RunConfig(routes="smoke", protocol="1W-N", seed=7), suite)

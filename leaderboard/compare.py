@@ -1,0 +1,589 @@
+"""``leaderboard compare NEW BASE``: a regression gate that knows noise.
+
+Routes of the two results files are paired by (route id, condition, repetition).
+The gate reports the mean paired DS difference (new - base) with a seeded
+bootstrap confidence interval, resampling routes (a route's conditions and
+repetitions stay together, as one cluster), and the change of every infraction
+type per km and per route. It fails (exit 1) only when
+
+- the mean DS dropped by more than ``--max-ds-drop`` points **and** the drop is
+  significant (the interval lies below 0), or
+- a baseline route has no counterpart in the new file (an incomplete run), or
+- (opt-in) one route's DS dropped by more than ``--max-route-ds-drop`` points.
+
+So two seeds of the same noisy agent pass, and a real drop fails. With few paired
+routes the interval cannot see the noise (one route: a zero-width interval); the
+report says so below ``MIN_ROUTES_FOR_NOISE`` pairs.
+
+Formats: ``text`` (a terminal), ``markdown`` (a CI job summary), ``json`` and
+``junit`` (CI dashboards: one test case per check and per route).
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import sys
+from collections import defaultdict
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from xml.etree import ElementTree as ET
+
+import numpy as np
+
+from leaderboard.results import Results, RouteRecord
+from leaderboard.scoring import INFRACTION_KEYS, aggregate
+
+FORMATS = ("text", "markdown", "json", "junit")
+DEFAULT_RESAMPLES = 10_000
+DEFAULT_SEED = 0
+DEFAULT_CONFIDENCE = 0.95
+MIN_ROUTES_FOR_NOISE = 5  # fewer paired routes: the interval is not a noise estimate
+_CHUNK = 1000  # bootstrap resamples per batch (memory: chunk x routes ints)
+
+Key = tuple[str, int, int]  # (route id, condition, repetition)
+
+
+@dataclass(frozen=True)
+class Pair:
+    """One route run in both files.
+
+    Attributes:
+        key: (route id, condition, repetition).
+        base, new: the two records.
+    """
+
+    key: Key
+    base: RouteRecord
+    new: RouteRecord
+
+    @property
+    def diff(self) -> float:
+        """New DS - base DS [points]."""
+        return self.new.score_composed - self.base.score_composed
+
+
+@dataclass(frozen=True)
+class Comparison:
+    """Everything the gate computed (``to_json`` is the ``json`` format).
+
+    Attributes:
+        new_path, base_path: the files.
+        pairs: the paired routes, in the baseline's index order.
+        missing: keys of the baseline without a counterpart in the new file.
+        extra: keys of the new file without a counterpart in the baseline.
+        mean_diff: mean paired DS difference (new - base) [points].
+        ci: ``(low, high)`` bootstrap interval of ``mean_diff`` [points].
+        confidence: the interval's level, e.g. 0.95.
+        resamples, seed: the bootstrap's.
+        mean_base, mean_new: the files' mean DS over the paired routes [points].
+        infractions: CARLA key -> {base_km, new_km, delta_km, base_route,
+            new_route, delta_route} (per km under ``per_km_rule``; per route over
+            the pairs).
+        per_km_rule: the rule both files were re-aggregated with (the new file's).
+        max_ds_drop, max_route_ds_drop: the thresholds [points].
+        failures: one line per failed check (empty: pass).
+        notes: remarks (too few routes, different scoring versions, ...).
+    """
+
+    new_path: str
+    base_path: str
+    pairs: tuple[Pair, ...]
+    missing: tuple[Key, ...]
+    extra: tuple[Key, ...]
+    mean_diff: float
+    ci: tuple[float, float]
+    confidence: float
+    resamples: int
+    seed: int
+    mean_base: float
+    mean_new: float
+    infractions: Mapping[str, Mapping[str, float]]
+    per_km_rule: str
+    max_ds_drop: float
+    max_route_ds_drop: float | None
+    failures: tuple[str, ...] = ()
+    notes: tuple[str, ...] = field(default_factory=tuple)
+
+    @property
+    def passed(self) -> bool:
+        """No check failed."""
+        return not self.failures
+
+    @property
+    def significant(self) -> bool:
+        """The interval excludes 0."""
+        return self.ci[1] < 0.0 or self.ci[0] > 0.0
+
+    def route_failed(self, pair: Pair) -> bool:
+        """The route's DS dropped beyond ``max_route_ds_drop`` (if set)."""
+        m = self.max_route_ds_drop
+        return m is not None and -pair.diff > m + 1e-9
+
+    def to_json(self) -> dict:
+        """The ``json`` format's dict."""
+        return {
+            "new": self.new_path,
+            "baseline": self.base_path,
+            "passed": self.passed,
+            "failures": list(self.failures),
+            "notes": list(self.notes),
+            "mean_ds_diff": self.mean_diff,
+            "ci": list(self.ci),
+            "confidence": self.confidence,
+            "significant": self.significant,
+            "resamples": self.resamples,
+            "seed": self.seed,
+            "max_ds_drop": self.max_ds_drop,
+            "max_route_ds_drop": self.max_route_ds_drop,
+            "mean_ds_base": self.mean_base,
+            "mean_ds_new": self.mean_new,
+            "n_pairs": len(self.pairs),
+            "n_routes": len({p.key[0] for p in self.pairs}),
+            "per_km_rule": self.per_km_rule,
+            "infractions": {k: dict(v) for k, v in self.infractions.items()},
+            "missing": [list(k) for k in self.missing],
+            "extra": [list(k) for k in self.extra],
+            "routes": [
+                {
+                    "route_id": p.key[0],
+                    "condition": p.key[1],
+                    "repetition": p.key[2],
+                    "base_ds": p.base.score_composed,
+                    "new_ds": p.new.score_composed,
+                    "diff": p.diff,
+                    "base_status": p.base.status.value,
+                    "new_status": p.new.status.value,
+                    "infractions": {
+                        k: len(p.new.infractions.get(k, ()))
+                        - len(p.base.infractions.get(k, ()))
+                        for k in INFRACTION_KEYS
+                    },
+                }
+                for p in self.pairs
+            ],
+        }
+
+
+def load(path) -> Results:
+    """``Results.load`` with a one-line error naming the file."""
+    try:
+        return Results.load(path)
+    except (OSError, ValueError, KeyError, TypeError) as exc:
+        raise ValueError(
+            f"results file {str(path)!r}: expected a leaderboard results JSON: "
+            f"{' '.join(str(exc).split())}; to fix, pass the --checkpoint file of a run"
+        ) from exc
+
+
+def keyed(records: Sequence[RouteRecord]) -> dict[Key, RouteRecord]:
+    """Records by (route id, condition, repetition), in index order.
+
+    Records without ``repetition`` (CARLA's files) number the repeats of a
+    (route id, condition) in index order.
+    """
+    seen: dict[tuple[str, int], int] = defaultdict(int)
+    out: dict[Key, RouteRecord] = {}
+    for r in sorted(records, key=lambda r: r.index):
+        cond = int(r.extra.get("condition", 0))
+        rep = r.extra.get("repetition")
+        n = seen[r.route_id, cond]
+        seen[r.route_id, cond] += 1
+        key = (r.route_id, cond, n if rep is None else int(rep))
+        out[key] = r
+    return out
+
+
+def bootstrap_ci(
+    pairs: Sequence[Pair],
+    resamples: int = DEFAULT_RESAMPLES,
+    seed: int = DEFAULT_SEED,
+    confidence: float = DEFAULT_CONFIDENCE,
+) -> tuple[float, float]:
+    """Percentile bootstrap interval of the mean paired DS difference [points].
+
+    Routes are the resampling unit: each resample draws as many routes as there
+    are, with replacement, and averages the differences of all their pairs.
+
+    Args:
+        pairs: the paired routes (at least one).
+        resamples: bootstrap resamples.
+        seed: the ``np.random.default_rng`` seed.
+        confidence: the interval's level in (0, 1).
+    """
+    if not 0.0 < confidence < 1.0:
+        raise ValueError(
+            f"--confidence: expected a level in (0, 1): got {confidence!r}; to fix, "
+            "pass e.g. 0.95"
+        )
+    if resamples < 1:
+        raise ValueError(f"--resamples: expected >= 1: got {resamples}")
+    sums: dict[str, float] = defaultdict(float)
+    counts: dict[str, int] = defaultdict(int)
+    for p in pairs:
+        sums[p.key[0]] += p.diff
+        counts[p.key[0]] += 1
+    s = np.array(list(sums.values()), dtype=np.float64)
+    n = np.array(list(counts.values()), dtype=np.float64)
+    rng = np.random.default_rng(seed)
+    means = np.empty(resamples, dtype=np.float64)
+    for a in range(0, resamples, _CHUNK):
+        b = min(a + _CHUNK, resamples)
+        idx = rng.integers(0, len(s), size=(b - a, len(s)))
+        means[a:b] = s[idx].sum(axis=1) / n[idx].sum(axis=1)
+    tail = (1.0 - confidence) / 2.0
+    lo, hi = np.quantile(means, [tail, 1.0 - tail])
+    return float(lo), float(hi)
+
+
+def _infractions(pairs: Sequence[Pair], rule: str) -> dict[str, dict[str, float]]:
+    base = aggregate([p.base.to_score() for p in pairs], per_km=rule).per_km
+    new = aggregate([p.new.to_score() for p in pairs], per_km=rule).per_km
+    out = {}
+    for k in INFRACTION_KEYS:
+        b = sum(len(p.base.infractions.get(k, ())) for p in pairs) / len(pairs)
+        n = sum(len(p.new.infractions.get(k, ())) for p in pairs) / len(pairs)
+        out[k] = {
+            "base_km": base[k],
+            "new_km": new[k],
+            "delta_km": new[k] - base[k],
+            "base_route": b,
+            "new_route": n,
+            "delta_route": n - b,
+        }
+    return out
+
+
+def compare_results(
+    new: Results,
+    base: Results,
+    max_ds_drop: float = 0.0,
+    max_route_ds_drop: float | None = None,
+    resamples: int = DEFAULT_RESAMPLES,
+    seed: int = DEFAULT_SEED,
+    confidence: float = DEFAULT_CONFIDENCE,
+    paths: tuple[str, str] = ("new", "baseline"),
+) -> Comparison:
+    """Pair, measure and judge two results (see the module docstring).
+
+    Raises:
+        ValueError: no route in common (one line naming both files).
+    """
+    if not max_ds_drop >= 0:
+        raise ValueError(f"--max-ds-drop: expected >= 0 points: got {max_ds_drop!r}")
+    kn, kb = keyed(new.records), keyed(base.records)
+    pairs = tuple(Pair(k, kb[k], kn[k]) for k in kb if k in kn)
+    if not pairs:
+        raise ValueError(
+            f"compare {paths[0]} {paths[1]}: expected routes in common (route id, "
+            f"condition, repetition): got none of {len(kn)} and {len(kb)} records; "
+            "to fix, compare runs of the same suite"
+        )
+    missing = tuple(k for k in kb if k not in kn)
+    extra = tuple(k for k in kn if k not in kb)
+    diffs = [p.diff for p in pairs]
+    mean = math.fsum(diffs) / len(diffs)
+    ci = bootstrap_ci(pairs, resamples, seed, confidence)
+    rule = new.per_km_rule
+    notes = []
+    n_routes = len({p.key[0] for p in pairs})
+    if n_routes < MIN_ROUTES_FOR_NOISE:
+        notes.append(
+            f"only {n_routes} paired route(s): the interval cannot measure noise"
+        )
+    if base.per_km_rule != rule:
+        notes.append(f"baseline re-aggregated per km with the new file's rule {rule}")
+    if new.scoring_version != base.scoring_version:
+        notes.append(
+            f"scoring versions differ: new {new.scoring_version or '-'}, baseline "
+            f"{base.scoring_version or '-'}"
+        )
+    failures = []
+    drop = -mean
+    if drop > max_ds_drop + 1e-9 and ci[1] < 0.0:
+        failures.append(
+            f"mean DS dropped by {drop:.2f} > {max_ds_drop:g} and significantly "
+            f"({100 * confidence:g}% interval {ci[0]:+.2f} .. {ci[1]:+.2f})"
+        )
+    if missing:
+        failures.append(f"{len(missing)} baseline route(s) missing from {paths[0]}")
+    if max_route_ds_drop is not None:
+        worst = min(diffs)
+        if -worst > max_route_ds_drop + 1e-9:
+            failures.append(
+                f"a route's DS dropped by {-worst:.2f} > {max_route_ds_drop:g}"
+            )
+    return Comparison(
+        new_path=paths[0],
+        base_path=paths[1],
+        pairs=pairs,
+        missing=missing,
+        extra=extra,
+        mean_diff=mean,
+        ci=ci,
+        confidence=confidence,
+        resamples=resamples,
+        seed=seed,
+        mean_base=math.fsum(p.base.score_composed for p in pairs) / len(pairs),
+        mean_new=math.fsum(p.new.score_composed for p in pairs) / len(pairs),
+        infractions=_infractions(pairs, rule),
+        per_km_rule=rule,
+        max_ds_drop=max_ds_drop,
+        max_route_ds_drop=max_route_ds_drop,
+        failures=tuple(failures),
+        notes=tuple(notes),
+    )
+
+
+# -- formats ---------------------------------------------------------------------
+
+
+def _verdict(c: Comparison) -> str:
+    if c.passed:
+        return "OK: no regression"
+    return "REGRESSION: " + "; ".join(c.failures)
+
+
+def _summary_line(c: Comparison) -> str:
+    sig = "significant" if c.significant else "not significant"
+    return (
+        f"mean DS over {len(c.pairs)} paired route(s): baseline {c.mean_base:.2f}, "
+        f"new {c.mean_new:.2f}, diff {c.mean_diff:+.2f} "
+        f"({100 * c.confidence:g}% bootstrap interval {c.ci[0]:+.2f} .. "
+        f"{c.ci[1]:+.2f}, {sig}); allowed drop {c.max_ds_drop:g}"
+    )
+
+
+def _route_label(key: Key) -> str:
+    rid, cond, rep = key
+    return f"{rid} c{cond} r{rep}"
+
+
+def format_text(c: Comparison) -> str:
+    """A terminal report."""
+    out = [f"{'route':36s} {'base DS':>8s} {'new DS':>8s} {'diff':>8s}"]
+    for p in c.pairs:
+        flag = "  <-" if c.route_failed(p) else ""
+        out.append(
+            f"{_route_label(p.key):36s} {p.base.score_composed:8.2f} "
+            f"{p.new.score_composed:8.2f} {p.diff:+8.2f}{flag}"
+        )
+    for k in c.missing:
+        out.append(f"{_route_label(k):36s} {'':8s} {'-':>8s}  missing")
+    out.append("")
+    out.append(
+        f"{'infraction':22s} {'base/km':>9s} {'new/km':>9s} {'delta':>9s} "
+        f"{'base/rt':>8s} {'new/rt':>8s} {'delta':>8s}"
+    )
+    for k, v in c.infractions.items():
+        out.append(
+            f"{k:22s} {v['base_km']:9.3f} {v['new_km']:9.3f} {v['delta_km']:+9.3f} "
+            f"{v['base_route']:8.3f} {v['new_route']:8.3f} {v['delta_route']:+8.3f}"
+        )
+    out.append(f"(per km: {c.per_km_rule}; per route: mean count over the pairs)")
+    out.append("")
+    out.extend(f"note: {n}" for n in c.notes)
+    out.append(_summary_line(c))
+    out.append(_verdict(c))
+    return "\n".join(out) + "\n"
+
+
+def format_markdown(c: Comparison) -> str:
+    """A GitHub-flavoured Markdown report (for a CI job summary)."""
+    head = "PASS" if c.passed else "FAIL"
+    out = [f"## leaderboard compare: {head}", ""]
+    out.append(f"`{c.new_path}` vs baseline `{c.base_path}`")
+    out.append("")
+    level = f"{100 * c.confidence:g}%"
+    out.append(f"| | baseline | new | diff | {level} interval | allowed drop |")
+    out.append("| --- | ---: | ---: | ---: | ---: | ---: |")
+    out.append(
+        f"| mean DS ({len(c.pairs)} routes) | {c.mean_base:.2f} | {c.mean_new:.2f} "
+        f"| {c.mean_diff:+.2f} | {c.ci[0]:+.2f} .. {c.ci[1]:+.2f} "
+        f"| {c.max_ds_drop:g} |"
+    )
+    out.append("")
+    out.append(f"**{_verdict(c)}**")
+    out.append("")
+    for n in c.notes:
+        out.append(f"> note: {n}")
+    if c.notes:
+        out.append("")
+    out.append(
+        "| infraction | base /km | new /km | delta /km | base /route | new /route "
+        "| delta /route |"
+    )
+    out.append("| --- | ---: | ---: | ---: | ---: | ---: | ---: |")
+    for k, v in c.infractions.items():
+        out.append(
+            f"| {k} | {v['base_km']:.3f} | {v['new_km']:.3f} | {v['delta_km']:+.3f} "
+            f"| {v['base_route']:.3f} | {v['new_route']:.3f} "
+            f"| {v['delta_route']:+.3f} |"
+        )
+    out.append("")
+    out.append("| route | condition | repetition | base DS | new DS | diff | status |")
+    out.append("| --- | ---: | ---: | ---: | ---: | ---: | --- |")
+    for p in c.pairs:
+        st = p.new.status.value
+        if p.base.status != p.new.status:
+            st = f"{p.base.status.value} -> {st}"
+        out.append(
+            f"| {p.key[0]} | {p.key[1]} | {p.key[2]} | {p.base.score_composed:.2f} "
+            f"| {p.new.score_composed:.2f} | {p.diff:+.2f} | {st} |"
+        )
+    for k in c.missing:
+        out.append(f"| {k[0]} | {k[1]} | {k[2]} | | | | missing |")
+    return "\n".join(out) + "\n"
+
+
+def format_json(c: Comparison) -> str:
+    """The comparison as JSON (indent 2, sorted keys)."""
+    return json.dumps(c.to_json(), indent=2, sort_keys=True) + "\n"
+
+
+def format_junit(c: Comparison) -> str:
+    """A JUnit XML report: the gate's checks and one test case per route."""
+    suite = ET.Element("testsuite", name="leaderboard compare")
+    cases = []
+
+    def case(name: str, failure: str | None, out: str) -> None:
+        tc = ET.SubElement(suite, "testcase", classname="leaderboard.compare")
+        tc.set("name", name)
+        if failure is not None:
+            ET.SubElement(tc, "failure", message=failure).text = failure
+        ET.SubElement(tc, "system-out").text = out
+        cases.append(failure is not None)
+
+    drop_fail = next((f for f in c.failures if f.startswith("mean DS")), None)
+    case("mean DS", drop_fail, _summary_line(c))
+    miss = next((f for f in c.failures if "missing" in f), None)
+    case("all baseline routes ran", miss, f"{len(c.missing)} missing")
+    for p in c.pairs:
+        fail = None
+        if c.route_failed(p):
+            fail = f"DS dropped by {-p.diff:.2f} > {c.max_route_ds_drop:g}"
+        case(
+            f"route {_route_label(p.key)}",
+            fail,
+            f"base {p.base.score_composed:.2f} ({p.base.status.value}), new "
+            f"{p.new.score_composed:.2f} ({p.new.status.value}), diff {p.diff:+.2f}",
+        )
+    suite.set("tests", str(len(cases)))
+    suite.set("failures", str(sum(cases)))
+    suite.set("errors", "0")
+    root = ET.Element("testsuites")
+    root.append(suite)
+    ET.indent(root)
+    return ET.tostring(root, encoding="unicode", xml_declaration=True) + "\n"
+
+
+_FORMATTERS = {
+    "text": format_text,
+    "markdown": format_markdown,
+    "json": format_json,
+    "junit": format_junit,
+}
+
+
+def render(c: Comparison, fmt: str = "text") -> str:
+    """The report in one of ``FORMATS``."""
+    if fmt not in _FORMATTERS:
+        raise ValueError(f"--format: expected one of {list(FORMATS)}: got {fmt!r}")
+    return _FORMATTERS[fmt](c)
+
+
+def compare(
+    new: str,
+    baseline: str,
+    max_ds_drop: float = 0.0,
+    max_route_ds_drop: float | None = None,
+    fmt: str = "text",
+    output: str | None = None,
+    resamples: int = DEFAULT_RESAMPLES,
+    seed: int = DEFAULT_SEED,
+    confidence: float = DEFAULT_CONFIDENCE,
+    file=None,
+) -> int:
+    """``leaderboard compare``: load, compare, print or write; the exit code.
+
+    Args:
+        new: the new results file.
+        baseline: the baseline results file.
+        max_ds_drop: allowed mean DS drop [points].
+        max_route_ds_drop: None, or also fail when one route drops more [points].
+        fmt: one of ``FORMATS``.
+        output: write the report to this file instead of ``file`` / stdout (the
+            one-line verdict still goes to stdout).
+        resamples: bootstrap resamples.
+        seed: the bootstrap's seed.
+        confidence: the interval's level in (0, 1).
+        file: the stream for the report (default stdout).
+
+    Returns:
+        0 when every check passed, 1 on a regression.
+    """
+    c = compare_results(
+        load(new),
+        load(baseline),
+        max_ds_drop,
+        max_route_ds_drop,
+        resamples,
+        seed,
+        confidence,
+        (str(new), str(baseline)),
+    )
+    text = render(c, fmt)
+    out = file or sys.stdout
+    if output:
+        from leaderboard.record import atomic_write_bytes
+
+        atomic_write_bytes(output, text.encode("utf-8"))
+        print(_verdict(c), file=out)
+    else:
+        out.write(text)
+    return 0 if c.passed else 1
+
+
+def add_arguments(p) -> None:
+    """The ``compare`` sub-command's arguments (an ``argparse`` parser)."""
+    p.add_argument("new", help="results file of the run under test")
+    p.add_argument("baseline", help="results file to compare against")
+    p.add_argument(
+        "--max-ds-drop",
+        type=float,
+        default=0.0,
+        help="allowed drop of the mean DS [points]; a larger, significant drop: exit 1",
+    )
+    p.add_argument(
+        "--max-route-ds-drop",
+        type=float,
+        default=None,
+        help="also fail when one route's DS drops by more than this (noise-blind)",
+    )
+    p.add_argument("--format", default="text", choices=list(FORMATS))
+    p.add_argument("--output", default=None, help="write the report to this file")
+    p.add_argument(
+        "--resamples", type=int, default=DEFAULT_RESAMPLES, help="bootstrap resamples"
+    )
+    p.add_argument("--seed", type=int, default=DEFAULT_SEED, help="bootstrap seed")
+    p.add_argument(
+        "--confidence",
+        type=float,
+        default=DEFAULT_CONFIDENCE,
+        help="level of the interval",
+    )
+
+
+def run(a) -> int:
+    """Run ``compare`` from parsed arguments (``add_arguments``); the exit code."""
+    return compare(
+        a.new,
+        a.baseline,
+        a.max_ds_drop,
+        a.max_route_ds_drop,
+        a.format,
+        a.output,
+        a.resamples,
+        a.seed,
+        a.confidence,
+    )
