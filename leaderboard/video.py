@@ -327,6 +327,29 @@ def frames_path(mp4) -> Path:
     return mp4.with_name(mp4.stem + ".frames.json")
 
 
+def write_frames_meta(mp4, times, fps: float, codec: str, size, panels=()) -> Path:
+    """Write the ``frames.json`` of an mp4, atomically.
+
+    Args:
+        mp4: the video.
+        times: ``(F,)`` simulation time of each frame [s].
+        fps: frames per second of the file.
+        codec: "h264" or "mp4v".
+        size: ``(width, height)`` of the frames [px].
+        panels: ``[[name, x0, x1], ...]``: the columns [px] of each panel.
+    """
+    meta = {
+        "format": FRAMES_FORMAT,
+        "fps": float(fps),
+        "codec": codec,
+        "width": int(size[0]),
+        "height": int(size[1]),
+        "panels": [[str(n), int(a), int(b)] for n, a, b in panels],
+        "t": [round(float(t), 4) for t in times],
+    }
+    return atomic_write(frames_path(mp4), json.dumps(meta))
+
+
 def load_frames_meta(mp4) -> dict | None:
     """The ``frames.json`` of a recorded mp4 (fps, codec, panels, times), if any."""
     try:
@@ -454,16 +477,8 @@ class RouteVideo:
         """Finish the mp4 and write its frame times; returns the mp4 path."""
         out = self._writer.close()
         if out is not None:
-            meta = {
-                "format": FRAMES_FORMAT,
-                "fps": self.fps,
-                "codec": self._writer.codec,
-                "width": self._writer.size[0],
-                "height": self._writer.size[1],
-                "panels": self._panels,
-                "t": [round(t, 4) for t in self._times],
-            }
-            atomic_write(frames_path(out), json.dumps(meta))
+            w = self._writer
+            write_frames_meta(out, self._times, self.fps, w.codec, w.size, self._panels)
         return out
 
 

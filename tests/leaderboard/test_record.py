@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 from lb_episodes import build_log, load_fixture
 
+from leaderboard import video
 from leaderboard.record import Contact, EpisodeHeader, EpisodeLog
 from sim.errors import EpisodeFinishedError
 from sim.types import Control
@@ -91,3 +92,60 @@ def test_save_load_round_trip(tmp_path):
     hdr = EpisodeLog.read_header(p)
     assert hdr["n_steps"] == 1501 and hdr["state_hash"] == log.state_hash()
     assert [q.name for q in tmp_path.iterdir()] == ["ep.npz"]  # no stray tmp file
+
+
+# -- the --record video ---------------------------------------------------------------
+
+needs_h264 = pytest.mark.skipif(
+    video.h264_encoder() is None, reason="no ffmpeg with an H.264 encoder"
+)
+
+
+def _grey(k: int) -> int:
+    return 20 + (37 * k) % 200  # 37 levels between neighbours
+
+
+@needs_h264
+def test_video_writer_h264_padded_exact_frames(tmp_path):
+    p = tmp_path / "v.mp4"
+    w = video.VideoWriter(p, fps=10.0)
+    for k in range(25):
+        w.write(np.full((61, 101, 3), _grey(k), dtype=np.uint8))  # odd: padded
+    assert not p.exists()  # appears only when finished
+    assert w.close() == p and w.codec == "h264"
+    assert sorted(q.name for q in tmp_path.iterdir()) == ["v.mp4"]
+    info = video.probe(p)
+    assert (info.codec, info.pix_fmt) == ("h264", "yuv420p") and info.browser_playable
+    assert (info.width, info.height, info.frames, info.fps) == (102, 62, 25, 10.0)
+    frames = video.read_frames(p, [24, 0, 7])
+    assert sorted(frames) == [0, 7, 24]
+    for k, img in frames.items():
+        assert img.shape == (62, 102, 3) and abs(img.mean() - _grey(k)) < 6
+
+
+def test_video_writer_mp4v_and_size_check(tmp_path):
+    p = tmp_path / "v.mp4"
+    w = video.VideoWriter(p, fps=10.0, h264=False)
+    w.write(np.zeros((40, 64, 3), np.uint8))
+    with pytest.raises(ValueError, match=r"expected 64x40 frames: got 64x42"):
+        w.write(np.zeros((42, 64, 3), np.uint8))
+    w.close()
+    info = video.probe(p)
+    assert info.frames == 1 and not info.browser_playable
+    assert info.codec in ("mpeg4", "mp4v")
+    assert video.VideoWriter(tmp_path / "none.mp4").close() is None  # no frames
+
+
+def test_frames_meta_and_nearest_frame(tmp_path):
+    mp4 = tmp_path / "route_000_1.mp4"
+    times = [0.1, 0.2, 0.3, 0.4]
+    panels = [["camera", 0, 320], ["map", 320, 560]]
+    video.write_frames_meta(mp4, times, 10, "h264", (560, 240), panels)
+    assert video.frames_path(mp4).name == "route_000_1.frames.json"
+    meta = video.load_frames_meta(mp4)
+    assert meta["panels"] == panels and (meta["width"], meta["height"]) == (560, 240)
+    t = video.load_frame_times(mp4)
+    assert list(t) == times
+    assert [video.nearest_frame(t, x) for x in (0.0, 0.26, 0.34, 9.0)] == [0, 2, 2, 3]
+    assert video.nearest_frame(np.zeros(0), 1.0) == -1
+    assert video.load_frame_times(tmp_path / "other.mp4") is None
