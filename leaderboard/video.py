@@ -108,7 +108,7 @@ class VideoWriter:
         self.path.parent.mkdir(parents=True, exist_ok=True)
         self.fps, self.crf = float(fps), int(crf)
         self.codec = "h264" if h264 and h264_encoder() else "mp4v"
-        if self.codec == "mp4v":
+        if h264 and self.codec == "mp4v":
             _warn_no_h264()
         self.size: tuple[int, int] | None = None  # (width, height)
         self.frames = 0
