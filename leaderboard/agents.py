@@ -1,11 +1,13 @@
-"""Leaderboard agents: CARLA's ``AutonomousAgent``, tracks, sensor rules, loading.
+"""Leaderboard agents: tracks, sensor rules, construction and loading.
 
-An agent is a class with CARLA 1.0's interface (``leaderboard/autoagents/
-autonomous_agent.py``): ``setup(config_path)``, ``sensors()``,
-``set_global_plan(gps_route, world_route)``, ``run_step(input_data, timestamp)`` and
-``destroy()``. The runner builds one instance per route (as CARLA does), validates
-its sensors for its ``track`` and calls ``run_step`` at 20 Hz with
-``input_data = {sensor id: (frame, reading)}``.
+An agent is a class with CARLA 1.0's interface (``leaderboard.autoagents.
+autonomous_agent.AutonomousAgent``, re-exported here): ``__init__(path_to_conf_file)``
+calling ``setup``, ``sensors()``, ``set_global_plan(gps_route, world_route)``,
+``run_step(input_data, timestamp)`` and ``destroy()``. The runner builds one
+instance per route (as CARLA does; ``construct_agent``), validates its sensors for
+its ``track`` and calls ``run_step`` at 20 Hz with
+``input_data = {sensor id: (frame, reading)}`` (``carla_reading``: the speedometer
+as CARLA's ``{"speed": v}``).
 
 Tracks (``TRACKS``):
 
@@ -19,23 +21,29 @@ Tracks (``TRACKS``):
 Agents are named by ``load_agent(spec)``: a built-in (``BUILTIN_AGENTS``: "expert",
 "dummy", "constant"), ``"path/to/file.py:Class"`` (or ``"path/to/file.py"`` with a
 CARLA-style module-level ``get_entry_point()``), or ``"package.module:Class"``.
+Before importing, ``load_agent`` makes ``import carla`` work for agent files
+(``use_carla_shim``) when no real CARLA is installed.
 """
 
 from __future__ import annotations
 
 import importlib
 import importlib.util
+import inspect
 import json
 import math
 import sys
 from collections import Counter
 from collections.abc import Mapping, Sequence
 from pathlib import Path
-from typing import Any, NamedTuple
 
-import numpy as np
-
-from scenarios.planner import RoadOption
+from leaderboard.autoagents.autonomous_agent import (
+    DOWNSAMPLE_DISTANCE,
+    AutonomousAgent,
+    GpsPoint,
+    Track,
+    downsample_route,
+)
 from sim.errors import InvalidSensorConfigError, SimError
 from sim.sensors import specs as S
 from sim.sensors.specs import SensorSpec
@@ -43,6 +51,9 @@ from sim.types import Control
 
 __all__ = [
     "BUILTIN_AGENTS",
+    "CARLA_SHIM_DIR",
+    "DOWNSAMPLE_DISTANCE",
+    "MAX_CAMERA_PIXELS",
     "MAX_SENSOR_RADIUS",
     "SENSOR_LIMITS",
     "TRACKS",
@@ -52,28 +63,22 @@ __all__ = [
     "DummyAgent",
     "GpsPoint",
     "Track",
+    "carla_reading",
+    "construct_agent",
     "downsample_route",
     "load_agent",
     "sensor_specs",
+    "use_carla_shim",
     "validate_sensors",
 ]
 
-
-class Track:
-    """Track names (CARLA's ``Track`` enum, plus mjtown's ``rgbd``)."""
-
-    SENSORS = "sensors"
-    RGBD = "rgbd"
-    PRIVILEGED = "privileged"
-
-
-TRACKS: tuple[str, ...] = (Track.SENSORS, Track.RGBD, Track.PRIVILEGED)
+TRACKS: tuple[str, ...] = ("sensors", "rgbd", "privileged")
 
 _SENSOR_TYPES = frozenset({S.CAMERA_RGB, S.LIDAR, S.GNSS, S.IMU, S.SPEEDOMETER})
 ALLOWED_TYPES: Mapping[str, frozenset[str]] = {
-    Track.SENSORS: _SENSOR_TYPES,
-    Track.RGBD: _SENSOR_TYPES | {S.CAMERA_DEPTH, S.CAMERA_SEG},
-    Track.PRIVILEGED: frozenset(S.SENSOR_TYPES),
+    "sensors": _SENSOR_TYPES,
+    "rgbd": _SENSOR_TYPES | {S.CAMERA_DEPTH, S.CAMERA_SEG},
+    "privileged": frozenset(S.SENSOR_TYPES),
 }
 # At most this many sensors of a kind per agent (cameras counted per image type).
 SENSOR_LIMITS: Mapping[str, int] = {
@@ -86,7 +91,11 @@ SENSOR_LIMITS: Mapping[str, int] = {
     S.SPEEDOMETER: 1,
 }
 MAX_SENSOR_RADIUS = 3.0  # [m] from the car origin (CARLA's MAX_ALLOWED_RADIUS_SENSOR)
-DOWNSAMPLE_DISTANCE = 50.0  # [m] between plan points the agent sees (CARLA)
+# Camera pixels per step over all the agent's cameras (each image type counted):
+# four 1920 x 1080 cameras. Rendering is outside the step budget, so this bounds it.
+MAX_CAMERA_PIXELS = 4 * 1920 * 1080
+# Where the ``carla`` stand-in lives (a plain directory put on sys.path).
+CARLA_SHIM_DIR = Path(__file__).resolve().parent / "compat"
 
 BUILTIN_AGENTS: Mapping[str, str] = {
     "expert": "policy.expert:ExpertAgent",
@@ -105,134 +114,6 @@ BUILTIN_AGENTS: Mapping[str, str] = {
 
 class AgentLoadError(SimError, ValueError):
     """An agent spec that names no loadable ``AutonomousAgent`` class."""
-
-
-class GpsPoint(NamedTuple):
-    """A plan point in GNSS coordinates; also readable as CARLA's dict.
-
-    ``p[0]``/``p.lat`` and ``p["lat"]`` are the same value; ``p["z"]`` is the
-    altitude (CARLA's key).
-
-    Attributes:
-        lat: latitude [deg].
-        lon: longitude [deg].
-        alt: altitude [m].
-    """
-
-    lat: float
-    lon: float
-    alt: float
-
-    def __getitem__(self, key):  # type: ignore[override]
-        if isinstance(key, str):
-            return getattr(self, "alt" if key == "z" else key)
-        return tuple.__getitem__(self, key)
-
-
-# --------------------------------------------------------------------- the base class
-class AutonomousAgent:
-    """CARLA 1.0's agent base class (see the module docstring).
-
-    Subclasses override ``setup``, ``sensors`` and ``run_step`` (and ``destroy``
-    to release resources). The runner calls, per route: ``__init__(config_path)``
-    (which calls ``setup``), ``sensors()``, ``set_world``/``set_route`` (privileged
-    track only), ``set_global_plan``, then ``run_step`` every 0.05 s of simulated
-    time, then ``destroy()``.
-
-    Attributes:
-        track: "sensors", "rgbd" or "privileged".
-        config_path: what ``--agent-config`` named ("" if nothing).
-        world: the ``sim.world.World`` (privileged agents only, else None).
-        route: the dense route (``scenarios.planner.DenseRoute``; privileged only).
-        _global_plan: ``[(GpsPoint, RoadOption), ...]`` downsampled plan.
-        _global_plan_world_coord: ``[((x, y, z, yaw), RoadOption), ...]``
-            downsampled plan in the world frame [m, rad].
-    """
-
-    track: str = Track.SENSORS
-
-    def __init__(self, config_path: str = "") -> None:
-        self.config_path = str(config_path or "")
-        self.world = None
-        self.route = None
-        self._global_plan: list[tuple[GpsPoint, RoadOption]] | None = None
-        self._global_plan_world_coord: list[tuple[tuple, RoadOption]] | None = None
-        self.setup(self.config_path)
-
-    def setup(self, config_path: str) -> None:
-        """Initialise the agent from its configuration file (may be "")."""
-
-    def sensors(self) -> list[dict | SensorSpec]:
-        """The sensor suite: CARLA sensor dicts or ``SensorSpec`` objects."""
-        return []
-
-    def run_step(self, input_data: dict[str, tuple[int, Any]], timestamp: float):
-        """Return this step's ``sim.types.Control``.
-
-        Args:
-            input_data: ``{sensor id: (frame, reading)}``; readings as documented in
-                ``sim.sensors`` (RGB ``(H, W, 3)`` uint8, depth ``(H, W)`` float32
-                [m], LiDAR ``(N, 4)`` float32, GNSS ``(3,)`` lat/lon/alt, IMU
-                ``(7,)``, speedometer ``(1,)`` [m/s]).
-            timestamp: simulated time [s].
-        """
-        return Control()
-
-    def destroy(self) -> None:
-        """Release resources at the end of a route."""
-
-    def set_global_plan(self, global_plan_gps, global_plan_world_coord) -> None:
-        """Receive the dense route; keep it downsampled as CARLA does.
-
-        Args:
-            global_plan_gps: ``[(GpsPoint, RoadOption), ...]``, one per dense point.
-            global_plan_world_coord: ``[((x, y, z, yaw), RoadOption), ...]`` [m, rad].
-        """
-        keep = downsample_route(global_plan_world_coord, DOWNSAMPLE_DISTANCE)
-        self._global_plan = [global_plan_gps[i] for i in keep]
-        self._global_plan_world_coord = [global_plan_world_coord[i] for i in keep]
-
-    def set_world(self, world) -> None:
-        """Privileged track: the ``sim.world.World`` (read it, do not step it)."""
-        self.world = world
-
-    def set_route(self, route) -> None:
-        """Privileged track: the dense route (``scenarios.planner.DenseRoute``)."""
-        self.route = route
-
-    def __call__(self, input_data, timestamp):
-        """CARLA's agent wrapper call: ``run_step`` (kept for familiarity)."""
-        return self.run_step(input_data, timestamp)
-
-
-def downsample_route(route: Sequence, sample_factor: float = 50.0) -> list[int]:
-    """CARLA's ``downsample_route`` on ``[((x, y, z, ...), RoadOption), ...]``.
-
-    Keeps a point at every RoadOption change and every lane-change point, one after
-    more than ``sample_factor`` [m] driven since the last kept point, and the last
-    point; the same rule as ``DenseRoute.downsample``.
-
-    Returns:
-        Increasing indices into ``route``.
-    """
-    keep: list[int] = []
-    dist = 0.0
-    prev = None
-    change = (RoadOption.CHANGELANELEFT, RoadOption.CHANGELANERIGHT)
-    n = len(route)
-    last_xyz = None
-    for i, (pt, opt) in enumerate(route):
-        xyz = np.asarray(pt[:3], dtype=np.float64)
-        step = 0.0 if last_xyz is None else float(np.linalg.norm(xyz - last_xyz))
-        last_xyz = xyz
-        opt = int(opt)
-        if opt in change or opt != prev or dist > sample_factor or i == n - 1:
-            keep.append(i)
-            dist = 0.0
-        else:
-            dist += step
-        prev = opt
-    return keep
 
 
 # ------------------------------------------------------------------ sensor validation
@@ -269,7 +150,8 @@ def validate_sensors(specs: Sequence[SensorSpec], track: str) -> None:
 
     Rules: types allowed on the track (``ALLOWED_TYPES``), unique ids, every mount
     within ``MAX_SENSOR_RADIUS`` of the car origin, at most ``SENSOR_LIMITS`` of a
-    kind (LiDARs counted together).
+    kind (LiDARs counted together), at most ``MAX_CAMERA_PIXELS`` camera pixels
+    (width x height summed over every camera).
 
     Raises:
         InvalidSensorConfigError: the first broken rule, naming the sensor.
@@ -309,6 +191,69 @@ def validate_sensors(specs: Sequence[SensorSpec], track: str) -> None:
                 f"expected at most {limit} sensor(s) of kind {kind!r}: got {n}; to "
                 "fix, remove some"
             )
+    cams = [s for s in specs if s.is_camera]
+    pixels = sum(int(s.width) * int(s.height) for s in cams)
+    if pixels > MAX_CAMERA_PIXELS:
+        big = max(cams, key=lambda s: int(s.width) * int(s.height))
+        raise InvalidSensorConfigError(
+            f"expected at most {MAX_CAMERA_PIXELS} camera pixels per step in all: got "
+            f"{pixels} ({len(cams)} camera(s), the largest {big.id!r} "
+            f"{big.width}x{big.height}); to fix, lower the resolution or drop cameras"
+        )
+
+
+def carla_reading(sensor_type: str, value):
+    """A reading as CARLA gives it to ``run_step``: the speedometer as a dict.
+
+    Args:
+        sensor_type: the sensor's type (``SensorSpec.type``).
+        value: the simulator's reading (``sim.sensors``).
+
+    Returns:
+        ``{"speed": v}`` [m/s, a float] for a speedometer; ``value`` otherwise.
+    """
+    if sensor_type == S.SPEEDOMETER:
+        return {"speed": float(value[0])}
+    return value
+
+
+def construct_agent(cls: type, path_to_conf_file: str):
+    """Build an agent as CARLA does: ``cls(path_to_conf_file)``.
+
+    A class whose constructor takes no argument (a setup-only class that does not
+    subclass ``AutonomousAgent``) is built as ``cls()`` and then given
+    ``setup(path_to_conf_file)``.
+    """
+    try:
+        params = inspect.signature(cls).parameters.values()
+    except (TypeError, ValueError):  # no signature to read: CARLA's call
+        return cls(path_to_conf_file)
+    takes_arg = any(
+        p.kind in (p.POSITIONAL_ONLY, p.POSITIONAL_OR_KEYWORD, p.VAR_POSITIONAL)
+        for p in params
+    )
+    if takes_arg:
+        return cls(path_to_conf_file)
+    agent = cls()
+    setup = getattr(agent, "setup", None)
+    if callable(setup):
+        setup(path_to_conf_file)
+    return agent
+
+
+def use_carla_shim() -> bool:
+    """Make ``import carla`` work for agent files; True if the stand-in is in use.
+
+    Appends ``CARLA_SHIM_DIR`` to ``sys.path`` (once) when no real ``carla``
+    package is importable; a real CARLA always wins.
+    """
+    shim = str(CARLA_SHIM_DIR)
+    if shim in sys.path:
+        return True
+    if importlib.util.find_spec("carla") is not None:
+        return False
+    sys.path.append(shim)
+    return True
 
 
 # ------------------------------------------------------------------------ built-ins
@@ -400,6 +345,7 @@ def load_agent(spec: str) -> type[AutonomousAgent]:
             missing class, or a class that is not an ``AutonomousAgent``-like class.
     """
     spec = str(spec)
+    use_carla_shim()
     target = BUILTIN_AGENTS.get(spec, spec)
     path_part, sep, cls_name = target.rpartition(":")
     if not sep:

@@ -79,6 +79,18 @@ def _add_run(sub) -> None:
         default=20.0,
         help="wall-clock seconds one run_step may take",
     )
+    p.add_argument(
+        "--agent-in-process",
+        action="store_true",
+        help="run the agent in the evaluator's process (debugging); by default it "
+        "runs in its own process, except on the privileged track (needs the world)",
+    )
+    p.add_argument(
+        "--agent-memory",
+        type=float,
+        default=8192.0,
+        help="memory limit of the agent process [MiB] (RLIMIT_DATA; 0: none)",
+    )
     p.add_argument("--no-traffic", action="store_true", help="no background traffic")
     p.add_argument("--vehicles", type=int, default=None, help="NPC vehicle count")
     p.add_argument("--pedestrians", type=int, default=None, help="pedestrian count")
@@ -140,6 +152,8 @@ def _config(a) -> RunConfig:
         n_pedestrians=a.pedestrians,
         routes_subset=a.routes_subset,
         workers=a.workers,
+        agent_process=not a.agent_in_process,
+        agent_memory=a.agent_memory,
     )
 
 

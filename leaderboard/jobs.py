@@ -50,6 +50,10 @@ class RunConfig:
         n_vehicles, n_pedestrians: traffic counts (None: the town default).
         routes_subset: None or CARLA's "0,3-5" selection of route positions.
         workers: processes running routes.
+        agent_process: run the agent in its own process (``leaderboard.
+            agent_process``; privileged agents always run in the evaluator's).
+        agent_memory: the agent process's memory limit [MiB] (``RLIMIT_DATA``;
+            0 for none).
     """
 
     routes: str = "smoke"
@@ -72,6 +76,8 @@ class RunConfig:
     n_pedestrians: int | None = None
     routes_subset: str | None = None
     workers: int = 1
+    agent_process: bool = True
+    agent_memory: float = 8192.0
 
     def __post_init__(self) -> None:
         if self.repetitions < 1:
@@ -88,6 +94,11 @@ class RunConfig:
         if self.protocol is not None and self.protocol not in PROTOCOLS:
             raise ValueError(
                 f"--protocol: expected one of {list(PROTOCOLS)}: got {self.protocol!r}"
+            )
+        if not self.agent_memory >= 0:
+            raise ValueError(
+                f"--agent-memory: expected >= 0 MiB (0: no limit): got "
+                f"{self.agent_memory!r}"
             )
         if not self.step_budget > 0:
             raise ValueError(

@@ -1,18 +1,21 @@
 """``RouteRunner``: one route at a time, CARLA 1.0's loop on an mjtown ``World``.
 
-Per route (``RouteRunner.run_job``): plan the dense route, build the agent (``setup``),
-validate its sensors for its track, build (or reuse) the ``World`` for the route's
-town, weather and sensors, resolve and build the scenario events, reset the world at
-the route's first dense point with the job's seed, give the agent its plan, then loop
-at 20 Hz: ``run_step`` (under a wall-clock budget) -> ``events.step`` ->
+Per route (``RouteRunner.run_job``): plan the dense route, build the agent
+(``Agent(conf)``, in its own process unless ``--agent-in-process`` or the privileged
+track: ``leaderboard.agent_process``), validate its sensors for its track, build (or
+reuse) the ``World`` for the route's town, weather and sensors, resolve and build the
+scenario events, reset the world at the route's first dense point with the job's
+seed, give the agent its plan, then loop at 20 Hz: ``run_step`` (under a wall-clock
+budget) -> ``events.step`` ->
 ``world.advance`` -> ``EpisodeLog.append`` -> ``OnlineMonitor.update``. The frozen log
 is judged by ``leaderboard.criteria`` and ``leaderboard.scoring`` into a
 ``RouteRecord``.
 
 Failure classes (STYLE.md rule 24, REFERENCE.md §3.5):
 
-* agent raises, returns NaN / out-of-range control, or runs over its budget:
-  "Failed - Agent crashed", scored with what was reached; next route.
+* agent raises (any ``BaseException``), exits, dies, returns NaN / out-of-range
+  control, or runs over its budget or memory: "Failed - Agent crashed", scored with
+  what was reached; next route.
 * agent set-up (``__init__``, ``setup``, ``sensors``, ``set_global_plan``) raises:
   "Failed - Agent couldn't be set up"; next route.
 * invalid sensors: "Failed - Agent's sensors were invalid"; entry Rejected, stop.
@@ -26,8 +29,6 @@ from __future__ import annotations
 import contextlib
 import logging
 import math
-import signal
-import threading
 import time
 import traceback
 from collections.abc import Callable
@@ -39,6 +40,15 @@ import mujoco
 import numpy as np
 
 from leaderboard import agents as ag
+from leaderboard.agent_process import (  # noqa: F401 - re-exported names
+    AgentError,
+    AgentProcess,
+    AgentSetupError,
+    _BudgetExceeded,
+    budget_alarm,
+    open_agent,
+    runs_in_process,
+)
 from leaderboard.jobs import Job, RunConfig, load_suite
 from leaderboard.record import EpisodeHeader, EpisodeLog
 from scenarios import planner, scenario_file, suites
@@ -62,20 +72,8 @@ REC_PREFIX = "_rec_"  # ids of the recorder's own cameras (never shown to the ag
 REC_EVERY = 2  # the recorder renders every 2nd control step (10 fps)
 
 
-class AgentError(Exception):
-    """The agent failed at run time (raised, timed out, or returned a bad control)."""
-
-
-class AgentSetupError(Exception):
-    """The agent failed while being built (``__init__``/``setup``/``sensors``)."""
-
-
 class SimulationCrash(Exception):
     """The simulator failed (world or scenario build, or a step); the run stops."""
-
-
-class _BudgetExceeded(BaseException):  # noqa: N818 - not an Exception on purpose
-    """Raised by SIGALRM inside ``run_step``; BaseException so agents cannot eat it."""
 
 
 @dataclass
@@ -113,38 +111,6 @@ def step_budget(seconds: float):
             yield
         finally:
             arm(0.0)
-
-
-@contextlib.contextmanager
-def budget_alarm():
-    """Install the SIGALRM handler once; yield ``arm(seconds)`` (0 disarms).
-
-    ``arm(s)`` makes ``_BudgetExceeded`` raise in the main thread after ``s`` wall
-    seconds; a no-op where SIGALRM cannot be used (threads, Windows). The route
-    loop arms it around each ``run_step`` (one ``setitimer`` call each way).
-    """
-    usable = (
-        hasattr(signal, "setitimer")
-        and threading.current_thread() is threading.main_thread()
-    )
-    if not usable:
-        yield lambda seconds: None
-        return
-
-    def _alarm(signum, frame):
-        raise _BudgetExceeded()
-
-    setitimer, real = signal.setitimer, signal.ITIMER_REAL
-
-    def arm(seconds: float) -> None:
-        setitimer(real, float(seconds))
-
-    old = signal.signal(signal.SIGALRM, _alarm)
-    try:
-        yield arm
-    finally:
-        signal.setitimer(signal.ITIMER_REAL, 0.0)
-        signal.signal(signal.SIGALRM, old)
 
 
 def check_control(control: Any) -> Control:
@@ -264,6 +230,12 @@ class RouteRunner:
         self.config = config
         self.suite = suite if suite is not None else load_suite(config.routes)
         self.agent_cls = ag.load_agent(config.agent)
+        # The child process that hosts the agents (None: they run in this one).
+        self.agent_process = (
+            None
+            if runs_in_process(self.agent_cls, config)
+            else AgentProcess(config.agent, config.agent_memory)
+        )
         self.progress = progress
         self._world = None
         self._world_key: tuple | None = None
@@ -288,8 +260,10 @@ class RouteRunner:
         self._world_key = None
 
     def close(self) -> None:
-        """Release everything held between routes."""
+        """Release everything held between routes (the world, the agent process)."""
         self.close_world()
+        if self.agent_process is not None:
+            self.agent_process.close()
 
     # ----------------------------------------------------------------- a route
     def run_job(self, job: Job) -> RouteResult:
@@ -322,16 +296,19 @@ class RouteRunner:
     def _build_agent(self):
         cfg = self.config
         try:
-            agent = self.agent_cls(cfg.agent_config)
-            raw = agent.sensors()
-        except Exception as exc:
-            raise AgentSetupError(f"{cfg.agent}: {type(exc).__name__}: {exc}") from exc
-        track = cfg.track or getattr(agent, "track", ag.Track.SENSORS)
+            agent = open_agent(self.agent_cls, cfg, self.agent_process)
+        except AgentSetupError as exc:
+            raise AgentSetupError(f"{cfg.agent}: {exc}") from exc
+        track = cfg.track or agent.track
         track = getattr(track, "value", track)
         if isinstance(track, str):
             track = track.lower()
-        specs = ag.sensor_specs(raw)
-        ag.validate_sensors(specs, str(track))
+        try:
+            specs = ag.sensor_specs(agent.sensors())
+            ag.validate_sensors(specs, str(track))
+        except BaseException:
+            agent.destroy()
+            raise
         return agent, specs, str(track)
 
     def _weather(self, job: Job, route):
@@ -471,30 +448,11 @@ class RouteRunner:
         budget = cfg.step_budget
         last_report = -1.0
         has_events = bool(events.events)
-        alarm = budget_alarm()  # the SIGALRM handler, installed once per route
-        arm = alarm.__enter__()
+        agent.begin(specs)  # in process: the SIGALRM budget, installed once per route
         try:
             while True:
-                input_data = {
-                    k: (frame, v)
-                    for k, v in obs.sensors.items()
-                    if not k.startswith(REC_PREFIX)
-                }
                 t0 = time.perf_counter()
-                try:
-                    try:
-                        arm(budget)
-                        out = agent.run_step(input_data, obs.time)
-                    finally:
-                        arm(0.0)
-                except _BudgetExceeded:
-                    raise AgentError(
-                        f"run_step took more than its {budget:g} s budget"
-                    ) from None
-                except Exception as exc:
-                    raise AgentError(
-                        f"run_step raised {type(exc).__name__}: {exc}"
-                    ) from exc
+                out = agent.step(obs.sensors, frame, obs.time)  # AgentError
                 wall = time.perf_counter() - t0
                 if wall > budget:
                     raise AgentError(
@@ -551,7 +509,7 @@ class RouteRunner:
             self.close_world()
             failure, message = SIM_CRASHED, f"{type(exc).__name__}: {exc}"
         finally:
-            alarm.__exit__(None, None, None)
+            agent.end()
             if recorder is not None:
                 recorder.close()
         ep.freeze()

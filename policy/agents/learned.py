@@ -215,7 +215,7 @@ class LearnedAgent(AutonomousAgent):
         self.step += 1
         gps = np.asarray(input_data["gps"][1], dtype=np.float64)
         compass = float(np.asarray(input_data["imu"][1])[-1])
-        speed = float(np.asarray(input_data["speed"][1]).ravel()[0])
+        speed = float(input_data["speed"][1]["speed"])  # CARLA's {"speed": v}
         if not math.isfinite(compass):
             compass = 0.0
         pos = gnss_to_xy(gps[None, :2])[0]

@@ -251,7 +251,7 @@ class CollectorAgent(ExpertAgent):
             "x": float(pos[0]),
             "y": float(pos[1]),
             "theta": float(theta),
-            "speed": float(inp["speed"][1][0]),
+            "speed": float(inp["speed"][1]["speed"]),
             "target_speed": float(self.target_speed),
             "x_command": float(far[0]),
             "y_command": float(far[1]),

@@ -53,7 +53,7 @@ def _inputs(yaw_compass=0.0, speed=3.0, xy=(0.0, 0.0), seed=0):
         "rgb": (0, rng.integers(0, 255, (300, 400, 3), dtype=np.uint8)),
         "gps": (0, gps),
         "imu": (0, imu),
-        "speed": (0, np.array([speed])),
+        "speed": (0, {"speed": float(speed)}),
     }
 
 
