@@ -1,10 +1,16 @@
-"""Ray-cast LiDAR: one full sweep of ``mj_multiRay`` from a site, points with classes.
+"""Ray-cast LiDAR: one full sweep from a site, points with classes.
 
 Rays see geom groups ``LIDAR_GEOMGROUP`` (ground plane, dynamic actors and the static
-collision primitives) and never the merged visual meshes, which are slow to ray-cast
-(RENDERING.md §5). Hits on plane geoms (the ground) take their class from a
-``GroundLabeler`` when one is given, so road, sidewalk and terrain points are told
-apart although the rays cannot see the flat visual surfaces.
+collision primitives) and never the merged visual meshes, which are slow to ray-cast.
+Hits on plane geoms (the ground) take their class from a ``GroundLabeler`` when one
+is given, so road, sidewalk and terrain points are told apart although the rays
+cannot see the flat visual surfaces.
+
+Two casters give the same hits: ``"grid"`` (default) tests each geom only against
+the rays of its angular footprint, with MuJoCo's formulas vectorised in numpy
+(``sim.sensors.raygrid``); ``"multiray"`` is ``mj_multiRay``, every ray against
+every geom, kept as the reference and as the fallback for models whose ray-visible
+geoms include meshes, height fields or SDFs.
 """
 
 from __future__ import annotations
@@ -17,10 +23,20 @@ import numpy as np
 from sim.semantics import LIDAR_GEOMGROUP
 from sim.sensors.ground import GroundLabeler
 from sim.sensors.noise import add_gaussian
+from sim.sensors.raygrid import SUPPORTED, RayGrid, ray_eligible
 from sim.sensors.rayscene import RayScene
 from sim.sensors.specs import SensorSpec
 
 DEFAULT_THREADS = 1  # one env per core; mj_multiRay releases the GIL if you want 2
+METHODS = ("grid", "multiray")
+DEFAULT_METHOD = "grid"  # read when a Lidar is built without a method
+
+
+def channel_elevations(spec: SensorSpec) -> np.ndarray:
+    """``(channels,)`` channel elevations [rad], ``upper_fov`` down to ``lower_fov``."""
+    if spec.channels == 1:
+        return np.array([np.radians(spec.upper_fov)])
+    return np.radians(np.linspace(spec.upper_fov, spec.lower_fov, spec.channels))
 
 
 def ray_directions(spec: SensorSpec) -> np.ndarray:
@@ -33,10 +49,7 @@ def ray_directions(spec: SensorSpec) -> np.ndarray:
     Returns:
         ``(channels * points_per_channel, 3)`` float64, channel-major.
     """
-    if spec.channels == 1:
-        el = np.array([np.radians(spec.upper_fov)])
-    else:
-        el = np.radians(np.linspace(spec.upper_fov, spec.lower_fov, spec.channels))
+    el = channel_elevations(spec)
     az = 2.0 * np.pi * np.arange(spec.points_per_channel) / spec.points_per_channel
     ce, se = np.cos(el)[:, None], np.sin(el)[:, None]  # (C, 1)
     d = np.stack(
@@ -50,6 +63,24 @@ def ray_directions(spec: SensorSpec) -> np.ndarray:
     return np.ascontiguousarray(d.reshape(-1, 3))
 
 
+def ground_classes(labeler: GroundLabeler, x: np.ndarray, y: np.ndarray) -> np.ndarray:
+    """``labeler.classify`` of the points ``(x, y)`` [m], from coordinate columns.
+
+    The same cell arithmetic as ``GroundLabeler.classify`` on flat indices (a
+    quarter of its cost for a sweep's ~25k ground points).
+
+    Returns:
+        ``(K,)`` int32 class ids.
+    """
+    rows, cols = labeler.grid.shape
+    i = np.floor((x - labeler.origin[0]) / labeler.resolution).astype(np.int64)
+    j = np.floor((y - labeler.origin[1]) / labeler.resolution).astype(np.int64)
+    inside = (i >= 0) & (i < cols) & (j >= 0) & (j < rows)
+    out = labeler.grid.ravel()[np.where(inside, j * cols + i, 0)].astype(np.int32)
+    out[~inside] = labeler.default
+    return out
+
+
 class Lidar:
     """One LiDAR on a site of a compiled model.
 
@@ -61,10 +92,16 @@ class Lidar:
         exclude_body: body whose geoms the rays ignore (the ego chassis); -1 none.
         ground_labeler: labels hits on plane geoms; ``None`` keeps their own class.
         rng: noise generator.
-        threads: split the rays over this many threads (``mj_multiRay`` releases
-            the GIL).
+        threads: ``"multiray"`` only: split the rays over this many threads
+            (``mj_multiRay`` releases the GIL).
         scene: cast against this LiDAR-only copy of the model (synced before each
-            sweep) instead of the full model: rays then cost about half in a town.
+            sweep) instead of the full model.
+        method: ``"grid"`` or ``"multiray"`` (see the module docstring); None:
+            ``DEFAULT_METHOD``. ``"grid"`` falls back to ``"multiray"`` for a sweep
+            whose ray-visible geoms include a type it cannot test.
+
+    Raises:
+        ValueError: an unknown method.
     """
 
     def __init__(
@@ -79,7 +116,12 @@ class Lidar:
         rng: np.random.Generator | None = None,
         threads: int = DEFAULT_THREADS,
         scene: RayScene | None = None,
+        method: str | None = None,
     ) -> None:
+        method = DEFAULT_METHOD if method is None else method
+        if method not in METHODS:
+            raise ValueError(f"Lidar: expected method in {METHODS}: got {method!r}")
+        self.method = method
         self.model, self.data, self.spec = model, data, spec
         self.scene = scene
         if scene is not None:
@@ -92,25 +134,84 @@ class Lidar:
         ray_model = scene.model if scene is not None else model
         self.is_plane = ray_model.geom_type == mujoco.mjtGeom.mjGEOM_PLANE
         self.dirs = ray_directions(spec)  # (N, 3) sensor frame
+        self._dir_cols = [np.ascontiguousarray(self.dirs[:, i]) for i in range(3)]
+        self.grid = RayGrid(channel_elevations(spec), spec.points_per_channel)
         n = len(self.dirs)
         self._world = np.empty((n, 3))
         self._geomid = np.empty(n, dtype=np.int32)
         self._dist = np.empty(n)
         self._group = np.array(LIDAR_GEOMGROUP, dtype=np.uint8)
+        self._supported = np.array(sorted(SUPPORTED))
         self.threads = max(1, int(threads))
-        self._pool = ThreadPoolExecutor(self.threads - 1) if self.threads > 1 else None
+        self._pool = None
+        if self.threads > 1 and method == "multiray":
+            self._pool = ThreadPoolExecutor(self.threads - 1)
+        self.last_method = method  # the caster of the latest sweep
+        self.last_pairs = 0  # (ray, geom) pairs the latest grid sweep tested
+
+    def _ray_model(self) -> tuple[mujoco.MjModel, mujoco.MjData]:
+        if self.scene is not None:
+            return self.scene.model, self.scene.data
+        return self.model, self.data
 
     def _cast(self, pnt: np.ndarray, lo: int, hi: int) -> None:
-        m, d = (
-            (self.scene.model, self.scene.data)
-            if self.scene is not None
-            else (self.model, self.data)
-        )
+        m, d = self._ray_model()
         mujoco.mj_multiRay(
             m, d, pnt, self._world[lo:hi].ravel(), self._group, 1,
             self.exclude_body, self._geomid[lo:hi], self._dist[lo:hi], None, hi - lo,
             self.spec.range,
         )  # fmt: skip
+
+    def _multiray(self, pnt: np.ndarray) -> None:
+        n = len(self.dirs)
+        if self._pool is None:
+            self._cast(pnt, 0, n)
+            return
+        cuts = np.linspace(0, n, self.threads + 1).astype(int)
+        futs = [
+            self._pool.submit(self._cast, pnt, cuts[i], cuts[i + 1])
+            for i in range(1, self.threads)
+        ]
+        self._cast(pnt, cuts[0], cuts[1])
+        for f in futs:
+            f.result()
+
+    def cast(self, method: str | None = None) -> tuple[np.ndarray, np.ndarray]:
+        """Nearest hit of every ray at the current state, before noise and labels.
+
+        Args:
+            method: override this LiDAR's method for this call.
+
+        Returns:
+            ``geomid, dist``: ``(N,)`` int32 geom of the ray model (-1: no hit
+            within range) and ``(N,)`` float64 distance [m]; views, overwritten by
+            the next call.
+        """
+        if self.scene is not None:
+            self.scene.sync(self.data)
+        m, d = self._ray_model()
+        rot = self.data.site_xmat[self.site_id].reshape(3, 3)
+        pnt = self.data.site_xpos[self.site_id].copy()
+        method = self.method if method is None else method
+        eligible = None
+        if method == "grid":
+            eligible = ray_eligible(m, self._group, self.exclude_body)
+            if not np.isin(m.geom_type[eligible], self._supported).all():
+                method = "multiray"
+        self.last_method = method
+        if method == "grid":
+            self.last_pairs = self.grid.cast(
+                m, d, pnt, rot, eligible, self.spec.range, self._geomid, self._dist
+            )
+        else:
+            # (N, 3) world directions. einsum, not matmul: a BLAS call here wakes
+            # OpenBLAS's worker threads, whose spin-wait then halves mj_multiRay's
+            # speed on a 2-core machine (measured 92 -> 40 ms for 64 x 938 rays).
+            np.einsum("ij,kj->ik", self.dirs, rot, out=self._world)
+            self._multiray(pnt)
+            far = (self._dist < 0.0) | (self._dist > self.spec.range)
+            self._geomid[far] = -1
+        return self._geomid, self._dist
 
     def sweep(self) -> np.ndarray:
         """Cast one full sweep at the current state.
@@ -118,42 +219,34 @@ class Lidar:
         Returns:
             ``(K, 4)`` float32 hits: x, y, z [m] in the sensor frame, class id.
         """
-        if self.scene is not None:
-            self.scene.sync(self.data)
-        rot = self.data.site_xmat[self.site_id].reshape(3, 3)
-        pnt = self.data.site_xpos[self.site_id].copy()
-        # (N, 3) world directions. einsum, not matmul: a BLAS call here wakes
-        # OpenBLAS's worker threads, whose spin-wait then halves mj_multiRay's speed
-        # on a 2-core machine (measured 92 -> 40 ms for 64 x 938 rays).
-        np.einsum("ij,kj->ik", self.dirs, rot, out=self._world)
-        n = len(self.dirs)
-        if self._pool is None:
-            self._cast(pnt, 0, n)
-        else:
-            cuts = np.linspace(0, n, self.threads + 1).astype(int)
-            futs = [
-                self._pool.submit(self._cast, pnt, cuts[i], cuts[i + 1])
-                for i in range(1, self.threads)
-            ]
-            self._cast(pnt, cuts[0], cuts[1])
-            for f in futs:
-                f.result()
-        hit = (
-            (self._geomid >= 0) & (self._dist >= 0.0) & (self._dist <= self.spec.range)
-        )
-        dist = self._dist[hit]
-        gid = self._geomid[hit]
+        gid_all, dist_all = self.cast()
+        hit = np.flatnonzero(gid_all >= 0)
+        dist = dist_all[hit]
+        gid = gid_all[hit]
         if self.rng is not None and self.spec.noise_std > 0.0:
             dist = np.maximum(add_gaussian(dist, self.spec.noise_std, self.rng), 0.0)
         cls = self.geom_class[gid]
+        d = [c[hit] for c in self._dir_cols]  # sensor-frame directions of the hits
         if self.labeler is not None:
-            ground = self.is_plane[gid]
-            if ground.any():
-                w = pnt + self._world[hit][ground] * dist[ground, None]  # (G, 3)
+            ground = np.flatnonzero(self.is_plane[gid])
+            if len(ground):
+                rot = self.data.site_xmat[self.site_id].reshape(3, 3)
+                pnt = self.data.site_xpos[self.site_id]
+                r = dist[ground]
+                dg = [c[ground] for c in d]
+                x = (
+                    pnt[0]
+                    + (dg[0] * rot[0, 0] + dg[1] * rot[0, 1] + dg[2] * rot[0, 2]) * r
+                )
+                y = (
+                    pnt[1]
+                    + (dg[0] * rot[1, 0] + dg[1] * rot[1, 1] + dg[2] * rot[1, 2]) * r
+                )
                 cls = cls.copy()
-                cls[ground] = self.labeler.classify(w[:, :2])
+                cls[ground] = ground_classes(self.labeler, x, y)
         out = np.empty((len(dist), 4), dtype=np.float32)
-        out[:, :3] = self.dirs[hit] * dist[:, None]
+        for i in range(3):
+            out[:, i] = d[i] * dist
         out[:, 3] = cls
         return out
 
