@@ -245,12 +245,14 @@ def use_carla_shim() -> bool:
     """Make ``import carla`` work for agent files; True if the stand-in is in use.
 
     Appends ``CARLA_SHIM_DIR`` to ``sys.path`` (once) when no real ``carla``
-    package is importable; a real CARLA always wins.
+    package is importable (a directory named ``carla`` without ``__init__.py``
+    does not count); a real CARLA always wins.
     """
     shim = str(CARLA_SHIM_DIR)
     if shim in sys.path:
         return True
-    if importlib.util.find_spec("carla") is not None:
+    spec = importlib.util.find_spec("carla")
+    if spec is not None and spec.origin not in (None, "namespace"):
         return False
     sys.path.append(shim)
     return True

@@ -1,11 +1,12 @@
 """Agent interface: sensor rules per track, CARLA dict conversion, loading, the plan."""
 
+import json
 import math
 import sys
 
 import numpy as np
 import pytest
-from lb_cli import write_agent
+from lb_cli import load, run_smoke, write_agent
 
 from leaderboard import agents as ag
 from leaderboard.agents import (
@@ -200,3 +201,31 @@ def test_load_errors_name_the_spec_and_the_fix(tmp_path):
         load_agent(f"{f}:Nope")
     with pytest.raises(AgentLoadError, match="agent class with run_step"):
         load_agent(f"{f}:get_entry_point")
+
+
+def test_camera_pixel_budget_refuses_four_4096_cameras_in_one_line(tmp_path):
+    hd = [spec(i=f"c{k}", width=1920, height=1080) for k in range(4)]
+    validate_sensors(hd, "sensors")  # exactly ag.MAX_CAMERA_PIXELS
+    assert ag.MAX_CAMERA_PIXELS == 8_294_400
+    big = [spec(i=f"c{k}", width=4096, height=4096) for k in range(4)]
+    with pytest.raises(InvalidSensorConfigError) as e:
+        validate_sensors(big, "sensors")
+    assert str(e.value) == (
+        "expected at most 8294400 camera pixels per step in all: got 67108864 "
+        "(4 camera(s), the largest 'c0' 4096x4096); to fix, lower the resolution "
+        "or drop cameras"
+    )
+    # Through the CLI: the entry is Rejected at the first route, before any render.
+    cfg = tmp_path / "agent.json"
+    cams = [{"type": RGB, "id": f"cam{k}", "width": 4096, "height": 4096}
+            for k in range(4)]  # fmt: skip
+    cfg.write_text(json.dumps({"sensors": cams}))
+    ckpt = tmp_path / "r.json"
+    p = run_smoke(ckpt, "--agent-config", str(cfg))
+    assert p.returncode == 1
+    d = load(ckpt)
+    assert d["entry_status"] == "Rejected"
+    (rec,) = d["_checkpoint"]["records"]
+    assert rec["status"] == "Failed - Agent's sensors were invalid"
+    assert rec["message"].startswith("expected at most 8294400 camera pixels")
+    assert "\n" not in rec["message"]
