@@ -30,13 +30,13 @@ import cv2
 import numpy as np
 
 from leaderboard import topdown, video
+from leaderboard.plots import score_chart, timeline
 from leaderboard.results import Results
 from leaderboard.scoring import INFRACTION_KEYS, KEY_OF
 from sim.fileio import atomic_write
 
 log = logging.getLogger(__name__)
 
-_CHART_BGR = {"DS": (180, 90, 30), "RC": (60, 160, 60), "IP": (40, 40, 200)}
 PLOT_SIZE = 720  # longest side of a route's map [px]
 THUMB_QUALITY = 88  # JPEG quality of infraction thumbnails
 
@@ -50,39 +50,6 @@ def load_results(path) -> Results:
             f"results file {str(path)!r}: expected a leaderboard results JSON: "
             f"{' '.join(str(exc).split())}; to fix, pass the --checkpoint file of a run"
         ) from exc
-
-
-def score_chart(rows: list[tuple[str, float, float, float]], path: Path) -> Path:
-    """Grouped bars of DS, RC (0-100) and IP (x100) per route, as a PNG.
-
-    Args:
-        rows: ``(label, ds, rc, ip)`` per route.
-        path: output PNG.
-    """
-    n = max(len(rows), 1)
-    group, bar, h, top, left = 60, 16, 200, 20, 40
-    w = max(left + n * group + 20, 260)
-    img = np.full((h + top + 44, w, 3), 255, dtype=np.uint8)
-    font, grey = cv2.FONT_HERSHEY_SIMPLEX, (90, 90, 90)
-    for v in range(0, 101, 25):
-        y = top + h - int(h * v / 100)
-        cv2.line(img, (left, y), (w - 10, y), (225, 225, 225), 1)
-        cv2.putText(img, str(v), (4, y + 4), font, 0.4, grey, 1, cv2.LINE_AA)
-    for i, (label, ds, rc, ip) in enumerate(rows):
-        x0 = left + i * group + 6
-        for k, (name, val) in enumerate((("DS", ds), ("RC", rc), ("IP", ip * 100))):
-            y = top + h - int(h * max(0.0, min(val, 100.0)) / 100)
-            x = x0 + k * bar
-            cv2.rectangle(img, (x, y), (x + bar - 3, top + h), _CHART_BGR[name], -1)
-        org = (x0, top + h + 16)
-        cv2.putText(img, label[:8], org, font, 0.4, (40, 40, 40), 1, cv2.LINE_AA)
-    for k, name in enumerate(_CHART_BGR):
-        x, y = left + k * 70, top + h + 26
-        cv2.rectangle(img, (x, y), (x + 12, y + 12), _CHART_BGR[name], -1)
-        label = name if name != "IP" else "IP x100"
-        cv2.putText(img, label, (x + 16, y + 11), font, 0.4, (40, 40, 40), 1)
-    cv2.imwrite(str(path), img)
-    return path
 
 
 @dataclass
@@ -326,14 +293,16 @@ def route_section(rec, logs: Path | None, out: Path, towns: _Towns) -> str:
     if plot:
         parts.append(
             f'<figure class="map"><img src="{plot}" alt="top-down map; legend: '
-            f'{_esc(legend)}"><figcaption>Top-down, north up; the numbers are the '
-            "infractions listed below.</figcaption></figure>"
+            f'{_esc(legend)}"><figcaption>Top-down, north up'
+            f"{'; the numbers are the infractions listed below' if items else ''}."
+            "</figcaption></figure>"
         )
     elif ep is None:
         parts.append(
             '<p class="note">No recording of this route (run with '
             "<code>--record DIR</code> for a map, times and video).</p>"
         )
+    parts.append('<div class="side">')
     if src:
         parts.append(
             f'<figure class="video"><video id="{vid}" controls preload="metadata" '
@@ -347,7 +316,18 @@ def route_section(rec, logs: Path | None, out: Path, towns: _Towns) -> str:
             f'<p class="note">Video: <a href="{_esc(rel)}">{_esc(mp4.name)}</a> '
             f"({_esc(note)})</p>"
         )
-    parts.append("</div>")
+    if ep is not None and len(ep) > 1:
+        marks = [(it.key, it.t, it.number) for it in items if it.t is not None]
+        spans = [(it.key, it.t, it.t_end) for it in items if it.t_end is not None]
+        img = timeline(ep.t, ep.speed, marks, spans, width=720, height=180)
+        cv2.imwrite(str(out / f"{prefix}_timeline.png"), img)
+        parts.append(
+            f'<figure class="timeline"><img src="{prefix}_timeline.png" '
+            'alt="speed over time with the infractions"><figcaption>Speed over '
+            "simulation time; the numbered lines are the infractions"
+            "</figcaption></figure>"
+        )
+    parts.append("</div></div>")
     parts.append(_items_table(items, vid if src else "", fps))
     if ep is not None and ep.events:
         evs = ", ".join(
@@ -429,7 +409,8 @@ margin-right:8px;font-size:13px}
 align-items:start}
 @media (max-width:1000px){.media{grid-template-columns:minmax(0,1fr)}}
 figure{margin:0}figure img,figure video{width:100%;display:block}
-figure.map img{border:1px solid #ccd}figure.video video{background:#000}
+figure.map img{border:1px solid #ccd}figure.timeline{margin-top:12px}
+figure.video video{background:#000}
 figcaption{font-size:12px;color:#555;margin-top:4px}
 .overview{display:flex;gap:16px;flex-wrap:wrap;align-items:flex-start}
 table{border-collapse:collapse;font-size:13px;margin-top:12px}

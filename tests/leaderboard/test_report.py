@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 from lb_cli import env, lb
 
-from leaderboard import criteria, report, topdown, video
+from leaderboard import criteria, plots, report, topdown, video
 from leaderboard.record import Contact, EpisodeHeader, EpisodeLog
 from leaderboard.results import Results, RouteRecord, RouteStatus
 from leaderboard.scoring import KEY_OF
@@ -258,3 +258,14 @@ def test_recorded_smoke_route_report(tmp_path):
         assert cv2.imread(str(thumb)).shape == (240, 320 + 240, 3)
     assert '<video id="v0"' in page and 'src="videos/route_000_1.mp4"' in page
     assert json.loads(json.dumps(meta["panels"])) == PANELS
+
+
+def test_timeline_marks_the_infraction_time():
+    t = np.arange(1, 401) * 0.05  # 0.05 .. 20 s
+    speed = np.minimum(t, 8.0)  # [m/s]
+    img = plots.timeline(t, speed, [("collisions_vehicle", T_HIT, 1)], width=640)
+    assert img.shape == (170, 640, 3)
+    bgr = topdown.MARK_STYLE["collisions_vehicle"][1]
+    cols = np.flatnonzero(np.all(img == bgr, axis=2)[60:140].any(axis=0))
+    x = 44 + (640 - 44 - 12) * T_HIT / 20.0  # the plot spans 44 .. 628 px
+    assert len(cols) and abs(cols.mean() - x) <= 1.0
