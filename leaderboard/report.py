@@ -242,7 +242,11 @@ def route_section(rec, logs: Path | None, out: Path, towns: _Towns) -> str:
         except Exception as exc:  # a broken log must not sink the report
             log.warning("route %d: log %s unreadable: %s", rec.index, npz, exc)
             ep = None
-    items = route_items(rec, ep, road_map)
+    try:
+        items = route_items(rec, ep, road_map)
+    except Exception as exc:  # untimed, as without a log
+        log.warning("route %d: log %s not re-judged: %s", rec.index, npz, exc)
+        items = route_items(rec)
     plot = legend = ""
     if ep is not None:
         try:
