@@ -116,6 +116,7 @@ class VideoWriter:
         self._proc: subprocess.Popen | None = None
         self._err = None
         self._cv = None
+        self._failed = False  # the encoder died: later frames are dropped
 
     def _open(self, w: int, h: int) -> None:
         self.size = (w, h)
@@ -142,6 +143,9 @@ class VideoWriter:
     def write(self, frame: np.ndarray) -> None:
         """Append one ``(H, W, 3)`` uint8 BGR frame (odd sizes are padded to even).
 
+        If the encoder process has died, the frame is dropped (logged once) and
+        ``close()`` returns None: a lost video never fails the route recorded.
+
         Raises:
             ValueError: a frame of another size than the first.
         """
@@ -154,15 +158,17 @@ class VideoWriter:
                 f"video {self.path}: expected {self.size[0]}x{self.size[1]} frames: "
                 f"got {w}x{h}; to fix, keep the frame size of a video constant"
             )
+        if self._failed:
+            return
         if self._cv is not None:
             self._cv.write(np.ascontiguousarray(frame))
         else:
             try:
                 self._proc.stdin.write(np.ascontiguousarray(frame).tobytes())
-            except BrokenPipeError:
-                raise OSError(
-                    f"video {self.path}: ffmpeg exited: {self._stderr()}"
-                ) from None
+            except OSError:  # ffmpeg died: the video is lost, never the route
+                self._failed = True
+                log.warning("video %s: ffmpeg exited: %s", self.path, self._stderr())
+                return
         self.frames += 1
 
     def _stderr(self) -> str:
@@ -180,11 +186,11 @@ class VideoWriter:
         if self._proc is not None:
             try:
                 self._proc.stdin.close()
-            except BrokenPipeError:
+            except OSError:
                 pass
             rc = self._proc.wait(timeout=120)
             self._proc = None
-            if rc != 0:
+            if rc != 0 or self._failed:
                 ok = False
                 log.warning(
                     "video %s: ffmpeg failed (%d): %s", self.path, rc, self._stderr()

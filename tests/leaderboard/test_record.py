@@ -149,3 +149,16 @@ def test_frames_meta_and_nearest_frame(tmp_path):
     assert [video.nearest_frame(t, x) for x in (0.0, 0.26, 0.34, 9.0)] == [0, 2, 2, 3]
     assert video.nearest_frame(np.zeros(0), 1.0) == -1
     assert video.load_frame_times(tmp_path / "other.mp4") is None
+
+
+@needs_h264
+def test_video_writer_survives_a_killed_encoder(tmp_path):
+    p = tmp_path / "v.mp4"
+    w = video.VideoWriter(p, fps=10.0)
+    w.write(np.zeros((64, 64, 3), np.uint8))
+    w._proc.kill()  # the real ffmpeg process dies mid-video
+    w._proc.wait()
+    for _ in range(50):  # more than a pipe buffer: the write fails, quietly
+        w.write(np.zeros((64, 64, 3), np.uint8))
+    assert w.close() is None and w.frames < 51
+    assert list(tmp_path.iterdir()) == []  # no video, no temporary left
