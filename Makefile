@@ -35,11 +35,11 @@ worlds: setup
 # The main job: the expert on CARLA's town05_long routes (no scenarios, ClearNoon).
 run: setup
 	$(PY) -m worlds build Town05
-	$(VENV)/bin/leaderboard run --routes town05_long --checkpoint out/town05_long.json
+	$(VENV)/bin/leaderboard run --routes town05_long --checkpoint out/town05_long.json --overwrite
 
 # Score the smoke suite with the expert and compare with the committed baseline.
 smoke: setup
-	$(VENV)/bin/leaderboard run --routes smoke --checkpoint out/ci/smoke.json
+	$(VENV)/bin/leaderboard run --routes smoke --checkpoint out/ci/smoke.json --overwrite
 	$(VENV)/bin/leaderboard compare out/ci/smoke.json leaderboard/baselines/smoke_expert.json --max-ds-drop 5
 
 demo: setup

@@ -5,7 +5,8 @@ Commands::
     leaderboard run --routes town05_long [--scenarios none|all|FILE]
         [--weather NAME|all] [--agent expert|SPEC] [--agent-config FILE]
         [--track sensors|rgbd|privileged] [--repetitions N] [--seed S]
-        [--checkpoint results.json] [--resume] [--workers N] [--record DIR]
+        [--checkpoint results.json] [--resume | --overwrite] [--workers N]
+        [--record DIR]
         [--backend process|ray] [--ray-address auto|HOST:PORT]
         [--scoring paper|lb1] [--per-km lb1-0.9.10|lb1-2021|lb1-final]
         [--protocol 1W-N|1W-A|AW-N|AW-A]
@@ -16,7 +17,13 @@ Commands::
 
 Exit codes: 0 success; 1 a regression (``compare``) or a run whose entry ended
 Rejected or Crashed; 2 bad input (one line on stderr naming the file or field and
-the fix).
+the fix). ``run`` checks everything before its first route
+(``leaderboard.preflight``): bad input never becomes a route failure, and a results
+file is never replaced without ``--overwrite`` nor continued (``--resume``) unless
+its input files and options hash the same (``leaderboard.resume``).
+
+Every command sets ``MUJOCO_GL=egl`` and ``PYOPENGL_PLATFORM=egl`` where unset
+(``worlds.gl``), for itself and the worker processes it starts.
 """
 
 from __future__ import annotations
@@ -53,6 +60,11 @@ def _add_run(sub) -> None:
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--checkpoint", default="results.json", help="results JSON path")
     p.add_argument("--resume", action="store_true", help="continue the checkpoint")
+    p.add_argument(
+        "--overwrite",
+        action="store_true",
+        help="replace an existing --checkpoint (without it a run refuses to)",
+    )
     p.add_argument("--workers", type=int, default=1, help="route processes")
     p.add_argument(
         "--backend",
@@ -142,6 +154,7 @@ def _config(a) -> RunConfig:
         seed=a.seed,
         checkpoint=a.checkpoint,
         resume=a.resume,
+        overwrite=a.overwrite,
         record=a.record,
         scoring=a.scoring,
         per_km=a.per_km,
@@ -216,6 +229,9 @@ def _one_line(exc: BaseException) -> str:
 
 def main(argv: list[str] | None = None) -> int:
     """Entry point of the ``leaderboard`` console script; returns the exit code."""
+    from worlds import gl
+
+    gl.default_egl()  # before anything imports mujoco or dm_control
     a = _parser().parse_args(argv)
     logging.basicConfig(
         level=logging.INFO if a.verbose else logging.WARNING,

@@ -1,11 +1,14 @@
 """A whole leaderboard run: jobs, checkpoint, resume, workers, entry status.
 
 ``run(config)`` is ``leaderboard run``'s body (CARLA's ``LeaderboardEvaluator.run``):
-it plans the jobs, starts a fresh checkpoint (``progress = [0, total]``) or, with
-``resume``, reloads it and skips every index that has a record (a route that was
-interrupted has none and runs again; records of "Simulation crashed" routes run
-again too), runs the rest in this process or in ``--workers`` processes, and writes
-the results atomically after every route. A Rejected or Crashed entry stops the run.
+it checks the whole run first (``leaderboard.preflight``: bad input is refused
+before any route, and the checkpoint rules of ``leaderboard.resume`` apply), plans
+the jobs, starts a fresh checkpoint (``progress = [0, total]``, with the ``inputs``
+hashes) or, with ``resume``, continues it and skips every index that has a record
+(a route that was interrupted has none and runs again; records of "Simulation
+crashed" routes run again too), runs the rest in this process or in ``--workers``
+processes, and writes the results atomically after every route. A Rejected or
+Crashed entry stops the run.
 """
 
 from __future__ import annotations
@@ -19,7 +22,7 @@ import mujoco
 
 from leaderboard import agents as ag
 from leaderboard import parallel, scoring
-from leaderboard.jobs import RunConfig, load_suite, plan_jobs
+from leaderboard.jobs import RunConfig
 from leaderboard.results import EntryStatus, Results, RouteRecord, RouteStatus
 
 log = logging.getLogger(__name__)
@@ -34,7 +37,8 @@ _SENSOR_ICONS = {
     "sensor.other.imu": "carla_imu",
     "sensor.speedometer": "carla_speedometer",
 }
-# Fields compared when resuming (a checkpoint of another run is refused).
+# The run's options as given, kept in the checkpoint for reading (``--resume``
+# compares the ``inputs`` hashes of ``leaderboard.resume`` instead).
 _RUN_KEYS = (
     "routes",
     "agent",
@@ -65,11 +69,7 @@ class RunOutcome:
     ran: list[int]
 
 
-class CheckpointError(ValueError):
-    """A checkpoint that cannot be resumed."""
-
-
-def _fresh(config: RunConfig, total: int) -> Results:
+def _fresh(config: RunConfig, total: int, inputs: dict) -> Results:
     return Results(
         progress=(0, total),
         seed=config.seed,
@@ -81,30 +81,17 @@ def _fresh(config: RunConfig, total: int) -> Results:
         extra={
             "run": {k: getattr(config, k) for k in _RUN_KEYS}
             | {"record": str(Path(config.record).resolve()) if config.record else None},
+            "inputs": dict(inputs),
             "per_km": config.per_km,
         },
     )
 
 
-def _load_checkpoint(config: RunConfig, total: int) -> Results:
-    path = Path(config.checkpoint)
-    try:
-        res = Results.load(path)
-    except (OSError, ValueError) as exc:
-        raise CheckpointError(
-            f"--resume {path}: expected a readable results file: {exc}; to fix, "
-            "drop --resume to start over"
-        ) from exc
-    want = {k: getattr(config, k) for k in _RUN_KEYS}
-    got = dict(res.extra.get("run") or {})
-    diff = sorted(k for k in want if k in got and got[k] != want[k])
-    if diff or res.progress[1] != total:
-        shown = ", ".join(f"{k}={got[k]!r} (now {want[k]!r})" for k in diff)
-        raise CheckpointError(
-            f"--resume {path}: expected a checkpoint of the same run: got "
-            f"{shown or f'{res.progress[1]} routes (now {total})'}; to fix, pass the "
-            "same options or drop --resume"
-        )
+def _continued(res: Results, total: int) -> Results:
+    """The checkpoint to continue (``preflight`` compared it with this run).
+
+    Its records are kept, less the "Simulation crashed" ones (they run again).
+    """
     keep = [r for r in res.records if r.status != RouteStatus.SIM_CRASHED]
     return Results(
         records=(),
@@ -211,19 +198,23 @@ def run(
         ray_address: None (a local Ray) or "auto" / "HOST:PORT" (``ray`` only).
 
     Raises:
-        ValueError: unknown suite, bad options, a malformed routes/scenario file.
+        PreflightError: bad input, before any route (``leaderboard.preflight``):
+            bad options or files, an agent that cannot run, a checkpoint of
+            another run, an existing results file without ``overwrite``.
+        ValueError: unknown suite, a malformed routes file.
         AgentLoadError: the agent cannot be imported.
-        CheckpointError: ``--resume`` on a file of another run.
     """
-    suite = load_suite(config.routes)
-    check_agent(config)
-    jobs = plan_jobs(config, suite)
+    from leaderboard import preflight
+
+    plan = preflight.check(config)
+    suite, jobs = plan.suite, plan.jobs
+    log.debug("preflight: %d jobs checked in %.2f s", len(jobs), plan.seconds)
     total = len(jobs)
     path = Path(config.checkpoint)
-    if config.resume and path.exists():
-        res = _load_checkpoint(config, total)
+    if plan.checkpoint is not None:
+        res = _continued(plan.checkpoint, total)
     else:
-        res = _fresh(config, total)
+        res = _fresh(config, total, plan.inputs)
         names = sorted({j.weather or "route" for j in jobs})
         res = replace(res, weather=names[0] if len(names) == 1 else "mixed")
     res.save(path)

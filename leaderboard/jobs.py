@@ -41,6 +41,7 @@ class RunConfig:
         seed: base seed.
         checkpoint: results JSON path.
         resume: continue the checkpoint instead of starting over.
+        overwrite: a run without ``resume`` may replace an existing checkpoint.
         record: directory for per-route logs and videos (None: no recording).
         scoring: "paper" or "lb1".
         per_km: the infractions-per-km rule (``scoring.PER_KM_RULES``).
@@ -66,6 +67,7 @@ class RunConfig:
     seed: int = 0
     checkpoint: str = "results.json"
     resume: bool = False
+    overwrite: bool = False
     record: str | None = None
     scoring: str = "paper"
     per_km: str = "lb1-0.9.10"

@@ -103,6 +103,11 @@ class LearnedAgent(AutonomousAgent):
     model_name: str = ""
     track = Track.SENSORS
 
+    @classmethod
+    def check_config(cls, config_path: str) -> None:
+        """Refuse, before any route, a config every route would fail on (no model)."""
+        read_agent_config(config_path)
+
     def setup(self, config_path: str) -> None:
         """Load the checkpoint and build the controller. See base class."""
         import torch

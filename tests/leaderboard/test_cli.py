@@ -130,6 +130,8 @@ def test_list_shows_the_suites():
         (["--agent-config", "missing.json"], "--agent-config"),
         (["--backend", "ray", "--ray-address", "nohost"], "--ray-address"),
         (["--routes-subset", "7"], "--routes-subset"),
+        ([], "expected a new results file: it exists; to fix, pass --resume"),
+        (["--resume"], "expected a readable results file"),
     ],
 )
 def test_bad_input_is_one_line_exit_2_and_keeps_the_results(tmp_path, args, needle):
@@ -199,3 +201,31 @@ def test_protocol_run_reports_mean_and_std_over_its_runs(tmp_path):
     assert "mean of 3 runs" in p.stdout
     ds = [r["scores"]["score_composed"] for r in recs]
     assert f"{sum(ds) / 3:.2f}" in p.stdout
+
+
+def test_run_renders_from_a_shell_without_mujoco_gl(tmp_path):
+    """No MUJOCO_GL / PYOPENGL_PLATFORM: egl by default, no dm_control log noise."""
+    import subprocess
+
+    from lb_cli import REPO, cmd
+    from lb_cli import env as lb_env
+
+    cfg = tmp_path / "camera.json"
+    cam = {"type": "sensor.camera.rgb", "id": "rgb", "x": 1.3, "z": 2.3,
+           "width": 64, "height": 48, "fov": 100}  # fmt: skip
+    cfg.write_text(json.dumps({"sensors": [cam], "throttle": 0.5}))
+    gl_vars = ("MUJOCO_GL", "PYOPENGL_PLATFORM")
+    env = {k: v for k, v in lb_env().items() if k not in gl_vars}
+    ckpt = tmp_path / "r.json"
+    args = ["-v", "run", "--routes", "smoke", "--routes-subset", "0", "--agent",
+            "constant", "--agent-config", str(cfg), "--checkpoint", str(ckpt),
+            "-q"]  # fmt: skip
+    p = subprocess.run(cmd(*args), cwd=REPO, env=env, capture_output=True, text=True,
+                       timeout=240)  # fmt: skip
+    assert p.returncode == 0, p.stderr
+    (rec,) = records(ckpt)
+    assert rec["status"] != "Failed - Simulation crashed", rec.get("message")
+    assert rec["steps"] > 20 and rec["scores"]["score_route"] > 0.0  # it drove
+    assert load(ckpt)["sensors"] == ["carla_camera"]
+    assert "attempting to import" not in p.stderr
+    assert "MuJoCo library version" not in p.stderr

@@ -9,7 +9,17 @@ import subprocess
 import time
 
 import pytest
-from lb_cli import REPO, cmd, env, load, records, run_smoke, strip_wall, write_agent
+from lb_cli import (
+    REPO,
+    cmd,
+    env,
+    lb,
+    load,
+    records,
+    run_smoke,
+    strip_wall,
+    write_agent,
+)
 
 # The dummy agent stands still: every smoke route runs to its timeout (~60 s of
 # simulated time, about 1200 steps), long enough to be killed mid-route.
@@ -133,3 +143,143 @@ def test_a_crashed_worker_costs_only_its_route(tmp_path):
     want = strip_wall(records(ref))
     got = strip_wall(recs)
     assert got[0] == want[0] and got[2] == want[2]
+
+
+# ---------------------------------------------------------------- same run, by content
+def _portable_args(d, *extra: str) -> list[str]:
+    """A run whose every input file lives in folder ``d`` (two smoke routes)."""
+    return ["run", "--routes", str(d / "routes.xml"), "--agent", "constant",
+            "--agent-config", str(d / "agent.json"), "--scenarios",
+            str(d / "scen.json"), "--routes-subset", "0-1", "--checkpoint",
+            str(d / "r.json"), "-q", *extra]  # fmt: skip
+
+
+@pytest.fixture(scope="module")
+def portable(tmp_path_factory):
+    """Folder ``a`` with the input files and the finished two-route checkpoint."""
+    import shutil
+
+    from scenarios import scenario_file
+    from scenarios.route_sets import DATA_DIR
+
+    a = tmp_path_factory.mktemp("a")
+    shutil.copy(DATA_DIR / "smoke.xml", a / "routes.xml")
+    shutil.copy(scenario_file.all_file("Tiny"), a / "scen.json")
+    (a / "agent.json").write_text('{"throttle": 0.4}\n')
+    p = lb(*_portable_args(a))
+    assert p.returncode == 0, p.stderr
+    assert [r["index"] for r in records(a / "r.json")] == [0, 1]
+    return a
+
+
+def _interrupted_copy(a, b):
+    """Copy folder ``a`` to ``b`` with the checkpoint cut back to its first route."""
+    import json
+    import shutil
+
+    shutil.copytree(a, b)
+    d = load(b / "r.json")
+    d["_checkpoint"]["records"] = d["_checkpoint"]["records"][:1]
+    d["_checkpoint"]["progress"] = [1, 2]
+    d["_checkpoint"]["global_record"] = {}
+    d["entry_status"] = "Started"
+    (b / "r.json").write_text(json.dumps(d))
+    return (b / "r.json").read_text()
+
+
+def _without_paths(d: dict) -> dict:
+    """A results dict without wall-clock fields and the paths of its input files."""
+    d = strip_wall(d)
+    d.pop("run", None)
+    d.pop("scenarios", None)
+    for r in d["_checkpoint"]["records"]:
+        r.pop("scenarios", None)
+    return d
+
+
+def test_the_checkpoint_stores_the_input_hashes(portable):
+    import hashlib
+
+    inputs = load(portable / "r.json")["inputs"]
+
+    def sha(name):
+        return hashlib.sha256((portable / name).read_bytes()).hexdigest()
+
+    assert inputs["routes"] == sha("routes.xml")
+    assert inputs["scenarios"] == sha("scen.json")
+    assert inputs["agent_config"] == sha("agent.json")
+    assert inputs["agent"] == "constant"
+    assert inputs["config"]["seed"] == 0 and inputs["config"]["scenarios"] == "file"
+    assert len(inputs["config_sha256"]) == 64
+
+
+def test_resume_accepts_the_same_files_from_another_directory(portable, tmp_path):
+    b = tmp_path / "elsewhere"
+    _interrupted_copy(portable, b)
+    p = lb(*_portable_args(b, "--resume"))
+    assert p.returncode == 0, p.stderr
+    got, want = load(b / "r.json"), load(portable / "r.json")
+    assert got["_checkpoint"]["progress"] == [2, 2]
+    # Records name the scenario file they read (by path); all else is identical.
+    assert _without_paths(got) == _without_paths(want)
+    assert got["_checkpoint"]["records"][1]["scenarios"] == str(b / "scen.json")
+
+
+def test_resume_refuses_an_edited_routes_file_with_the_same_route_count(
+    portable, tmp_path
+):
+    b = tmp_path / "edited"
+    before = _interrupted_copy(portable, b)
+    xml = (b / "routes.xml").read_text()
+    assert xml.count('x="-15.48"') == 1
+    (b / "routes.xml").write_text(xml.replace('x="-15.48"', 'x="-14.98"'))  # 0.5 m
+    p = lb(*_portable_args(b, "--resume"))
+    assert p.returncode == 2, p.stderr
+    (line,) = p.stderr.splitlines()
+    assert line.startswith(f"leaderboard: error: --resume {b / 'r.json'}: expected a ")
+    assert "checkpoint of the same run: got another routes file (sha256 " in line
+    assert line.endswith("to fix, pass the same options and files, or start over "
+                         "with --overwrite")  # fmt: skip
+    assert (b / "r.json").read_text() == before
+
+
+def test_resume_on_a_missing_checkpoint_is_an_error(portable, tmp_path):
+    ckpt = tmp_path / "typo.json"
+    p = lb(*_portable_args(portable, "--resume", "--checkpoint", str(ckpt)))
+    assert p.returncode == 2
+    assert p.stderr.splitlines() == [
+        f"leaderboard: error: --resume: expected an existing checkpoint: got "
+        f"'{ckpt}' (no such file); to fix, check --checkpoint or drop --resume to "
+        "start a new run"
+    ]
+    assert not ckpt.exists()
+
+
+def test_a_run_refuses_to_overwrite_results_without_overwrite(portable, tmp_path):
+    b = tmp_path / "again"
+    before = _interrupted_copy(portable, b)
+    p = lb(*_portable_args(b))
+    assert p.returncode == 2
+    (line,) = p.stderr.splitlines()
+    assert f"--checkpoint {b / 'r.json'}: expected a new results file" in line
+    assert "--resume to continue that run, --overwrite to replace it" in line
+    assert (b / "r.json").read_text() == before
+    p = lb(*_portable_args(b, "--overwrite"))
+    assert p.returncode == 0, p.stderr
+    got, want = load(b / "r.json"), load(portable / "r.json")
+    assert got["_checkpoint"]["progress"] == [2, 2]
+    assert _without_paths(got) == _without_paths(want)
+
+
+def test_resume_refuses_a_checkpoint_without_input_hashes(portable, tmp_path):
+    import json
+
+    b = tmp_path / "old"
+    _interrupted_copy(portable, b)
+    d = load(b / "r.json")
+    del d["inputs"]
+    (b / "r.json").write_text(json.dumps(d))
+    p = lb(*_portable_args(b, "--resume"))
+    assert p.returncode == 2
+    assert "expected a checkpoint with the hashes of its input files" in p.stderr
+    assert load(b / "r.json") == d

@@ -223,7 +223,7 @@ ROUTES_XML = """<?xml version="1.0" encoding="utf-8"?>
 """
 
 
-def test_routes_file_and_a_route_that_cannot_load_crash_the_entry(tmp_path):
+def test_a_routes_file_with_an_off_road_route_is_refused_before_any_route(tmp_path):
     xml = tmp_path / "my_routes.xml"
     xml.write_text(ROUTES_XML)
     ckpt = tmp_path / "r.json"
@@ -237,12 +237,8 @@ def test_routes_file_and_a_route_that_cannot_load_crash_the_entry(tmp_path):
         str(ckpt),
         "-q",
     )
-    assert p.returncode == 1
-    d = load(ckpt)
-    assert d["entry_status"] == "Crashed" and d["eligible"] is False
-    recs = d["_checkpoint"]["records"]
-    assert [r["route_id"] for r in recs] == ["RouteScenario_7", "RouteScenario_8"]
-    assert recs[0]["status"] == "Failed - Agent deviated from the route"
-    assert recs[1]["status"] == "Failed - Simulation crashed"
-    assert "route planning failed" in recs[1]["message"]
-    assert d["_checkpoint"]["progress"] == [2, 3]  # route 9 never ran
+    assert p.returncode == 2  # bad input, not "Simulation crashed"
+    (line,) = p.stderr.splitlines()
+    assert line.startswith(f"leaderboard: error: {xml}:8: <waypoint> x, y:")
+    assert "route 8" in line and "off the road in Tiny" in line
+    assert not ckpt.exists()  # no route ran
