@@ -90,7 +90,7 @@ def timeline(t, speed, marks=(), spans=(), width: int = 640, height: int = 170):
     for vv in np.arange(np.ceil(vmin / step) * step, vmax, step):
         y = y_of(vv)
         cv2.line(img, (left, y), (left + pw, y), _GRID, 1)
-        cv2.putText(img, f"{vv:g}", (4, y + 4), FONT, 0.38, _INK, 1, cv2.LINE_AA)
+        cv2.putText(img, f"{vv + 0.0:g}", (4, y + 4), FONT, 0.38, _INK, 1, cv2.LINE_AA)
     step = _step(t1, 8)
     for tt in np.arange(0.0, t1 + 1e-9, step):
         x = x_of(tt)
