@@ -21,6 +21,7 @@ COMMANDS: dict[str, str] = {
     "collect": "policy.collect.cli",
     "train": "policy.train.cli",
     "evaluate": "policy.evaluate",
+    "rl-train": "policy.rl.train",  # also registers rl-plot (needs the rl extra)
 }
 
 
@@ -34,7 +35,7 @@ def _parser() -> argparse.ArgumentParser:
         try:
             importlib.import_module(module).register(sub)
         except ModuleNotFoundError as err:
-            if err.name not in ("torch", "efficientnet_pytorch"):
+            if err.name not in ("torch", "efficientnet_pytorch", "stable_baselines3"):
                 raise
             sub.add_parser(name, help=f"(needs the policy extra: {err.name})")
     return parser

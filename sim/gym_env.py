@@ -3,7 +3,9 @@
 Description:
     One ego car driven by the agent in a town with NPC vehicles, pedestrians and
     cycling traffic lights (``sim.traffic``). Registered as ``mjtown/<Town>-v0``
-    for every town, e.g. ``gymnasium.make("mjtown/Town05-v0", sensors="cameras")``.
+    for every town, e.g. ``gymnasium.make("mjtown/Town05-v0", sensors="cameras")``
+    (on ``import sim.gym_env``, and without any import through the installed
+    ``mjtown-gymnasium.pth``).
 
 Action space:
     ``Box(3)`` float32: steer [-1, 1] (positive right), throttle [0, 1], brake [0, 1].
@@ -100,3 +102,23 @@ class DrivingEnv(gym.Env):
     def close(self) -> None:
         """See base class."""
         self._env.close()
+
+
+def register_envs() -> None:
+    """Register ``mjtown/<Town>-v0`` for every town (idempotent)."""
+    from gymnasium.envs.registration import register, registry
+
+    from worlds import TOWN_NAMES
+
+    for town in TOWN_NAMES:
+        env_id = f"mjtown/{town}-v0"
+        if env_id not in registry:
+            register(
+                id=env_id,
+                entry_point="sim.gym_env:DrivingEnv",
+                kwargs={"town": town},
+                max_episode_steps=None,
+            )
+
+
+register_envs()
