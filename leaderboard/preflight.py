@@ -187,7 +187,7 @@ def check_routes(suite: suites.Suite, positions: list[int]) -> None:
         if path is None:
             continue
         data = Path(path).read_bytes()
-        problems = lint.check_routes_bytes(data, str(path))
+        problems = lint.check_routes_bytes(data, str(path), legs=False)
         if problems:
             raise _first(problems, "")
         lines[stem] = lint.route_lines(data)
@@ -197,6 +197,11 @@ def check_routes(suite: suites.Suite, positions: list[int]) -> None:
         try:
             dense = plan_route(route)
         except RoutePlanningError as exc:
+            if stem in by_stem:  # the linter names the leg and its line
+                data = Path(by_stem[stem]).read_bytes()
+                problems = lint.check_routes_bytes(data, str(by_stem[stem]))
+                if problems:
+                    raise _first(problems, "") from None
             raise PreflightError(
                 f"{where}: <route>: {' '.join(str(exc).split())}"
             ) from None

@@ -395,8 +395,16 @@ class _RoutesLint:
             self.routes.append(c)
 
 
-def check_routes_bytes(data: bytes, name: str) -> list[Problem]:
-    """Every problem of a routes XML document (see the module docstring)."""
+def check_routes_bytes(data: bytes, name: str, legs: bool = True) -> list[Problem]:
+    """Every problem of a routes XML document (see the module docstring).
+
+    Args:
+        data: the document.
+        name: the file name the problems carry.
+        legs: also plan every leg between consecutive waypoints (unplannable legs,
+            routes shorter than ``MIN_ROUTE_LENGTH``); a caller that plans the
+            routes itself may skip it.
+    """
     parser = xml.parsers.expat.ParserCreate()
     lint = _RoutesLint(name, parser)
     parser.StartElementHandler = lint.start
@@ -427,7 +435,7 @@ def check_routes_bytes(data: bytes, name: str) -> list[Problem]:
         if r["town"] is not None:
             by_town.setdefault(r["town"], []).append(r)
     for town, rs in by_town.items():
-        lint.problems.extend(_check_on_map(name, town, rs))
+        lint.problems.extend(_check_on_map(name, town, rs, legs))
     return sorted(lint.problems, key=lambda p: p.line)
 
 
@@ -480,8 +488,10 @@ def off_road_distance(road_map, xy: np.ndarray) -> np.ndarray:
     return np.maximum(best, 0.0)
 
 
-def _check_on_map(name: str, town: str, routes: Sequence[dict]) -> Iterable[Problem]:
-    """Off-road waypoints and unplannable legs of the routes of one town."""
+def _check_on_map(
+    name: str, town: str, routes: Sequence[dict], legs: bool = True
+) -> Iterable[Problem]:
+    """Off-road waypoints (and, with ``legs``, unplannable legs) of one town."""
     from scenarios.planner import RoutePlanningError, planner_for
 
     planner = planner_for(town)
@@ -505,7 +515,7 @@ def _check_on_map(name: str, town: str, routes: Sequence[dict]) -> Iterable[Prob
                 f"{OFF_ROAD_TOLERANCE:.0f} m",
                 "move it onto a lane",
             )
-    for r in routes:
+    for r in routes if legs else ():
         w = r["points"]
         length, planned = 0.0, len(w) >= 2
         for i in range(len(w) - 1):
