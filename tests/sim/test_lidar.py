@@ -130,9 +130,13 @@ def test_lidar_noise_and_threads_agree():
     sid = model.site("ego/site_lidar").id
     cls = model.geom_user[:, 0].astype(np.int32)
     one = Lidar(model, data, spec, sid, cls, chassis, threads=1).sweep()
-    two = Lidar(model, data, spec, sid, cls, chassis, threads=2)
-    assert np.array_equal(one, two.sweep())
+    two = Lidar(model, data, spec, sid, cls, chassis, threads=2, method="multiray")
+    ref = two.sweep()
     two.close()
+    assert np.array_equal(one[:, 3], ref[:, 3])
+    assert np.abs(one[:, :3] - ref[:, :3]).max() < 1e-5
+    ref_1 = Lidar(model, data, spec, sid, cls, chassis, method="multiray").sweep()
+    assert np.array_equal(ref, ref_1)
     noisy = SensorSpec(type=LIDAR, id="lidar", channels=8, points_per_channel=180,
                        noise_std=0.05)  # fmt: skip
     a = SensorSuite(model, data, [noisy], exclude_body=chassis, seed=1).read(0.0)[

@@ -35,4 +35,6 @@ def test_ray_scene_matches_the_full_model():
     without = full.sweep()
     assert len(with_scene) == len(without) > 10_000
     assert np.array_equal(with_scene, without)
+    lidar.method = full.method = "multiray"
+    assert np.array_equal(lidar.sweep(), full.sweep())
     world.close()
