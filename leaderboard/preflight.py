@@ -15,9 +15,9 @@ Refused:
   (the protocol fixes both);
 * ``MUJOCO_GL=egl`` without an EGL library;
 * the agent: not importable, a declared track that ``--track`` does not give it
-  (e.g. the privileged expert on ``rgbd``), or a configuration its
-  ``check_config(config_path)`` class hook refuses (a learned agent without
-  ``--agent-config``);
+  (e.g. the privileged expert on ``rgbd``), NaN/Infinity in a JSON
+  ``--agent-config``, or a configuration its ``check_config(config_path)`` class
+  hook refuses (a learned agent without ``--agent-config``);
 * routes: an empty file, or any problem of the linter (non-finite numbers,
   ``<weather>`` out of range, off-road waypoints, unplannable legs, routes shorter
   than ``scenarios.lint.MIN_ROUTE_LENGTH``), or a route the planner cannot plan
@@ -156,6 +156,7 @@ def check_agent(config: RunConfig) -> type:
                 f"run on: it declares track {declared!r} (its inputs need it); to "
                 f"fix, drop --track (the agent's own) or pass --track {declared}"
             )
+    check_config_json(config.agent_config)
     hook = getattr(cls, "check_config", None)
     if callable(hook):
         try:
@@ -166,6 +167,31 @@ def check_agent(config: RunConfig) -> type:
                 f"--agent {config.agent} --agent-config {config.agent_config!r}: {text}"
             ) from None
     return cls
+
+
+def check_config_json(path: str) -> None:
+    """Refuse NaN or Infinity in a JSON ``--agent-config`` (the rest is the agent's)."""
+    import json
+    import math
+
+    if not path or not str(path).endswith(".json"):
+        return
+    try:
+        text = Path(path).read_text(encoding="utf-8")
+        doc = json.loads(text)
+    except (OSError, UnicodeDecodeError, ValueError):
+        return  # the agent's own set-up reports what it cannot read
+    found = list(scenario_file.non_finite_values(doc, ()))
+    if found:
+        from scenarios.json_lines import LineScanner, field_name
+
+        where, v = found[0]
+        line = LineScanner(text).at(where)
+        word = "NaN" if math.isnan(v) else ("Infinity" if v > 0 else "-Infinity")
+        raise PreflightError(
+            f"{path}:{line}: {field_name(where)}: expected a finite number: got "
+            f"{word}; to fix, write a finite number in the --agent-config file"
+        )
 
 
 def _first(problems, what: str) -> PreflightError:

@@ -10,6 +10,7 @@ routes file edited in place (even with the same route count) does not.
 
 Rules (``check_checkpoint``), each refused with one line (exit 2):
 
+* ``--resume`` with ``--overwrite``;
 * ``--resume`` on a checkpoint that does not exist, cannot be read, was written
   without ``inputs`` (an older mjtown, or CARLA), or whose inputs differ;
 * a run without ``--resume`` onto an existing results file, unless
@@ -153,6 +154,11 @@ def check_checkpoint(
         ResumeError: see the module docstring.
     """
     path = Path(config.checkpoint)
+    if config.resume and config.overwrite:
+        raise ResumeError(
+            "--overwrite: expected either --resume (continue the checkpoint) or "
+            "--overwrite (replace it): got both; to fix, drop one"
+        )
     if not config.resume:
         if path.exists() and not config.overwrite:
             raise ResumeError(

@@ -67,6 +67,20 @@ def test_learned_agent_without_agent_config(tmp_path, capsys):
     )
 
 
+def test_nan_in_a_json_agent_config(tmp_path, capsys):
+    f = _write(tmp_path, "agent.json", '{"steer": 0.0,\n "throttle": NaN}\n')
+    line = _refused(tmp_path, capsys, "--routes", "smoke", "--agent-config", f)
+    assert line == (
+        f"leaderboard: error: {f}:2: throttle: expected a finite number: got NaN; to "
+        "fix, write a finite number in the --agent-config file"
+    )
+
+
+def test_resume_with_overwrite(tmp_path, capsys):
+    line = _refused(tmp_path, capsys, "--routes", "smoke", "--resume")
+    assert "--overwrite: expected either --resume" in line and "got both" in line
+
+
 def test_a_track_the_agent_cannot_use(tmp_path, capsys):
     line = _refused(
         tmp_path, capsys, "--routes", "smoke", "--agent", "expert", "--track", "rgbd"
