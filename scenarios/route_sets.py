@@ -4,7 +4,12 @@ Deterministic: each (town, set) draws from its own seeded ``np.random.Generator`
 A route is an *intended* lane path (a random walk on the lane graph), reduced to
 sparse keypoints, about one every 50-100 m and never inside a junction, such that
 ``GlobalRoutePlanner.plan`` turns the keypoints back into that same path (a leg
-whose shortest path differs gets more keypoints).
+whose shortest path differs gets more keypoints). ``keypoints.densify_keypoints``
+then adds keypoints on that same path, about as dense as CARLA's route files (at
+most 45 m apart, closer in turns and at lane changes; 25-33 m on average): the
+keypoint polyline, whose length the per-km rates use, is within 1.2 % of the dense
+route's length, and the planned dense route is bit-identical to the sparse
+keypoints'.
 
 * long: 1-2 km, about 10 junctions (Town01-06). ``town05_long`` copies the lengths
   of CARLA's ``routes_town05_long.xml`` (ids 16-25) and never repeats a road.
@@ -24,6 +29,7 @@ from pathlib import Path
 
 import numpy as np
 
+from scenarios.keypoints import densify_keypoints
 from scenarios.planner import DenseRoute, GlobalRoutePlanner, Piece, RoadOption
 from scenarios.routes import Route
 
@@ -261,6 +267,11 @@ def keypoints_for(
     return np.array(xyz), np.array(yaw), route
 
 
+def _route(rid: int, town: str, planner, xyz, yaw) -> Route:
+    """A routes-file entry: the sparse keypoints densified (``scenarios.keypoints``)."""
+    return Route(rid, town, *densify_keypoints(planner, xyz, yaw))
+
+
 # -- the sets ------------------------------------------------------------------------
 
 
@@ -359,7 +370,7 @@ def long_routes(town: str, planner: GlobalRoutePlanner) -> list[Route]:
     for rid, length in targets.items():
         junctions = (max(2, round(length / 200.0)), round(length / 70.0))
         xyz, yaw, _ = _walk_route(planner, walker, rng, length, junctions, True)
-        out.append(Route(rid, town, xyz, yaw))
+        out.append(_route(rid, town, planner, xyz, yaw))
     return out
 
 
@@ -371,7 +382,7 @@ def short_routes(town: str, planner: GlobalRoutePlanner) -> list[Route]:
     for rid in range(PAPER_COUNTS[town][1]):
         length = float(rng.uniform(150.0, 450.0))
         xyz, yaw, _ = _walk_route(planner, walker, rng, length, (2, 4), True)
-        out.append(Route(rid, town, xyz, yaw))
+        out.append(_route(rid, town, planner, xyz, yaw))
     return out
 
 
@@ -417,7 +428,7 @@ def tiny_routes(town: str, planner: GlobalRoutePlanner) -> list[Route]:
             continue
         if c not in {p.lane for p in route.pieces}:
             continue
-        out.append(Route(len(out), town, xyz, yaw))
+        out.append(_route(len(out), town, planner, xyz, yaw))
     return out
 
 
@@ -429,7 +440,7 @@ def smoke_routes(planner: GlobalRoutePlanner) -> list[Route]:
     for turn in ("left", "right", "straight"):
         c = next(i for i in movements(planner) if lanes[i].turn == turn)
         xyz, yaw, _ = tiny_route(planner, c, rng)
-        out.append(Route(len(out), "Tiny", xyz, yaw))
+        out.append(_route(len(out), "Tiny", planner, xyz, yaw))
     return out
 
 

@@ -5,6 +5,7 @@ import pytest
 
 from scenarios import route_sets, suites
 from scenarios.__main__ import main
+from scenarios.keypoints import KEYPOINT_SPACING, densify_keypoints
 from scenarios.planner import Piece, plan_route, planner_for
 from scenarios.routes import (
     Route,
@@ -135,11 +136,70 @@ def test_every_committed_route_plans(fname):
         assert np.linalg.norm(d.points[0] - r.waypoints[0]) <= 2.0
         assert np.linalg.norm(d.points[-1] - r.waypoints[-1]) <= 2.0
         assert lo <= d.length <= hi, (r.id, d.length)
-        if len(r.waypoints) > 2:  # sparse: keypoints at most ~100 m apart
-            assert d.length / (len(r.waypoints) - 1) <= 100.0
+        # CARLA-dense keypoints: legs at most 45 m (plus the snap) along the route
+        legs = np.linalg.norm(np.diff(r.waypoints, axis=0), axis=1)
+        assert legs.max() <= KEYPOINT_SPACING + 1.0, (r.id, legs.max())
+        # the keypoint polyline (what per-km rates use) is the dense length
+        assert abs(r.keypoint_length / d.length - 1.0) <= 0.02, (r.id, fname)
         if set_name in ("tiny", "smoke"):
             lanes = planner_for(r.town).road_map.lanes
             assert sum(lanes[p.lane].junction_id >= 0 for p in d.pieces) == 1
+
+
+@pytest.mark.parametrize("fname", FILES)
+def test_keypoint_km_is_the_dense_km(fname):
+    routes = read_routes(route_sets.DATA_DIR / fname)
+    kp = sum(r.keypoint_length for r in routes)
+    dense = sum(plan_route(r).length for r in routes)
+    assert abs(kp / dense - 1.0) <= 0.02, (fname, kp, dense)
+    # on average about CARLA's density (38 m), a little denser in turns
+    legs = sum(len(r.waypoints) - 1 for r in routes)
+    assert 15.0 <= dense / legs <= 40.0, (fname, dense / legs)
+
+
+def test_both_lists_agree_on_km(capsys):
+    from leaderboard.cli import main as leaderboard_main
+
+    assert main(["list"]) == 0  # planned dense km
+    planned = {
+        ln.split()[0]: float(ln.split()[2])
+        for ln in capsys.readouterr().out.splitlines()[1:]
+    }
+    assert leaderboard_main(["list"]) == 0  # keypoint km
+    listed = {
+        ln.split()[0]: float(ln.split()[3])
+        for ln in capsys.readouterr().out.splitlines()
+    }
+    assert set(listed) == set(planned) == set(suites.names())
+    for name, km in planned.items():
+        assert abs(listed[name] / km - 1.0) <= 0.02, (name, listed[name], km)
+    assert listed["town05_long"] == pytest.approx(12.22, abs=0.005)  # CARLA: 12.30
+    assert planned["town05_long"] == pytest.approx(12.35, abs=0.005)
+
+
+def test_densified_keypoints_plan_the_same_route():
+    grp = planner_for("Town03")
+    walker = route_sets._Walker(grp, np.random.default_rng(5))
+    for length in (300.0, 1200.0):
+        pieces = walker.walk((grp.road_map.spawn_points[0].lane_id, 5.0), length, True)
+        xyz, yaw, _ = route_sets.keypoints_for(grp, pieces)
+        dxyz, dyaw = densify_keypoints(grp, xyz, yaw)
+        # the file holds them rounded: both plan the very same dense route
+        (sparse, dense) = parse_routes(
+            dumps([Route(0, "Town03", xyz, yaw), Route(1, "Town03", dxyz, dyaw)])
+        )
+        a = grp.plan(sparse.waypoints, sparse.yaw)
+        b = grp.plan(dense.waypoints, dense.yaw)
+        np.testing.assert_array_equal(a.points, b.points)
+        np.testing.assert_array_equal(a.options, b.options)
+        assert a.pieces == b.pieces
+        # the sparse keypoints are kept, in order, among the new ones
+        kept = [int(np.flatnonzero((dxyz == p).all(axis=1))[0]) for p in xyz]
+        assert kept == sorted(kept) and kept[0] == 0 and kept[-1] == len(dxyz) - 1
+        assert sparse.keypoint_length < 0.97 * a.length  # corners cut
+        assert abs(dense.keypoint_length / a.length - 1.0) <= 0.0125
+        gaps = np.linalg.norm(np.diff(dense.waypoints, axis=0), axis=1)
+        assert gaps.max() <= 45.5 and len(dxyz) > len(xyz)
 
 
 def test_town05_long_matches_carla():
@@ -247,4 +307,4 @@ def test_cli_list(capsys):
     out = capsys.readouterr().out
     row = next(ln for ln in out.splitlines() if ln.startswith("town05_long "))
     assert row.split()[1] == "10"
-    assert 10.0 < float(row.split()[2]) < 13.0  # keypoint km (CARLA: 12.30)
+    assert float(row.split()[2]) == 12.22  # keypoint km (CARLA's file: 12.30)

@@ -3,212 +3,516 @@
 <routes>
   <route id="0" town="Town01">
     <waypoint x="197.07" y="13.32" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
+    <waypoint x="197.19" y="-28.68" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
     <waypoint x="197.47" y="-69.43" z="0.00" pitch="0.0" roll="0.0" yaw="-89.5"/>
+    <waypoint x="197.74" y="-102.68" z="0.00" pitch="0.0" roll="0.0" yaw="-89.5"/>
+    <waypoint x="198.00" y="-134.68" z="0.00" pitch="0.0" roll="0.0" yaw="-89.5"/>
     <waypoint x="186.24" y="-161.91" z="0.00" pitch="0.0" roll="0.0" yaw="-160.2"/>
+    <waypoint x="153.65" y="-162.86" z="0.00" pitch="0.0" roll="0.0" yaw="179.5"/>
+    <waypoint x="120.65" y="-162.58" z="0.00" pitch="0.0" roll="0.0" yaw="179.5"/>
     <waypoint x="88.86" y="-162.31" z="0.00" pitch="0.0" roll="0.0" yaw="179.5"/>
+    <waypoint x="61.19" y="-153.97" z="0.00" pitch="0.0" roll="0.0" yaw="111.4"/>
     <waypoint x="60.93" y="-124.18" z="0.00" pitch="0.0" roll="0.0" yaw="89.3"/>
+    <waypoint x="60.03" y="-107.21" z="0.00" pitch="0.0" roll="0.0" yaw="115.7"/>
+    <waypoint x="48.13" y="-97.41" z="0.00" pitch="0.0" roll="0.0" yaw="171.7"/>
+    <waypoint x="16.13" y="-97.46" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
     <waypoint x="-16.00" y="-97.66" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
+    <waypoint x="-48.86" y="-97.86" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
+    <waypoint x="-80.84" y="-98.35" z="0.00" pitch="0.0" roll="0.0" yaw="-166.1"/>
     <waypoint x="-93.01" y="-124.98" z="0.00" pitch="0.0" roll="0.0" yaw="-89.5"/>
+    <waypoint x="-92.82" y="-146.60" z="0.00" pitch="0.0" roll="0.0" yaw="-89.5"/>
+    <waypoint x="-102.99" y="-162.52" z="0.00" pitch="0.0" roll="0.0" yaw="-175.9"/>
     <waypoint x="-143.91" y="-162.86" z="0.00" pitch="0.0" roll="0.0" yaw="-179.6"/>
+    <waypoint x="-174.98" y="-163.08" z="0.00" pitch="0.0" roll="0.0" yaw="-179.6"/>
+    <waypoint x="-190.36" y="-159.99" z="0.00" pitch="0.0" roll="0.0" yaw="145.7"/>
+    <waypoint x="-198.32" y="-146.71" z="0.00" pitch="0.0" roll="0.0" yaw="97.1"/>
     <waypoint x="-198.65" y="-116.46" z="0.00" pitch="0.0" roll="0.0" yaw="90.5"/>
+    <waypoint x="-198.95" y="-80.71" z="0.00" pitch="0.0" roll="0.0" yaw="90.5"/>
+    <waypoint x="-199.24" y="-44.71" z="0.00" pitch="0.0" roll="0.0" yaw="90.2"/>
     <waypoint x="-199.14" y="-9.97" z="0.00" pitch="0.0" roll="0.0" yaw="89.7"/>
+    <waypoint x="-198.97" y="23.29" z="0.00" pitch="0.0" roll="0.0" yaw="89.7"/>
+    <waypoint x="-198.81" y="55.29" z="0.00" pitch="0.0" roll="0.0" yaw="89.7"/>
     <waypoint x="-198.64" y="87.55" z="0.00" pitch="0.0" roll="0.0" yaw="89.7"/>
+    <waypoint x="-198.48" y="120.28" z="0.00" pitch="0.0" roll="0.0" yaw="89.7"/>
+    <waypoint x="-196.60" y="153.02" z="0.00" pitch="0.0" roll="0.0" yaw="64.1"/>
     <waypoint x="-168.92" y="163.61" z="0.00" pitch="0.0" roll="0.0" yaw="0.7"/>
+    <waypoint x="-132.71" y="164.04" z="0.00" pitch="0.0" roll="0.0" yaw="0.7"/>
+    <waypoint x="-96.72" y="164.45" z="0.00" pitch="0.0" roll="0.0" yaw="0.5"/>
     <waypoint x="-61.62" y="164.41" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
+    <waypoint x="-19.72" y="164.23" z="0.00" pitch="0.0" roll="0.0" yaw="-0.2"/>
     <waypoint x="21.45" y="164.04" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
     <waypoint x="31.83" y="164.00" z="0.00" pitch="0.0" roll="0.0" yaw="-0.2"/>
   </route>
   <route id="1" town="Town01">
     <waypoint x="131.59" y="62.95" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
+    <waypoint x="97.59" y="62.90" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
+    <waypoint x="63.59" y="62.83" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
     <waypoint x="30.45" y="62.56" z="0.00" pitch="0.0" roll="0.0" yaw="-179.4"/>
+    <waypoint x="-15.41" y="62.13" z="0.00" pitch="0.0" roll="0.0" yaw="-179.4"/>
     <waypoint x="-59.50" y="61.71" z="0.00" pitch="0.0" roll="0.0" yaw="-179.4"/>
+    <waypoint x="-79.33" y="60.90" z="0.00" pitch="0.0" roll="0.0" yaw="-162.0"/>
+    <waypoint x="-90.80" y="46.98" z="0.00" pitch="0.0" roll="0.0" yaw="-94.4"/>
     <waypoint x="-91.80" y="10.30" z="0.00" pitch="0.0" roll="0.0" yaw="-91.5"/>
+    <waypoint x="-92.66" y="-22.00" z="0.00" pitch="0.0" roll="0.0" yaw="-91.5"/>
+    <waypoint x="-99.84" y="-36.25" z="0.00" pitch="0.0" roll="0.0" yaw="-153.3"/>
+    <waypoint x="-115.62" y="-37.64" z="0.00" pitch="0.0" roll="0.0" yaw="-179.5"/>
     <waypoint x="-146.22" y="-37.91" z="0.00" pitch="0.0" roll="0.0" yaw="-179.5"/>
+    <waypoint x="-187.62" y="-38.28" z="0.00" pitch="0.0" roll="0.0" yaw="-179.5"/>
+    <waypoint x="-202.47" y="-51.07" z="0.00" pitch="0.0" roll="0.0" yaw="-103.1"/>
     <waypoint x="-202.54" y="-70.17" z="0.00" pitch="0.0" roll="0.0" yaw="-89.5"/>
+    <waypoint x="-202.27" y="-102.05" z="0.00" pitch="0.0" roll="0.0" yaw="-89.5"/>
+    <waypoint x="-202.01" y="-134.05" z="0.00" pitch="0.0" roll="0.0" yaw="-89.5"/>
     <waypoint x="-192.23" y="-162.96" z="0.00" pitch="0.0" roll="0.0" yaw="-34.3"/>
+    <waypoint x="-156.14" y="-166.45" z="0.00" pitch="0.0" roll="0.0" yaw="0.4"/>
     <waypoint x="-120.90" y="-166.21" z="0.00" pitch="0.0" roll="0.0" yaw="0.4"/>
+    <waypoint x="-90.76" y="-156.89" z="0.00" pitch="0.0" roll="0.0" yaw="64.4"/>
     <waypoint x="-89.51" y="-124.95" z="0.00" pitch="0.0" roll="0.0" yaw="90.5"/>
+    <waypoint x="-88.82" y="-109.25" z="0.00" pitch="0.0" roll="0.0" yaw="68.4"/>
+    <waypoint x="-77.02" y="-101.54" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
+    <waypoint x="-46.02" y="-101.34" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
     <waypoint x="-15.97" y="-101.16" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
+    <waypoint x="17.98" y="-100.95" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
+    <waypoint x="51.76" y="-99.41" z="0.00" pitch="0.0" roll="0.0" yaw="26.3"/>
     <waypoint x="61.16" y="-69.19" z="0.00" pitch="0.0" roll="0.0" yaw="90.2"/>
+    <waypoint x="69.37" y="-41.74" z="0.00" pitch="0.0" roll="0.0" yaw="22.2"/>
+    <waypoint x="99.30" y="-41.13" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
     <waypoint x="129.14" y="-41.09" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
+    <waypoint x="161.30" y="-41.04" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
+    <waypoint x="192.84" y="-38.73" z="0.00" pitch="0.0" roll="0.0" yaw="33.0"/>
     <waypoint x="200.64" y="-10.47" z="0.00" pitch="0.0" roll="0.0" yaw="90.2"/>
+    <waypoint x="200.54" y="23.44" z="0.00" pitch="0.0" roll="0.0" yaw="90.2"/>
+    <waypoint x="200.47" y="57.44" z="0.00" pitch="0.0" roll="0.0" yaw="89.8"/>
     <waypoint x="200.81" y="91.01" z="0.00" pitch="0.0" roll="0.0" yaw="89.3"/>
+    <waypoint x="201.21" y="122.44" z="0.00" pitch="0.0" roll="0.0" yaw="89.3"/>
+    <waypoint x="199.91" y="153.23" z="0.00" pitch="0.0" roll="0.0" yaw="112.0"/>
     <waypoint x="174.21" y="166.86" z="0.00" pitch="0.0" roll="0.0" yaw="179.7"/>
+    <waypoint x="142.56" y="167.01" z="0.00" pitch="0.0" roll="0.0" yaw="179.8"/>
+    <waypoint x="111.56" y="167.14" z="0.00" pitch="0.0" roll="0.0" yaw="179.8"/>
     <waypoint x="80.42" y="167.28" z="0.00" pitch="0.0" roll="0.0" yaw="179.8"/>
+    <waypoint x="48.56" y="167.42" z="0.00" pitch="0.0" roll="0.0" yaw="179.8"/>
+    <waypoint x="17.56" y="167.56" z="0.00" pitch="0.0" roll="0.0" yaw="179.8"/>
     <waypoint x="-13.37" y="167.70" z="0.00" pitch="0.0" roll="0.0" yaw="179.8"/>
+    <waypoint x="-49.44" y="167.86" z="0.00" pitch="0.0" roll="0.0" yaw="179.8"/>
+    <waypoint x="-84.44" y="168.00" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="-119.05" y="167.70" z="0.00" pitch="0.0" roll="0.0" yaw="-179.3"/>
+    <waypoint x="-163.44" y="167.18" z="0.00" pitch="0.0" roll="0.0" yaw="-179.4"/>
+    <waypoint x="-185.38" y="166.33" z="0.00" pitch="0.0" roll="0.0" yaw="-164.6"/>
     <waypoint x="-200.76" y="152.01" z="0.00" pitch="0.0" roll="0.0" yaw="-107.4"/>
+    <waypoint x="-202.01" y="113.06" z="0.00" pitch="0.0" roll="0.0" yaw="-90.3"/>
     <waypoint x="-202.21" y="74.84" z="0.00" pitch="0.0" roll="0.0" yaw="-90.3"/>
   </route>
   <route id="2" town="Town01">
     <waypoint x="102.05" y="-37.63" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
+    <waypoint x="62.04" y="-30.29" z="0.00" pitch="0.0" roll="0.0" yaw="116.8"/>
     <waypoint x="61.25" y="10.81" z="0.00" pitch="0.0" roll="0.0" yaw="89.8"/>
+    <waypoint x="61.38" y="48.56" z="0.00" pitch="0.0" roll="0.0" yaw="92.7"/>
+    <waypoint x="48.77" y="62.50" z="0.00" pitch="0.0" roll="0.0" yaw="166.9"/>
     <waypoint x="30.45" y="62.56" z="0.00" pitch="0.0" roll="0.0" yaw="-179.4"/>
+    <waypoint x="-15.21" y="62.13" z="0.00" pitch="0.0" roll="0.0" yaw="-179.4"/>
     <waypoint x="-59.50" y="61.71" z="0.00" pitch="0.0" roll="0.0" yaw="-179.4"/>
+    <waypoint x="-87.06" y="71.87" z="0.00" pitch="0.0" roll="0.0" yaw="94.4"/>
+    <waypoint x="-87.51" y="104.86" z="0.00" pitch="0.0" roll="0.0" yaw="90.7"/>
     <waypoint x="-87.89" y="136.54" z="0.00" pitch="0.0" roll="0.0" yaw="90.7"/>
+    <waypoint x="-87.35" y="156.76" z="0.00" pitch="0.0" roll="0.0" yaw="68.3"/>
+    <waypoint x="-71.58" y="164.46" z="0.00" pitch="0.0" roll="0.0" yaw="-0.2"/>
     <waypoint x="-34.91" y="164.30" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
+    <waypoint x="-0.58" y="164.14" z="0.00" pitch="0.0" roll="0.0" yaw="-0.2"/>
+    <waypoint x="31.42" y="164.00" z="0.00" pitch="0.0" roll="0.0" yaw="-0.2"/>
     <waypoint x="64.00" y="163.85" z="0.00" pitch="0.0" roll="0.0" yaw="-0.2"/>
+    <waypoint x="97.42" y="163.71" z="0.00" pitch="0.0" roll="0.0" yaw="-0.2"/>
+    <waypoint x="130.42" y="163.56" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
     <waypoint x="162.90" y="163.42" z="0.00" pitch="0.0" roll="0.0" yaw="-0.2"/>
+    <waypoint x="194.19" y="156.24" z="0.00" pitch="0.0" roll="0.0" yaw="-53.6"/>
+    <waypoint x="197.73" y="124.08" z="0.00" pitch="0.0" roll="0.0" yaw="-90.7"/>
     <waypoint x="197.32" y="91.69" z="0.00" pitch="0.0" roll="0.0" yaw="-90.7"/>
+    <waypoint x="196.96" y="51.09" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
     <waypoint x="197.08" y="11.03" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
+    <waypoint x="197.20" y="-29.91" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
     <waypoint x="197.47" y="-69.43" z="0.00" pitch="0.0" roll="0.0" yaw="-89.5"/>
+    <waypoint x="197.74" y="-102.91" z="0.00" pitch="0.0" roll="0.0" yaw="-89.5"/>
+    <waypoint x="198.00" y="-134.91" z="0.00" pitch="0.0" roll="0.0" yaw="-89.5"/>
     <waypoint x="186.24" y="-161.91" z="0.00" pitch="0.0" roll="0.0" yaw="-160.2"/>
+    <waypoint x="153.42" y="-162.86" z="0.00" pitch="0.0" roll="0.0" yaw="179.5"/>
+    <waypoint x="120.42" y="-162.58" z="0.00" pitch="0.0" roll="0.0" yaw="179.5"/>
     <waypoint x="88.86" y="-162.31" z="0.00" pitch="0.0" roll="0.0" yaw="179.5"/>
+    <waypoint x="48.42" y="-162.09" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
     <waypoint x="10.03" y="-162.20" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
   </route>
   <route id="3" town="Town01">
     <waypoint x="57.65" y="-65.39" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
+    <waypoint x="57.69" y="-102.39" z="0.00" pitch="0.0" roll="0.0" yaw="-90.5"/>
     <waypoint x="57.24" y="-138.57" z="0.00" pitch="0.0" roll="0.0" yaw="-90.8"/>
+    <waypoint x="59.97" y="-158.73" z="0.00" pitch="0.0" roll="0.0" yaw="-54.6"/>
+    <waypoint x="76.61" y="-165.70" z="0.00" pitch="0.0" roll="0.0" yaw="-0.5"/>
     <waypoint x="114.14" y="-166.02" z="0.00" pitch="0.0" roll="0.0" yaw="-0.5"/>
+    <waypoint x="148.61" y="-166.31" z="0.00" pitch="0.0" roll="0.0" yaw="-0.5"/>
+    <waypoint x="181.60" y="-166.50" z="0.00" pitch="0.0" roll="0.0" yaw="5.6"/>
     <waypoint x="201.58" y="-144.70" z="0.00" pitch="0.0" roll="0.0" yaw="90.4"/>
+    <waypoint x="201.27" y="-106.22" z="0.00" pitch="0.0" roll="0.0" yaw="90.5"/>
     <waypoint x="200.97" y="-69.71" z="0.00" pitch="0.0" roll="0.0" yaw="90.5"/>
+    <waypoint x="200.69" y="-29.22" z="0.00" pitch="0.0" roll="0.0" yaw="90.2"/>
     <waypoint x="200.58" y="11.04" z="0.00" pitch="0.0" roll="0.0" yaw="90.2"/>
+    <waypoint x="200.46" y="50.78" z="0.00" pitch="0.0" roll="0.0" yaw="90.1"/>
     <waypoint x="200.81" y="91.01" z="0.00" pitch="0.0" roll="0.0" yaw="89.3"/>
+    <waypoint x="201.21" y="122.78" z="0.00" pitch="0.0" roll="0.0" yaw="89.3"/>
+    <waypoint x="199.78" y="153.54" z="0.00" pitch="0.0" roll="0.0" yaw="112.0"/>
     <waypoint x="174.21" y="166.86" z="0.00" pitch="0.0" roll="0.0" yaw="179.7"/>
+    <waypoint x="142.22" y="167.01" z="0.00" pitch="0.0" roll="0.0" yaw="179.8"/>
+    <waypoint x="111.22" y="167.15" z="0.00" pitch="0.0" roll="0.0" yaw="179.8"/>
     <waypoint x="80.42" y="167.28" z="0.00" pitch="0.0" roll="0.0" yaw="179.8"/>
+    <waypoint x="48.22" y="167.43" z="0.00" pitch="0.0" roll="0.0" yaw="179.8"/>
+    <waypoint x="17.22" y="167.56" z="0.00" pitch="0.0" roll="0.0" yaw="179.8"/>
     <waypoint x="-13.37" y="167.70" z="0.00" pitch="0.0" roll="0.0" yaw="179.8"/>
+    <waypoint x="-49.78" y="167.86" z="0.00" pitch="0.0" roll="0.0" yaw="179.8"/>
+    <waypoint x="-85.78" y="168.00" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
     <waypoint x="-120.45" y="167.68" z="0.00" pitch="0.0" roll="0.0" yaw="-179.4"/>
+    <waypoint x="-153.77" y="167.29" z="0.00" pitch="0.0" roll="0.0" yaw="-179.4"/>
+    <waypoint x="-186.66" y="165.96" z="0.00" pitch="0.0" roll="0.0" yaw="-161.8"/>
     <waypoint x="-201.88" y="139.55" z="0.00" pitch="0.0" roll="0.0" yaw="-90.3"/>
+    <waypoint x="-202.05" y="105.72" z="0.00" pitch="0.0" roll="0.0" yaw="-90.3"/>
+    <waypoint x="-202.22" y="72.72" z="0.00" pitch="0.0" roll="0.0" yaw="-90.3"/>
     <waypoint x="-202.38" y="40.04" z="0.00" pitch="0.0" roll="0.0" yaw="-90.3"/>
+    <waypoint x="-202.57" y="2.73" z="0.00" pitch="0.0" roll="0.0" yaw="-90.3"/>
+    <waypoint x="-202.75" y="-34.27" z="0.00" pitch="0.0" roll="0.0" yaw="-90.1"/>
     <waypoint x="-202.54" y="-70.17" z="0.00" pitch="0.0" roll="0.0" yaw="-89.5"/>
+    <waypoint x="-202.27" y="-102.27" z="0.00" pitch="0.0" roll="0.0" yaw="-89.5"/>
+    <waypoint x="-202.01" y="-134.27" z="0.00" pitch="0.0" roll="0.0" yaw="-89.5"/>
     <waypoint x="-192.23" y="-162.96" z="0.00" pitch="0.0" roll="0.0" yaw="-34.3"/>
+    <waypoint x="-155.92" y="-166.45" z="0.00" pitch="0.0" roll="0.0" yaw="0.4"/>
     <waypoint x="-120.90" y="-166.21" z="0.00" pitch="0.0" roll="0.0" yaw="0.4"/>
+    <waypoint x="-91.14" y="-157.57" z="0.00" pitch="0.0" roll="0.0" yaw="60.9"/>
     <waypoint x="-89.51" y="-124.95" z="0.00" pitch="0.0" roll="0.0" yaw="90.5"/>
+    <waypoint x="-89.71" y="-96.92" z="0.00" pitch="0.0" roll="0.0" yaw="90.1"/>
     <waypoint x="-89.68" y="-69.53" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="-89.35" y="-28.92" z="0.00" pitch="0.0" roll="0.0" yaw="88.6"/>
     <waypoint x="-88.30" y="10.21" z="0.00" pitch="0.0" roll="0.0" yaw="88.5"/>
+    <waypoint x="-87.47" y="41.05" z="0.00" pitch="0.0" roll="0.0" yaw="88.5"/>
+    <waypoint x="-66.94" y="58.14" z="0.00" pitch="0.0" roll="0.0" yaw="0.5"/>
     <waypoint x="-36.98" y="58.42" z="0.00" pitch="0.0" roll="0.0" yaw="0.5"/>
+    <waypoint x="-2.94" y="58.74" z="0.00" pitch="0.0" roll="0.0" yaw="0.6"/>
     <waypoint x="30.48" y="59.06" z="0.00" pitch="0.0" roll="0.0" yaw="0.5"/>
+    <waypoint x="69.06" y="59.35" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
     <waypoint x="106.16" y="59.41" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
+    <waypoint x="130.06" y="59.45" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
     <waypoint x="153.57" y="59.49" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
   </route>
   <route id="4" town="Town01">
     <waypoint x="-193.97" y="-156.79" z="0.00" pitch="0.0" roll="0.0" yaw="131.4"/>
+    <waypoint x="-198.68" y="-113.87" z="0.00" pitch="0.0" roll="0.0" yaw="90.5"/>
     <waypoint x="-199.04" y="-70.60" z="0.00" pitch="0.0" roll="0.0" yaw="90.5"/>
+    <waypoint x="-199.23" y="-27.87" z="0.00" pitch="0.0" roll="0.0" yaw="89.7"/>
     <waypoint x="-199.01" y="14.41" z="0.00" pitch="0.0" roll="0.0" yaw="89.7"/>
+    <waypoint x="-198.85" y="47.13" z="0.00" pitch="0.0" roll="0.0" yaw="89.7"/>
+    <waypoint x="-198.68" y="80.13" z="0.00" pitch="0.0" roll="0.0" yaw="89.7"/>
     <waypoint x="-198.52" y="111.93" z="0.00" pitch="0.0" roll="0.0" yaw="89.7"/>
+    <waypoint x="-198.35" y="145.13" z="0.00" pitch="0.0" roll="0.0" yaw="89.5"/>
+    <waypoint x="-176.87" y="163.52" z="0.00" pitch="0.0" roll="0.0" yaw="0.7"/>
     <waypoint x="-144.54" y="163.90" z="0.00" pitch="0.0" roll="0.0" yaw="0.6"/>
+    <waypoint x="-101.87" y="164.40" z="0.00" pitch="0.0" roll="0.0" yaw="0.6"/>
     <waypoint x="-59.64" y="164.41" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
+    <waypoint x="-26.87" y="164.26" z="0.00" pitch="0.0" roll="0.0" yaw="-0.2"/>
+    <waypoint x="6.13" y="164.11" z="0.00" pitch="0.0" roll="0.0" yaw="-0.2"/>
     <waypoint x="39.27" y="163.96" z="0.00" pitch="0.0" roll="0.0" yaw="-0.2"/>
+    <waypoint x="72.12" y="163.82" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
+    <waypoint x="105.12" y="163.67" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
     <waypoint x="138.18" y="163.53" z="0.00" pitch="0.0" roll="0.0" yaw="-0.2"/>
+    <waypoint x="171.12" y="163.38" z="0.00" pitch="0.0" roll="0.0" yaw="-0.2"/>
+    <waypoint x="197.69" y="148.36" z="0.00" pitch="0.0" roll="0.0" yaw="-79.4"/>
     <waypoint x="197.63" y="116.42" z="0.00" pitch="0.0" roll="0.0" yaw="-90.7"/>
+    <waypoint x="197.09" y="74.38" z="0.00" pitch="0.0" roll="0.0" yaw="-90.7"/>
     <waypoint x="197.01" y="32.55" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
+    <waypoint x="197.11" y="-1.62" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
+    <waypoint x="197.22" y="-35.62" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
     <waypoint x="197.47" y="-69.43" z="0.00" pitch="0.0" roll="0.0" yaw="-89.5"/>
+    <waypoint x="197.74" y="-102.62" z="0.00" pitch="0.0" roll="0.0" yaw="-89.5"/>
+    <waypoint x="198.00" y="-134.62" z="0.00" pitch="0.0" roll="0.0" yaw="-89.5"/>
     <waypoint x="186.24" y="-161.91" z="0.00" pitch="0.0" roll="0.0" yaw="-160.2"/>
+    <waypoint x="153.71" y="-162.86" z="0.00" pitch="0.0" roll="0.0" yaw="179.5"/>
+    <waypoint x="120.71" y="-162.58" z="0.00" pitch="0.0" roll="0.0" yaw="179.5"/>
     <waypoint x="88.86" y="-162.31" z="0.00" pitch="0.0" roll="0.0" yaw="179.5"/>
+    <waypoint x="46.72" y="-162.09" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
     <waypoint x="6.58" y="-162.21" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
+    <waypoint x="-28.28" y="-162.31" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
     <waypoint x="-61.55" y="-162.41" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
+    <waypoint x="-88.70" y="-154.14" z="0.00" pitch="0.0" roll="0.0" yaw="112.5"/>
     <waypoint x="-89.51" y="-124.95" z="0.00" pitch="0.0" roll="0.0" yaw="90.5"/>
+    <waypoint x="-89.71" y="-96.21" z="0.00" pitch="0.0" roll="0.0" yaw="90.1"/>
     <waypoint x="-89.68" y="-69.53" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="-89.35" y="-29.21" z="0.00" pitch="0.0" roll="0.0" yaw="88.6"/>
     <waypoint x="-88.30" y="10.21" z="0.00" pitch="0.0" roll="0.0" yaw="88.5"/>
+    <waypoint x="-87.48" y="40.76" z="0.00" pitch="0.0" roll="0.0" yaw="88.5"/>
+    <waypoint x="-82.53" y="55.23" z="0.00" pitch="0.0" roll="0.0" yaw="39.0"/>
+    <waypoint x="-67.23" y="58.14" z="0.00" pitch="0.0" roll="0.0" yaw="0.5"/>
     <waypoint x="-36.98" y="58.42" z="0.00" pitch="0.0" roll="0.0" yaw="0.5"/>
+    <waypoint x="-3.23" y="58.74" z="0.00" pitch="0.0" roll="0.0" yaw="0.6"/>
     <waypoint x="30.48" y="59.06" z="0.00" pitch="0.0" roll="0.0" yaw="0.5"/>
+    <waypoint x="57.61" y="50.18" z="0.00" pitch="0.0" roll="0.0" yaw="-73.3"/>
+    <waypoint x="57.79" y="19.21" z="0.00" pitch="0.0" roll="0.0" yaw="-90.2"/>
     <waypoint x="57.67" y="-10.68" z="0.00" pitch="0.0" roll="0.0" yaw="-90.2"/>
+    <waypoint x="57.58" y="-40.79" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
     <waypoint x="57.66" y="-69.20" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
+    <waypoint x="49.87" y="-96.52" z="0.00" pitch="0.0" roll="0.0" yaw="-157.6"/>
+    <waypoint x="19.98" y="-97.44" z="0.00" pitch="0.0" roll="0.0" yaw="-179.6"/>
     <waypoint x="-9.71" y="-97.62" z="0.00" pitch="0.0" roll="0.0" yaw="-179.6"/>
     <waypoint x="-40.44" y="-97.81" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
   </route>
   <route id="5" town="Town01">
     <waypoint x="8.64" y="62.35" z="0.00" pitch="0.0" roll="0.0" yaw="-179.4"/>
+    <waypoint x="-26.36" y="62.02" z="0.00" pitch="0.0" roll="0.0" yaw="-179.5"/>
     <waypoint x="-60.82" y="61.70" z="0.00" pitch="0.0" roll="0.0" yaw="-179.4"/>
+    <waypoint x="-77.34" y="61.72" z="0.00" pitch="0.0" roll="0.0" yaw="169.9"/>
+    <waypoint x="-87.13" y="73.01" z="0.00" pitch="0.0" roll="0.0" yaw="90.7"/>
+    <waypoint x="-87.51" y="105.01" z="0.00" pitch="0.0" roll="0.0" yaw="90.7"/>
     <waypoint x="-87.89" y="136.54" z="0.00" pitch="0.0" roll="0.0" yaw="90.7"/>
+    <waypoint x="-89.16" y="157.85" z="0.00" pitch="0.0" roll="0.0" yaw="112.9"/>
+    <waypoint x="-105.03" y="167.86" z="0.00" pitch="0.0" roll="0.0" yaw="-179.4"/>
     <waypoint x="-145.32" y="167.39" z="0.00" pitch="0.0" roll="0.0" yaw="-179.4"/>
+    <waypoint x="-179.03" y="167.00" z="0.00" pitch="0.0" roll="0.0" yaw="-179.3"/>
+    <waypoint x="-201.73" y="147.46" z="0.00" pitch="0.0" roll="0.0" yaw="-95.9"/>
     <waypoint x="-202.00" y="114.67" z="0.00" pitch="0.0" roll="0.0" yaw="-90.3"/>
+    <waypoint x="-202.18" y="80.47" z="0.00" pitch="0.0" roll="0.0" yaw="-90.3"/>
+    <waypoint x="-202.35" y="47.47" z="0.00" pitch="0.0" roll="0.0" yaw="-90.3"/>
     <waypoint x="-202.51" y="15.17" z="0.00" pitch="0.0" roll="0.0" yaw="-90.3"/>
+    <waypoint x="-202.72" y="-25.53" z="0.00" pitch="0.0" roll="0.0" yaw="-90.3"/>
+    <waypoint x="-191.16" y="-41.31" z="0.00" pitch="0.0" roll="0.0" yaw="-17.8"/>
     <waypoint x="-170.75" y="-41.63" z="0.00" pitch="0.0" roll="0.0" yaw="0.5"/>
+    <waypoint x="-137.21" y="-41.33" z="0.00" pitch="0.0" roll="0.0" yaw="0.5"/>
+    <waypoint x="-103.22" y="-41.12" z="0.00" pitch="0.0" roll="0.0" yaw="-10.3"/>
     <waypoint x="-93.18" y="-69.52" z="0.00" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="-92.70" y="-90.07" z="0.00" pitch="0.0" roll="0.0" yaw="-71.9"/>
+    <waypoint x="-77.84" y="-101.54" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
     <waypoint x="-38.98" y="-101.30" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
+    <waypoint x="-3.84" y="-101.08" z="0.00" pitch="0.0" roll="0.0" yaw="0.4"/>
     <waypoint x="30.03" y="-100.87" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
+    <waypoint x="57.37" y="-95.00" z="0.00" pitch="0.0" roll="0.0" yaw="48.2"/>
     <waypoint x="61.16" y="-69.19" z="0.00" pitch="0.0" roll="0.0" yaw="90.2"/>
+    <waypoint x="61.10" y="-27.99" z="0.00" pitch="0.0" roll="0.0" yaw="89.8"/>
     <waypoint x="61.25" y="10.81" z="0.00" pitch="0.0" roll="0.0" yaw="89.8"/>
+    <waypoint x="64.56" y="55.17" z="0.00" pitch="0.0" roll="0.0" yaw="46.8"/>
     <waypoint x="108.60" y="59.41" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
+    <waypoint x="139.30" y="59.46" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
     <waypoint x="170.38" y="59.51" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
+    <waypoint x="196.77" y="49.97" z="0.00" pitch="0.0" roll="0.0" yaw="-79.2"/>
+    <waypoint x="197.05" y="19.99" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
     <waypoint x="197.14" y="-10.48" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
+    <waypoint x="197.33" y="-53.01" z="0.00" pitch="0.0" roll="0.0" yaw="-89.5"/>
     <waypoint x="197.67" y="-93.81" z="0.00" pitch="0.0" roll="0.0" yaw="-89.5"/>
+    <waypoint x="197.94" y="-127.01" z="0.00" pitch="0.0" roll="0.0" yaw="-89.5"/>
+    <waypoint x="192.84" y="-157.62" z="0.00" pitch="0.0" roll="0.0" yaw="-134.5"/>
     <waypoint x="162.00" y="-162.93" z="0.00" pitch="0.0" roll="0.0" yaw="179.5"/>
+    <waypoint x="125.32" y="-162.62" z="0.00" pitch="0.0" roll="0.0" yaw="179.5"/>
     <waypoint x="88.86" y="-162.31" z="0.00" pitch="0.0" roll="0.0" yaw="179.5"/>
+    <waypoint x="47.32" y="-162.09" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
     <waypoint x="6.58" y="-162.21" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
+    <waypoint x="-28.68" y="-162.31" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
     <waypoint x="-61.55" y="-162.41" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
+    <waypoint x="-104.68" y="-162.60" z="0.00" pitch="0.0" roll="0.0" yaw="-179.6"/>
     <waypoint x="-145.94" y="-162.88" z="0.00" pitch="0.0" roll="0.0" yaw="-179.6"/>
+    <waypoint x="-178.67" y="-163.10" z="0.00" pitch="0.0" roll="0.0" yaw="-179.6"/>
+    <waypoint x="-194.51" y="-156.14" z="0.00" pitch="0.0" roll="0.0" yaw="128.6"/>
+    <waypoint x="-198.45" y="-141.02" z="0.00" pitch="0.0" roll="0.0" yaw="90.5"/>
     <waypoint x="-198.72" y="-109.03" z="0.00" pitch="0.0" roll="0.0" yaw="90.5"/>
     <waypoint x="-199.02" y="-72.01" z="0.00" pitch="0.0" roll="0.0" yaw="90.5"/>
   </route>
   <route id="6" town="Town01">
     <waypoint x="162.38" y="59.50" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
+    <waypoint x="182.38" y="59.53" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
+    <waypoint x="196.93" y="48.90" z="0.00" pitch="0.0" roll="0.0" yaw="-86.1"/>
     <waypoint x="197.08" y="11.03" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
+    <waypoint x="197.19" y="-29.09" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
     <waypoint x="197.47" y="-69.43" z="0.00" pitch="0.0" roll="0.0" yaw="-89.5"/>
+    <waypoint x="197.74" y="-102.09" z="0.00" pitch="0.0" roll="0.0" yaw="-89.5"/>
+    <waypoint x="198.01" y="-135.09" z="0.00" pitch="0.0" roll="0.0" yaw="-89.5"/>
     <waypoint x="186.24" y="-161.91" z="0.00" pitch="0.0" roll="0.0" yaw="-160.2"/>
+    <waypoint x="153.24" y="-162.85" z="0.00" pitch="0.0" roll="0.0" yaw="179.5"/>
+    <waypoint x="121.24" y="-162.58" z="0.00" pitch="0.0" roll="0.0" yaw="179.5"/>
     <waypoint x="88.86" y="-162.31" z="0.00" pitch="0.0" roll="0.0" yaw="179.5"/>
+    <waypoint x="47.24" y="-162.09" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
     <waypoint x="6.58" y="-162.21" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
+    <waypoint x="-28.76" y="-162.32" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
     <waypoint x="-61.55" y="-162.41" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
+    <waypoint x="-103.76" y="-162.59" z="0.00" pitch="0.0" roll="0.0" yaw="-179.6"/>
     <waypoint x="-143.91" y="-162.86" z="0.00" pitch="0.0" roll="0.0" yaw="-179.6"/>
+    <waypoint x="-174.76" y="-163.08" z="0.00" pitch="0.0" roll="0.0" yaw="-179.6"/>
+    <waypoint x="-190.17" y="-160.12" z="0.00" pitch="0.0" roll="0.0" yaw="145.7"/>
+    <waypoint x="-198.29" y="-146.93" z="0.00" pitch="0.0" roll="0.0" yaw="97.1"/>
     <waypoint x="-198.65" y="-116.46" z="0.00" pitch="0.0" roll="0.0" yaw="90.5"/>
+    <waypoint x="-198.92" y="-83.94" z="0.00" pitch="0.0" roll="0.0" yaw="90.5"/>
+    <waypoint x="-198.88" y="-50.97" z="0.00" pitch="0.0" roll="0.0" yaw="73.8"/>
     <waypoint x="-170.75" y="-41.63" z="0.00" pitch="0.0" roll="0.0" yaw="0.5"/>
+    <waypoint x="-136.12" y="-41.32" z="0.00" pitch="0.0" roll="0.0" yaw="0.5"/>
+    <waypoint x="-101.18" y="-40.52" z="0.00" pitch="0.0" roll="0.0" yaw="18.0"/>
+    <waypoint x="-89.47" y="-27.88" z="0.00" pitch="0.0" roll="0.0" yaw="80.3"/>
     <waypoint x="-88.86" y="-10.75" z="0.00" pitch="0.0" roll="0.0" yaw="88.5"/>
+    <waypoint x="-88.03" y="20.09" z="0.00" pitch="0.0" roll="0.0" yaw="88.5"/>
+    <waypoint x="-86.54" y="49.97" z="0.00" pitch="0.0" roll="0.0" yaw="67.0"/>
     <waypoint x="-59.46" y="58.21" z="0.00" pitch="0.0" roll="0.0" yaw="0.6"/>
+    <waypoint x="-13.91" y="58.64" z="0.00" pitch="0.0" roll="0.0" yaw="0.5"/>
     <waypoint x="30.48" y="59.06" z="0.00" pitch="0.0" roll="0.0" yaw="0.5"/>
+    <waypoint x="46.09" y="59.21" z="0.00" pitch="0.0" roll="0.0" yaw="0.6"/>
+    <waypoint x="57.69" y="49.87" z="0.00" pitch="0.0" roll="0.0" yaw="-79.5"/>
+    <waypoint x="57.79" y="18.88" z="0.00" pitch="0.0" roll="0.0" yaw="-90.2"/>
     <waypoint x="57.67" y="-10.68" z="0.00" pitch="0.0" roll="0.0" yaw="-90.2"/>
+    <waypoint x="57.58" y="-41.12" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
     <waypoint x="57.66" y="-69.20" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
+    <waypoint x="48.62" y="-96.96" z="0.00" pitch="0.0" roll="0.0" yaw="-163.0"/>
+    <waypoint x="17.65" y="-97.45" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
     <waypoint x="-12.45" y="-97.64" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
+    <waypoint x="-39.35" y="-97.80" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
     <waypoint x="-66.40" y="-97.97" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
   </route>
   <route id="7" town="Town01">
     <waypoint x="-93.17" y="-64.51" z="0.00" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="-93.19" y="-102.51" z="0.00" pitch="0.0" roll="0.0" yaw="-89.7"/>
     <waypoint x="-92.88" y="-139.17" z="0.00" pitch="0.0" roll="0.0" yaw="-89.5"/>
+    <waypoint x="-91.49" y="-156.31" z="0.00" pitch="0.0" roll="0.0" yaw="-63.5"/>
+    <waypoint x="-79.36" y="-165.85" z="0.00" pitch="0.0" roll="0.0" yaw="-8.2"/>
+    <waypoint x="-47.37" y="-165.87" z="0.00" pitch="0.0" roll="0.0" yaw="0.2"/>
     <waypoint x="-16.12" y="-165.78" z="0.00" pitch="0.0" roll="0.0" yaw="0.2"/>
+    <waypoint x="19.63" y="-165.67" z="0.00" pitch="0.0" roll="0.0" yaw="0.2"/>
+    <waypoint x="54.63" y="-165.58" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
     <waypoint x="89.14" y="-165.81" z="0.00" pitch="0.0" roll="0.0" yaw="-0.5"/>
+    <waypoint x="123.63" y="-166.10" z="0.00" pitch="0.0" roll="0.0" yaw="-0.5"/>
+    <waypoint x="156.63" y="-166.38" z="0.00" pitch="0.0" roll="0.0" yaw="-0.5"/>
     <waypoint x="188.85" y="-164.62" z="0.00" pitch="0.0" roll="0.0" yaw="25.6"/>
+    <waypoint x="201.51" y="-135.20" z="0.00" pitch="0.0" roll="0.0" yaw="90.5"/>
+    <waypoint x="201.24" y="-102.20" z="0.00" pitch="0.0" roll="0.0" yaw="90.5"/>
     <waypoint x="200.97" y="-69.71" z="0.00" pitch="0.0" roll="0.0" yaw="90.5"/>
+    <waypoint x="200.69" y="-29.20" z="0.00" pitch="0.0" roll="0.0" yaw="90.2"/>
     <waypoint x="200.58" y="11.04" z="0.00" pitch="0.0" roll="0.0" yaw="90.2"/>
+    <waypoint x="200.46" y="50.80" z="0.00" pitch="0.0" roll="0.0" yaw="90.1"/>
     <waypoint x="200.81" y="91.01" z="0.00" pitch="0.0" roll="0.0" yaw="89.3"/>
+    <waypoint x="201.21" y="122.79" z="0.00" pitch="0.0" roll="0.0" yaw="89.3"/>
+    <waypoint x="199.77" y="153.56" z="0.00" pitch="0.0" roll="0.0" yaw="112.0"/>
     <waypoint x="174.21" y="166.86" z="0.00" pitch="0.0" roll="0.0" yaw="179.7"/>
+    <waypoint x="142.21" y="167.01" z="0.00" pitch="0.0" roll="0.0" yaw="179.8"/>
+    <waypoint x="111.21" y="167.15" z="0.00" pitch="0.0" roll="0.0" yaw="179.8"/>
     <waypoint x="80.42" y="167.28" z="0.00" pitch="0.0" roll="0.0" yaw="179.8"/>
+    <waypoint x="48.21" y="167.43" z="0.00" pitch="0.0" roll="0.0" yaw="179.8"/>
+    <waypoint x="17.21" y="167.56" z="0.00" pitch="0.0" roll="0.0" yaw="179.8"/>
     <waypoint x="-13.37" y="167.70" z="0.00" pitch="0.0" roll="0.0" yaw="179.8"/>
+    <waypoint x="-49.79" y="167.86" z="0.00" pitch="0.0" roll="0.0" yaw="179.8"/>
+    <waypoint x="-85.79" y="168.00" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
     <waypoint x="-120.45" y="167.68" z="0.00" pitch="0.0" roll="0.0" yaw="-179.4"/>
+    <waypoint x="-153.79" y="167.29" z="0.00" pitch="0.0" roll="0.0" yaw="-179.4"/>
+    <waypoint x="-186.68" y="165.96" z="0.00" pitch="0.0" roll="0.0" yaw="-161.8"/>
     <waypoint x="-201.88" y="139.55" z="0.00" pitch="0.0" roll="0.0" yaw="-90.3"/>
+    <waypoint x="-202.05" y="105.71" z="0.00" pitch="0.0" roll="0.0" yaw="-90.3"/>
+    <waypoint x="-202.22" y="72.71" z="0.00" pitch="0.0" roll="0.0" yaw="-90.3"/>
     <waypoint x="-202.38" y="40.04" z="0.00" pitch="0.0" roll="0.0" yaw="-90.3"/>
+    <waypoint x="-202.57" y="3.71" z="0.00" pitch="0.0" roll="0.0" yaw="-90.3"/>
+    <waypoint x="-201.53" y="-32.11" z="0.00" pitch="0.0" roll="0.0" yaw="-63.9"/>
     <waypoint x="-170.75" y="-41.63" z="0.00" pitch="0.0" roll="0.0" yaw="0.5"/>
+    <waypoint x="-135.45" y="-41.31" z="0.00" pitch="0.0" roll="0.0" yaw="0.5"/>
+    <waypoint x="-100.54" y="-40.31" z="0.00" pitch="0.0" roll="0.0" yaw="18.0"/>
     <waypoint x="-88.86" y="-10.75" z="0.00" pitch="0.0" roll="0.0" yaw="88.5"/>
+    <waypoint x="-88.04" y="19.76" z="0.00" pitch="0.0" roll="0.0" yaw="88.5"/>
+    <waypoint x="-86.26" y="50.58" z="0.00" pitch="0.0" roll="0.0" yaw="62.3"/>
     <waypoint x="-59.46" y="58.21" z="0.00" pitch="0.0" roll="0.0" yaw="0.6"/>
+    <waypoint x="-14.24" y="58.64" z="0.00" pitch="0.0" roll="0.0" yaw="0.5"/>
     <waypoint x="30.48" y="59.06" z="0.00" pitch="0.0" roll="0.0" yaw="0.5"/>
+    <waypoint x="57.61" y="50.19" z="0.00" pitch="0.0" roll="0.0" yaw="-73.3"/>
+    <waypoint x="57.79" y="19.21" z="0.00" pitch="0.0" roll="0.0" yaw="-90.2"/>
     <waypoint x="57.67" y="-10.68" z="0.00" pitch="0.0" roll="0.0" yaw="-90.2"/>
+    <waypoint x="57.58" y="-40.79" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
     <waypoint x="57.66" y="-69.20" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
+    <waypoint x="49.88" y="-96.51" z="0.00" pitch="0.0" roll="0.0" yaw="-157.6"/>
+    <waypoint x="18.98" y="-97.44" z="0.00" pitch="0.0" roll="0.0" yaw="-179.6"/>
     <waypoint x="-11.36" y="-97.63" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
     <waypoint x="-43.08" y="-97.83" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
   </route>
   <route id="8" town="Town01">
     <waypoint x="61.18" y="-74.42" z="0.00" pitch="0.0" roll="0.0" yaw="90.2"/>
+    <waypoint x="61.11" y="-55.42" z="0.00" pitch="0.0" roll="0.0" yaw="90.2"/>
+    <waypoint x="71.07" y="-41.29" z="0.00" pitch="0.0" roll="0.0" yaw="10.8"/>
     <waypoint x="108.41" y="-41.12" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
+    <waypoint x="140.06" y="-41.07" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
     <waypoint x="170.61" y="-41.02" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
+    <waypoint x="188.03" y="-41.28" z="0.00" pitch="0.0" roll="0.0" yaw="-16.5"/>
+    <waypoint x="197.33" y="-52.97" z="0.00" pitch="0.0" roll="0.0" yaw="-89.5"/>
+    <waypoint x="197.60" y="-85.97" z="0.00" pitch="0.0" roll="0.0" yaw="-89.5"/>
     <waypoint x="197.87" y="-118.19" z="0.00" pitch="0.0" roll="0.0" yaw="-89.5"/>
+    <waypoint x="197.06" y="-150.85" z="0.00" pitch="0.0" roll="0.0" yaw="-108.8"/>
+    <waypoint x="185.27" y="-162.24" z="0.00" pitch="0.0" roll="0.0" yaw="-163.0"/>
+    <waypoint x="169.36" y="-162.99" z="0.00" pitch="0.0" roll="0.0" yaw="179.5"/>
     <waypoint x="137.62" y="-162.72" z="0.00" pitch="0.0" roll="0.0" yaw="179.5"/>
+    <waypoint x="105.36" y="-162.45" z="0.00" pitch="0.0" roll="0.0" yaw="179.5"/>
+    <waypoint x="73.36" y="-162.18" z="0.00" pitch="0.0" roll="0.0" yaw="179.5"/>
+    <waypoint x="61.08" y="-153.70" z="0.00" pitch="0.0" roll="0.0" yaw="111.4"/>
     <waypoint x="60.74" y="-138.61" z="0.00" pitch="0.0" roll="0.0" yaw="89.3"/>
+    <waypoint x="61.04" y="-115.76" z="0.00" pitch="0.0" roll="0.0" yaw="89.2"/>
+    <waypoint x="50.72" y="-98.15" z="0.00" pitch="0.0" roll="0.0" yaw="157.8"/>
     <waypoint x="7.01" y="-97.52" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
+    <waypoint x="-28.16" y="-97.73" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
     <waypoint x="-62.00" y="-97.94" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
+    <waypoint x="-91.59" y="-107.16" z="0.00" pitch="0.0" roll="0.0" yaw="-119.1"/>
     <waypoint x="-92.88" y="-139.17" z="0.00" pitch="0.0" roll="0.0" yaw="-89.5"/>
+    <waypoint x="-93.54" y="-154.79" z="0.00" pitch="0.0" roll="0.0" yaw="-111.6"/>
+    <waypoint x="-106.28" y="-162.61" z="0.00" pitch="0.0" roll="0.0" yaw="-179.6"/>
+    <waypoint x="-137.28" y="-162.82" z="0.00" pitch="0.0" roll="0.0" yaw="-179.6"/>
     <waypoint x="-167.24" y="-163.03" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
+    <waypoint x="-195.97" y="-153.98" z="0.00" pitch="0.0" roll="0.0" yaw="120.0"/>
+    <waypoint x="-198.60" y="-123.42" z="0.00" pitch="0.0" roll="0.0" yaw="90.5"/>
     <waypoint x="-198.85" y="-93.13" z="0.00" pitch="0.0" roll="0.0" yaw="90.5"/>
+    <waypoint x="-199.20" y="-51.42" z="0.00" pitch="0.0" roll="0.0" yaw="90.5"/>
     <waypoint x="-199.14" y="-10.92" z="0.00" pitch="0.0" roll="0.0" yaw="89.7"/>
+    <waypoint x="-198.91" y="34.58" z="0.00" pitch="0.0" roll="0.0" yaw="89.7"/>
     <waypoint x="-198.69" y="79.04" z="0.00" pitch="0.0" roll="0.0" yaw="89.7"/>
     <waypoint x="-198.52" y="112.78" z="0.00" pitch="0.0" roll="0.0" yaw="89.7"/>
   </route>
   <route id="9" town="Town01">
     <waypoint x="-89.67" y="-64.31" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="-92.21" y="-44.86" z="0.00" pitch="0.0" roll="0.0" yaw="126.2"/>
+    <waypoint x="-108.66" y="-37.57" z="0.00" pitch="0.0" roll="0.0" yaw="-179.5"/>
     <waypoint x="-146.22" y="-37.91" z="0.00" pitch="0.0" roll="0.0" yaw="-179.5"/>
+    <waypoint x="-184.65" y="-38.26" z="0.00" pitch="0.0" roll="0.0" yaw="-179.5"/>
+    <waypoint x="-199.19" y="-27.71" z="0.00" pitch="0.0" roll="0.0" yaw="93.5"/>
     <waypoint x="-199.14" y="-9.97" z="0.00" pitch="0.0" roll="0.0" yaw="89.7"/>
+    <waypoint x="-198.97" y="23.29" z="0.00" pitch="0.0" roll="0.0" yaw="89.7"/>
+    <waypoint x="-198.81" y="55.29" z="0.00" pitch="0.0" roll="0.0" yaw="89.7"/>
     <waypoint x="-198.64" y="87.55" z="0.00" pitch="0.0" roll="0.0" yaw="89.7"/>
+    <waypoint x="-198.48" y="120.28" z="0.00" pitch="0.0" roll="0.0" yaw="89.7"/>
+    <waypoint x="-196.60" y="153.02" z="0.00" pitch="0.0" roll="0.0" yaw="64.1"/>
     <waypoint x="-168.92" y="163.61" z="0.00" pitch="0.0" roll="0.0" yaw="0.7"/>
+    <waypoint x="-131.71" y="164.05" z="0.00" pitch="0.0" roll="0.0" yaw="0.7"/>
+    <waypoint x="-95.72" y="164.46" z="0.00" pitch="0.0" roll="0.0" yaw="0.4"/>
     <waypoint x="-59.64" y="164.41" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
+    <waypoint x="-26.72" y="164.26" z="0.00" pitch="0.0" roll="0.0" yaw="-0.2"/>
+    <waypoint x="6.28" y="164.11" z="0.00" pitch="0.0" roll="0.0" yaw="-0.2"/>
     <waypoint x="39.27" y="163.96" z="0.00" pitch="0.0" roll="0.0" yaw="-0.2"/>
+    <waypoint x="72.28" y="163.82" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
+    <waypoint x="106.28" y="163.67" z="0.00" pitch="0.0" roll="0.0" yaw="-0.2"/>
     <waypoint x="138.18" y="163.53" z="0.00" pitch="0.0" roll="0.0" yaw="-0.2"/>
+    <waypoint x="171.28" y="163.38" z="0.00" pitch="0.0" roll="0.0" yaw="-0.2"/>
+    <waypoint x="187.97" y="161.38" z="0.00" pitch="0.0" roll="0.0" yaw="-27.9"/>
+    <waypoint x="197.72" y="148.20" z="0.00" pitch="0.0" roll="0.0" yaw="-79.4"/>
     <waypoint x="197.63" y="116.42" z="0.00" pitch="0.0" roll="0.0" yaw="-90.7"/>
+    <waypoint x="197.22" y="84.22" z="0.00" pitch="0.0" roll="0.0" yaw="-90.7"/>
+    <waypoint x="195.05" y="68.67" z="0.00" pitch="0.0" roll="0.0" yaw="-125.8"/>
+    <waypoint x="181.00" y="63.03" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
     <waypoint x="149.78" y="62.98" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
+    <waypoint x="119.00" y="62.93" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
     <waypoint x="88.00" y="62.88" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
+    <waypoint x="69.08" y="62.20" z="0.00" pitch="0.0" roll="0.0" yaw="-161.9"/>
+    <waypoint x="57.96" y="49.10" z="0.00" pitch="0.0" roll="0.0" yaw="-98.6"/>
     <waypoint x="57.75" y="10.83" z="0.00" pitch="0.0" roll="0.0" yaw="-90.2"/>
+    <waypoint x="57.63" y="-26.90" z="0.00" pitch="0.0" roll="0.0" yaw="-87.3"/>
+    <waypoint x="70.16" y="-40.93" z="0.00" pitch="0.0" roll="0.0" yaw="-13.5"/>
     <waypoint x="87.67" y="-41.15" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
+    <waypoint x="130.14" y="-41.09" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
     <waypoint x="170.61" y="-41.02" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
+    <waypoint x="187.13" y="-41.10" z="0.00" pitch="0.0" roll="0.0" yaw="-10.5"/>
+    <waypoint x="197.33" y="-53.05" z="0.00" pitch="0.0" roll="0.0" yaw="-89.5"/>
+    <waypoint x="197.60" y="-86.05" z="0.00" pitch="0.0" roll="0.0" yaw="-89.5"/>
     <waypoint x="197.87" y="-118.19" z="0.00" pitch="0.0" roll="0.0" yaw="-89.5"/>
+    <waypoint x="197.03" y="-150.93" z="0.00" pitch="0.0" roll="0.0" yaw="-108.8"/>
+    <waypoint x="169.28" y="-162.99" z="0.00" pitch="0.0" roll="0.0" yaw="179.5"/>
     <waypoint x="137.62" y="-162.72" z="0.00" pitch="0.0" roll="0.0" yaw="179.5"/>
+    <waypoint x="105.28" y="-162.45" z="0.00" pitch="0.0" roll="0.0" yaw="179.5"/>
+    <waypoint x="73.28" y="-162.18" z="0.00" pitch="0.0" roll="0.0" yaw="179.5"/>
+    <waypoint x="61.05" y="-153.62" z="0.00" pitch="0.0" roll="0.0" yaw="106.0"/>
     <waypoint x="60.74" y="-138.61" z="0.00" pitch="0.0" roll="0.0" yaw="89.3"/>
+    <waypoint x="53.31" y="-99.49" z="0.00" pitch="0.0" roll="0.0" yaw="147.0"/>
     <waypoint x="12.77" y="-97.48" z="0.00" pitch="0.0" roll="0.0" yaw="-179.6"/>
     <waypoint x="-15.96" y="-97.66" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
   </route>

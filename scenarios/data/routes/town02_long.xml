@@ -3,135 +3,387 @@
 <routes>
   <route id="0" town="Town02">
     <waypoint x="17.77" y="-38.99" z="0.00" pitch="0.0" roll="0.0" yaw="179.4"/>
+    <waypoint x="-17.23" y="-38.64" z="0.00" pitch="0.0" roll="0.0" yaw="179.4"/>
+    <waypoint x="-25.05" y="-34.69" z="0.00" pitch="0.0" roll="0.0" yaw="132.2"/>
+    <waypoint x="-28.29" y="-26.57" z="0.00" pitch="0.0" roll="0.0" yaw="88.7"/>
     <waypoint x="-27.93" y="-10.44" z="0.00" pitch="0.0" roll="0.0" yaw="88.7"/>
+    <waypoint x="-27.58" y="7.42" z="0.00" pitch="0.0" roll="0.0" yaw="97.4"/>
+    <waypoint x="-38.58" y="20.57" z="0.00" pitch="0.0" roll="0.0" yaw="161.7"/>
     <waypoint x="-73.58" y="21.04" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
+    <waypoint x="-93.22" y="19.34" z="0.00" pitch="0.0" roll="0.0" yaw="-150.2"/>
+    <waypoint x="-100.28" y="12.43" z="0.00" pitch="0.0" roll="0.0" yaw="-119.4"/>
+    <waypoint x="-102.12" y="2.77" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
     <waypoint x="-101.98" y="-36.30" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
+    <waypoint x="-101.86" y="-70.23" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
+    <waypoint x="-101.63" y="-87.22" z="0.00" pitch="0.0" roll="0.0" yaw="-82.6"/>
+    <waypoint x="-92.70" y="-99.76" z="0.00" pitch="0.0" roll="0.0" yaw="-25.6"/>
     <waypoint x="-60.01" y="-101.37" z="0.00" pitch="0.0" roll="0.0" yaw="0.5"/>
+    <waypoint x="-32.47" y="-96.18" z="0.00" pitch="0.0" roll="0.0" yaw="45.7"/>
     <waypoint x="-28.19" y="-69.77" z="0.00" pitch="0.0" roll="0.0" yaw="90.8"/>
+    <waypoint x="-28.38" y="-52.42" z="0.00" pitch="0.0" roll="0.0" yaw="87.0"/>
+    <waypoint x="-17.60" y="-42.16" z="0.00" pitch="0.0" roll="0.0" yaw="3.3"/>
     <waypoint x="13.83" y="-42.45" z="0.00" pitch="0.0" roll="0.0" yaw="-0.6"/>
+    <waypoint x="29.39" y="-42.43" z="0.00" pitch="0.0" roll="0.0" yaw="8.0"/>
+    <waypoint x="41.23" y="-32.54" z="0.00" pitch="0.0" roll="0.0" yaw="67.8"/>
+    <waypoint x="42.10" y="-1.69" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
     <waypoint x="41.92" y="29.80" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
+    <waypoint x="41.73" y="61.31" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
+    <waypoint x="40.50" y="92.15" z="0.00" pitch="0.0" roll="0.0" yaw="112.8"/>
+    <waypoint x="28.55" y="101.93" z="0.00" pitch="0.0" roll="0.0" yaw="172.4"/>
     <waypoint x="13.26" y="101.85" z="0.00" pitch="0.0" roll="0.0" yaw="-179.0"/>
+    <waypoint x="-17.43" y="101.31" z="0.00" pitch="0.0" roll="0.0" yaw="-176.1"/>
+    <waypoint x="-29.99" y="92.43" z="0.00" pitch="0.0" roll="0.0" yaw="-118.7"/>
+    <waypoint x="-31.57" y="78.73" z="0.00" pitch="0.0" roll="0.0" yaw="-89.2"/>
     <waypoint x="-31.15" y="48.42" z="0.00" pitch="0.0" roll="0.0" yaw="-89.2"/>
+    <waypoint x="-30.97" y="31.73" z="0.00" pitch="0.0" roll="0.0" yaw="-93.0"/>
+    <waypoint x="-41.54" y="21.20" z="0.00" pitch="0.0" roll="0.0" yaw="-176.0"/>
     <waypoint x="-73.58" y="21.04" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
+    <waypoint x="-93.24" y="19.33" z="0.00" pitch="0.0" roll="0.0" yaw="-150.2"/>
+    <waypoint x="-100.29" y="12.41" z="0.00" pitch="0.0" roll="0.0" yaw="-119.4"/>
+    <waypoint x="-102.12" y="2.75" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
     <waypoint x="-101.98" y="-36.30" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
+    <waypoint x="-101.86" y="-70.25" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
+    <waypoint x="-101.63" y="-87.24" z="0.00" pitch="0.0" roll="0.0" yaw="-82.6"/>
+    <waypoint x="-92.68" y="-99.77" z="0.00" pitch="0.0" roll="0.0" yaw="-25.6"/>
     <waypoint x="-60.01" y="-101.37" z="0.00" pitch="0.0" roll="0.0" yaw="0.5"/>
+    <waypoint x="-32.45" y="-96.16" z="0.00" pitch="0.0" roll="0.0" yaw="45.7"/>
     <waypoint x="-28.19" y="-69.77" z="0.00" pitch="0.0" roll="0.0" yaw="90.8"/>
+    <waypoint x="-28.38" y="-52.40" z="0.00" pitch="0.0" roll="0.0" yaw="87.0"/>
+    <waypoint x="-17.58" y="-42.15" z="0.00" pitch="0.0" roll="0.0" yaw="3.3"/>
     <waypoint x="13.83" y="-42.45" z="0.00" pitch="0.0" roll="0.0" yaw="-0.6"/>
+    <waypoint x="42.42" y="-42.64" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
     <waypoint x="69.98" y="-42.38" z="0.00" pitch="0.0" roll="0.0" yaw="0.7"/>
+    <waypoint x="87.41" y="-42.26" z="0.00" pitch="0.0" roll="0.0" yaw="-10.0"/>
+    <waypoint x="97.72" y="-53.08" z="0.00" pitch="0.0" roll="0.0" yaw="-85.6"/>
+    <waypoint x="98.03" y="-86.07" z="0.00" pitch="0.0" roll="0.0" yaw="-96.8"/>
+    <waypoint x="87.47" y="-97.90" z="0.00" pitch="0.0" roll="0.0" yaw="-169.1"/>
     <waypoint x="72.34" y="-98.11" z="0.00" pitch="0.0" roll="0.0" yaw="179.7"/>
+    <waypoint x="35.49" y="-97.92" z="0.00" pitch="0.0" roll="0.0" yaw="179.7"/>
     <waypoint x="0.45" y="-97.74" z="0.00" pitch="0.0" roll="0.0" yaw="179.7"/>
+    <waypoint x="-24.40" y="-93.81" z="0.00" pitch="0.0" roll="0.0" yaw="133.4"/>
     <waypoint x="-28.19" y="-69.77" z="0.00" pitch="0.0" roll="0.0" yaw="90.8"/>
+    <waypoint x="-28.42" y="-33.81" z="0.00" pitch="0.0" roll="0.0" yaw="89.2"/>
     <waypoint x="-27.67" y="1.27" z="0.00" pitch="0.0" roll="0.0" yaw="88.7"/>
   </route>
   <route id="1" town="Town02">
     <waypoint x="35.46" y="-101.42" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
+    <waypoint x="66.46" y="-101.58" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
+    <waypoint x="96.30" y="-97.13" z="0.00" pitch="0.0" roll="0.0" yaw="41.3"/>
     <waypoint x="101.40" y="-68.50" z="0.00" pitch="0.0" roll="0.0" yaw="90.6"/>
+    <waypoint x="95.37" y="-42.45" z="0.00" pitch="0.0" roll="0.0" yaw="138.6"/>
     <waypoint x="69.94" y="-38.88" z="0.00" pitch="0.0" roll="0.0" yaw="-179.3"/>
+    <waypoint x="32.32" y="-39.12" z="0.00" pitch="0.0" roll="0.0" yaw="179.6"/>
     <waypoint x="-3.60" y="-38.78" z="0.00" pitch="0.0" roll="0.0" yaw="179.4"/>
+    <waypoint x="-20.57" y="-37.91" z="0.00" pitch="0.0" roll="0.0" yaw="157.1"/>
+    <waypoint x="-27.07" y="-31.91" z="0.00" pitch="0.0" roll="0.0" yaw="120.4"/>
+    <waypoint x="-28.23" y="-24.13" z="0.00" pitch="0.0" roll="0.0" yaw="88.7"/>
+    <waypoint x="-28.07" y="9.81" z="0.00" pitch="0.0" roll="0.0" yaw="107.2"/>
+    <waypoint x="-39.97" y="20.95" z="0.00" pitch="0.0" roll="0.0" yaw="166.4"/>
     <waypoint x="-55.87" y="21.11" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
+    <waypoint x="-88.95" y="20.84" z="0.00" pitch="0.0" roll="0.0" yaw="-171.3"/>
+    <waypoint x="-101.34" y="10.22" z="0.00" pitch="0.0" roll="0.0" yaw="-112.0"/>
+    <waypoint x="-102.10" y="-4.68" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
     <waypoint x="-101.98" y="-36.30" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
+    <waypoint x="-101.86" y="-70.68" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
+    <waypoint x="-101.57" y="-87.66" z="0.00" pitch="0.0" roll="0.0" yaw="-78.8"/>
+    <waypoint x="-92.29" y="-99.95" z="0.00" pitch="0.0" roll="0.0" yaw="-25.6"/>
     <waypoint x="-60.01" y="-101.37" z="0.00" pitch="0.0" roll="0.0" yaw="0.5"/>
+    <waypoint x="-32.85" y="-96.58" z="0.00" pitch="0.0" roll="0.0" yaw="45.7"/>
     <waypoint x="-28.19" y="-69.77" z="0.00" pitch="0.0" roll="0.0" yaw="90.8"/>
+    <waypoint x="-28.48" y="-39.97" z="0.00" pitch="0.0" roll="0.0" yaw="89.7"/>
     <waypoint x="-27.93" y="-10.44" z="0.00" pitch="0.0" roll="0.0" yaw="88.7"/>
+    <waypoint x="-27.42" y="31.01" z="0.00" pitch="0.0" roll="0.0" yaw="90.7"/>
     <waypoint x="-27.95" y="70.41" z="0.00" pitch="0.0" roll="0.0" yaw="90.8"/>
+    <waypoint x="-28.84" y="89.93" z="0.00" pitch="0.0" roll="0.0" yaw="108.5"/>
+    <waypoint x="-42.88" y="101.22" z="0.00" pitch="0.0" roll="0.0" yaw="176.6"/>
     <waypoint x="-81.38" y="101.58" z="0.00" pitch="0.0" roll="0.0" yaw="179.5"/>
+    <waypoint x="-96.67" y="96.95" z="0.00" pitch="0.0" roll="0.0" yaw="-137.3"/>
+    <waypoint x="-101.85" y="81.37" z="0.00" pitch="0.0" roll="0.0" yaw="-90.3"/>
     <waypoint x="-102.03" y="48.28" z="0.00" pitch="0.0" roll="0.0" yaw="-90.3"/>
+    <waypoint x="-101.95" y="30.38" z="0.00" pitch="0.0" roll="0.0" yaw="-81.7"/>
+    <waypoint x="-90.18" y="17.86" z="0.00" pitch="0.0" roll="0.0" yaw="-13.4"/>
     <waypoint x="-55.86" y="17.61" z="0.00" pitch="0.0" roll="0.0" yaw="0.2"/>
+    <waypoint x="-37.46" y="16.33" z="0.00" pitch="0.0" roll="0.0" yaw="-31.8"/>
+    <waypoint x="-31.34" y="8.73" z="0.00" pitch="0.0" roll="0.0" yaw="-74.2"/>
+    <waypoint x="-31.18" y="0.76" z="0.00" pitch="0.0" roll="0.0" yaw="-91.3"/>
+    <waypoint x="-31.94" y="-35.24" z="0.00" pitch="0.0" roll="0.0" yaw="-90.7"/>
     <waypoint x="-31.69" y="-69.82" z="0.00" pitch="0.0" roll="0.0" yaw="-89.2"/>
+    <waypoint x="-30.72" y="-90.14" z="0.00" pitch="0.0" roll="0.0" yaw="-71.5"/>
+    <waypoint x="-15.47" y="-101.16" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
     <waypoint x="22.69" y="-101.35" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
+    <waypoint x="53.53" y="-101.51" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
+    <waypoint x="83.53" y="-101.67" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
+    <waypoint x="97.05" y="-96.37" z="0.00" pitch="0.0" roll="0.0" yaw="45.1"/>
     <waypoint x="101.55" y="-82.05" z="0.00" pitch="0.0" roll="0.0" yaw="90.6"/>
     <waypoint x="101.43" y="-70.64" z="0.00" pitch="0.0" roll="0.0" yaw="90.6"/>
   </route>
   <route id="2" town="Town02">
     <waypoint x="95.56" y="-97.78" z="0.00" pitch="0.0" roll="0.0" yaw="41.3"/>
+    <waypoint x="101.27" y="-56.58" z="0.00" pitch="0.0" roll="0.0" yaw="90.6"/>
+    <waypoint x="90.22" y="-39.39" z="0.00" pitch="0.0" roll="0.0" yaw="158.4"/>
     <waypoint x="69.94" y="-38.88" z="0.00" pitch="0.0" roll="0.0" yaw="-179.3"/>
+    <waypoint x="54.30" y="-39.06" z="0.00" pitch="0.0" roll="0.0" yaw="-179.3"/>
+    <waypoint x="42.83" y="-30.86" z="0.00" pitch="0.0" roll="0.0" yaw="112.5"/>
+    <waypoint x="42.09" y="0.07" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
     <waypoint x="41.92" y="29.80" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
+    <waypoint x="41.73" y="62.06" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
+    <waypoint x="40.17" y="92.83" z="0.00" pitch="0.0" roll="0.0" yaw="116.6"/>
+    <waypoint x="27.81" y="102.03" z="0.00" pitch="0.0" roll="0.0" yaw="172.4"/>
     <waypoint x="13.26" y="101.85" z="0.00" pitch="0.0" roll="0.0" yaw="-179.0"/>
+    <waypoint x="-18.18" y="101.25" z="0.00" pitch="0.0" roll="0.0" yaw="-170.5"/>
+    <waypoint x="-29.87" y="92.65" z="0.00" pitch="0.0" roll="0.0" yaw="-118.7"/>
+    <waypoint x="-31.56" y="77.98" z="0.00" pitch="0.0" roll="0.0" yaw="-89.2"/>
     <waypoint x="-31.15" y="48.42" z="0.00" pitch="0.0" roll="0.0" yaw="-89.2"/>
+    <waypoint x="-31.07" y="30.99" z="0.00" pitch="0.0" roll="0.0" yaw="-100.0"/>
+    <waypoint x="-42.28" y="21.17" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
     <waypoint x="-73.58" y="21.04" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
+    <waypoint x="-95.18" y="24.77" z="0.00" pitch="0.0" roll="0.0" yaw="133.1"/>
+    <waypoint x="-98.54" y="45.81" z="0.00" pitch="0.0" roll="0.0" yaw="89.7"/>
     <waypoint x="-97.38" y="89.78" z="0.00" pitch="0.0" roll="0.0" yaw="69.3"/>
+    <waypoint x="-83.94" y="98.10" z="0.00" pitch="0.0" roll="0.0" yaw="-0.5"/>
+    <waypoint x="-67.94" y="97.96" z="0.00" pitch="0.0" roll="0.0" yaw="-0.5"/>
+    <waypoint x="-35.94" y="97.69" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
     <waypoint x="-3.61" y="98.06" z="0.00" pitch="0.0" roll="0.0" yaw="1.0"/>
+    <waypoint x="28.05" y="98.60" z="0.00" pitch="0.0" roll="0.0" yaw="0.9"/>
+    <waypoint x="60.05" y="98.61" z="0.00" pitch="0.0" roll="0.0" yaw="-0.5"/>
     <waypoint x="90.82" y="97.00" z="0.00" pitch="0.0" roll="0.0" yaw="-27.2"/>
+    <waypoint x="98.14" y="76.83" z="0.00" pitch="0.0" roll="0.0" yaw="-90.3"/>
+    <waypoint x="98.04" y="54.83" z="0.00" pitch="0.0" roll="0.0" yaw="-90.3"/>
     <waypoint x="97.83" y="11.02" z="0.00" pitch="0.0" roll="0.0" yaw="-90.3"/>
+    <waypoint x="97.64" y="-30.17" z="0.00" pitch="0.0" roll="0.0" yaw="-90.2"/>
     <waypoint x="97.92" y="-70.29" z="0.00" pitch="0.0" roll="0.0" yaw="-89.4"/>
+    <waypoint x="97.89" y="-87.16" z="0.00" pitch="0.0" roll="0.0" yaw="-100.5"/>
+    <waypoint x="87.37" y="-97.92" z="0.00" pitch="0.0" roll="0.0" yaw="-169.1"/>
+    <waypoint x="55.39" y="-98.02" z="0.00" pitch="0.0" roll="0.0" yaw="179.7"/>
     <waypoint x="24.41" y="-97.86" z="0.00" pitch="0.0" roll="0.0" yaw="179.7"/>
+    <waypoint x="-13.61" y="-97.67" z="0.00" pitch="0.0" roll="0.0" yaw="179.7"/>
+    <waypoint x="-22.99" y="-95.08" z="0.00" pitch="0.0" roll="0.0" yaw="140.9"/>
+    <waypoint x="-27.81" y="-87.70" z="0.00" pitch="0.0" roll="0.0" yaw="101.2"/>
     <waypoint x="-28.19" y="-69.77" z="0.00" pitch="0.0" roll="0.0" yaw="90.8"/>
+    <waypoint x="-28.48" y="-39.71" z="0.00" pitch="0.0" roll="0.0" yaw="89.7"/>
     <waypoint x="-27.93" y="-10.44" z="0.00" pitch="0.0" roll="0.0" yaw="88.7"/>
+    <waypoint x="-27.41" y="30.28" z="0.00" pitch="0.0" roll="0.0" yaw="90.6"/>
     <waypoint x="-27.95" y="70.41" z="0.00" pitch="0.0" roll="0.0" yaw="90.8"/>
+    <waypoint x="-28.13" y="87.27" z="0.00" pitch="0.0" roll="0.0" yaw="87.0"/>
+    <waypoint x="-17.51" y="97.80" z="0.00" pitch="0.0" roll="0.0" yaw="4.7"/>
     <waypoint x="13.32" y="98.35" z="0.00" pitch="0.0" roll="0.0" yaw="1.0"/>
+    <waypoint x="35.15" y="94.25" z="0.00" pitch="0.0" roll="0.0" yaw="-50.0"/>
+    <waypoint x="38.16" y="73.01" z="0.00" pitch="0.0" roll="0.0" yaw="-89.7"/>
     <waypoint x="38.42" y="29.78" z="0.00" pitch="0.0" roll="0.0" yaw="-89.7"/>
+    <waypoint x="38.67" y="-12.99" z="0.00" pitch="0.0" roll="0.0" yaw="-89.7"/>
+    <waypoint x="36.19" y="-34.36" z="0.00" pitch="0.0" roll="0.0" yaw="-129.5"/>
     <waypoint x="16.82" y="-38.98" z="0.00" pitch="0.0" roll="0.0" yaw="179.4"/>
     <waypoint x="11.04" y="-38.92" z="0.00" pitch="0.0" roll="0.0" yaw="179.4"/>
   </route>
   <route id="3" town="Town02">
     <waypoint x="-66.24" y="-97.93" z="0.00" pitch="0.0" roll="0.0" yaw="-179.4"/>
+    <waypoint x="-82.24" y="-98.08" z="0.00" pitch="0.0" roll="0.0" yaw="-179.5"/>
+    <waypoint x="-96.17" y="-92.07" z="0.00" pitch="0.0" roll="0.0" yaw="124.0"/>
+    <waypoint x="-98.39" y="-61.48" z="0.00" pitch="0.0" roll="0.0" yaw="90.2"/>
     <waypoint x="-98.50" y="-30.24" z="0.00" pitch="0.0" roll="0.0" yaw="90.2"/>
+    <waypoint x="-98.65" y="8.52" z="0.00" pitch="0.0" roll="0.0" yaw="90.2"/>
     <waypoint x="-98.53" y="47.71" z="0.00" pitch="0.0" roll="0.0" yaw="89.7"/>
+    <waypoint x="-97.14" y="90.34" z="0.00" pitch="0.0" roll="0.0" yaw="65.5"/>
+    <waypoint x="-88.21" y="97.73" z="0.00" pitch="0.0" roll="0.0" yaw="12.3"/>
+    <waypoint x="-78.24" y="98.05" z="0.00" pitch="0.0" roll="0.0" yaw="-0.5"/>
     <waypoint x="-58.66" y="97.87" z="0.00" pitch="0.0" roll="0.0" yaw="-0.5"/>
+    <waypoint x="-21.24" y="97.77" z="0.00" pitch="0.0" roll="0.0" yaw="0.7"/>
     <waypoint x="13.32" y="98.35" z="0.00" pitch="0.0" roll="0.0" yaw="1.0"/>
+    <waypoint x="35.33" y="94.05" z="0.00" pitch="0.0" roll="0.0" yaw="-50.0"/>
+    <waypoint x="38.16" y="72.74" z="0.00" pitch="0.0" roll="0.0" yaw="-89.7"/>
     <waypoint x="38.42" y="29.78" z="0.00" pitch="0.0" roll="0.0" yaw="-89.7"/>
+    <waypoint x="38.61" y="-3.26" z="0.00" pitch="0.0" roll="0.0" yaw="-89.7"/>
+    <waypoint x="41.04" y="-34.79" z="0.00" pitch="0.0" roll="0.0" yaw="-56.6"/>
+    <waypoint x="55.25" y="-42.55" z="0.00" pitch="0.0" roll="0.0" yaw="0.7"/>
     <waypoint x="69.98" y="-42.38" z="0.00" pitch="0.0" roll="0.0" yaw="0.7"/>
+    <waypoint x="87.24" y="-42.23" z="0.00" pitch="0.0" roll="0.0" yaw="-3.0"/>
+    <waypoint x="97.70" y="-52.91" z="0.00" pitch="0.0" roll="0.0" yaw="-85.6"/>
+    <waypoint x="98.04" y="-85.90" z="0.00" pitch="0.0" roll="0.0" yaw="-93.0"/>
+    <waypoint x="87.64" y="-97.87" z="0.00" pitch="0.0" roll="0.0" yaw="-169.1"/>
     <waypoint x="72.34" y="-98.11" z="0.00" pitch="0.0" roll="0.0" yaw="179.7"/>
+    <waypoint x="36.66" y="-97.92" z="0.00" pitch="0.0" roll="0.0" yaw="179.7"/>
     <waypoint x="0.45" y="-97.74" z="0.00" pitch="0.0" roll="0.0" yaw="179.7"/>
+    <waypoint x="-42.34" y="-97.70" z="0.00" pitch="0.0" roll="0.0" yaw="-179.5"/>
     <waypoint x="-83.64" y="-98.10" z="0.00" pitch="0.0" roll="0.0" yaw="-179.4"/>
+    <waypoint x="-97.16" y="-90.22" z="0.00" pitch="0.0" roll="0.0" yaw="112.6"/>
+    <waypoint x="-98.34" y="-74.38" z="0.00" pitch="0.0" roll="0.0" yaw="90.2"/>
+    <waypoint x="-98.46" y="-42.38" z="0.00" pitch="0.0" roll="0.0" yaw="90.2"/>
     <waypoint x="-98.57" y="-10.85" z="0.00" pitch="0.0" roll="0.0" yaw="90.2"/>
+    <waypoint x="-98.61" y="6.61" z="0.00" pitch="0.0" roll="0.0" yaw="86.5"/>
+    <waypoint x="-88.28" y="17.42" z="0.00" pitch="0.0" roll="0.0" yaw="4.0"/>
     <waypoint x="-55.86" y="17.61" z="0.00" pitch="0.0" roll="0.0" yaw="0.2"/>
+    <waypoint x="-36.54" y="19.16" z="0.00" pitch="0.0" roll="0.0" yaw="26.5"/>
+    <waypoint x="-27.45" y="33.60" z="0.00" pitch="0.0" roll="0.0" yaw="90.8"/>
     <waypoint x="-27.95" y="70.41" z="0.00" pitch="0.0" roll="0.0" yaw="90.8"/>
+    <waypoint x="-28.08" y="87.59" z="0.00" pitch="0.0" roll="0.0" yaw="80.2"/>
+    <waypoint x="-17.18" y="97.82" z="0.00" pitch="0.0" roll="0.0" yaw="4.7"/>
     <waypoint x="13.32" y="98.35" z="0.00" pitch="0.0" roll="0.0" yaw="1.0"/>
+    <waypoint x="35.37" y="94.00" z="0.00" pitch="0.0" roll="0.0" yaw="-50.0"/>
+    <waypoint x="38.16" y="72.68" z="0.00" pitch="0.0" roll="0.0" yaw="-89.7"/>
     <waypoint x="38.42" y="29.78" z="0.00" pitch="0.0" roll="0.0" yaw="-89.7"/>
+    <waypoint x="38.61" y="-3.32" z="0.00" pitch="0.0" roll="0.0" yaw="-89.7"/>
+    <waypoint x="41.07" y="-34.84" z="0.00" pitch="0.0" roll="0.0" yaw="-56.6"/>
+    <waypoint x="55.31" y="-42.55" z="0.00" pitch="0.0" roll="0.0" yaw="0.7"/>
     <waypoint x="69.98" y="-42.38" z="0.00" pitch="0.0" roll="0.0" yaw="0.7"/>
+    <waypoint x="90.21" y="-41.42" z="0.00" pitch="0.0" roll="0.0" yaw="18.5"/>
+    <waypoint x="101.16" y="-26.13" z="0.00" pitch="0.0" roll="0.0" yaw="89.8"/>
     <waypoint x="101.34" y="12.18" z="0.00" pitch="0.0" roll="0.0" yaw="89.8"/>
+    <waypoint x="101.48" y="42.87" z="0.00" pitch="0.0" roll="0.0" yaw="89.8"/>
+    <waypoint x="101.63" y="73.87" z="0.00" pitch="0.0" roll="0.0" yaw="89.7"/>
+    <waypoint x="101.26" y="88.84" z="0.00" pitch="0.0" roll="0.0" yaw="103.4"/>
     <waypoint x="92.01" y="100.31" z="0.00" pitch="0.0" roll="0.0" yaw="156.6"/>
+    <waypoint x="53.50" y="102.17" z="0.00" pitch="0.0" roll="0.0" yaw="179.5"/>
+    <waypoint x="38.60" y="90.79" z="0.00" pitch="0.0" roll="0.0" yaw="-108.0"/>
     <waypoint x="38.17" y="71.99" z="0.00" pitch="0.0" roll="0.0" yaw="-89.7"/>
+    <waypoint x="38.42" y="28.84" z="0.00" pitch="0.0" roll="0.0" yaw="-89.7"/>
     <waypoint x="38.66" y="-12.42" z="0.00" pitch="0.0" roll="0.0" yaw="-89.7"/>
+    <waypoint x="38.65" y="-29.15" z="0.00" pitch="0.0" roll="0.0" yaw="-100.5"/>
+    <waypoint x="27.55" y="-39.09" z="0.00" pitch="0.0" roll="0.0" yaw="179.4"/>
     <waypoint x="-3.60" y="-38.78" z="0.00" pitch="0.0" roll="0.0" yaw="179.4"/>
+    <waypoint x="-20.36" y="-38.00" z="0.00" pitch="0.0" roll="0.0" yaw="157.1"/>
+    <waypoint x="-28.24" y="-24.35" z="0.00" pitch="0.0" roll="0.0" yaw="88.7"/>
+    <waypoint x="-28.00" y="9.59" z="0.00" pitch="0.0" roll="0.0" yaw="107.2"/>
+    <waypoint x="-39.75" y="20.90" z="0.00" pitch="0.0" roll="0.0" yaw="166.4"/>
     <waypoint x="-55.87" y="21.11" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
+    <waypoint x="-88.73" y="20.88" z="0.00" pitch="0.0" roll="0.0" yaw="-171.3"/>
+    <waypoint x="-101.25" y="10.43" z="0.00" pitch="0.0" roll="0.0" yaw="-112.0"/>
+    <waypoint x="-102.10" y="-4.45" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
     <waypoint x="-101.98" y="-36.30" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
+    <waypoint x="-101.86" y="-70.45" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
+    <waypoint x="-101.60" y="-87.44" z="0.00" pitch="0.0" roll="0.0" yaw="-82.6"/>
+    <waypoint x="-92.50" y="-99.85" z="0.00" pitch="0.0" roll="0.0" yaw="-25.6"/>
     <waypoint x="-60.01" y="-101.37" z="0.00" pitch="0.0" roll="0.0" yaw="0.5"/>
+    <waypoint x="-35.33" y="-98.64" z="0.00" pitch="0.0" roll="0.0" yaw="33.6"/>
     <waypoint x="-28.09" y="-77.17" z="0.00" pitch="0.0" roll="0.0" yaw="90.8"/>
   </route>
   <route id="4" town="Town02">
     <waypoint x="-31.34" y="62.11" z="0.00" pitch="0.0" roll="0.0" yaw="-89.2"/>
+    <waypoint x="-35.76" y="23.68" z="0.00" pitch="0.0" roll="0.0" yaw="-140.2"/>
     <waypoint x="-73.58" y="21.04" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
+    <waypoint x="-95.09" y="24.67" z="0.00" pitch="0.0" roll="0.0" yaw="133.1"/>
+    <waypoint x="-98.54" y="45.68" z="0.00" pitch="0.0" roll="0.0" yaw="89.7"/>
     <waypoint x="-97.38" y="89.78" z="0.00" pitch="0.0" roll="0.0" yaw="69.3"/>
+    <waypoint x="-84.07" y="98.10" z="0.00" pitch="0.0" roll="0.0" yaw="-0.5"/>
+    <waypoint x="-68.07" y="97.96" z="0.00" pitch="0.0" roll="0.0" yaw="-0.5"/>
+    <waypoint x="-36.07" y="97.69" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
     <waypoint x="-3.61" y="98.06" z="0.00" pitch="0.0" roll="0.0" yaw="1.0"/>
+    <waypoint x="27.92" y="98.60" z="0.00" pitch="0.0" roll="0.0" yaw="0.9"/>
+    <waypoint x="59.92" y="98.61" z="0.00" pitch="0.0" roll="0.0" yaw="-0.5"/>
     <waypoint x="90.82" y="97.00" z="0.00" pitch="0.0" roll="0.0" yaw="-27.2"/>
+    <waypoint x="98.14" y="76.95" z="0.00" pitch="0.0" roll="0.0" yaw="-90.3"/>
+    <waypoint x="98.04" y="54.96" z="0.00" pitch="0.0" roll="0.0" yaw="-90.3"/>
     <waypoint x="97.83" y="11.02" z="0.00" pitch="0.0" roll="0.0" yaw="-90.3"/>
+    <waypoint x="97.66" y="-25.04" z="0.00" pitch="0.0" roll="0.0" yaw="-90.3"/>
+    <waypoint x="94.64" y="-34.27" z="0.00" pitch="0.0" roll="0.0" yaw="-133.0"/>
+    <waypoint x="87.00" y="-38.64" z="0.00" pitch="0.0" roll="0.0" yaw="-175.7"/>
     <waypoint x="69.94" y="-38.88" z="0.00" pitch="0.0" roll="0.0" yaw="-179.3"/>
+    <waypoint x="54.01" y="-39.06" z="0.00" pitch="0.0" roll="0.0" yaw="-179.3"/>
+    <waypoint x="42.73" y="-30.58" z="0.00" pitch="0.0" roll="0.0" yaw="107.1"/>
+    <waypoint x="42.09" y="-0.64" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
     <waypoint x="41.92" y="29.80" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
+    <waypoint x="41.73" y="61.36" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
+    <waypoint x="40.48" y="92.20" z="0.00" pitch="0.0" roll="0.0" yaw="112.8"/>
+    <waypoint x="28.50" y="101.93" z="0.00" pitch="0.0" roll="0.0" yaw="172.4"/>
     <waypoint x="13.26" y="101.85" z="0.00" pitch="0.0" roll="0.0" yaw="-179.0"/>
+    <waypoint x="-17.48" y="101.31" z="0.00" pitch="0.0" roll="0.0" yaw="-176.1"/>
+    <waypoint x="-30.01" y="92.39" z="0.00" pitch="0.0" roll="0.0" yaw="-118.7"/>
+    <waypoint x="-31.57" y="78.68" z="0.00" pitch="0.0" roll="0.0" yaw="-89.2"/>
     <waypoint x="-31.15" y="48.42" z="0.00" pitch="0.0" roll="0.0" yaw="-89.2"/>
+    <waypoint x="-30.88" y="18.69" z="0.00" pitch="0.0" roll="0.0" yaw="-90.3"/>
     <waypoint x="-31.43" y="-10.36" z="0.00" pitch="0.0" roll="0.0" yaw="-91.3"/>
+    <waypoint x="-31.76" y="-28.30" z="0.00" pitch="0.0" roll="0.0" yaw="-82.7"/>
+    <waypoint x="-20.80" y="-41.50" z="0.00" pitch="0.0" roll="0.0" yaw="-18.9"/>
     <waypoint x="13.83" y="-42.45" z="0.00" pitch="0.0" roll="0.0" yaw="-0.6"/>
+    <waypoint x="30.10" y="-42.27" z="0.00" pitch="0.0" roll="0.0" yaw="13.2"/>
+    <waypoint x="41.51" y="-31.86" z="0.00" pitch="0.0" roll="0.0" yaw="67.8"/>
+    <waypoint x="42.10" y="-0.96" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
     <waypoint x="41.92" y="29.80" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
+    <waypoint x="41.73" y="61.04" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
+    <waypoint x="42.32" y="90.94" z="0.00" pitch="0.0" roll="0.0" yaw="67.9"/>
+    <waypoint x="55.08" y="98.66" z="0.00" pitch="0.0" roll="0.0" yaw="-0.5"/>
     <waypoint x="68.84" y="98.53" z="0.00" pitch="0.0" roll="0.0" yaw="-0.5"/>
+    <waypoint x="91.73" y="96.50" z="0.00" pitch="0.0" roll="0.0" yaw="-31.0"/>
+    <waypoint x="98.14" y="76.80" z="0.00" pitch="0.0" roll="0.0" yaw="-90.3"/>
     <waypoint x="97.94" y="33.23" z="0.00" pitch="0.0" roll="0.0" yaw="-90.3"/>
+    <waypoint x="97.79" y="1.80" z="0.00" pitch="0.0" roll="0.0" yaw="-90.2"/>
+    <waypoint x="97.59" y="-28.20" z="0.00" pitch="0.0" roll="0.0" yaw="-94.0"/>
+    <waypoint x="86.84" y="-38.65" z="0.00" pitch="0.0" roll="0.0" yaw="-175.7"/>
     <waypoint x="72.43" y="-38.85" z="0.00" pitch="0.0" roll="0.0" yaw="-179.3"/>
     <waypoint x="63.55" y="-38.95" z="0.00" pitch="0.0" roll="0.0" yaw="-179.3"/>
   </route>
   <route id="5" town="Town02">
     <waypoint x="38.58" y="1.92" z="0.00" pitch="0.0" roll="0.0" yaw="-89.7"/>
+    <waypoint x="39.97" y="-32.89" z="0.00" pitch="0.0" roll="0.0" yaw="-63.5"/>
+    <waypoint x="54.07" y="-42.56" z="0.00" pitch="0.0" roll="0.0" yaw="0.7"/>
     <waypoint x="69.98" y="-42.38" z="0.00" pitch="0.0" roll="0.0" yaw="0.7"/>
+    <waypoint x="89.99" y="-41.50" z="0.00" pitch="0.0" roll="0.0" yaw="18.5"/>
+    <waypoint x="101.16" y="-26.37" z="0.00" pitch="0.0" roll="0.0" yaw="89.7"/>
     <waypoint x="101.34" y="12.18" z="0.00" pitch="0.0" roll="0.0" yaw="89.8"/>
+    <waypoint x="101.48" y="43.63" z="0.00" pitch="0.0" roll="0.0" yaw="89.7"/>
+    <waypoint x="101.63" y="73.63" z="0.00" pitch="0.0" roll="0.0" yaw="89.7"/>
+    <waypoint x="101.31" y="88.61" z="0.00" pitch="0.0" roll="0.0" yaw="103.4"/>
     <waypoint x="92.01" y="100.31" z="0.00" pitch="0.0" roll="0.0" yaw="156.6"/>
+    <waypoint x="52.74" y="102.18" z="0.00" pitch="0.0" roll="0.0" yaw="179.5"/>
     <waypoint x="13.26" y="101.85" z="0.00" pitch="0.0" roll="0.0" yaw="-179.0"/>
+    <waypoint x="-18.25" y="101.31" z="0.00" pitch="0.0" roll="0.0" yaw="-179.1"/>
+    <waypoint x="-50.25" y="101.30" z="0.00" pitch="0.0" roll="0.0" yaw="179.4"/>
     <waypoint x="-81.38" y="101.58" z="0.00" pitch="0.0" roll="0.0" yaw="179.5"/>
+    <waypoint x="-97.62" y="95.97" z="0.00" pitch="0.0" roll="0.0" yaw="-129.7"/>
+    <waypoint x="-101.85" y="81.00" z="0.00" pitch="0.0" roll="0.0" yaw="-90.3"/>
     <waypoint x="-102.03" y="48.28" z="0.00" pitch="0.0" roll="0.0" yaw="-90.3"/>
+    <waypoint x="-101.88" y="30.02" z="0.00" pitch="0.0" roll="0.0" yaw="-76.7"/>
+    <waypoint x="-89.83" y="17.77" z="0.00" pitch="0.0" roll="0.0" yaw="-13.4"/>
     <waypoint x="-55.86" y="17.61" z="0.00" pitch="0.0" roll="0.0" yaw="0.2"/>
+    <waypoint x="-38.02" y="16.63" z="0.00" pitch="0.0" roll="0.0" yaw="-27.3"/>
+    <waypoint x="-31.52" y="9.33" z="0.00" pitch="0.0" roll="0.0" yaw="-68.7"/>
+    <waypoint x="-31.16" y="1.39" z="0.00" pitch="0.0" roll="0.0" yaw="-91.3"/>
+    <waypoint x="-31.93" y="-34.60" z="0.00" pitch="0.0" roll="0.0" yaw="-90.7"/>
     <waypoint x="-31.69" y="-69.82" z="0.00" pitch="0.0" roll="0.0" yaw="-89.2"/>
+    <waypoint x="-30.59" y="-90.48" z="0.00" pitch="0.0" roll="0.0" yaw="-67.4"/>
+    <waypoint x="-23.62" y="-98.78" z="0.00" pitch="0.0" roll="0.0" yaw="-32.7"/>
+    <waypoint x="-14.10" y="-101.16" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
     <waypoint x="25.78" y="-101.37" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
+    <waypoint x="58.89" y="-101.54" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
+    <waypoint x="91.69" y="-100.20" z="0.00" pitch="0.0" roll="0.0" yaw="22.3"/>
+    <waypoint x="101.42" y="-87.16" z="0.00" pitch="0.0" roll="0.0" yaw="83.2"/>
     <waypoint x="101.43" y="-70.71" z="0.00" pitch="0.0" roll="0.0" yaw="90.6"/>
+    <waypoint x="96.52" y="-43.51" z="0.00" pitch="0.0" roll="0.0" yaw="135.6"/>
     <waypoint x="69.94" y="-38.88" z="0.00" pitch="0.0" roll="0.0" yaw="-179.3"/>
+    <waypoint x="53.89" y="-39.06" z="0.00" pitch="0.0" roll="0.0" yaw="-179.3"/>
+    <waypoint x="42.69" y="-30.47" z="0.00" pitch="0.0" roll="0.0" yaw="107.1"/>
+    <waypoint x="42.09" y="-0.52" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
     <waypoint x="41.92" y="29.80" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
+    <waypoint x="41.73" y="61.48" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
+    <waypoint x="40.43" y="92.31" z="0.00" pitch="0.0" roll="0.0" yaw="116.6"/>
+    <waypoint x="28.39" y="101.95" z="0.00" pitch="0.0" roll="0.0" yaw="172.4"/>
     <waypoint x="13.26" y="101.85" z="0.00" pitch="0.0" roll="0.0" yaw="-179.0"/>
+    <waypoint x="-18.60" y="101.31" z="0.00" pitch="0.0" roll="0.0" yaw="-179.1"/>
+    <waypoint x="-50.60" y="101.30" z="0.00" pitch="0.0" roll="0.0" yaw="179.4"/>
     <waypoint x="-81.38" y="101.58" z="0.00" pitch="0.0" roll="0.0" yaw="179.5"/>
+    <waypoint x="-97.84" y="95.70" z="0.00" pitch="0.0" roll="0.0" yaw="-129.7"/>
+    <waypoint x="-101.85" y="80.65" z="0.00" pitch="0.0" roll="0.0" yaw="-90.3"/>
     <waypoint x="-102.03" y="48.28" z="0.00" pitch="0.0" roll="0.0" yaw="-90.3"/>
+    <waypoint x="-101.99" y="30.66" z="0.00" pitch="0.0" roll="0.0" yaw="-81.7"/>
+    <waypoint x="-90.46" y="17.93" z="0.00" pitch="0.0" roll="0.0" yaw="-18.0"/>
     <waypoint x="-55.86" y="17.61" z="0.00" pitch="0.0" roll="0.0" yaw="0.2"/>
+    <waypoint x="-36.73" y="19.06" z="0.00" pitch="0.0" roll="0.0" yaw="26.5"/>
+    <waypoint x="-27.46" y="34.39" z="0.00" pitch="0.0" roll="0.0" yaw="90.8"/>
     <waypoint x="-27.95" y="70.41" z="0.00" pitch="0.0" roll="0.0" yaw="90.8"/>
+    <waypoint x="-28.96" y="90.29" z="0.00" pitch="0.0" roll="0.0" yaw="112.6"/>
+    <waypoint x="-43.26" y="101.23" z="0.00" pitch="0.0" roll="0.0" yaw="179.5"/>
     <waypoint x="-81.38" y="101.58" z="0.00" pitch="0.0" roll="0.0" yaw="179.5"/>
+    <waypoint x="-97.62" y="95.96" z="0.00" pitch="0.0" roll="0.0" yaw="-129.7"/>
+    <waypoint x="-101.85" y="80.99" z="0.00" pitch="0.0" roll="0.0" yaw="-90.3"/>
     <waypoint x="-102.03" y="48.28" z="0.00" pitch="0.0" roll="0.0" yaw="-90.3"/>
+    <waypoint x="-101.87" y="30.01" z="0.00" pitch="0.0" roll="0.0" yaw="-76.7"/>
+    <waypoint x="-89.82" y="17.77" z="0.00" pitch="0.0" roll="0.0" yaw="-13.4"/>
     <waypoint x="-55.86" y="17.61" z="0.00" pitch="0.0" roll="0.0" yaw="0.2"/>
+    <waypoint x="-38.93" y="17.04" z="0.00" pitch="0.0" roll="0.0" yaw="-22.4"/>
+    <waypoint x="-31.12" y="3.38" z="0.00" pitch="0.0" roll="0.0" yaw="-91.3"/>
+    <waypoint x="-31.31" y="-30.56" z="0.00" pitch="0.0" roll="0.0" yaw="-73.0"/>
+    <waypoint x="-19.55" y="-41.87" z="0.00" pitch="0.0" roll="0.0" yaw="-14.2"/>
     <waypoint x="-3.63" y="-42.28" z="0.00" pitch="0.0" roll="0.0" yaw="-0.6"/>
+    <waypoint x="37.92" y="-37.47" z="0.00" pitch="0.0" roll="0.0" yaw="47.8"/>
     <waypoint x="42.07" y="4.06" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
     <waypoint x="41.91" y="31.07" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
   </route>

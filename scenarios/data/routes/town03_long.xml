@@ -3,445 +3,1182 @@
 <routes>
   <route id="0" town="Town03">
     <waypoint x="-122.64" y="-186.56" z="0.00" pitch="0.0" roll="0.0" yaw="-89.7"/>
+    <waypoint x="-122.53" y="-206.56" z="0.00" pitch="0.0" roll="0.0" yaw="-89.7"/>
+    <waypoint x="-126.02" y="-208.19" z="0.00" pitch="0.0" roll="0.0" yaw="-89.7"/>
+    <waypoint x="-128.02" y="-226.84" z="0.00" pitch="0.0" roll="0.0" yaw="-118.1"/>
+    <waypoint x="-143.08" y="-233.80" z="0.00" pitch="0.0" roll="0.0" yaw="179.7"/>
     <waypoint x="-179.34" y="-233.58" z="0.00" pitch="0.0" roll="0.0" yaw="179.7"/>
+    <waypoint x="-213.07" y="-233.19" z="0.00" pitch="0.0" roll="0.0" yaw="172.2"/>
+    <waypoint x="-227.68" y="-225.27" z="0.00" pitch="0.0" roll="0.0" yaw="131.1"/>
+    <waypoint x="-233.27" y="-210.61" z="0.00" pitch="0.0" roll="0.0" yaw="92.2"/>
     <waypoint x="-233.30" y="-178.07" z="0.00" pitch="0.0" roll="0.0" yaw="90.1"/>
+    <waypoint x="-233.34" y="-137.61" z="0.00" pitch="0.0" roll="0.0" yaw="90.1"/>
+    <waypoint x="-228.68" y="-128.26" z="0.00" pitch="0.0" roll="0.0" yaw="36.8"/>
+    <waypoint x="-220.43" y="-124.89" z="0.00" pitch="0.0" roll="0.0" yaw="6.0"/>
     <waypoint x="-201.85" y="-124.98" z="0.00" pitch="0.0" roll="0.0" yaw="-0.7"/>
+    <waypoint x="-164.44" y="-125.41" z="0.00" pitch="0.0" roll="0.0" yaw="-0.7"/>
+    <waypoint x="-127.44" y="-125.82" z="0.00" pitch="0.0" roll="0.0" yaw="-0.5"/>
     <waypoint x="-90.57" y="-125.86" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
+    <waypoint x="-45.44" y="-125.78" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
+    <waypoint x="-43.74" y="-122.28" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
     <waypoint x="-32.46" y="-122.26" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
+    <waypoint x="-10.83" y="-121.44" z="0.00" pitch="0.0" roll="0.0" yaw="19.2"/>
+    <waypoint x="2.61" y="-106.42" z="0.00" pitch="0.0" roll="0.0" yaw="79.3"/>
     <waypoint x="2.32" y="-65.18" z="0.00" pitch="0.0" roll="0.0" yaw="90.8"/>
+    <waypoint x="2.31" y="-64.44" z="0.00" pitch="0.0" roll="0.0" yaw="90.8"/>
+    <waypoint x="5.78" y="-62.88" z="0.00" pitch="0.0" roll="0.0" yaw="90.8"/>
+    <waypoint x="5.45" y="-38.88" z="0.00" pitch="0.0" roll="0.0" yaw="90.8"/>
     <waypoint x="19.92" y="-21.42" z="0.00" pitch="0.0" roll="0.0" yaw="43.8"/>
+    <waypoint x="20.66" y="-20.70" z="0.00" pitch="0.0" roll="0.0" yaw="43.8"/>
+    <waypoint x="18.90" y="-17.49" z="0.00" pitch="0.0" roll="0.0" yaw="46.2"/>
+    <waypoint x="25.59" y="0.81" z="0.00" pitch="0.0" roll="0.0" yaw="91.0"/>
     <waypoint x="18.21" y="18.21" z="0.00" pitch="0.0" roll="0.0" yaw="133.8"/>
+    <waypoint x="0.57" y="25.59" z="0.00" pitch="0.0" roll="0.0" yaw="179.0"/>
+    <waypoint x="-17.66" y="18.74" z="0.00" pitch="0.0" roll="0.0" yaw="-136.2"/>
+    <waypoint x="-21.33" y="20.01" z="0.00" pitch="0.0" roll="0.0" yaw="-133.8"/>
+    <waypoint x="-33.75" y="5.91" z="0.00" pitch="0.0" roll="0.0" yaw="-155.7"/>
     <waypoint x="-51.54" y="4.98" z="0.00" pitch="0.0" roll="0.0" yaw="-179.4"/>
+    <waypoint x="-93.63" y="4.57" z="0.00" pitch="0.0" roll="0.0" yaw="-179.4"/>
+    <waypoint x="-112.92" y="9.58" z="0.00" pitch="0.0" roll="0.0" yaw="125.8"/>
     <waypoint x="-115.21" y="29.31" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="-115.23" y="57.06" z="0.00" pitch="0.0" roll="0.0" yaw="90.1"/>
+    <waypoint x="-115.25" y="85.06" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
     <waypoint x="-118.75" y="86.84" z="0.00" pitch="0.0" roll="0.0" yaw="90.1"/>
+    <waypoint x="-118.65" y="130.56" z="0.00" pitch="0.0" roll="0.0" yaw="89.5"/>
     <waypoint x="-118.24" y="172.74" z="0.00" pitch="0.0" roll="0.0" yaw="89.4"/>
+    <waypoint x="-118.02" y="194.56" z="0.00" pitch="0.0" roll="0.0" yaw="89.4"/>
+    <waypoint x="-114.50" y="196.20" z="0.00" pitch="0.0" roll="0.0" yaw="89.4"/>
+    <waypoint x="-112.47" y="224.92" z="0.00" pitch="0.0" roll="0.0" yaw="64.6"/>
+    <waypoint x="-100.89" y="232.78" z="0.00" pitch="0.0" roll="0.0" yaw="0.5"/>
     <waypoint x="-87.75" y="232.90" z="0.00" pitch="0.0" roll="0.0" yaw="0.5"/>
+    <waypoint x="-70.91" y="232.84" z="0.00" pitch="0.0" roll="0.0" yaw="-10.3"/>
+    <waypoint x="-61.43" y="221.34" z="0.05" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="-61.48" y="188.34" z="1.66" pitch="0.0" roll="0.0" yaw="-90.1"/>
     <waypoint x="-61.52" y="156.57" z="3.50" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="-61.57" y="124.34" z="5.37" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="-61.61" y="92.34" z="6.50" pitch="0.0" roll="0.0" yaw="-90.1"/>
     <waypoint x="-61.66" y="60.02" z="6.50" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="-61.70" y="27.34" z="6.50" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="-61.75" y="-4.66" z="6.50" pitch="0.0" roll="0.0" yaw="-90.1"/>
     <waypoint x="-61.79" y="-36.53" z="6.50" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="-61.84" y="-69.66" z="6.50" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="-61.88" y="-101.66" z="6.44" pitch="0.0" roll="0.0" yaw="-90.1"/>
     <waypoint x="-61.92" y="-133.07" z="4.90" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="-61.98" y="-169.66" z="2.78" pitch="0.0" roll="0.0" yaw="-90.1"/>
     <waypoint x="-62.02" y="-205.48" z="0.70" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="-57.98" y="-231.56" z="0.02" pitch="0.0" roll="0.0" yaw="-47.0"/>
     <waypoint x="-32.20" y="-236.69" z="0.00" pitch="0.0" roll="0.0" yaw="-0.8"/>
+    <waypoint x="-12.48" y="-236.44" z="0.00" pitch="0.0" roll="0.0" yaw="14.6"/>
+    <waypoint x="1.20" y="-224.13" z="0.00" pitch="0.0" roll="0.0" yaw="67.2"/>
     <waypoint x="2.58" y="-186.41" z="0.00" pitch="0.0" roll="0.0" yaw="89.6"/>
+    <waypoint x="2.78" y="-159.29" z="0.00" pitch="0.0" roll="0.0" yaw="89.6"/>
+    <waypoint x="6.29" y="-157.94" z="0.00" pitch="0.0" roll="0.0" yaw="89.6"/>
+    <waypoint x="7.89" y="-132.20" z="0.00" pitch="0.0" roll="0.0" yaw="58.6"/>
     <waypoint x="30.38" y="-125.40" z="0.00" pitch="0.0" roll="0.0" yaw="0.6"/>
+    <waypoint x="57.37" y="-125.12" z="0.00" pitch="0.0" roll="0.0" yaw="0.6"/>
+    <waypoint x="58.84" y="-121.61" z="0.00" pitch="0.0" roll="0.0" yaw="0.6"/>
     <waypoint x="87.54" y="-121.32" z="0.00" pitch="0.0" roll="0.0" yaw="0.6"/>
+    <waypoint x="132.84" y="-121.11" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
     <waypoint x="176.94" y="-121.46" z="0.00" pitch="0.0" roll="0.0" yaw="-0.5"/>
+    <waypoint x="219.83" y="-121.71" z="0.00" pitch="0.0" roll="0.0" yaw="6.7"/>
+    <waypoint x="235.87" y="-108.15" z="0.00" pitch="0.0" roll="0.0" yaw="70.9"/>
     <waypoint x="236.68" y="-87.97" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
     <waypoint x="236.66" y="-55.86" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
   </route>
   <route id="1" town="Town03">
     <waypoint x="6.01" y="173.93" z="0.00" pitch="0.0" roll="0.0" yaw="90.1"/>
+    <waypoint x="5.97" y="213.93" z="0.00" pitch="0.0" roll="0.0" yaw="90.1"/>
+    <waypoint x="12.31" y="232.00" z="0.00" pitch="0.0" roll="0.0" yaw="36.9"/>
     <waypoint x="31.71" y="233.78" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
+    <waypoint x="60.90" y="233.72" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
     <waypoint x="88.81" y="233.66" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
+    <waypoint x="108.43" y="231.66" z="0.00" pitch="0.0" roll="0.0" yaw="-37.0"/>
+    <waypoint x="114.68" y="214.51" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
     <waypoint x="114.84" y="177.13" z="0.00" pitch="0.0" roll="0.0" yaw="-89.7"/>
+    <waypoint x="114.98" y="146.51" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
+    <waypoint x="113.63" y="130.77" z="0.00" pitch="0.0" roll="0.0" yaw="-121.5"/>
+    <waypoint x="100.01" y="124.48" z="0.00" pitch="0.0" roll="0.0" yaw="179.3"/>
     <waypoint x="70.22" y="124.86" z="0.00" pitch="0.0" roll="0.0" yaw="179.3"/>
+    <waypoint x="39.02" y="125.26" z="0.00" pitch="0.0" roll="0.0" yaw="179.3"/>
+    <waypoint x="8.02" y="125.62" z="0.00" pitch="0.0" roll="0.0" yaw="179.7"/>
     <waypoint x="-23.26" y="125.41" z="0.00" pitch="0.0" roll="0.0" yaw="-179.2"/>
+    <waypoint x="-64.98" y="124.81" z="0.00" pitch="0.0" roll="0.0" yaw="-179.2"/>
+    <waypoint x="-66.71" y="121.28" z="0.00" pitch="0.0" roll="0.0" yaw="-179.2"/>
     <waypoint x="-86.83" y="120.99" z="0.00" pitch="0.0" roll="0.0" yaw="-179.2"/>
+    <waypoint x="-122.70" y="120.62" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
+    <waypoint x="-156.70" y="120.99" z="0.00" pitch="0.0" roll="0.0" yaw="179.2"/>
+    <waypoint x="-157.96" y="124.51" z="0.00" pitch="0.0" roll="0.0" yaw="179.2"/>
     <waypoint x="-166.28" y="124.62" z="0.00" pitch="0.0" roll="0.0" yaw="179.2"/>
+    <waypoint x="-210.95" y="125.21" z="0.00" pitch="0.0" roll="0.0" yaw="179.2"/>
+    <waypoint x="-231.51" y="132.67" z="0.00" pitch="0.0" roll="0.0" yaw="121.7"/>
     <waypoint x="-232.86" y="154.17" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
+    <waypoint x="-233.02" y="187.43" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
+    <waypoint x="-230.77" y="220.07" z="0.00" pitch="0.0" roll="0.0" yaw="64.5"/>
     <waypoint x="-202.88" y="233.07" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
+    <waypoint x="-167.83" y="232.88" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
+    <waypoint x="-133.86" y="232.38" z="0.00" pitch="0.0" roll="0.0" yaw="-19.7"/>
     <waypoint x="-124.95" y="201.67" z="0.00" pitch="0.0" roll="0.0" yaw="-90.6"/>
+    <waypoint x="-125.09" y="187.98" z="0.00" pitch="0.0" roll="0.0" yaw="-90.6"/>
+    <waypoint x="-121.60" y="186.88" z="0.00" pitch="0.0" roll="0.0" yaw="-90.6"/>
     <waypoint x="-121.99" y="147.18" z="0.00" pitch="0.0" roll="0.0" yaw="-90.6"/>
+    <waypoint x="-122.26" y="106.88" z="0.00" pitch="0.0" roll="0.0" yaw="-90.1"/>
     <waypoint x="-122.24" y="68.50" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="-122.21" y="36.88" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="-119.04" y="6.57" z="0.00" pitch="0.0" roll="0.0" yaw="-55.8"/>
     <waypoint x="-91.42" y="-2.41" z="0.00" pitch="0.0" roll="0.0" yaw="0.6"/>
+    <waypoint x="-64.22" y="-2.14" z="0.00" pitch="0.0" roll="0.0" yaw="0.6"/>
+    <waypoint x="-62.88" y="-5.63" z="0.00" pitch="0.0" roll="0.0" yaw="0.6"/>
+    <waypoint x="-37.89" y="-5.39" z="0.00" pitch="0.0" roll="0.0" yaw="0.6"/>
     <waypoint x="-20.68" y="-20.68" z="0.00" pitch="0.0" roll="0.0" yaw="-46.2"/>
+    <waypoint x="-8.15" y="-30.47" z="0.00" pitch="0.0" roll="0.0" yaw="-48.2"/>
+    <waypoint x="-4.95" y="-45.62" z="0.00" pitch="0.0" roll="0.0" yaw="-89.2"/>
+    <waypoint x="-4.53" y="-76.62" z="0.00" pitch="0.0" roll="0.0" yaw="-89.2"/>
+    <waypoint x="-1.01" y="-78.02" z="0.00" pitch="0.0" roll="0.0" yaw="-89.2"/>
     <waypoint x="-0.87" y="-88.00" z="0.00" pitch="0.0" roll="0.0" yaw="-89.2"/>
+    <waypoint x="-0.51" y="-123.02" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
+    <waypoint x="-0.69" y="-156.02" z="0.00" pitch="0.0" roll="0.0" yaw="-90.4"/>
+    <waypoint x="-4.21" y="-157.91" z="0.00" pitch="0.0" roll="0.0" yaw="-90.4"/>
     <waypoint x="-4.37" y="-180.38" z="0.00" pitch="0.0" roll="0.0" yaw="-90.4"/>
+    <waypoint x="-4.65" y="-217.90" z="0.00" pitch="0.0" roll="0.0" yaw="-90.4"/>
+    <waypoint x="-14.00" y="-233.14" z="0.00" pitch="0.0" roll="0.0" yaw="-161.3"/>
     <waypoint x="-32.15" y="-233.19" z="0.00" pitch="0.0" roll="0.0" yaw="179.2"/>
+    <waypoint x="-48.97" y="-232.91" z="0.00" pitch="0.0" roll="0.0" yaw="175.1"/>
+    <waypoint x="-58.55" y="-220.74" z="0.07" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="-58.50" y="-187.74" z="1.73" pitch="0.0" roll="0.0" yaw="89.9"/>
     <waypoint x="-58.46" y="-155.29" z="3.61" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="-58.41" y="-121.74" z="5.56" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="-58.36" y="-88.74" z="6.50" pitch="0.0" roll="0.0" yaw="89.9"/>
     <waypoint x="-58.32" y="-55.66" z="6.50" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="-58.27" y="-21.74" z="6.50" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="-58.23" y="11.26" z="6.50" pitch="0.0" roll="0.0" yaw="89.9"/>
     <waypoint x="-58.18" y="43.96" z="6.50" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="-58.14" y="75.26" z="6.50" pitch="0.0" roll="0.0" yaw="89.9"/>
     <waypoint x="-58.09" y="106.23" z="6.31" pitch="0.0" roll="0.0" yaw="89.9"/>
   </route>
   <route id="2" town="Town03">
     <waypoint x="94.61" y="5.19" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
+    <waypoint x="54.61" y="5.22" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
+    <waypoint x="34.65" y="5.64" z="0.00" pitch="0.0" roll="0.0" yaw="162.2"/>
     <waypoint x="21.42" y="19.92" z="0.00" pitch="0.0" roll="0.0" yaw="133.8"/>
+    <waypoint x="17.49" y="18.90" z="0.00" pitch="0.0" roll="0.0" yaw="136.2"/>
+    <waypoint x="-0.81" y="25.59" z="0.00" pitch="0.0" roll="0.0" yaw="-179.0"/>
+    <waypoint x="-17.93" y="18.47" z="0.00" pitch="0.0" roll="0.0" yaw="-136.2"/>
+    <waypoint x="-21.33" y="20.01" z="0.00" pitch="0.0" roll="0.0" yaw="-133.8"/>
+    <waypoint x="-32.87" y="6.37" z="0.00" pitch="0.0" roll="0.0" yaw="-150.3"/>
     <waypoint x="-49.55" y="5.00" z="0.00" pitch="0.0" roll="0.0" yaw="-179.4"/>
+    <waypoint x="-86.63" y="4.64" z="0.00" pitch="0.0" roll="0.0" yaw="-179.4"/>
+    <waypoint x="-88.01" y="1.13" z="0.00" pitch="0.0" roll="0.0" yaw="-179.4"/>
+    <waypoint x="-115.60" y="-4.30" z="0.00" pitch="0.0" roll="0.0" yaw="-137.2"/>
     <waypoint x="-122.39" y="-31.18" z="0.00" pitch="0.0" roll="0.0" yaw="-90.4"/>
+    <waypoint x="-122.57" y="-57.29" z="0.00" pitch="0.0" roll="0.0" yaw="-90.4"/>
+    <waypoint x="-126.08" y="-58.41" z="0.00" pitch="0.0" roll="0.0" yaw="-90.4"/>
     <waypoint x="-126.28" y="-88.69" z="0.00" pitch="0.0" roll="0.0" yaw="-90.4"/>
+    <waypoint x="-126.44" y="-117.40" z="0.00" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="-126.36" y="-146.40" z="0.00" pitch="0.0" roll="0.0" yaw="-89.7"/>
+    <waypoint x="-122.85" y="-148.17" z="0.00" pitch="0.0" roll="0.0" yaw="-89.7"/>
     <waypoint x="-122.68" y="-178.92" z="0.00" pitch="0.0" roll="0.0" yaw="-89.7"/>
+    <waypoint x="-122.29" y="-221.16" z="0.00" pitch="0.0" roll="0.0" yaw="-82.5"/>
+    <waypoint x="-108.00" y="-236.57" z="0.00" pitch="0.0" roll="0.0" yaw="-14.4"/>
     <waypoint x="-88.19" y="-236.83" z="0.00" pitch="0.0" roll="0.0" yaw="1.1"/>
+    <waypoint x="-59.06" y="-236.40" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
     <waypoint x="-32.20" y="-236.69" z="0.00" pitch="0.0" roll="0.0" yaw="-0.8"/>
+    <waypoint x="-13.08" y="-236.59" z="0.00" pitch="0.0" roll="0.0" yaw="14.6"/>
+    <waypoint x="0.96" y="-224.70" z="0.00" pitch="0.0" roll="0.0" yaw="67.2"/>
     <waypoint x="2.57" y="-187.66" z="0.00" pitch="0.0" roll="0.0" yaw="89.6"/>
+    <waypoint x="2.78" y="-159.91" z="0.00" pitch="0.0" roll="0.0" yaw="89.6"/>
+    <waypoint x="6.29" y="-157.94" z="0.00" pitch="0.0" roll="0.0" yaw="89.6"/>
+    <waypoint x="9.01" y="-130.55" z="0.00" pitch="0.0" roll="0.0" yaw="50.7"/>
     <waypoint x="35.32" y="-125.35" z="0.00" pitch="0.0" roll="0.0" yaw="0.6"/>
+    <waypoint x="74.37" y="-124.95" z="0.00" pitch="0.0" roll="0.0" yaw="0.6"/>
+    <waypoint x="113.36" y="-124.58" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
     <waypoint x="151.66" y="-124.76" z="0.00" pitch="0.0" roll="0.0" yaw="-0.5"/>
+    <waypoint x="195.36" y="-125.11" z="0.00" pitch="0.0" roll="0.0" yaw="-0.4"/>
+    <waypoint x="196.44" y="-121.62" z="0.00" pitch="0.0" roll="0.0" yaw="-0.5"/>
     <waypoint x="206.44" y="-121.70" z="0.00" pitch="0.0" roll="0.0" yaw="-0.5"/>
+    <waypoint x="222.38" y="-121.19" z="0.00" pitch="0.0" roll="0.0" yaw="18.6"/>
+    <waypoint x="234.46" y="-111.23" z="0.00" pitch="0.0" roll="0.0" yaw="61.4"/>
+    <waypoint x="236.68" y="-80.65" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
     <waypoint x="236.66" y="-50.63" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="235.96" y="-12.72" z="0.00" pitch="0.0" roll="0.0" yaw="108.4"/>
+    <waypoint x="222.24" y="0.87" z="0.00" pitch="0.0" roll="0.0" yaw="161.5"/>
     <waypoint x="204.63" y="1.51" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
+    <waypoint x="159.30" y="1.59" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
+    <waypoint x="157.39" y="5.10" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
+    <waypoint x="134.41" y="5.35" z="0.00" pitch="0.0" roll="0.0" yaw="169.2"/>
+    <waypoint x="125.71" y="13.03" z="0.00" pitch="0.0" roll="0.0" yaw="111.8"/>
     <waypoint x="125.04" y="23.89" z="0.00" pitch="0.0" roll="0.0" yaw="89.6"/>
+    <waypoint x="125.19" y="49.93" z="0.00" pitch="0.0" roll="0.0" yaw="89.6"/>
+    <waypoint x="125.35" y="75.93" z="0.00" pitch="0.0" roll="0.0" yaw="89.6"/>
+    <waypoint x="121.86" y="77.41" z="0.00" pitch="0.0" roll="0.0" yaw="89.7"/>
     <waypoint x="121.90" y="85.62" z="0.00" pitch="0.0" roll="0.0" yaw="89.7"/>
+    <waypoint x="121.42" y="106.35" z="0.00" pitch="0.0" roll="0.0" yaw="107.9"/>
+    <waypoint x="107.00" y="120.49" z="0.00" pitch="0.0" roll="0.0" yaw="164.5"/>
     <waypoint x="66.38" y="121.41" z="0.00" pitch="0.0" roll="0.0" yaw="179.3"/>
+    <waypoint x="34.05" y="121.83" z="0.00" pitch="0.0" roll="0.0" yaw="179.3"/>
+    <waypoint x="32.92" y="125.34" z="0.00" pitch="0.0" roll="0.0" yaw="179.3"/>
     <waypoint x="28.15" y="125.40" z="0.00" pitch="0.0" roll="0.0" yaw="179.2"/>
+    <waypoint x="-1.07" y="125.64" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
     <waypoint x="-28.26" y="125.34" z="0.00" pitch="0.0" roll="0.0" yaw="-179.2"/>
+    <waypoint x="-65.07" y="124.81" z="0.00" pitch="0.0" roll="0.0" yaw="-179.2"/>
+    <waypoint x="-66.71" y="121.28" z="0.00" pitch="0.0" roll="0.0" yaw="-179.2"/>
     <waypoint x="-88.50" y="120.97" z="0.00" pitch="0.0" roll="0.0" yaw="-179.2"/>
+    <waypoint x="-132.70" y="120.68" z="0.00" pitch="0.0" roll="0.0" yaw="179.5"/>
     <waypoint x="-175.75" y="121.24" z="0.00" pitch="0.0" roll="0.0" yaw="179.2"/>
+    <waypoint x="-196.70" y="121.52" z="0.00" pitch="0.0" roll="0.0" yaw="179.2"/>
+    <waypoint x="-197.95" y="125.03" z="0.00" pitch="0.0" roll="0.0" yaw="179.2"/>
+    <waypoint x="-226.46" y="127.93" z="0.00" pitch="0.0" roll="0.0" yaw="148.7"/>
+    <waypoint x="-232.80" y="140.43" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
     <waypoint x="-232.86" y="153.58" z="0.00" pitch="0.0" roll="0.0" yaw="90.2"/>
+    <waypoint x="-233.01" y="185.43" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
+    <waypoint x="-231.90" y="217.29" z="0.00" pitch="0.0" roll="0.0" yaw="71.4"/>
+    <waypoint x="-222.17" y="229.59" z="0.00" pitch="0.0" roll="0.0" yaw="32.5"/>
     <waypoint x="-208.27" y="233.10" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
     <waypoint x="-196.47" y="233.04" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
   </route>
   <route id="3" town="Town03">
     <waypoint x="-118.89" y="-31.11" z="0.00" pitch="0.0" roll="0.0" yaw="89.6"/>
+    <waypoint x="-127.07" y="-2.85" z="0.00" pitch="0.0" roll="0.0" yaw="141.5"/>
+    <waypoint x="-156.17" y="1.20" z="0.00" pitch="0.0" roll="0.0" yaw="179.4"/>
+    <waypoint x="-157.88" y="4.72" z="0.00" pitch="0.0" roll="0.0" yaw="179.4"/>
     <waypoint x="-178.50" y="4.94" z="0.00" pitch="0.0" roll="0.0" yaw="179.4"/>
+    <waypoint x="-210.87" y="5.30" z="0.00" pitch="0.0" roll="0.0" yaw="179.4"/>
+    <waypoint x="-226.45" y="7.75" z="0.00" pitch="0.0" roll="0.0" yaw="151.4"/>
+    <waypoint x="-233.10" y="20.04" z="0.00" pitch="0.0" roll="0.0" yaw="89.8"/>
     <waypoint x="-232.98" y="50.66" z="0.00" pitch="0.0" roll="0.0" yaw="89.8"/>
+    <waypoint x="-232.84" y="86.04" z="0.00" pitch="0.0" roll="0.0" yaw="89.8"/>
+    <waypoint x="-232.74" y="120.04" z="0.00" pitch="0.0" roll="0.0" yaw="90.1"/>
     <waypoint x="-232.86" y="154.17" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
+    <waypoint x="-233.02" y="187.04" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
+    <waypoint x="-230.93" y="219.71" z="0.00" pitch="0.0" roll="0.0" yaw="64.5"/>
     <waypoint x="-202.88" y="233.07" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
+    <waypoint x="-164.22" y="232.86" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
+    <waypoint x="-126.22" y="232.67" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
     <waypoint x="-87.75" y="232.90" z="0.00" pitch="0.0" roll="0.0" yaw="0.5"/>
+    <waypoint x="-71.23" y="232.90" z="0.00" pitch="0.0" roll="0.0" yaw="-10.3"/>
+    <waypoint x="-61.43" y="221.67" z="0.04" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="-61.48" y="188.67" z="1.64" pitch="0.0" roll="0.0" yaw="-90.1"/>
     <waypoint x="-61.52" y="156.57" z="3.50" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="-61.57" y="123.67" z="5.41" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="-61.61" y="91.67" z="6.50" pitch="0.0" roll="0.0" yaw="-90.1"/>
     <waypoint x="-61.66" y="60.02" z="6.50" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="-61.70" y="26.67" z="6.50" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="-61.75" y="-4.33" z="6.50" pitch="0.0" roll="0.0" yaw="-90.1"/>
     <waypoint x="-61.79" y="-36.53" z="6.50" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="-61.84" y="-69.33" z="6.50" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="-61.88" y="-101.33" z="6.45" pitch="0.0" roll="0.0" yaw="-90.1"/>
     <waypoint x="-61.92" y="-133.07" z="4.90" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="-61.98" y="-170.33" z="2.74" pitch="0.0" roll="0.0" yaw="-90.1"/>
     <waypoint x="-62.02" y="-205.48" z="0.70" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="-57.51" y="-232.04" z="0.02" pitch="0.0" roll="0.0" yaw="-43.9"/>
     <waypoint x="-32.20" y="-236.69" z="0.00" pitch="0.0" roll="0.0" yaw="-0.8"/>
+    <waypoint x="-9.97" y="-235.54" z="0.00" pitch="0.0" roll="0.0" yaw="24.8"/>
+    <waypoint x="2.30" y="-219.62" z="0.00" pitch="0.0" roll="0.0" yaw="87.1"/>
     <waypoint x="2.64" y="-177.93" z="0.00" pitch="0.0" roll="0.0" yaw="89.6"/>
+    <waypoint x="2.97" y="-133.62" z="0.00" pitch="0.0" roll="0.0" yaw="89.7"/>
     <waypoint x="2.65" y="-89.43" z="0.00" pitch="0.0" roll="0.0" yaw="90.8"/>
+    <waypoint x="2.12" y="-50.62" z="0.00" pitch="0.0" roll="0.0" yaw="90.8"/>
+    <waypoint x="3.73" y="-30.97" z="0.00" pitch="0.0" roll="0.0" yaw="58.9"/>
     <waypoint x="18.21" y="-18.21" z="0.00" pitch="0.0" roll="0.0" yaw="43.8"/>
+    <waypoint x="50.64" y="-1.77" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
     <waypoint x="88.79" y="-1.81" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
+    <waypoint x="108.49" y="-0.69" z="0.00" pitch="0.0" roll="0.0" yaw="21.6"/>
+    <waypoint x="120.96" y="12.86" z="0.00" pitch="0.0" roll="0.0" yaw="74.9"/>
     <waypoint x="121.69" y="49.93" z="0.00" pitch="0.0" roll="0.0" yaw="89.7"/>
+    <waypoint x="121.90" y="84.81" z="0.00" pitch="0.0" roll="0.0" yaw="89.6"/>
+    <waypoint x="122.06" y="118.81" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
     <waypoint x="121.95" y="152.97" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
+    <waypoint x="121.77" y="194.80" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
+    <waypoint x="125.26" y="196.49" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
+    <waypoint x="127.05" y="226.19" z="0.00" pitch="0.0" roll="0.0" yaw="64.8"/>
     <waypoint x="152.94" y="233.49" z="0.00" pitch="0.0" roll="0.0" yaw="-0.2"/>
+    <waypoint x="183.89" y="233.40" z="0.00" pitch="0.0" roll="0.0" yaw="-0.2"/>
+    <waypoint x="214.85" y="232.78" z="0.00" pitch="0.0" roll="0.0" yaw="-13.2"/>
     <waypoint x="233.09" y="210.60" z="0.00" pitch="0.0" roll="0.0" yaw="-88.7"/>
     <waypoint x="233.03" y="198.98" z="0.00" pitch="0.0" roll="0.0" yaw="-90.3"/>
   </route>
   <route id="4" town="Town03">
     <waypoint x="92.16" y="5.19" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
+    <waypoint x="53.16" y="5.22" z="0.00" pitch="0.0" roll="0.0" yaw="180.0"/>
+    <waypoint x="34.23" y="5.77" z="0.00" pitch="0.0" roll="0.0" yaw="156.0"/>
     <waypoint x="21.42" y="19.92" z="0.00" pitch="0.0" roll="0.0" yaw="133.8"/>
+    <waypoint x="20.96" y="20.40" z="0.00" pitch="0.0" roll="0.0" yaw="133.8"/>
+    <waypoint x="17.49" y="18.90" z="0.00" pitch="0.0" roll="0.0" yaw="136.2"/>
+    <waypoint x="-1.81" y="25.54" z="0.00" pitch="0.0" roll="0.0" yaw="-177.0"/>
+    <waypoint x="-18.64" y="17.76" z="0.00" pitch="0.0" roll="0.0" yaw="-133.8"/>
     <waypoint x="-51.51" y="1.48" z="0.00" pitch="0.0" roll="0.0" yaw="-179.4"/>
+    <waypoint x="-83.64" y="1.17" z="0.00" pitch="0.0" roll="0.0" yaw="-179.4"/>
+    <waypoint x="-114.56" y="-3.39" z="0.00" pitch="0.0" roll="0.0" yaw="-139.5"/>
     <waypoint x="-122.39" y="-31.60" z="0.00" pitch="0.0" roll="0.0" yaw="-90.4"/>
+    <waypoint x="-122.57" y="-56.91" z="0.00" pitch="0.0" roll="0.0" yaw="-90.4"/>
+    <waypoint x="-126.08" y="-58.41" z="0.00" pitch="0.0" roll="0.0" yaw="-90.4"/>
     <waypoint x="-126.28" y="-88.26" z="0.00" pitch="0.0" roll="0.0" yaw="-90.4"/>
+    <waypoint x="-128.55" y="-109.91" z="0.00" pitch="0.0" roll="0.0" yaw="-126.0"/>
+    <waypoint x="-146.75" y="-115.11" z="0.00" pitch="0.0" roll="0.0" yaw="179.3"/>
+    <waypoint x="-148.73" y="-118.59" z="0.00" pitch="0.0" roll="0.0" yaw="179.3"/>
     <waypoint x="-186.69" y="-118.15" z="0.00" pitch="0.0" roll="0.0" yaw="179.3"/>
+    <waypoint x="-224.53" y="-119.12" z="0.00" pitch="0.0" roll="0.0" yaw="-154.9"/>
     <waypoint x="-236.82" y="-152.04" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
+    <waypoint x="-236.78" y="-197.04" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
+    <waypoint x="-234.96" y="-219.82" z="0.00" pitch="0.0" roll="0.0" yaw="-69.5"/>
     <waypoint x="-220.27" y="-234.86" z="0.00" pitch="0.0" roll="0.0" yaw="-21.4"/>
+    <waypoint x="-186.15" y="-237.04" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
     <waypoint x="-153.33" y="-237.24" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
+    <waypoint x="-120.15" y="-237.33" z="0.00" pitch="0.0" roll="0.0" yaw="0.4"/>
     <waypoint x="-88.19" y="-236.83" z="0.00" pitch="0.0" roll="0.0" yaw="1.1"/>
+    <waypoint x="-68.28" y="-235.62" z="0.01" pitch="0.0" roll="0.0" yaw="23.7"/>
+    <waypoint x="-58.54" y="-219.68" z="0.09" pitch="0.0" roll="0.0" yaw="89.9"/>
     <waypoint x="-58.49" y="-181.35" z="2.10" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="-58.45" y="-148.68" z="3.99" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="-58.40" y="-116.68" z="5.85" pitch="0.0" roll="0.0" yaw="89.9"/>
     <waypoint x="-58.36" y="-84.80" z="6.50" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="-58.31" y="-51.68" z="6.50" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="-58.27" y="-20.68" z="6.50" pitch="0.0" roll="0.0" yaw="89.9"/>
     <waypoint x="-58.22" y="11.74" z="6.50" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="-58.18" y="44.32" z="6.50" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="-58.14" y="76.32" z="6.50" pitch="0.0" roll="0.0" yaw="89.9"/>
     <waypoint x="-58.09" y="108.29" z="6.24" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="-58.05" y="141.32" z="4.38" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="-58.00" y="173.32" z="2.53" pitch="0.0" roll="0.0" yaw="89.9"/>
     <waypoint x="-57.96" y="204.83" z="0.70" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="-62.10" y="231.20" z="0.02" pitch="0.0" roll="0.0" yaw="132.3"/>
     <waypoint x="-87.79" y="236.40" z="0.00" pitch="0.0" roll="0.0" yaw="-179.5"/>
+    <waypoint x="-131.49" y="236.19" z="0.00" pitch="0.0" roll="0.0" yaw="179.8"/>
     <waypoint x="-174.45" y="236.42" z="0.00" pitch="0.0" roll="0.0" yaw="179.7"/>
+    <waypoint x="-219.29" y="234.90" z="0.00" pitch="0.0" roll="0.0" yaw="-158.9"/>
+    <waypoint x="-234.99" y="219.07" z="0.00" pitch="0.0" roll="0.0" yaw="-110.9"/>
     <waypoint x="-236.57" y="197.74" z="0.00" pitch="0.0" roll="0.0" yaw="-89.7"/>
+    <waypoint x="-236.39" y="160.26" z="0.00" pitch="0.0" roll="0.0" yaw="-89.7"/>
+    <waypoint x="-236.24" y="123.27" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
     <waypoint x="-236.33" y="87.68" z="0.00" pitch="0.0" roll="0.0" yaw="-90.2"/>
+    <waypoint x="-236.45" y="59.27" z="0.00" pitch="0.0" roll="0.0" yaw="-90.2"/>
     <waypoint x="-236.56" y="32.21" z="0.00" pitch="0.0" roll="0.0" yaw="-90.2"/>
   </route>
   <route id="5" town="Town03">
     <waypoint x="121.73" y="203.02" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
+    <waypoint x="108.16" y="236.19" z="0.00" pitch="0.0" roll="0.0" yaw="158.3"/>
     <waypoint x="69.79" y="237.20" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
+    <waypoint x="36.28" y="237.27" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
+    <waypoint x="2.28" y="237.30" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
     <waypoint x="-31.26" y="236.98" z="0.00" pitch="0.0" roll="0.0" yaw="-179.3"/>
+    <waypoint x="-51.54" y="235.61" z="0.01" pitch="0.0" roll="0.0" yaw="-153.5"/>
+    <waypoint x="-61.44" y="219.63" z="0.08" pitch="0.0" roll="0.0" yaw="-90.1"/>
     <waypoint x="-61.49" y="180.70" z="2.10" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="-61.54" y="148.63" z="3.96" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="-61.58" y="116.63" z="5.82" pitch="0.0" roll="0.0" yaw="-90.1"/>
     <waypoint x="-61.62" y="84.16" z="6.50" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="-61.67" y="51.63" z="6.50" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="-61.71" y="19.63" z="6.50" pitch="0.0" roll="0.0" yaw="-90.1"/>
     <waypoint x="-61.76" y="-12.39" z="6.50" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="-61.80" y="-45.37" z="6.50" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="-61.85" y="-77.37" z="6.50" pitch="0.0" roll="0.0" yaw="-90.1"/>
     <waypoint x="-61.89" y="-108.94" z="6.24" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="-61.94" y="-142.37" z="4.36" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="-61.98" y="-174.37" z="2.50" pitch="0.0" roll="0.0" yaw="-90.1"/>
     <waypoint x="-62.02" y="-205.48" z="0.70" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="-57.48" y="-232.07" z="0.02" pitch="0.0" roll="0.0" yaw="-43.9"/>
     <waypoint x="-32.20" y="-236.69" z="0.00" pitch="0.0" roll="0.0" yaw="-0.8"/>
+    <waypoint x="10.27" y="-237.11" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
     <waypoint x="50.48" y="-236.99" z="0.00" pitch="0.0" roll="0.0" yaw="0.2"/>
+    <waypoint x="83.27" y="-236.89" z="0.00" pitch="0.0" roll="0.0" yaw="0.2"/>
+    <waypoint x="114.78" y="-231.42" z="0.00" pitch="0.0" roll="0.0" yaw="42.9"/>
     <waypoint x="121.09" y="-201.39" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
+    <waypoint x="120.92" y="-164.30" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
+    <waypoint x="120.76" y="-127.30" z="0.00" pitch="0.0" roll="0.0" yaw="90.1"/>
     <waypoint x="120.87" y="-91.36" z="0.00" pitch="0.0" roll="0.0" yaw="89.6"/>
     <waypoint x="120.98" y="-72.17" z="0.00" pitch="0.0" roll="0.0" yaw="89.6"/>
   </route>
   <route id="6" town="Town03">
     <waypoint x="117.51" y="-184.86" z="0.00" pitch="0.0" roll="0.0" yaw="-89.7"/>
+    <waypoint x="114.02" y="-186.77" z="0.00" pitch="0.0" roll="0.0" yaw="-89.7"/>
+    <waypoint x="110.41" y="-228.92" z="0.00" pitch="0.0" roll="0.0" yaw="-127.0"/>
     <waypoint x="69.48" y="-233.44" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
+    <waypoint x="35.93" y="-233.54" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
+    <waypoint x="1.93" y="-233.59" z="0.00" pitch="0.0" roll="0.0" yaw="179.7"/>
     <waypoint x="-32.15" y="-233.19" z="0.00" pitch="0.0" roll="0.0" yaw="179.2"/>
+    <waypoint x="-49.07" y="-232.90" z="0.00" pitch="0.0" roll="0.0" yaw="175.1"/>
+    <waypoint x="-58.55" y="-221.64" z="0.05" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="-58.50" y="-189.64" z="1.62" pitch="0.0" roll="0.0" yaw="89.9"/>
     <waypoint x="-58.46" y="-157.21" z="3.50" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="-58.41" y="-124.64" z="5.39" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="-58.37" y="-92.64" z="6.50" pitch="0.0" roll="0.0" yaw="89.9"/>
     <waypoint x="-58.32" y="-60.67" z="6.50" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="-58.28" y="-27.64" z="6.50" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="-58.23" y="4.36" z="6.50" pitch="0.0" roll="0.0" yaw="89.9"/>
     <waypoint x="-58.19" y="35.88" z="6.50" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="-58.15" y="69.36" z="6.50" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="-58.10" y="101.36" z="6.44" pitch="0.0" roll="0.0" yaw="89.9"/>
     <waypoint x="-58.06" y="132.42" z="4.90" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="-58.01" y="169.36" z="2.76" pitch="0.0" roll="0.0" yaw="89.9"/>
     <waypoint x="-57.96" y="204.83" z="0.70" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="-57.78" y="223.35" z="0.03" pitch="0.0" roll="0.0" yaw="79.5"/>
+    <waypoint x="-43.61" y="233.34" z="0.00" pitch="0.0" roll="0.0" yaw="0.7"/>
+    <waypoint x="-5.61" y="233.75" z="0.00" pitch="0.0" roll="0.0" yaw="0.4"/>
     <waypoint x="31.71" y="233.78" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
+    <waypoint x="60.39" y="233.72" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
     <waypoint x="88.81" y="233.66" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
+    <waypoint x="134.39" y="233.55" z="0.00" pitch="0.0" roll="0.0" yaw="-0.2"/>
     <waypoint x="178.57" y="233.42" z="0.00" pitch="0.0" roll="0.0" yaw="-0.2"/>
+    <waypoint x="211.39" y="233.27" z="0.00" pitch="0.0" roll="0.0" yaw="-4.1"/>
+    <waypoint x="233.08" y="211.05" z="0.00" pitch="0.0" roll="0.0" yaw="-88.7"/>
     <waypoint x="232.90" y="178.58" z="0.00" pitch="0.0" roll="0.0" yaw="-90.3"/>
+    <waypoint x="232.63" y="134.05" z="0.00" pitch="0.0" roll="0.0" yaw="-90.3"/>
     <waypoint x="232.69" y="88.68" z="0.00" pitch="0.0" roll="0.0" yaw="-89.7"/>
+    <waypoint x="232.84" y="59.05" z="0.00" pitch="0.0" roll="0.0" yaw="-89.7"/>
     <waypoint x="232.98" y="30.83" z="0.00" pitch="0.0" roll="0.0" yaw="-89.7"/>
+    <waypoint x="233.14" y="-10.95" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
     <waypoint x="233.16" y="-50.63" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="233.19" y="-95.95" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="223.19" y="-114.00" z="0.00" pitch="0.0" roll="0.0" yaw="-160.6"/>
     <waypoint x="201.33" y="-114.65" z="0.00" pitch="0.0" roll="0.0" yaw="179.5"/>
+    <waypoint x="168.27" y="-114.39" z="0.00" pitch="0.0" roll="0.0" yaw="179.5"/>
+    <waypoint x="135.27" y="-114.11" z="0.00" pitch="0.0" roll="0.0" yaw="175.8"/>
     <waypoint x="124.39" y="-88.25" z="0.00" pitch="0.0" roll="0.0" yaw="89.7"/>
+    <waypoint x="124.56" y="-58.87" z="0.00" pitch="0.0" roll="0.0" yaw="89.7"/>
     <waypoint x="124.72" y="-31.13" z="0.00" pitch="0.0" roll="0.0" yaw="89.6"/>
+    <waypoint x="124.95" y="8.12" z="0.00" pitch="0.0" roll="0.0" yaw="89.7"/>
+    <waypoint x="125.17" y="46.12" z="0.00" pitch="0.0" roll="0.0" yaw="89.6"/>
+    <waypoint x="121.68" y="47.41" z="0.00" pitch="0.0" roll="0.0" yaw="89.6"/>
     <waypoint x="121.72" y="54.92" z="0.00" pitch="0.0" roll="0.0" yaw="89.7"/>
+    <waypoint x="121.99" y="100.41" z="0.00" pitch="0.0" roll="0.0" yaw="89.7"/>
+    <waypoint x="110.71" y="119.02" z="0.00" pitch="0.0" roll="0.0" yaw="151.7"/>
     <waypoint x="89.31" y="121.12" z="0.00" pitch="0.0" roll="0.0" yaw="179.3"/>
+    <waypoint x="60.04" y="121.49" z="0.00" pitch="0.0" roll="0.0" yaw="179.3"/>
     <waypoint x="31.90" y="121.85" z="0.00" pitch="0.0" roll="0.0" yaw="179.3"/>
+    <waypoint x="0.19" y="109.56" z="0.00" pitch="0.0" roll="0.0" yaw="-112.2"/>
+    <waypoint x="-1.32" y="74.75" z="0.00" pitch="0.0" roll="0.0" yaw="-90.5"/>
+    <waypoint x="-4.84" y="73.05" z="0.00" pitch="0.0" roll="0.0" yaw="-90.5"/>
     <waypoint x="-4.90" y="66.05" z="0.00" pitch="0.0" roll="0.0" yaw="-90.5"/>
+    <waypoint x="-5.12" y="40.05" z="0.00" pitch="0.0" roll="0.0" yaw="-90.5"/>
     <waypoint x="-19.94" y="21.40" z="0.00" pitch="0.0" roll="0.0" yaw="-136.2"/>
   </route>
   <route id="7" town="Town03">
     <waypoint x="-87.91" y="-2.37" z="0.00" pitch="0.0" roll="0.0" yaw="0.6"/>
+    <waypoint x="-64.91" y="-2.15" z="0.00" pitch="0.0" roll="0.0" yaw="0.6"/>
+    <waypoint x="-62.88" y="-5.63" z="0.00" pitch="0.0" roll="0.0" yaw="0.6"/>
     <waypoint x="-52.92" y="-5.53" z="0.00" pitch="0.0" roll="0.0" yaw="0.6"/>
+    <waypoint x="-33.06" y="-6.40" z="0.00" pitch="0.0" roll="0.0" yaw="-30.4"/>
+    <waypoint x="-20.72" y="-20.64" z="0.00" pitch="0.0" roll="0.0" yaw="-46.2"/>
     <waypoint x="-17.75" y="-18.65" z="0.00" pitch="0.0" roll="0.0" yaw="-43.8"/>
+    <waypoint x="0.81" y="-25.59" z="0.00" pitch="0.0" roll="0.0" yaw="1.0"/>
+    <waypoint x="17.93" y="-18.47" z="0.00" pitch="0.0" roll="0.0" yaw="43.8"/>
+    <waypoint x="21.33" y="-20.01" z="0.00" pitch="0.0" roll="0.0" yaw="46.2"/>
+    <waypoint x="35.71" y="-5.39" z="0.00" pitch="0.0" roll="0.0" yaw="11.0"/>
     <waypoint x="54.49" y="-5.28" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="86.70" y="-5.30" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
+    <waypoint x="88.00" y="-1.81" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
     <waypoint x="90.36" y="-1.81" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="120.00" y="-1.84" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
     <waypoint x="148.64" y="-1.89" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
+    <waypoint x="186.00" y="-1.96" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
+    <waypoint x="187.14" y="-5.46" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
     <waypoint x="203.83" y="-5.49" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
+    <waypoint x="225.82" y="-7.49" z="0.00" pitch="0.0" roll="0.0" yaw="-28.2"/>
+    <waypoint x="233.15" y="-26.37" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
     <waypoint x="233.17" y="-69.85" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="233.20" y="-112.37" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
     <waypoint x="233.22" y="-154.09" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="233.23" y="-187.37" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="230.96" y="-220.03" z="0.00" pitch="0.0" roll="0.0" yaw="-115.2"/>
     <waypoint x="203.08" y="-233.26" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="168.14" y="-233.27" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="133.22" y="-232.71" z="0.00" pitch="0.0" roll="0.0" yaw="160.8"/>
     <waypoint x="124.59" y="-201.38" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
+    <waypoint x="124.41" y="-162.89" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
+    <waypoint x="124.25" y="-124.89" z="0.00" pitch="0.0" roll="0.0" yaw="90.1"/>
     <waypoint x="124.39" y="-88.25" z="0.00" pitch="0.0" roll="0.0" yaw="89.7"/>
+    <waypoint x="124.56" y="-58.89" z="0.00" pitch="0.0" roll="0.0" yaw="89.7"/>
     <waypoint x="124.72" y="-31.13" z="0.00" pitch="0.0" roll="0.0" yaw="89.6"/>
+    <waypoint x="124.96" y="10.11" z="0.00" pitch="0.0" roll="0.0" yaw="89.7"/>
     <waypoint x="125.19" y="49.91" z="0.00" pitch="0.0" roll="0.0" yaw="89.6"/>
+    <waypoint x="125.39" y="84.11" z="0.00" pitch="0.0" roll="0.0" yaw="89.6"/>
+    <waypoint x="125.56" y="117.11" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
     <waypoint x="125.46" y="149.66" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
+    <waypoint x="125.44" y="155.11" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
+    <waypoint x="121.93" y="156.48" z="0.00" pitch="0.0" roll="0.0" yaw="90.2"/>
+    <waypoint x="121.83" y="180.48" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
     <waypoint x="121.72" y="204.66" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
+    <waypoint x="120.46" y="224.31" z="0.00" pitch="0.0" roll="0.0" yaw="111.8"/>
+    <waypoint x="106.78" y="236.64" z="0.00" pitch="0.0" roll="0.0" yaw="165.2"/>
     <waypoint x="69.79" y="237.20" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
+    <waypoint x="36.82" y="237.27" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
+    <waypoint x="5.31" y="231.87" z="0.00" pitch="0.0" roll="0.0" yaw="-137.3"/>
     <waypoint x="-1.02" y="202.08" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
+    <waypoint x="-0.99" y="165.74" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
+    <waypoint x="0.90" y="130.05" z="0.00" pitch="0.0" roll="0.0" yaw="-62.6"/>
+    <waypoint x="14.40" y="118.91" z="0.00" pitch="0.0" roll="0.0" yaw="-11.6"/>
     <waypoint x="31.85" y="118.35" z="0.00" pitch="0.0" roll="0.0" yaw="-0.8"/>
+    <waypoint x="61.37" y="117.97" z="0.00" pitch="0.0" roll="0.0" yaw="-0.7"/>
     <waypoint x="89.26" y="117.62" z="0.00" pitch="0.0" roll="0.0" yaw="-0.8"/>
+    <waypoint x="133.36" y="117.32" z="0.00" pitch="0.0" roll="0.0" yaw="0.4"/>
     <waypoint x="175.61" y="117.64" z="0.00" pitch="0.0" roll="0.0" yaw="0.4"/>
+    <waypoint x="176.36" y="117.64" z="0.00" pitch="0.0" roll="0.0" yaw="0.4"/>
+    <waypoint x="177.89" y="114.15" z="0.00" pitch="0.0" roll="0.0" yaw="0.4"/>
+    <waypoint x="211.89" y="114.41" z="0.00" pitch="0.0" roll="0.0" yaw="0.4"/>
+    <waypoint x="228.08" y="110.81" z="0.00" pitch="0.0" roll="0.0" yaw="-36.8"/>
     <waypoint x="232.66" y="95.32" z="0.00" pitch="0.0" roll="0.0" yaw="-89.7"/>
   </route>
   <route id="8" town="Town03">
     <waypoint x="6.01" y="173.63" z="0.00" pitch="0.0" roll="0.0" yaw="90.1"/>
+    <waypoint x="5.97" y="213.63" z="0.00" pitch="0.0" roll="0.0" yaw="90.1"/>
+    <waypoint x="12.07" y="231.82" z="0.00" pitch="0.0" roll="0.0" yaw="36.9"/>
     <waypoint x="31.71" y="233.78" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
+    <waypoint x="60.60" y="233.72" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
     <waypoint x="88.81" y="233.66" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
+    <waypoint x="134.60" y="233.55" z="0.00" pitch="0.0" roll="0.0" yaw="-0.2"/>
     <waypoint x="178.57" y="233.42" z="0.00" pitch="0.0" roll="0.0" yaw="-0.2"/>
+    <waypoint x="211.59" y="233.25" z="0.00" pitch="0.0" roll="0.0" yaw="-4.1"/>
+    <waypoint x="233.08" y="210.84" z="0.00" pitch="0.0" roll="0.0" yaw="-88.7"/>
     <waypoint x="232.90" y="178.58" z="0.00" pitch="0.0" roll="0.0" yaw="-90.3"/>
+    <waypoint x="232.66" y="138.84" z="0.00" pitch="0.0" roll="0.0" yaw="-90.3"/>
+    <waypoint x="219.61" y="125.11" z="0.00" pitch="0.0" roll="0.0" yaw="-173.2"/>
     <waypoint x="200.93" y="124.83" z="0.00" pitch="0.0" roll="0.0" yaw="-179.6"/>
+    <waypoint x="165.61" y="124.56" z="0.00" pitch="0.0" roll="0.0" yaw="-179.6"/>
+    <waypoint x="130.61" y="124.31" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
     <waypoint x="96.42" y="124.53" z="0.00" pitch="0.0" roll="0.0" yaw="179.3"/>
+    <waypoint x="54.62" y="125.06" z="0.00" pitch="0.0" roll="0.0" yaw="179.3"/>
+    <waypoint x="52.88" y="121.58" z="0.00" pitch="0.0" roll="0.0" yaw="179.2"/>
     <waypoint x="34.25" y="121.82" z="0.00" pitch="0.0" roll="0.0" yaw="179.3"/>
+    <waypoint x="-6.12" y="122.11" z="0.00" pitch="0.0" roll="0.0" yaw="-179.6"/>
+    <waypoint x="-45.12" y="121.59" z="0.00" pitch="0.0" roll="0.0" yaw="-179.2"/>
     <waypoint x="-46.32" y="125.08" z="0.00" pitch="0.0" roll="0.0" yaw="-179.2"/>
+    <waypoint x="-82.76" y="124.55" z="0.00" pitch="0.0" roll="0.0" yaw="-179.2"/>
+    <waypoint x="-118.75" y="124.13" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
     <waypoint x="-153.78" y="124.45" z="0.00" pitch="0.0" roll="0.0" yaw="179.2"/>
+    <waypoint x="-187.75" y="124.90" z="0.00" pitch="0.0" roll="0.0" yaw="179.2"/>
+    <waypoint x="-221.69" y="125.88" z="0.00" pitch="0.0" roll="0.0" yaw="165.9"/>
     <waypoint x="-232.86" y="154.17" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
+    <waypoint x="-233.02" y="187.22" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
+    <waypoint x="-230.85" y="219.88" z="0.00" pitch="0.0" roll="0.0" yaw="64.5"/>
     <waypoint x="-202.88" y="233.07" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
+    <waypoint x="-164.03" y="232.86" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
+    <waypoint x="-126.04" y="232.67" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
     <waypoint x="-87.75" y="232.90" z="0.00" pitch="0.0" roll="0.0" yaw="0.5"/>
+    <waypoint x="-61.43" y="221.48" z="0.05" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="-61.48" y="188.48" z="1.65" pitch="0.0" roll="0.0" yaw="-90.1"/>
     <waypoint x="-61.52" y="156.57" z="3.50" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="-61.57" y="124.48" z="5.36" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="-61.61" y="92.48" z="6.50" pitch="0.0" roll="0.0" yaw="-90.1"/>
     <waypoint x="-61.66" y="60.02" z="6.50" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="-61.70" y="27.48" z="6.50" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="-61.75" y="-4.52" z="6.50" pitch="0.0" roll="0.0" yaw="-90.1"/>
     <waypoint x="-61.79" y="-36.53" z="6.50" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="-61.84" y="-69.52" z="6.50" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="-61.88" y="-101.52" z="6.44" pitch="0.0" roll="0.0" yaw="-90.1"/>
     <waypoint x="-61.92" y="-133.07" z="4.90" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="-61.98" y="-170.52" z="2.73" pitch="0.0" roll="0.0" yaw="-90.1"/>
     <waypoint x="-62.02" y="-205.48" z="0.70" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="-58.07" y="-231.45" z="0.02" pitch="0.0" roll="0.0" yaw="-47.0"/>
     <waypoint x="-32.20" y="-236.69" z="0.00" pitch="0.0" roll="0.0" yaw="-0.8"/>
+    <waypoint x="9.42" y="-237.11" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
     <waypoint x="50.48" y="-236.99" z="0.00" pitch="0.0" roll="0.0" yaw="0.2"/>
+    <waypoint x="84.42" y="-236.89" z="0.00" pitch="0.0" roll="0.0" yaw="0.2"/>
+    <waypoint x="118.42" y="-236.80" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
     <waypoint x="151.90" y="-236.77" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
     <waypoint x="184.61" y="-236.76" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
   </route>
   <route id="9" town="Town03">
     <waypoint x="-236.75" y="-47.43" z="0.00" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="-236.80" y="-82.43" z="0.00" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="-236.84" y="-117.43" z="0.00" pitch="0.0" roll="0.0" yaw="-90.1"/>
     <waypoint x="-236.82" y="-152.04" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
+    <waypoint x="-236.78" y="-197.43" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
     <waypoint x="-220.27" y="-234.86" z="0.00" pitch="0.0" roll="0.0" yaw="-21.4"/>
+    <waypoint x="-186.76" y="-237.04" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
     <waypoint x="-153.33" y="-237.24" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
+    <waypoint x="-131.90" y="-236.26" z="0.00" pitch="0.0" roll="0.0" yaw="22.2"/>
+    <waypoint x="-118.98" y="-219.75" z="0.00" pitch="0.0" roll="0.0" yaw="87.8"/>
     <waypoint x="-119.19" y="-178.16" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
+    <waypoint x="-119.42" y="-133.75" z="0.00" pitch="0.0" roll="0.0" yaw="90.2"/>
     <waypoint x="-119.29" y="-89.58" z="0.00" pitch="0.0" roll="0.0" yaw="89.6"/>
+    <waypoint x="-119.09" y="-60.75" z="0.00" pitch="0.0" roll="0.0" yaw="89.6"/>
     <waypoint x="-118.90" y="-32.04" z="0.00" pitch="0.0" roll="0.0" yaw="89.6"/>
+    <waypoint x="-126.57" y="-3.25" z="0.00" pitch="0.0" roll="0.0" yaw="141.5"/>
+    <waypoint x="-156.53" y="1.20" z="0.00" pitch="0.0" roll="0.0" yaw="179.4"/>
+    <waypoint x="-157.88" y="4.72" z="0.00" pitch="0.0" roll="0.0" yaw="179.4"/>
     <waypoint x="-185.13" y="5.02" z="0.00" pitch="0.0" roll="0.0" yaw="179.4"/>
+    <waypoint x="-228.14" y="8.82" z="0.00" pitch="0.0" roll="0.0" yaw="145.5"/>
     <waypoint x="-232.98" y="50.66" z="0.00" pitch="0.0" roll="0.0" yaw="89.8"/>
+    <waypoint x="-232.80" y="96.04" z="0.00" pitch="0.0" roll="0.0" yaw="89.8"/>
+    <waypoint x="-222.70" y="114.04" z="0.00" pitch="0.0" roll="0.0" yaw="16.2"/>
     <waypoint x="-201.20" y="114.58" z="0.00" pitch="0.0" roll="0.0" yaw="-0.8"/>
+    <waypoint x="-162.79" y="114.07" z="0.00" pitch="0.0" roll="0.0" yaw="-0.8"/>
+    <waypoint x="-125.79" y="113.63" z="0.00" pitch="0.0" roll="0.0" yaw="-0.2"/>
     <waypoint x="-89.16" y="113.96" z="0.00" pitch="0.0" roll="0.0" yaw="0.8"/>
+    <waypoint x="-58.80" y="114.40" z="0.00" pitch="0.0" roll="0.0" yaw="0.8"/>
     <waypoint x="-30.41" y="114.80" z="0.00" pitch="0.0" roll="0.0" yaw="0.8"/>
+    <waypoint x="11.20" y="115.10" z="0.00" pitch="0.0" roll="0.0" yaw="-0.5"/>
     <waypoint x="50.94" y="114.61" z="0.00" pitch="0.0" roll="0.0" yaw="-0.8"/>
+    <waypoint x="93.19" y="114.07" z="0.00" pitch="0.0" roll="0.0" yaw="-0.7"/>
+    <waypoint x="113.11" y="108.09" z="0.00" pitch="0.0" roll="0.0" yaw="-55.0"/>
     <waypoint x="114.92" y="87.99" z="0.00" pitch="0.0" roll="0.0" yaw="-90.3"/>
+    <waypoint x="114.74" y="58.49" z="0.00" pitch="0.0" roll="0.0" yaw="-90.3"/>
     <waypoint x="114.58" y="30.95" z="0.00" pitch="0.0" roll="0.0" yaw="-90.4"/>
+    <waypoint x="114.35" y="-9.51" z="0.00" pitch="0.0" roll="0.0" yaw="-90.4"/>
     <waypoint x="114.12" y="-48.48" z="0.00" pitch="0.0" roll="0.0" yaw="-90.3"/>
     <waypoint x="113.96" y="-75.40" z="0.00" pitch="0.0" roll="0.0" yaw="-90.3"/>
   </route>
   <route id="10" town="Town03">
     <waypoint x="154.18" y="-5.40" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
+    <waypoint x="187.18" y="-5.46" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
+    <waypoint x="220.17" y="-5.66" z="0.00" pitch="0.0" roll="0.0" yaw="-6.6"/>
+    <waypoint x="232.98" y="-15.42" z="0.00" pitch="0.0" roll="0.0" yaw="-78.0"/>
     <waypoint x="233.15" y="-31.41" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
+    <waypoint x="233.17" y="-60.41" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
     <waypoint x="233.18" y="-89.07" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="233.21" y="-134.41" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
     <waypoint x="233.23" y="-178.93" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
+    <waypoint x="233.11" y="-212.41" z="0.00" pitch="0.0" roll="0.0" yaw="-96.9"/>
+    <waypoint x="210.10" y="-233.25" z="0.00" pitch="0.0" roll="0.0" yaw="-179.1"/>
     <waypoint x="178.25" y="-233.27" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="133.10" y="-233.28" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
     <waypoint x="88.49" y="-233.38" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
+    <waypoint x="59.10" y="-233.47" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
     <waypoint x="31.46" y="-233.55" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
+    <waypoint x="-0.89" y="-233.57" z="0.00" pitch="0.0" roll="0.0" yaw="179.7"/>
     <waypoint x="-32.15" y="-233.19" z="0.00" pitch="0.0" roll="0.0" yaw="179.2"/>
+    <waypoint x="-48.89" y="-232.92" z="0.00" pitch="0.0" roll="0.0" yaw="175.1"/>
+    <waypoint x="-58.55" y="-221.82" z="0.05" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="-58.50" y="-188.82" z="1.67" pitch="0.0" roll="0.0" yaw="89.9"/>
     <waypoint x="-58.46" y="-157.21" z="3.50" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="-58.41" y="-124.82" z="5.38" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="-58.37" y="-92.82" z="6.50" pitch="0.0" roll="0.0" yaw="89.9"/>
     <waypoint x="-58.32" y="-60.67" z="6.50" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="-58.28" y="-27.82" z="6.50" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="-58.23" y="4.18" z="6.50" pitch="0.0" roll="0.0" yaw="89.9"/>
     <waypoint x="-58.19" y="35.88" z="6.50" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="-58.15" y="69.18" z="6.50" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="-58.10" y="101.18" z="6.44" pitch="0.0" roll="0.0" yaw="89.9"/>
     <waypoint x="-58.06" y="132.42" z="4.90" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="-58.01" y="169.18" z="2.77" pitch="0.0" roll="0.0" yaw="89.9"/>
     <waypoint x="-57.96" y="204.83" z="0.70" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="-62.00" y="231.10" z="0.02" pitch="0.0" roll="0.0" yaw="132.3"/>
     <waypoint x="-87.79" y="236.40" z="0.00" pitch="0.0" roll="0.0" yaw="-179.5"/>
+    <waypoint x="-109.12" y="234.71" z="0.00" pitch="0.0" roll="0.0" yaw="-155.1"/>
+    <waypoint x="-121.25" y="218.63" z="0.00" pitch="0.0" roll="0.0" yaw="-92.9"/>
     <waypoint x="-121.70" y="176.58" z="0.00" pitch="0.0" roll="0.0" yaw="-90.6"/>
+    <waypoint x="-122.14" y="131.64" z="0.00" pitch="0.0" roll="0.0" yaw="-90.5"/>
     <waypoint x="-122.25" y="87.67" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
+    <waypoint x="-122.23" y="58.64" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
     <waypoint x="-122.21" y="30.15" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
+    <waypoint x="-121.26" y="10.75" z="0.00" pitch="0.0" roll="0.0" yaw="-70.9"/>
+    <waypoint x="-107.91" y="-1.92" z="0.00" pitch="0.0" roll="0.0" yaw="-18.5"/>
     <waypoint x="-70.45" y="-2.20" z="0.00" pitch="0.0" roll="0.0" yaw="0.6"/>
+    <waypoint x="-40.97" y="-1.92" z="0.00" pitch="0.0" roll="0.0" yaw="0.6"/>
     <waypoint x="-18.65" y="-17.75" z="0.00" pitch="0.0" roll="0.0" yaw="-46.2"/>
+    <waypoint x="-20.01" y="-21.33" z="0.00" pitch="0.0" roll="0.0" yaw="-43.8"/>
     <waypoint x="-4.87" y="-51.56" z="0.00" pitch="0.0" roll="0.0" yaw="-89.2"/>
+    <waypoint x="-4.28" y="-94.60" z="0.00" pitch="0.0" roll="0.0" yaw="-89.2"/>
+    <waypoint x="-10.87" y="-114.01" z="0.00" pitch="0.0" roll="0.0" yaw="-152.7"/>
     <waypoint x="-31.43" y="-115.25" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
+    <waypoint x="-58.66" y="-115.30" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
+    <waypoint x="-84.66" y="-115.35" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
+    <waypoint x="-86.18" y="-118.85" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
     <waypoint x="-91.11" y="-118.86" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
+    <waypoint x="-134.18" y="-118.76" z="0.00" pitch="0.0" roll="0.0" yaw="179.4"/>
     <waypoint x="-176.47" y="-118.27" z="0.00" pitch="0.0" roll="0.0" yaw="179.3"/>
+    <waypoint x="-187.17" y="-118.15" z="0.00" pitch="0.0" roll="0.0" yaw="179.3"/>
+    <waypoint x="-188.68" y="-114.63" z="0.00" pitch="0.0" roll="0.0" yaw="179.4"/>
+    <waypoint x="-221.65" y="-113.87" z="0.00" pitch="0.0" roll="0.0" yaw="165.9"/>
+    <waypoint x="-233.32" y="-103.01" z="0.00" pitch="0.0" roll="0.0" yaw="94.0"/>
     <waypoint x="-233.31" y="-88.26" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="-233.27" y="-59.01" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
     <waypoint x="-233.23" y="-30.77" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="-231.44" y="-11.42" z="0.00" pitch="0.0" roll="0.0" yaw="52.7"/>
+    <waypoint x="-214.35" y="-5.16" z="0.00" pitch="0.0" roll="0.0" yaw="-0.6"/>
     <waypoint x="-177.74" y="-5.56" z="0.00" pitch="0.0" roll="0.0" yaw="-0.6"/>
+    <waypoint x="-139.35" y="-5.98" z="0.00" pitch="0.0" roll="0.0" yaw="-0.6"/>
+    <waypoint x="-125.84" y="-16.69" z="0.00" pitch="0.0" roll="0.0" yaw="-86.7"/>
     <waypoint x="-125.92" y="-35.62" z="0.00" pitch="0.0" roll="0.0" yaw="-90.4"/>
   </route>
   <route id="11" town="Town03">
     <waypoint x="-82.47" y="-233.22" z="0.00" pitch="0.0" roll="0.0" yaw="-178.9"/>
+    <waypoint x="-115.47" y="-233.79" z="0.00" pitch="0.0" roll="0.0" yaw="-179.4"/>
+    <waypoint x="-147.46" y="-233.77" z="0.00" pitch="0.0" roll="0.0" yaw="179.7"/>
     <waypoint x="-179.34" y="-233.58" z="0.00" pitch="0.0" roll="0.0" yaw="179.7"/>
+    <waypoint x="-212.46" y="-233.27" z="0.00" pitch="0.0" roll="0.0" yaw="174.6"/>
+    <waypoint x="-233.27" y="-210.23" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
     <waypoint x="-233.30" y="-178.07" z="0.00" pitch="0.0" roll="0.0" yaw="90.1"/>
+    <waypoint x="-233.34" y="-133.23" z="0.00" pitch="0.0" roll="0.0" yaw="90.1"/>
     <waypoint x="-233.31" y="-88.26" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="-233.27" y="-59.23" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
     <waypoint x="-233.23" y="-30.77" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="-233.14" y="10.77" z="0.00" pitch="0.0" roll="0.0" yaw="89.8"/>
     <waypoint x="-232.98" y="50.66" z="0.00" pitch="0.0" roll="0.0" yaw="89.8"/>
+    <waypoint x="-232.84" y="85.77" z="0.00" pitch="0.0" roll="0.0" yaw="89.8"/>
+    <waypoint x="-232.74" y="119.77" z="0.00" pitch="0.0" roll="0.0" yaw="90.1"/>
     <waypoint x="-232.86" y="154.17" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
+    <waypoint x="-233.02" y="187.77" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
+    <waypoint x="-230.61" y="220.38" z="0.00" pitch="0.0" roll="0.0" yaw="62.2"/>
     <waypoint x="-202.88" y="233.07" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
+    <waypoint x="-168.49" y="232.88" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
+    <waypoint x="-135.49" y="232.67" z="0.00" pitch="0.0" roll="0.0" yaw="-4.4"/>
     <waypoint x="-124.92" y="204.17" z="0.00" pitch="0.0" roll="0.0" yaw="-90.6"/>
+    <waypoint x="-125.08" y="188.63" z="0.00" pitch="0.0" roll="0.0" yaw="-90.6"/>
+    <waypoint x="-121.60" y="186.88" z="0.00" pitch="0.0" roll="0.0" yaw="-90.6"/>
     <waypoint x="-121.97" y="149.68" z="0.00" pitch="0.0" roll="0.0" yaw="-90.6"/>
+    <waypoint x="-107.40" y="117.69" z="0.00" pitch="0.0" roll="0.0" yaw="-14.8"/>
     <waypoint x="-69.63" y="117.74" z="0.00" pitch="0.0" roll="0.0" yaw="0.8"/>
+    <waypoint x="-35.45" y="118.23" z="0.00" pitch="0.0" roll="0.0" yaw="0.8"/>
+    <waypoint x="-1.45" y="118.63" z="0.00" pitch="0.0" roll="0.0" yaw="0.2"/>
     <waypoint x="31.85" y="118.35" z="0.00" pitch="0.0" roll="0.0" yaw="-0.8"/>
+    <waypoint x="61.55" y="117.97" z="0.00" pitch="0.0" roll="0.0" yaw="-0.7"/>
     <waypoint x="89.26" y="117.62" z="0.00" pitch="0.0" roll="0.0" yaw="-0.8"/>
+    <waypoint x="134.54" y="117.33" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
     <waypoint x="177.33" y="117.65" z="0.00" pitch="0.0" roll="0.0" yaw="0.4"/>
+    <waypoint x="220.52" y="118.28" z="0.00" pitch="0.0" roll="0.0" yaw="11.3"/>
+    <waypoint x="235.65" y="132.92" z="0.00" pitch="0.0" roll="0.0" yaw="75.0"/>
     <waypoint x="236.24" y="152.52" z="0.00" pitch="0.0" roll="0.0" yaw="89.7"/>
+    <waypoint x="236.52" y="197.88" z="0.00" pitch="0.0" roll="0.0" yaw="89.7"/>
     <waypoint x="219.55" y="235.00" z="0.00" pitch="0.0" roll="0.0" yaw="157.6"/>
+    <waypoint x="185.06" y="236.90" z="0.00" pitch="0.0" roll="0.0" yaw="179.8"/>
     <waypoint x="152.55" y="236.99" z="0.00" pitch="0.0" roll="0.0" yaw="179.8"/>
+    <waypoint x="110.06" y="237.11" z="0.00" pitch="0.0" roll="0.0" yaw="179.8"/>
     <waypoint x="69.79" y="237.20" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
+    <waypoint x="36.06" y="237.27" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
+    <waypoint x="2.06" y="237.30" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
     <waypoint x="-31.26" y="236.98" z="0.00" pitch="0.0" roll="0.0" yaw="-179.3"/>
+    <waypoint x="-51.74" y="235.52" z="0.01" pitch="0.0" roll="0.0" yaw="-153.5"/>
+    <waypoint x="-61.44" y="219.41" z="0.08" pitch="0.0" roll="0.0" yaw="-90.1"/>
     <waypoint x="-61.49" y="179.56" z="2.17" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="-61.55" y="135.41" z="4.73" pitch="0.0" roll="0.0" yaw="-90.1"/>
     <waypoint x="-61.61" y="92.40" z="6.50" pitch="0.0" roll="0.0" yaw="-90.1"/>
   </route>
   <route id="12" town="Town03">
     <waypoint x="-1.46" y="58.87" z="0.00" pitch="0.0" roll="0.0" yaw="-90.5"/>
+    <waypoint x="-1.63" y="37.87" z="0.00" pitch="0.0" roll="0.0" yaw="-90.5"/>
+    <waypoint x="-12.80" y="22.37" z="0.00" pitch="0.0" roll="0.0" yaw="-147.3"/>
     <waypoint x="-44.52" y="1.55" z="0.00" pitch="0.0" roll="0.0" yaw="-179.4"/>
+    <waypoint x="-86.18" y="1.14" z="0.00" pitch="0.0" roll="0.0" yaw="-179.4"/>
+    <waypoint x="-88.05" y="4.62" z="0.00" pitch="0.0" roll="0.0" yaw="-179.4"/>
+    <waypoint x="-111.19" y="7.68" z="0.00" pitch="0.0" roll="0.0" yaw="137.1"/>
     <waypoint x="-115.21" y="30.15" z="0.00" pitch="0.0" roll="0.0" yaw="90.1"/>
+    <waypoint x="-115.23" y="59.48" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
     <waypoint x="-115.25" y="87.68" z="0.00" pitch="0.0" roll="0.0" yaw="90.1"/>
+    <waypoint x="-115.17" y="128.48" z="0.00" pitch="0.0" roll="0.0" yaw="89.5"/>
     <waypoint x="-114.79" y="167.71" z="0.00" pitch="0.0" roll="0.0" yaw="89.4"/>
+    <waypoint x="-114.52" y="194.47" z="0.00" pitch="0.0" roll="0.0" yaw="89.4"/>
+    <waypoint x="-118.00" y="196.24" z="0.00" pitch="0.0" roll="0.0" yaw="89.4"/>
+    <waypoint x="-122.48" y="229.04" z="0.00" pitch="0.0" roll="0.0" yaw="129.9"/>
     <waypoint x="-152.06" y="236.29" z="0.00" pitch="0.0" roll="0.0" yaw="179.7"/>
+    <waypoint x="-197.24" y="236.54" z="0.00" pitch="0.0" roll="0.0" yaw="179.7"/>
+    <waypoint x="-219.05" y="234.99" z="0.00" pitch="0.0" roll="0.0" yaw="-158.9"/>
     <waypoint x="-234.68" y="219.88" z="0.00" pitch="0.0" roll="0.0" yaw="-110.9"/>
+    <waypoint x="-236.51" y="185.51" z="0.00" pitch="0.0" roll="0.0" yaw="-89.7"/>
     <waypoint x="-236.36" y="152.95" z="0.00" pitch="0.0" roll="0.0" yaw="-89.7"/>
+    <waypoint x="-236.25" y="110.52" z="0.00" pitch="0.0" roll="0.0" yaw="-90.1"/>
     <waypoint x="-236.40" y="69.91" z="0.00" pitch="0.0" roll="0.0" yaw="-90.2"/>
+    <waypoint x="-236.54" y="35.52" z="0.00" pitch="0.0" roll="0.0" yaw="-90.2"/>
+    <waypoint x="-236.67" y="2.52" z="0.00" pitch="0.0" roll="0.0" yaw="-90.2"/>
     <waypoint x="-236.73" y="-30.77" z="0.00" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="-236.77" y="-60.48" z="0.00" pitch="0.0" roll="0.0" yaw="-90.1"/>
     <waypoint x="-236.81" y="-88.26" z="0.00" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="-236.01" y="-107.39" z="0.00" pitch="0.0" roll="0.0" yaw="-71.9"/>
+    <waypoint x="-223.02" y="-120.46" z="0.00" pitch="0.0" roll="0.0" yaw="-18.9"/>
     <waypoint x="-186.13" y="-121.66" z="0.00" pitch="0.0" roll="0.0" yaw="-0.7"/>
+    <waypoint x="-159.13" y="-121.97" z="0.00" pitch="0.0" roll="0.0" yaw="-0.7"/>
+    <waypoint x="-157.67" y="-125.49" z="0.00" pitch="0.0" roll="0.0" yaw="-0.7"/>
     <waypoint x="-150.74" y="-125.57" z="0.00" pitch="0.0" roll="0.0" yaw="-0.7"/>
+    <waypoint x="-118.67" y="-125.86" z="0.00" pitch="0.0" roll="0.0" yaw="-0.2"/>
     <waypoint x="-87.24" y="-125.85" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
+    <waypoint x="-45.67" y="-125.78" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
+    <waypoint x="-43.74" y="-122.28" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
     <waypoint x="-29.27" y="-122.25" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
+    <waypoint x="-10.83" y="-121.44" z="0.00" pitch="0.0" roll="0.0" yaw="19.2"/>
+    <waypoint x="1.76" y="-109.29" z="0.00" pitch="0.0" roll="0.0" yaw="68.3"/>
+    <waypoint x="2.44" y="-74.44" z="0.00" pitch="0.0" roll="0.0" yaw="90.8"/>
+    <waypoint x="5.92" y="-72.88" z="0.00" pitch="0.0" roll="0.0" yaw="90.8"/>
     <waypoint x="5.64" y="-52.41" z="0.00" pitch="0.0" roll="0.0" yaw="90.8"/>
+    <waypoint x="6.43" y="-33.05" z="0.00" pitch="0.0" roll="0.0" yaw="59.7"/>
+    <waypoint x="20.66" y="-20.70" z="0.00" pitch="0.0" roll="0.0" yaw="43.8"/>
     <waypoint x="18.65" y="-17.75" z="0.00" pitch="0.0" roll="0.0" yaw="46.2"/>
+    <waypoint x="32.27" y="-2.91" z="0.00" pitch="0.0" roll="0.0" yaw="23.7"/>
     <waypoint x="50.83" y="-1.77" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
     <waypoint x="59.66" y="-1.78" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
   </route>
   <route id="13" town="Town03">
     <waypoint x="65.41" y="121.42" z="0.00" pitch="0.0" roll="0.0" yaw="179.3"/>
+    <waypoint x="34.41" y="121.82" z="0.00" pitch="0.0" roll="0.0" yaw="179.3"/>
+    <waypoint x="5.73" y="117.03" z="0.00" pitch="0.0" roll="0.0" yaw="-137.9"/>
     <waypoint x="-1.20" y="89.52" z="0.00" pitch="0.0" roll="0.0" yaw="-90.5"/>
+    <waypoint x="-1.53" y="50.11" z="0.00" pitch="0.0" roll="0.0" yaw="-90.5"/>
+    <waypoint x="-3.82" y="30.57" z="0.00" pitch="0.0" roll="0.0" yaw="-125.2"/>
     <waypoint x="-17.75" y="18.65" z="0.00" pitch="0.0" roll="0.0" yaw="-136.2"/>
+    <waypoint x="-18.15" y="18.26" z="0.00" pitch="0.0" roll="0.0" yaw="-136.2"/>
+    <waypoint x="-21.33" y="20.01" z="0.00" pitch="0.0" roll="0.0" yaw="-133.8"/>
+    <waypoint x="-34.68" y="5.54" z="0.00" pitch="0.0" roll="0.0" yaw="-161.8"/>
     <waypoint x="-53.30" y="4.96" z="0.00" pitch="0.0" roll="0.0" yaw="-179.4"/>
+    <waypoint x="-86.63" y="4.64" z="0.00" pitch="0.0" roll="0.0" yaw="-179.4"/>
+    <waypoint x="-88.01" y="1.13" z="0.00" pitch="0.0" roll="0.0" yaw="-179.4"/>
     <waypoint x="-92.98" y="1.08" z="0.00" pitch="0.0" roll="0.0" yaw="-179.4"/>
+    <waypoint x="-134.01" y="0.96" z="0.00" pitch="0.0" roll="0.0" yaw="179.5"/>
     <waypoint x="-174.41" y="1.40" z="0.00" pitch="0.0" roll="0.0" yaw="179.4"/>
+    <waypoint x="-186.01" y="1.53" z="0.00" pitch="0.0" roll="0.0" yaw="179.4"/>
+    <waypoint x="-187.87" y="5.05" z="0.00" pitch="0.0" roll="0.0" yaw="179.4"/>
+    <waypoint x="-220.85" y="5.65" z="0.00" pitch="0.0" roll="0.0" yaw="169.2"/>
+    <waypoint x="-233.07" y="16.04" z="0.00" pitch="0.0" roll="0.0" yaw="93.8"/>
     <waypoint x="-233.06" y="31.42" z="0.00" pitch="0.0" roll="0.0" yaw="89.8"/>
+    <waypoint x="-232.94" y="61.04" z="0.00" pitch="0.0" roll="0.0" yaw="89.8"/>
     <waypoint x="-232.83" y="89.14" z="0.00" pitch="0.0" roll="0.0" yaw="89.8"/>
+    <waypoint x="-230.93" y="108.60" z="0.00" pitch="0.0" roll="0.0" yaw="52.5"/>
+    <waypoint x="-214.79" y="114.76" z="0.00" pitch="0.0" roll="0.0" yaw="-0.8"/>
     <waypoint x="-177.56" y="114.26" z="0.00" pitch="0.0" roll="0.0" yaw="-0.8"/>
+    <waypoint x="-146.79" y="113.86" z="0.00" pitch="0.0" roll="0.0" yaw="-0.8"/>
+    <waypoint x="-131.28" y="111.57" z="0.00" pitch="0.0" roll="0.0" yaw="-35.9"/>
+    <waypoint x="-125.76" y="98.45" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
     <waypoint x="-125.74" y="68.49" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="-125.71" y="37.45" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
+    <waypoint x="-125.70" y="6.45" z="0.00" pitch="0.0" roll="0.0" yaw="-90.1"/>
     <waypoint x="-125.85" y="-24.90" z="0.00" pitch="0.0" roll="0.0" yaw="-90.4"/>
+    <waypoint x="-126.06" y="-56.54" z="0.00" pitch="0.0" roll="0.0" yaw="-90.4"/>
+    <waypoint x="-122.58" y="-58.43" z="0.00" pitch="0.0" roll="0.0" yaw="-90.4"/>
     <waypoint x="-122.77" y="-87.19" z="0.00" pitch="0.0" roll="0.0" yaw="-90.4"/>
+    <waypoint x="-122.93" y="-132.43" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
+    <waypoint x="-122.69" y="-176.43" z="0.00" pitch="0.0" roll="0.0" yaw="-89.7"/>
+    <waypoint x="-126.19" y="-178.19" z="0.00" pitch="0.0" roll="0.0" yaw="-89.7"/>
     <waypoint x="-126.17" y="-180.70" z="0.00" pitch="0.0" roll="0.0" yaw="-89.7"/>
+    <waypoint x="-125.96" y="-219.19" z="0.00" pitch="0.0" roll="0.0" yaw="-89.7"/>
+    <waypoint x="-136.08" y="-233.76" z="0.00" pitch="0.0" roll="0.0" yaw="-168.3"/>
     <waypoint x="-154.52" y="-233.73" z="0.00" pitch="0.0" roll="0.0" yaw="179.7"/>
+    <waypoint x="-188.07" y="-233.53" z="0.00" pitch="0.0" roll="0.0" yaw="179.7"/>
+    <waypoint x="-220.66" y="-230.82" z="0.00" pitch="0.0" roll="0.0" yaw="151.7"/>
     <waypoint x="-233.28" y="-202.89" z="0.00" pitch="0.0" roll="0.0" yaw="90.1"/>
+    <waypoint x="-233.31" y="-167.61" z="0.00" pitch="0.0" roll="0.0" yaw="90.1"/>
+    <waypoint x="-232.59" y="-132.73" z="0.00" pitch="0.0" roll="0.0" yaw="63.8"/>
     <waypoint x="-201.85" y="-124.98" z="0.00" pitch="0.0" roll="0.0" yaw="-0.7"/>
+    <waypoint x="-163.44" y="-125.42" z="0.00" pitch="0.0" roll="0.0" yaw="-0.7"/>
+    <waypoint x="-126.44" y="-125.82" z="0.00" pitch="0.0" roll="0.0" yaw="-0.4"/>
     <waypoint x="-89.79" y="-125.85" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
+    <waypoint x="-59.44" y="-125.80" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
     <waypoint x="-30.11" y="-125.75" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
+    <waypoint x="-14.44" y="-125.77" z="0.00" pitch="0.0" roll="0.0" yaw="-3.7"/>
+    <waypoint x="-4.07" y="-136.48" z="0.00" pitch="0.0" roll="0.0" yaw="-86.6"/>
     <waypoint x="-4.27" y="-166.87" z="0.00" pitch="0.0" roll="0.0" yaw="-90.4"/>
   </route>
   <route id="14" town="Town03">
     <waypoint x="125.28" y="190.64" z="0.00" pitch="0.0" roll="0.0" yaw="90.2"/>
+    <waypoint x="125.45" y="221.62" z="0.00" pitch="0.0" roll="0.0" yaw="79.9"/>
+    <waypoint x="135.05" y="233.41" z="0.00" pitch="0.0" roll="0.0" yaw="11.9"/>
+    <waypoint x="149.04" y="233.50" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
     <waypoint x="178.57" y="233.42" z="0.00" pitch="0.0" roll="0.0" yaw="-0.2"/>
+    <waypoint x="212.04" y="233.22" z="0.00" pitch="0.0" roll="0.0" yaw="-6.4"/>
+    <waypoint x="226.93" y="225.84" z="0.00" pitch="0.0" roll="0.0" yaw="-47.6"/>
+    <waypoint x="233.09" y="210.40" z="0.00" pitch="0.0" roll="0.0" yaw="-88.7"/>
     <waypoint x="232.90" y="178.58" z="0.00" pitch="0.0" roll="0.0" yaw="-90.3"/>
+    <waypoint x="232.66" y="138.40" z="0.00" pitch="0.0" roll="0.0" yaw="-90.3"/>
+    <waypoint x="219.16" y="125.05" z="0.00" pitch="0.0" roll="0.0" yaw="-173.2"/>
     <waypoint x="200.25" y="124.82" z="0.00" pitch="0.0" roll="0.0" yaw="-179.6"/>
+    <waypoint x="188.17" y="124.73" z="0.00" pitch="0.0" roll="0.0" yaw="-179.6"/>
+    <waypoint x="186.78" y="121.22" z="0.00" pitch="0.0" roll="0.0" yaw="-179.6"/>
     <waypoint x="153.32" y="120.97" z="0.00" pitch="0.0" roll="0.0" yaw="-179.6"/>
+    <waypoint x="121.78" y="120.80" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
     <waypoint x="89.31" y="121.12" z="0.00" pitch="0.0" roll="0.0" yaw="179.3"/>
+    <waypoint x="59.79" y="121.50" z="0.00" pitch="0.0" roll="0.0" yaw="179.3"/>
     <waypoint x="31.90" y="121.85" z="0.00" pitch="0.0" roll="0.0" yaw="179.3"/>
+    <waypoint x="3.22" y="114.42" z="0.00" pitch="0.0" roll="0.0" yaw="-128.6"/>
+    <waypoint x="-1.24" y="84.49" z="0.00" pitch="0.0" roll="0.0" yaw="-90.5"/>
+    <waypoint x="-1.49" y="54.49" z="0.00" pitch="0.0" roll="0.0" yaw="-90.5"/>
+    <waypoint x="-5.01" y="53.05" z="0.00" pitch="0.0" roll="0.0" yaw="-90.5"/>
     <waypoint x="-5.01" y="52.54" z="0.00" pitch="0.0" roll="0.0" yaw="-90.5"/>
+    <waypoint x="-6.18" y="33.22" z="0.00" pitch="0.0" roll="0.0" yaw="-119.6"/>
+    <waypoint x="-20.44" y="20.92" z="0.00" pitch="0.0" roll="0.0" yaw="-136.2"/>
+    <waypoint x="-18.90" y="17.49" z="0.00" pitch="0.0" roll="0.0" yaw="-133.8"/>
+    <waypoint x="-25.59" y="-0.81" z="0.00" pitch="0.0" roll="0.0" yaw="-89.0"/>
     <waypoint x="-18.65" y="-17.75" z="0.00" pitch="0.0" roll="0.0" yaw="-46.2"/>
+    <waypoint x="-20.01" y="-21.33" z="0.00" pitch="0.0" roll="0.0" yaw="-43.8"/>
+    <waypoint x="-5.89" y="-33.73" z="0.00" pitch="0.0" roll="0.0" yaw="-65.5"/>
+    <waypoint x="-4.86" y="-52.60" z="0.00" pitch="0.0" roll="0.0" yaw="-89.2"/>
     <waypoint x="-4.35" y="-89.53" z="0.00" pitch="0.0" roll="0.0" yaw="-89.2"/>
+    <waypoint x="-4.03" y="-134.60" z="0.00" pitch="0.0" roll="0.0" yaw="-90.3"/>
     <waypoint x="-4.36" y="-177.88" z="0.00" pitch="0.0" roll="0.0" yaw="-90.4"/>
+    <waypoint x="-4.65" y="-216.60" z="0.00" pitch="0.0" roll="0.0" yaw="-90.4"/>
+    <waypoint x="-12.78" y="-232.67" z="0.00" pitch="0.0" roll="0.0" yaw="-154.7"/>
     <waypoint x="-32.15" y="-233.19" z="0.00" pitch="0.0" roll="0.0" yaw="179.2"/>
+    <waypoint x="-48.66" y="-232.94" z="0.00" pitch="0.0" roll="0.0" yaw="175.1"/>
+    <waypoint x="-58.55" y="-222.05" z="0.05" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="-58.50" y="-190.05" z="1.60" pitch="0.0" roll="0.0" yaw="89.9"/>
     <waypoint x="-58.46" y="-157.93" z="3.46" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="-58.41" y="-126.05" z="5.31" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="-58.37" y="-94.05" z="6.50" pitch="0.0" roll="0.0" yaw="89.9"/>
     <waypoint x="-58.33" y="-62.54" z="6.50" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="-58.28" y="-30.05" z="6.50" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="-58.24" y="1.95" z="6.50" pitch="0.0" roll="0.0" yaw="89.9"/>
     <waypoint x="-58.20" y="32.86" z="6.50" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="-58.14" y="74.95" z="6.50" pitch="0.0" roll="0.0" yaw="89.9"/>
     <waypoint x="-58.08" y="116.33" z="5.83" pitch="0.0" roll="0.0" yaw="89.9"/>
   </route>
   <route id="15" town="Town03">
     <waypoint x="169.44" y="233.44" z="0.00" pitch="0.0" roll="0.0" yaw="-0.2"/>
+    <waypoint x="212.43" y="233.17" z="0.00" pitch="0.0" roll="0.0" yaw="-6.4"/>
     <waypoint x="233.05" y="202.03" z="0.00" pitch="0.0" roll="0.0" yaw="-90.3"/>
+    <waypoint x="232.81" y="164.00" z="0.00" pitch="0.0" roll="0.0" yaw="-90.4"/>
+    <waypoint x="232.60" y="126.00" z="0.00" pitch="0.0" roll="0.0" yaw="-90.1"/>
     <waypoint x="232.69" y="88.68" z="0.00" pitch="0.0" roll="0.0" yaw="-89.7"/>
+    <waypoint x="232.84" y="59.00" z="0.00" pitch="0.0" roll="0.0" yaw="-89.7"/>
     <waypoint x="232.98" y="30.83" z="0.00" pitch="0.0" roll="0.0" yaw="-89.7"/>
+    <waypoint x="233.14" y="-11.00" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
     <waypoint x="233.16" y="-50.63" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="233.18" y="-86.00" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
+    <waypoint x="233.20" y="-120.00" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
     <waypoint x="233.22" y="-154.09" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="233.23" y="-187.00" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="231.12" y="-219.69" z="0.00" pitch="0.0" roll="0.0" yaw="-115.2"/>
     <waypoint x="203.08" y="-233.26" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="168.52" y="-233.27" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="133.57" y="-232.83" z="0.00" pitch="0.0" roll="0.0" yaw="160.8"/>
     <waypoint x="124.59" y="-201.38" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
+    <waypoint x="124.41" y="-163.26" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
+    <waypoint x="124.25" y="-125.26" z="0.00" pitch="0.0" roll="0.0" yaw="90.1"/>
     <waypoint x="124.39" y="-88.25" z="0.00" pitch="0.0" roll="0.0" yaw="89.7"/>
+    <waypoint x="124.55" y="-59.26" z="0.00" pitch="0.0" roll="0.0" yaw="89.7"/>
     <waypoint x="124.72" y="-31.13" z="0.00" pitch="0.0" roll="0.0" yaw="89.6"/>
+    <waypoint x="124.96" y="9.74" z="0.00" pitch="0.0" roll="0.0" yaw="89.7"/>
     <waypoint x="125.19" y="49.91" z="0.00" pitch="0.0" roll="0.0" yaw="89.6"/>
+    <waypoint x="125.39" y="83.74" z="0.00" pitch="0.0" roll="0.0" yaw="89.6"/>
+    <waypoint x="125.56" y="116.74" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
     <waypoint x="125.46" y="150.04" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
     <waypoint x="125.42" y="159.60" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
   </route>
   <route id="16" town="Town03">
     <waypoint x="121.79" y="188.65" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
+    <waypoint x="121.62" y="219.65" z="0.00" pitch="0.0" roll="0.0" yaw="92.6"/>
+    <waypoint x="113.67" y="233.04" z="0.00" pitch="0.0" roll="0.0" yaw="142.1"/>
+    <waypoint x="99.65" y="237.13" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
     <waypoint x="69.79" y="237.20" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
+    <waypoint x="36.65" y="237.27" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
+    <waypoint x="5.92" y="232.43" z="0.00" pitch="0.0" roll="0.0" yaw="-139.7"/>
     <waypoint x="-1.02" y="202.08" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
+    <waypoint x="-0.99" y="166.57" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
+    <waypoint x="0.14" y="131.71" z="0.00" pitch="0.0" roll="0.0" yaw="-68.6"/>
     <waypoint x="29.78" y="118.38" z="0.00" pitch="0.0" roll="0.0" yaw="-0.7"/>
+    <waypoint x="56.54" y="118.04" z="0.00" pitch="0.0" roll="0.0" yaw="-0.8"/>
+    <waypoint x="58.24" y="114.51" z="0.00" pitch="0.0" roll="0.0" yaw="-0.7"/>
     <waypoint x="88.53" y="114.13" z="0.00" pitch="0.0" roll="0.0" yaw="-0.7"/>
+    <waypoint x="133.23" y="113.82" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
     <waypoint x="177.36" y="114.15" z="0.00" pitch="0.0" roll="0.0" yaw="0.4"/>
+    <waypoint x="215.23" y="114.44" z="0.00" pitch="0.0" roll="0.0" yaw="0.4"/>
+    <waypoint x="231.64" y="106.88" z="0.00" pitch="0.0" roll="0.0" yaw="-63.7"/>
     <waypoint x="232.69" y="88.68" z="0.00" pitch="0.0" roll="0.0" yaw="-89.7"/>
+    <waypoint x="232.84" y="59.05" z="0.00" pitch="0.0" roll="0.0" yaw="-89.7"/>
     <waypoint x="232.98" y="30.83" z="0.00" pitch="0.0" roll="0.0" yaw="-89.7"/>
+    <waypoint x="231.34" y="11.44" z="0.00" pitch="0.0" roll="0.0" yaw="-126.9"/>
+    <waypoint x="214.33" y="4.99" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
     <waypoint x="177.27" y="5.06" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
+    <waypoint x="132.33" y="5.14" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
     <waypoint x="88.80" y="5.19" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
+    <waypoint x="51.33" y="5.23" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
+    <waypoint x="32.59" y="6.59" z="0.00" pitch="0.0" roll="0.0" yaw="150.6"/>
+    <waypoint x="21.08" y="20.27" z="0.00" pitch="0.0" roll="0.0" yaw="133.8"/>
     <waypoint x="17.75" y="18.65" z="0.00" pitch="0.0" roll="0.0" yaw="136.2"/>
+    <waypoint x="-0.81" y="25.59" z="0.00" pitch="0.0" roll="0.0" yaw="-179.0"/>
+    <waypoint x="-17.93" y="18.47" z="0.00" pitch="0.0" roll="0.0" yaw="-136.2"/>
+    <waypoint x="-21.33" y="20.01" z="0.00" pitch="0.0" roll="0.0" yaw="-133.8"/>
+    <waypoint x="-33.75" y="5.91" z="0.00" pitch="0.0" roll="0.0" yaw="-155.7"/>
     <waypoint x="-51.54" y="4.98" z="0.00" pitch="0.0" roll="0.0" yaw="-179.4"/>
+    <waypoint x="-85.63" y="4.65" z="0.00" pitch="0.0" roll="0.0" yaw="-179.4"/>
+    <waypoint x="-119.63" y="4.39" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="-153.79" y="4.67" z="0.00" pitch="0.0" roll="0.0" yaw="179.4"/>
+    <waypoint x="-187.63" y="5.04" z="0.00" pitch="0.0" roll="0.0" yaw="179.4"/>
+    <waypoint x="-220.61" y="5.61" z="0.00" pitch="0.0" roll="0.0" yaw="169.2"/>
+    <waypoint x="-233.04" y="15.79" z="0.00" pitch="0.0" roll="0.0" yaw="101.7"/>
     <waypoint x="-233.06" y="31.42" z="0.00" pitch="0.0" roll="0.0" yaw="89.8"/>
+    <waypoint x="-232.94" y="60.79" z="0.00" pitch="0.0" roll="0.0" yaw="89.8"/>
     <waypoint x="-232.83" y="89.14" z="0.00" pitch="0.0" roll="0.0" yaw="89.8"/>
+    <waypoint x="-231.63" y="107.57" z="0.00" pitch="0.0" roll="0.0" yaw="57.8"/>
+    <waypoint x="-215.03" y="114.76" z="0.00" pitch="0.0" roll="0.0" yaw="-0.8"/>
     <waypoint x="-177.56" y="114.26" z="0.00" pitch="0.0" roll="0.0" yaw="-0.8"/>
+    <waypoint x="-147.04" y="113.86" z="0.00" pitch="0.0" roll="0.0" yaw="-0.8"/>
+    <waypoint x="-131.48" y="111.71" z="0.00" pitch="0.0" roll="0.0" yaw="-35.9"/>
+    <waypoint x="-125.76" y="98.70" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
     <waypoint x="-125.74" y="68.49" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="-125.71" y="34.70" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
+    <waypoint x="-125.71" y="0.70" z="0.00" pitch="0.0" roll="0.0" yaw="-90.2"/>
     <waypoint x="-125.90" y="-31.99" z="0.00" pitch="0.0" roll="0.0" yaw="-90.4"/>
+    <waypoint x="-126.12" y="-65.29" z="0.00" pitch="0.0" roll="0.0" yaw="-90.4"/>
+    <waypoint x="-126.34" y="-97.29" z="0.00" pitch="0.0" roll="0.0" yaw="-90.4"/>
+    <waypoint x="-131.25" y="-112.70" z="0.00" pitch="0.0" roll="0.0" yaw="-141.2"/>
     <waypoint x="-145.19" y="-115.13" z="0.00" pitch="0.0" roll="0.0" yaw="179.3"/>
+    <waypoint x="-187.64" y="-114.64" z="0.00" pitch="0.0" roll="0.0" yaw="179.4"/>
+    <waypoint x="-188.72" y="-118.13" z="0.00" pitch="0.0" roll="0.0" yaw="179.3"/>
     <waypoint x="-202.61" y="-117.97" z="0.00" pitch="0.0" roll="0.0" yaw="179.4"/>
+    <waypoint x="-224.53" y="-119.12" z="0.00" pitch="0.0" roll="0.0" yaw="-154.9"/>
+    <waypoint x="-236.80" y="-135.04" z="0.00" pitch="0.0" roll="0.0" yaw="-92.4"/>
     <waypoint x="-236.80" y="-176.13" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="-236.77" y="-208.04" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
+    <waypoint x="-222.62" y="-233.74" z="0.00" pitch="0.0" roll="0.0" yaw="-28.4"/>
     <waypoint x="-191.94" y="-237.01" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
     <waypoint x="-180.18" y="-237.08" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
   </route>
   <route id="17" town="Town03">
     <waypoint x="6.29" y="-158.05" z="0.00" pitch="0.0" roll="0.0" yaw="89.6"/>
+    <waypoint x="6.36" y="-149.05" z="0.00" pitch="0.0" roll="0.0" yaw="89.6"/>
+    <waypoint x="2.87" y="-147.91" z="0.00" pitch="0.0" roll="0.0" yaw="89.6"/>
+    <waypoint x="2.91" y="-108.91" z="0.00" pitch="0.0" roll="0.0" yaw="90.6"/>
     <waypoint x="2.39" y="-70.45" z="0.00" pitch="0.0" roll="0.0" yaw="90.8"/>
+    <waypoint x="1.98" y="-40.92" z="0.00" pitch="0.0" roll="0.0" yaw="90.8"/>
+    <waypoint x="7.35" y="-26.59" z="0.00" pitch="0.0" roll="0.0" yaw="43.2"/>
     <waypoint x="18.21" y="-18.21" z="0.00" pitch="0.0" roll="0.0" yaw="43.8"/>
+    <waypoint x="26.92" y="-6.96" z="0.00" pitch="0.0" roll="0.0" yaw="45.2"/>
+    <waypoint x="39.35" y="-1.76" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
+    <waypoint x="66.35" y="-1.79" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="68.00" y="-5.29" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
     <waypoint x="90.36" y="-5.31" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="110.17" y="-8.44" z="0.00" pitch="0.0" roll="0.0" yaw="-43.3"/>
+    <waypoint x="114.24" y="-27.19" z="0.00" pitch="0.0" roll="0.0" yaw="-90.4"/>
     <waypoint x="114.01" y="-67.38" z="0.00" pitch="0.0" roll="0.0" yaw="-90.4"/>
+    <waypoint x="113.96" y="-76.19" z="0.00" pitch="0.0" roll="0.0" yaw="-90.3"/>
+    <waypoint x="117.45" y="-77.57" z="0.00" pitch="0.0" roll="0.0" yaw="-90.3"/>
+    <waypoint x="120.46" y="-111.90" z="0.00" pitch="0.0" roll="0.0" yaw="-54.8"/>
+    <waypoint x="135.21" y="-121.12" z="0.00" pitch="0.0" roll="0.0" yaw="-2.8"/>
     <waypoint x="152.61" y="-121.26" z="0.00" pitch="0.0" roll="0.0" yaw="-0.5"/>
+    <waypoint x="189.20" y="-121.56" z="0.00" pitch="0.0" roll="0.0" yaw="-0.5"/>
+    <waypoint x="224.94" y="-120.17" z="0.00" pitch="0.0" roll="0.0" yaw="25.2"/>
+    <waypoint x="236.48" y="-105.87" z="0.00" pitch="0.0" roll="0.0" yaw="78.6"/>
     <waypoint x="236.68" y="-89.06" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="236.67" y="-59.88" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
     <waypoint x="236.65" y="-31.41" z="0.00" pitch="0.0" roll="0.0" yaw="90.1"/>
+    <waypoint x="235.34" y="-11.07" z="0.00" pitch="0.0" roll="0.0" yaw="114.7"/>
+    <waypoint x="220.53" y="1.28" z="0.00" pitch="0.0" roll="0.0" yaw="168.9"/>
     <waypoint x="180.88" y="1.55" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
+    <waypoint x="158.54" y="1.59" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
+    <waypoint x="157.39" y="5.10" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
+    <waypoint x="133.45" y="5.63" z="0.00" pitch="0.0" roll="0.0" yaw="163.1"/>
+    <waypoint x="125.14" y="14.94" z="0.00" pitch="0.0" roll="0.0" yaw="100.4"/>
+    <waypoint x="125.05" y="25.93" z="0.00" pitch="0.0" roll="0.0" yaw="89.7"/>
+    <waypoint x="121.56" y="27.41" z="0.00" pitch="0.0" roll="0.0" yaw="89.6"/>
     <waypoint x="121.62" y="38.25" z="0.00" pitch="0.0" roll="0.0" yaw="89.6"/>
+    <waypoint x="121.84" y="74.41" z="0.00" pitch="0.0" roll="0.0" yaw="89.7"/>
+    <waypoint x="119.86" y="110.02" z="0.00" pitch="0.0" roll="0.0" yaw="120.0"/>
+    <waypoint x="106.03" y="120.70" z="0.00" pitch="0.0" roll="0.0" yaw="168.4"/>
     <waypoint x="89.31" y="121.12" z="0.00" pitch="0.0" roll="0.0" yaw="179.3"/>
+    <waypoint x="60.04" y="121.49" z="0.00" pitch="0.0" roll="0.0" yaw="179.3"/>
     <waypoint x="31.90" y="121.85" z="0.00" pitch="0.0" roll="0.0" yaw="179.3"/>
+    <waypoint x="-10.95" y="122.07" z="0.00" pitch="0.0" roll="0.0" yaw="-179.4"/>
     <waypoint x="-53.21" y="121.48" z="0.00" pitch="0.0" roll="0.0" yaw="-179.2"/>
+    <waypoint x="-84.95" y="121.02" z="0.00" pitch="0.0" roll="0.0" yaw="-179.2"/>
+    <waypoint x="-86.76" y="124.50" z="0.00" pitch="0.0" roll="0.0" yaw="-179.2"/>
+    <waypoint x="-121.76" y="124.12" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="-154.45" y="124.46" z="0.00" pitch="0.0" roll="0.0" yaw="179.2"/>
+    <waypoint x="-196.75" y="125.02" z="0.00" pitch="0.0" roll="0.0" yaw="179.2"/>
+    <waypoint x="-198.00" y="121.53" z="0.00" pitch="0.0" roll="0.0" yaw="179.2"/>
+    <waypoint x="-228.88" y="117.33" z="0.00" pitch="0.0" roll="0.0" yaw="-139.1"/>
     <waypoint x="-236.33" y="89.15" z="0.00" pitch="0.0" roll="0.0" yaw="-90.2"/>
+    <waypoint x="-236.45" y="59.67" z="0.00" pitch="0.0" roll="0.0" yaw="-90.2"/>
     <waypoint x="-236.56" y="31.44" z="0.00" pitch="0.0" roll="0.0" yaw="-90.2"/>
+    <waypoint x="-235.26" y="10.87" z="0.00" pitch="0.0" roll="0.0" yaw="-65.6"/>
+    <waypoint x="-219.42" y="-1.57" z="0.00" pitch="0.0" roll="0.0" yaw="-3.0"/>
     <waypoint x="-179.71" y="-2.04" z="0.00" pitch="0.0" roll="0.0" yaw="-0.6"/>
+    <waypoint x="-177.49" y="-5.57" z="0.00" pitch="0.0" roll="0.0" yaw="-0.6"/>
+    <waypoint x="-146.50" y="-5.91" z="0.00" pitch="0.0" roll="0.0" yaw="-0.6"/>
+    <waypoint x="-131.03" y="-8.30" z="0.00" pitch="0.0" roll="0.0" yaw="-36.0"/>
+    <waypoint x="-125.82" y="-21.55" z="0.00" pitch="0.0" roll="0.0" yaw="-90.4"/>
     <waypoint x="-126.03" y="-51.17" z="0.00" pitch="0.0" roll="0.0" yaw="-90.4"/>
+    <waypoint x="-126.33" y="-95.55" z="0.00" pitch="0.0" roll="0.0" yaw="-90.4"/>
+    <waypoint x="-126.79" y="-106.50" z="0.00" pitch="0.0" roll="0.0" yaw="-107.2"/>
+    <waypoint x="-134.01" y="-114.40" z="0.00" pitch="0.0" roll="0.0" yaw="-158.5"/>
     <waypoint x="-154.50" y="-115.02" z="0.00" pitch="0.0" roll="0.0" yaw="179.3"/>
+    <waypoint x="-185.89" y="-114.66" z="0.00" pitch="0.0" roll="0.0" yaw="179.3"/>
+    <waypoint x="-215.89" y="-114.31" z="0.00" pitch="0.0" roll="0.0" yaw="179.3"/>
+    <waypoint x="-230.47" y="-109.00" z="0.00" pitch="0.0" roll="0.0" yaw="135.3"/>
     <waypoint x="-233.32" y="-95.31" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
     <waypoint x="-233.31" y="-92.77" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
   </route>
   <route id="18" town="Town03">
     <waypoint x="-65.07" y="-118.81" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
+    <waypoint x="-110.07" y="-118.88" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
     <waypoint x="-154.54" y="-118.52" z="0.00" pitch="0.0" roll="0.0" yaw="179.4"/>
+    <waypoint x="-191.07" y="-118.10" z="0.00" pitch="0.0" roll="0.0" yaw="179.3"/>
+    <waypoint x="-226.60" y="-120.20" z="0.00" pitch="0.0" roll="0.0" yaw="-149.2"/>
     <waypoint x="-236.82" y="-152.04" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
+    <waypoint x="-236.78" y="-197.38" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
+    <waypoint x="-235.19" y="-219.20" z="0.00" pitch="0.0" roll="0.0" yaw="-69.5"/>
     <waypoint x="-220.27" y="-234.86" z="0.00" pitch="0.0" roll="0.0" yaw="-21.4"/>
+    <waypoint x="-186.80" y="-237.04" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
     <waypoint x="-153.33" y="-237.24" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
+    <waypoint x="-131.94" y="-236.28" z="0.00" pitch="0.0" roll="0.0" yaw="22.2"/>
+    <waypoint x="-118.99" y="-219.79" z="0.00" pitch="0.0" roll="0.0" yaw="87.8"/>
     <waypoint x="-119.19" y="-178.16" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
+    <waypoint x="-119.42" y="-133.79" z="0.00" pitch="0.0" roll="0.0" yaw="90.2"/>
     <waypoint x="-119.29" y="-89.58" z="0.00" pitch="0.0" roll="0.0" yaw="89.6"/>
+    <waypoint x="-119.09" y="-60.80" z="0.00" pitch="0.0" roll="0.0" yaw="89.6"/>
     <waypoint x="-118.90" y="-32.04" z="0.00" pitch="0.0" roll="0.0" yaw="89.6"/>
+    <waypoint x="-132.58" y="0.18" z="0.00" pitch="0.0" roll="0.0" yaw="161.1"/>
     <waypoint x="-169.41" y="1.34" z="0.00" pitch="0.0" roll="0.0" yaw="179.4"/>
+    <waypoint x="-186.48" y="1.53" z="0.00" pitch="0.0" roll="0.0" yaw="179.4"/>
+    <waypoint x="-187.87" y="5.05" z="0.00" pitch="0.0" roll="0.0" yaw="179.4"/>
+    <waypoint x="-220.85" y="5.65" z="0.00" pitch="0.0" roll="0.0" yaw="169.2"/>
+    <waypoint x="-233.07" y="16.04" z="0.00" pitch="0.0" roll="0.0" yaw="93.8"/>
     <waypoint x="-233.06" y="31.42" z="0.00" pitch="0.0" roll="0.0" yaw="89.8"/>
+    <waypoint x="-232.94" y="61.04" z="0.00" pitch="0.0" roll="0.0" yaw="89.8"/>
     <waypoint x="-232.83" y="89.14" z="0.00" pitch="0.0" roll="0.0" yaw="89.8"/>
+    <waypoint x="-230.93" y="108.60" z="0.00" pitch="0.0" roll="0.0" yaw="52.5"/>
+    <waypoint x="-214.79" y="114.76" z="0.00" pitch="0.0" roll="0.0" yaw="-0.8"/>
     <waypoint x="-177.56" y="114.26" z="0.00" pitch="0.0" roll="0.0" yaw="-0.8"/>
+    <waypoint x="-132.79" y="113.68" z="0.00" pitch="0.0" roll="0.0" yaw="-0.5"/>
     <waypoint x="-89.16" y="113.96" z="0.00" pitch="0.0" roll="0.0" yaw="0.8"/>
+    <waypoint x="-56.80" y="114.42" z="0.00" pitch="0.0" roll="0.0" yaw="0.8"/>
+    <waypoint x="-24.80" y="114.88" z="0.00" pitch="0.0" roll="0.0" yaw="0.8"/>
+    <waypoint x="-9.38" y="112.60" z="0.00" pitch="0.0" roll="0.0" yaw="-36.8"/>
     <waypoint x="-4.63" y="97.33" z="0.00" pitch="0.0" roll="0.0" yaw="-90.5"/>
   </route>
   <route id="19" town="Town03">
     <waypoint x="125.21" y="53.53" z="0.00" pitch="0.0" roll="0.0" yaw="89.7"/>
+    <waypoint x="125.41" y="86.53" z="0.00" pitch="0.0" roll="0.0" yaw="89.7"/>
+    <waypoint x="125.56" y="119.53" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
     <waypoint x="125.45" y="152.72" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
+    <waypoint x="125.30" y="187.53" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
+    <waypoint x="125.65" y="222.48" z="0.00" pitch="0.0" roll="0.0" yaw="76.5"/>
+    <waypoint x="137.93" y="233.54" z="0.00" pitch="0.0" roll="0.0" yaw="-0.2"/>
     <waypoint x="153.74" y="233.49" z="0.00" pitch="0.0" roll="0.0" yaw="-0.2"/>
+    <waypoint x="186.93" y="233.39" z="0.00" pitch="0.0" roll="0.0" yaw="-0.2"/>
+    <waypoint x="219.61" y="231.17" z="0.00" pitch="0.0" roll="0.0" yaw="-24.7"/>
     <waypoint x="233.06" y="203.40" z="0.00" pitch="0.0" roll="0.0" yaw="-90.4"/>
+    <waypoint x="232.85" y="169.51" z="0.00" pitch="0.0" roll="0.0" yaw="-90.3"/>
+    <waypoint x="232.58" y="135.51" z="0.00" pitch="0.0" roll="0.0" yaw="-94.4"/>
     <waypoint x="204.00" y="124.85" z="0.00" pitch="0.0" roll="0.0" yaw="-179.6"/>
+    <waypoint x="188.28" y="124.73" z="0.00" pitch="0.0" roll="0.0" yaw="-179.6"/>
+    <waypoint x="186.78" y="121.22" z="0.00" pitch="0.0" roll="0.0" yaw="-179.6"/>
     <waypoint x="150.82" y="120.95" z="0.00" pitch="0.0" roll="0.0" yaw="-179.6"/>
+    <waypoint x="107.78" y="120.88" z="0.00" pitch="0.0" roll="0.0" yaw="179.4"/>
     <waypoint x="66.38" y="121.41" z="0.00" pitch="0.0" roll="0.0" yaw="179.3"/>
+    <waypoint x="34.79" y="121.82" z="0.00" pitch="0.0" roll="0.0" yaw="179.3"/>
+    <waypoint x="32.92" y="125.34" z="0.00" pitch="0.0" roll="0.0" yaw="179.3"/>
     <waypoint x="28.15" y="125.40" z="0.00" pitch="0.0" roll="0.0" yaw="179.2"/>
+    <waypoint x="-2.07" y="125.63" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
     <waypoint x="-30.56" y="125.30" z="0.00" pitch="0.0" roll="0.0" yaw="-179.2"/>
+    <waypoint x="-60.07" y="124.88" z="0.00" pitch="0.0" roll="0.0" yaw="-179.2"/>
     <waypoint x="-89.31" y="124.46" z="0.00" pitch="0.0" roll="0.0" yaw="-179.2"/>
+    <waypoint x="-123.06" y="124.13" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
+    <waypoint x="-156.06" y="124.48" z="0.00" pitch="0.0" roll="0.0" yaw="179.2"/>
+    <waypoint x="-158.00" y="121.01" z="0.00" pitch="0.0" roll="0.0" yaw="179.2"/>
     <waypoint x="-166.32" y="121.12" z="0.00" pitch="0.0" roll="0.0" yaw="179.2"/>
+    <waypoint x="-198.00" y="121.53" z="0.00" pitch="0.0" roll="0.0" yaw="179.2"/>
+    <waypoint x="-228.88" y="117.33" z="0.00" pitch="0.0" roll="0.0" yaw="-139.1"/>
     <waypoint x="-236.33" y="89.15" z="0.00" pitch="0.0" roll="0.0" yaw="-90.2"/>
+    <waypoint x="-236.45" y="59.67" z="0.00" pitch="0.0" roll="0.0" yaw="-90.2"/>
     <waypoint x="-236.56" y="31.44" z="0.00" pitch="0.0" roll="0.0" yaw="-90.2"/>
+    <waypoint x="-235.26" y="10.87" z="0.00" pitch="0.0" roll="0.0" yaw="-65.6"/>
+    <waypoint x="-219.42" y="-1.57" z="0.00" pitch="0.0" roll="0.0" yaw="-3.0"/>
+    <waypoint x="-179.43" y="-2.05" z="0.00" pitch="0.0" roll="0.0" yaw="-0.6"/>
+    <waypoint x="-177.49" y="-5.57" z="0.00" pitch="0.0" roll="0.0" yaw="-0.6"/>
     <waypoint x="-176.87" y="-5.57" z="0.00" pitch="0.0" roll="0.0" yaw="-0.6"/>
+    <waypoint x="-145.50" y="-5.92" z="0.00" pitch="0.0" roll="0.0" yaw="-0.6"/>
+    <waypoint x="-130.25" y="-8.93" z="0.00" pitch="0.0" roll="0.0" yaw="-39.9"/>
+    <waypoint x="-125.82" y="-21.55" z="0.00" pitch="0.0" roll="0.0" yaw="-90.4"/>
     <waypoint x="-126.03" y="-51.17" z="0.00" pitch="0.0" roll="0.0" yaw="-90.4"/>
+    <waypoint x="-126.32" y="-94.55" z="0.00" pitch="0.0" roll="0.0" yaw="-90.4"/>
+    <waypoint x="-133.11" y="-113.95" z="0.00" pitch="0.0" roll="0.0" yaw="-149.2"/>
     <waypoint x="-153.52" y="-115.04" z="0.00" pitch="0.0" roll="0.0" yaw="179.3"/>
+    <waypoint x="-186.89" y="-114.65" z="0.00" pitch="0.0" roll="0.0" yaw="179.3"/>
+    <waypoint x="-188.72" y="-118.13" z="0.00" pitch="0.0" roll="0.0" yaw="179.3"/>
     <waypoint x="-210.65" y="-117.87" z="0.00" pitch="0.0" roll="0.0" yaw="179.3"/>
+    <waypoint x="-227.16" y="-120.55" z="0.00" pitch="0.0" roll="0.0" yaw="-146.4"/>
+    <waypoint x="-236.51" y="-133.07" z="0.00" pitch="0.0" roll="0.0" yaw="-101.4"/>
+    <waypoint x="-236.81" y="-165.04" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
     <waypoint x="-236.78" y="-196.85" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
+    <waypoint x="-234.96" y="-219.82" z="0.00" pitch="0.0" roll="0.0" yaw="-69.5"/>
+    <waypoint x="-219.90" y="-235.00" z="0.00" pitch="0.0" roll="0.0" yaw="-21.4"/>
     <waypoint x="-175.73" y="-237.10" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
+    <waypoint x="-132.15" y="-237.36" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
     <waypoint x="-89.54" y="-236.85" z="0.00" pitch="0.0" roll="0.0" yaw="1.1"/>
     <waypoint x="-79.98" y="-236.67" z="0.00" pitch="0.0" roll="0.0" yaw="1.1"/>
   </route>

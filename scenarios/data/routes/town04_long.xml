@@ -3,418 +3,955 @@
 <routes>
   <route id="0" town="Town04">
     <waypoint x="-148.29" y="-49.59" z="0.00" pitch="0.0" roll="0.0" yaw="90.1"/>
+    <waypoint x="-148.33" y="-10.59" z="0.00" pitch="0.0" roll="0.0" yaw="90.1"/>
     <waypoint x="-148.31" y="27.35" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="-144.87" y="70.70" z="0.00" pitch="0.0" roll="0.0" yaw="54.9"/>
     <waypoint x="-103.18" y="78.46" z="0.00" pitch="0.0" roll="0.0" yaw="0.2"/>
+    <waypoint x="-65.37" y="78.57" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
     <waypoint x="-28.12" y="78.51" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
+    <waypoint x="9.63" y="78.39" z="0.00" pitch="0.0" roll="0.0" yaw="-0.4"/>
     <waypoint x="46.75" y="78.12" z="0.00" pitch="0.0" roll="0.0" yaw="-0.4"/>
+    <waypoint x="86.63" y="77.97" z="0.00" pitch="0.0" roll="0.0" yaw="0.2"/>
     <waypoint x="125.77" y="78.14" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
+    <waypoint x="148.19" y="58.89" z="0.00" pitch="0.0" roll="0.0" yaw="-90.2"/>
     <waypoint x="148.10" y="27.09" z="0.00" pitch="0.0" roll="0.0" yaw="-90.2"/>
+    <waypoint x="148.06" y="-12.11" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
     <waypoint x="148.16" y="-48.66" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
+    <waypoint x="136.27" y="-77.03" z="0.00" pitch="0.0" roll="0.0" yaw="-158.5"/>
     <waypoint x="104.26" y="-78.04" z="0.00" pitch="0.0" roll="0.0" yaw="179.8"/>
+    <waypoint x="65.40" y="-77.98" z="0.00" pitch="0.0" roll="0.0" yaw="-179.6"/>
     <waypoint x="27.40" y="-78.24" z="0.00" pitch="0.0" roll="0.0" yaw="-179.6"/>
+    <waypoint x="-10.60" y="-78.36" z="0.00" pitch="0.0" roll="0.0" yaw="179.7"/>
     <waypoint x="-47.44" y="-78.11" z="0.00" pitch="0.0" roll="0.0" yaw="179.6"/>
+    <waypoint x="-77.22" y="-95.30" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
     <waypoint x="-77.12" y="-134.58" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
+    <waypoint x="-77.03" y="-167.30" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
+    <waypoint x="-76.95" y="-200.30" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
     <waypoint x="-93.43" y="-224.90" z="0.00" pitch="0.0" roll="0.0" yaw="-163.2"/>
+    <waypoint x="-138.29" y="-226.00" z="0.00" pitch="0.0" roll="0.0" yaw="-175.7"/>
     <waypoint x="-182.19" y="-229.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-215.02" y="-229.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-247.27" y="-224.06" z="0.00" pitch="0.0" roll="0.0" yaw="157.2"/>
     <waypoint x="-272.65" y="-205.56" z="0.00" pitch="0.0" roll="0.0" yaw="131.1"/>
+    <waypoint x="-287.71" y="-176.20" z="0.00" pitch="0.0" roll="0.0" yaw="103.5"/>
+    <waypoint x="-289.62" y="-144.35" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
     <waypoint x="-289.62" y="-112.14" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="-289.62" y="-79.35" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="-289.62" y="-46.35" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
     <waypoint x="-289.62" y="-14.63" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="-289.62" y="18.65" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="-289.62" y="50.65" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
     <waypoint x="-289.62" y="82.89" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="-289.62" y="115.65" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="-289.62" y="148.65" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
     <waypoint x="-286.66" y="180.11" z="0.00" pitch="0.0" roll="0.0" yaw="73.2"/>
+    <waypoint x="-269.96" y="208.50" z="0.00" pitch="0.0" roll="0.0" yaw="45.6"/>
+    <waypoint x="-243.26" y="225.62" z="0.00" pitch="0.0" roll="0.0" yaw="19.5"/>
     <waypoint x="-211.45" y="229.62" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="-178.72" y="229.62" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="-145.72" y="229.62" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
     <waypoint x="-113.93" y="229.62" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="-80.72" y="229.62" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="-48.72" y="229.62" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
     <waypoint x="-16.42" y="229.62" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
     <waypoint x="-4.23" y="229.62" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
   </route>
   <route id="1" town="Town04">
     <waypoint x="141.82" y="-73.76" z="0.00" pitch="0.0" roll="0.0" yaw="-138.5"/>
+    <waypoint x="109.88" y="-78.07" z="0.00" pitch="0.0" roll="0.0" yaw="179.7"/>
+    <waypoint x="77.88" y="-77.95" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="47.01" y="-78.11" z="0.00" pitch="0.0" roll="0.0" yaw="-179.6"/>
+    <waypoint x="8.88" y="-78.37" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
     <waypoint x="-28.06" y="-78.24" z="0.00" pitch="0.0" roll="0.0" yaw="179.6"/>
+    <waypoint x="-66.12" y="-77.98" z="0.00" pitch="0.0" roll="0.0" yaw="179.7"/>
     <waypoint x="-104.57" y="-78.04" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
+    <waypoint x="-145.82" y="-69.04" z="0.00" pitch="0.0" roll="0.0" yaw="120.9"/>
     <waypoint x="-148.31" y="-26.60" z="0.00" pitch="0.0" roll="0.0" yaw="90.1"/>
+    <waypoint x="-148.33" y="12.52" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
     <waypoint x="-148.29" y="49.42" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="-135.18" y="77.59" z="0.00" pitch="0.0" roll="0.0" yaw="15.1"/>
     <waypoint x="-103.18" y="78.46" z="0.00" pitch="0.0" roll="0.0" yaw="0.2"/>
+    <waypoint x="-65.25" y="78.57" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
     <waypoint x="-28.12" y="78.51" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
+    <waypoint x="9.75" y="78.39" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
     <waypoint x="46.75" y="78.12" z="0.00" pitch="0.0" roll="0.0" yaw="-0.4"/>
+    <waypoint x="67.46" y="79.67" z="0.01" pitch="0.0" roll="0.0" yaw="28.1"/>
+    <waypoint x="76.59" y="96.12" z="0.09" pitch="0.0" roll="0.0" yaw="89.9"/>
     <waypoint x="76.64" y="135.31" z="2.06" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="76.69" y="169.12" z="3.92" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="76.73" y="202.12" z="5.73" pitch="0.0" roll="0.0" yaw="89.9"/>
     <waypoint x="76.78" y="235.04" z="7.00" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="76.82" y="269.12" z="7.00" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="82.90" y="300.60" z="7.00" pitch="0.0" roll="0.0" yaw="48.1"/>
     <waypoint x="113.41" y="308.12" z="7.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="147.77" y="308.12" z="7.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="180.77" y="308.12" z="6.81" pitch="0.0" roll="0.0" yaw="0.0"/>
     <waypoint x="211.33" y="301.37" z="5.04" pitch="0.0" roll="0.0" yaw="-45.5"/>
+    <waypoint x="215.23" y="266.05" z="2.84" pitch="0.0" roll="0.0" yaw="-119.4"/>
     <waypoint x="182.47" y="254.12" z="0.69" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="140.89" y="250.75" z="0.01" pitch="0.0" roll="0.0" yaw="-172.9"/>
     <waypoint x="98.50" y="250.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="56.91" y="250.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="15.91" y="250.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="13.93" y="246.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-31.00" y="246.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="-74.64" y="246.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-111.00" y="246.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-147.00" y="246.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="-182.09" y="246.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-215.00" y="246.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-246.56" y="242.45" z="0.00" pitch="0.0" roll="0.0" yaw="-162.0"/>
     <waypoint x="-274.42" y="227.39" z="0.00" pitch="0.0" roll="0.0" yaw="-140.7"/>
+    <waypoint x="-295.65" y="202.19" z="0.00" pitch="0.0" roll="0.0" yaw="-118.8"/>
+    <waypoint x="-305.79" y="172.03" z="0.00" pitch="0.0" roll="0.0" yaw="-98.3"/>
     <waypoint x="-306.62" y="140.47" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="-306.62" y="108.07" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="-306.62" y="76.07" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
     <waypoint x="-306.62" y="43.72" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="-306.62" y="14.07" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
     <waypoint x="-306.62" y="-16.76" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
   </route>
   <route id="2" town="Town04">
     <waypoint x="23.43" y="78.29" z="0.00" pitch="0.0" roll="0.0" yaw="-0.4"/>
+    <waypoint x="63.43" y="78.00" z="0.00" pitch="0.0" roll="0.0" yaw="-0.4"/>
     <waypoint x="103.89" y="78.05" z="0.00" pitch="0.0" roll="0.0" yaw="0.2"/>
+    <waypoint x="145.42" y="69.57" z="0.00" pitch="0.0" roll="0.0" yaw="-57.6"/>
     <waypoint x="148.10" y="27.09" z="0.00" pitch="0.0" roll="0.0" yaw="-90.2"/>
+    <waypoint x="148.06" y="-11.91" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
     <waypoint x="148.16" y="-48.66" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
+    <waypoint x="136.46" y="-76.95" z="0.00" pitch="0.0" roll="0.0" yaw="-158.5"/>
     <waypoint x="104.26" y="-78.04" z="0.00" pitch="0.0" roll="0.0" yaw="179.8"/>
+    <waypoint x="65.61" y="-77.98" z="0.00" pitch="0.0" roll="0.0" yaw="-179.6"/>
     <waypoint x="27.40" y="-78.24" z="0.00" pitch="0.0" roll="0.0" yaw="-179.6"/>
+    <waypoint x="10.63" y="-78.10" z="0.00" pitch="0.0" roll="0.0" yaw="163.6"/>
+    <waypoint x="1.37" y="-65.41" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="1.40" y="-32.41" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
     <waypoint x="1.42" y="0.01" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="1.45" y="34.59" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="1.18" y="69.57" z="0.00" pitch="0.0" roll="0.0" yaw="103.5"/>
     <waypoint x="-28.11" y="82.01" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
+    <waypoint x="-65.97" y="82.07" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
     <waypoint x="-103.74" y="81.96" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
+    <waypoint x="-134.93" y="81.27" z="0.00" pitch="0.0" roll="0.0" yaw="-167.8"/>
+    <waypoint x="-151.78" y="58.30" z="0.00" pitch="0.0" roll="0.0" yaw="-90.1"/>
     <waypoint x="-151.81" y="27.91" z="0.00" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="-151.83" y="-11.70" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
     <waypoint x="-151.79" y="-50.11" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
+    <waypoint x="-139.10" y="-79.67" z="0.00" pitch="0.0" roll="0.0" yaw="-25.0"/>
     <waypoint x="-105.11" y="-81.55" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
+    <waypoint x="-85.47" y="-82.11" z="0.00" pitch="0.0" roll="0.0" yaw="-22.2"/>
+    <waypoint x="-77.22" y="-97.60" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
     <waypoint x="-77.12" y="-134.58" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
+    <waypoint x="-77.03" y="-167.59" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
+    <waypoint x="-76.95" y="-200.59" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
     <waypoint x="-93.43" y="-224.90" z="0.00" pitch="0.0" roll="0.0" yaw="-163.2"/>
+    <waypoint x="-138.59" y="-226.02" z="0.00" pitch="0.0" roll="0.0" yaw="-175.7"/>
     <waypoint x="-182.32" y="-229.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-215.31" y="-229.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-247.54" y="-223.95" z="0.00" pitch="0.0" roll="0.0" yaw="156.5"/>
     <waypoint x="-273.43" y="-204.64" z="0.00" pitch="0.0" roll="0.0" yaw="129.6"/>
+    <waypoint x="-288.00" y="-174.94" z="0.00" pitch="0.0" roll="0.0" yaw="102.1"/>
+    <waypoint x="-289.62" y="-142.06" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
     <waypoint x="-289.62" y="-109.88" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="-289.62" y="-77.06" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="-289.62" y="-44.06" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
     <waypoint x="-289.62" y="-11.30" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="-289.62" y="21.94" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="-289.62" y="54.94" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
     <waypoint x="-289.62" y="87.28" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="-289.62" y="119.94" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="-289.62" y="152.94" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
     <waypoint x="-284.88" y="185.27" z="0.00" pitch="0.0" roll="0.0" yaw="68.8"/>
+    <waypoint x="-265.37" y="212.81" z="0.00" pitch="0.0" roll="0.0" yaw="40.5"/>
+    <waypoint x="-236.27" y="227.70" z="0.00" pitch="0.0" roll="0.0" yaw="13.7"/>
     <waypoint x="-204.92" y="229.62" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="-171.42" y="229.62" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="-138.42" y="229.62" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
     <waypoint x="-106.34" y="229.62" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="-75.42" y="229.62" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
     <waypoint x="-44.73" y="229.62" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
   </route>
   <route id="3" town="Town04">
     <waypoint x="47.03" y="-78.11" z="0.00" pitch="0.0" roll="0.0" yaw="-179.6"/>
+    <waypoint x="15.03" y="-78.33" z="0.00" pitch="0.0" roll="0.0" yaw="-179.6"/>
+    <waypoint x="2.18" y="-70.71" z="0.00" pitch="0.0" roll="0.0" yaw="112.2"/>
+    <waypoint x="1.38" y="-55.83" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
     <waypoint x="1.40" y="-24.87" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="1.43" y="13.17" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
     <waypoint x="1.46" y="49.77" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="1.28" y="69.16" z="0.00" pitch="0.0" roll="0.0" yaw="98.4"/>
+    <waypoint x="-11.56" y="81.82" z="0.00" pitch="0.0" roll="0.0" yaw="171.4"/>
     <waypoint x="-47.80" y="82.04" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
+    <waypoint x="-87.55" y="82.03" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
     <waypoint x="-126.90" y="81.85" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
+    <waypoint x="-143.49" y="77.16" z="0.00" pitch="0.0" roll="0.0" yaw="-142.2"/>
+    <waypoint x="-151.71" y="61.72" z="0.00" pitch="0.0" roll="0.0" yaw="-93.9"/>
     <waypoint x="-151.81" y="27.91" z="0.00" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="-151.83" y="-12.28" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
     <waypoint x="-151.79" y="-50.11" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
+    <waypoint x="-138.58" y="-79.90" z="0.00" pitch="0.0" roll="0.0" yaw="-22.1"/>
     <waypoint x="-105.11" y="-81.55" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
+    <waypoint x="-85.87" y="-81.96" z="0.00" pitch="0.0" roll="0.0" yaw="-16.7"/>
+    <waypoint x="-77.22" y="-97.17" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
     <waypoint x="-77.12" y="-134.58" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
+    <waypoint x="-77.03" y="-167.17" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
+    <waypoint x="-76.95" y="-200.17" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
     <waypoint x="-93.43" y="-224.90" z="0.00" pitch="0.0" roll="0.0" yaw="-163.2"/>
+    <waypoint x="-138.16" y="-225.99" z="0.00" pitch="0.0" roll="0.0" yaw="-175.7"/>
     <waypoint x="-182.20" y="-229.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-214.88" y="-229.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-247.14" y="-224.11" z="0.00" pitch="0.0" roll="0.0" yaw="157.2"/>
     <waypoint x="-272.70" y="-205.49" z="0.00" pitch="0.0" roll="0.0" yaw="131.1"/>
+    <waypoint x="-287.68" y="-176.33" z="0.00" pitch="0.0" roll="0.0" yaw="103.5"/>
+    <waypoint x="-289.62" y="-144.48" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
     <waypoint x="-289.62" y="-111.99" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="-289.62" y="-69.48" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
     <waypoint x="-289.62" y="-26.60" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
   </route>
   <route id="4" town="Town04">
     <waypoint x="-10.29" y="242.88" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-52.29" y="242.88" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="-94.09" y="242.88" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-125.29" y="242.88" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-153.54" y="250.51" z="0.02" pitch="0.0" roll="0.0" yaw="151.3"/>
     <waypoint x="-182.47" y="254.12" z="0.69" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-213.74" y="263.71" z="2.67" pitch="0.0" roll="0.0" yaw="126.2"/>
+    <waypoint x="-215.65" y="295.40" z="4.60" pitch="0.0" roll="0.0" yaw="63.7"/>
     <waypoint x="-188.12" y="308.12" z="6.50" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="-154.54" y="308.12" z="7.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="-121.54" y="308.12" z="7.00" pitch="0.0" roll="0.0" yaw="0.0"/>
     <waypoint x="-88.81" y="305.24" z="7.00" pitch="0.0" roll="0.0" yaw="-27.9"/>
+    <waypoint x="-76.86" y="275.87" z="7.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="-76.85" y="242.87" z="7.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
     <waypoint x="-76.83" y="209.86" z="6.18" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="-76.82" y="175.87" z="4.31" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="-76.81" y="142.87" z="2.49" pitch="0.0" roll="0.0" yaw="-90.0"/>
     <waypoint x="-76.79" y="110.06" z="0.69" pitch="0.0" roll="0.0" yaw="-89.9"/>
+    <waypoint x="-76.62" y="90.88" z="0.03" pitch="0.0" roll="0.0" yaw="-81.0"/>
+    <waypoint x="-64.56" y="78.76" z="0.00" pitch="0.0" roll="0.0" yaw="-8.8"/>
     <waypoint x="-28.12" y="78.51" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
+    <waypoint x="-11.59" y="78.28" z="0.00" pitch="0.0" roll="0.0" yaw="-10.7"/>
+    <waypoint x="-2.03" y="65.81" z="0.00" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="-2.05" y="32.81" z="0.00" pitch="0.0" roll="0.0" yaw="-90.1"/>
     <waypoint x="-2.08" y="0.01" z="0.00" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="-2.10" y="-35.19" z="0.00" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="-1.68" y="-70.15" z="0.00" pitch="0.0" roll="0.0" yaw="-71.9"/>
+    <waypoint x="11.02" y="-81.71" z="0.00" pitch="0.0" roll="0.0" yaw="-8.2"/>
     <waypoint x="27.43" y="-81.74" z="0.00" pitch="0.0" roll="0.0" yaw="0.4"/>
+    <waypoint x="66.01" y="-81.48" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
     <waypoint x="104.80" y="-81.55" z="0.00" pitch="0.0" roll="0.0" yaw="-0.2"/>
+    <waypoint x="135.93" y="-80.81" z="0.00" pitch="0.0" roll="0.0" yaw="15.8"/>
+    <waypoint x="148.41" y="-71.39" z="0.00" pitch="0.0" roll="0.0" yaw="58.5"/>
+    <waypoint x="151.68" y="-57.00" z="0.00" pitch="0.0" roll="0.0" yaw="90.2"/>
     <waypoint x="151.60" y="-27.33" z="0.00" pitch="0.0" roll="0.0" yaw="90.2"/>
+    <waypoint x="151.56" y="13.00" z="0.00" pitch="0.0" roll="0.0" yaw="89.8"/>
     <waypoint x="151.67" y="50.62" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="149.81" y="68.73" z="0.00" pitch="0.0" roll="0.0" yaw="113.9"/>
+    <waypoint x="137.83" y="80.17" z="0.00" pitch="0.0" roll="0.0" yaw="159.5"/>
     <waypoint x="104.43" y="81.55" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
+    <waypoint x="84.15" y="82.38" z="0.01" pitch="0.0" roll="0.0" yaw="152.9"/>
+    <waypoint x="76.59" y="98.31" z="0.15" pitch="0.0" roll="0.0" yaw="89.9"/>
     <waypoint x="76.64" y="135.11" z="2.05" pitch="0.0" roll="0.0" yaw="89.9"/>
     <waypoint x="76.69" y="172.30" z="4.09" pitch="0.0" roll="0.0" yaw="89.9"/>
   </route>
   <route id="5" town="Town04">
     <waypoint x="151.67" y="-53.21" z="0.00" pitch="0.0" roll="0.0" yaw="90.1"/>
+    <waypoint x="151.56" y="-12.21" z="0.00" pitch="0.0" roll="0.0" yaw="90.2"/>
     <waypoint x="151.60" y="27.64" z="0.00" pitch="0.0" roll="0.0" yaw="89.8"/>
+    <waypoint x="151.69" y="58.79" z="0.00" pitch="0.0" roll="0.0" yaw="89.8"/>
+    <waypoint x="134.20" y="81.24" z="0.00" pitch="0.0" roll="0.0" yaw="168.0"/>
     <waypoint x="104.43" y="81.55" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
+    <waypoint x="65.23" y="81.49" z="0.00" pitch="0.0" roll="0.0" yaw="179.6"/>
     <waypoint x="27.42" y="81.76" z="0.00" pitch="0.0" roll="0.0" yaw="179.6"/>
+    <waypoint x="-10.77" y="81.98" z="0.00" pitch="0.0" roll="0.0" yaw="179.8"/>
     <waypoint x="-47.80" y="82.04" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
+    <waypoint x="-87.77" y="82.03" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
     <waypoint x="-126.90" y="81.85" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
+    <waypoint x="-151.72" y="61.50" z="0.00" pitch="0.0" roll="0.0" yaw="-93.9"/>
     <waypoint x="-151.81" y="27.91" z="0.00" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="-151.83" y="-12.50" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
     <waypoint x="-151.79" y="-50.11" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
+    <waypoint x="-138.37" y="-79.99" z="0.00" pitch="0.0" roll="0.0" yaw="-22.1"/>
     <waypoint x="-105.11" y="-81.55" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
+    <waypoint x="-85.66" y="-82.03" z="0.00" pitch="0.0" roll="0.0" yaw="-22.2"/>
+    <waypoint x="-77.22" y="-97.39" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
     <waypoint x="-77.12" y="-134.58" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
+    <waypoint x="-77.03" y="-167.39" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
+    <waypoint x="-76.95" y="-200.39" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
     <waypoint x="-93.43" y="-224.90" z="0.00" pitch="0.0" roll="0.0" yaw="-163.2"/>
+    <waypoint x="-138.38" y="-226.01" z="0.00" pitch="0.0" roll="0.0" yaw="-175.7"/>
     <waypoint x="-182.36" y="-229.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-215.11" y="-229.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-247.35" y="-224.03" z="0.00" pitch="0.0" roll="0.0" yaw="157.2"/>
     <waypoint x="-273.64" y="-204.39" z="0.00" pitch="0.0" roll="0.0" yaw="129.6"/>
+    <waypoint x="-288.17" y="-174.16" z="0.00" pitch="0.0" roll="0.0" yaw="102.1"/>
+    <waypoint x="-289.62" y="-141.26" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
     <waypoint x="-289.62" y="-109.26" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="-289.62" y="-76.26" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="-289.62" y="-43.26" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
     <waypoint x="-289.62" y="-10.38" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="-289.62" y="22.74" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="-289.62" y="55.74" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
     <waypoint x="-289.62" y="88.50" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
     <waypoint x="-289.62" y="125.57" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
   </route>
   <route id="6" town="Town04">
     <waypoint x="-27.42" y="-81.75" z="0.00" pitch="0.0" roll="0.0" yaw="-0.4"/>
+    <waypoint x="10.58" y="-81.86" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
     <waypoint x="47.03" y="-81.61" z="0.00" pitch="0.0" roll="0.0" yaw="0.4"/>
+    <waypoint x="87.58" y="-81.47" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
     <waypoint x="127.77" y="-81.65" z="0.00" pitch="0.0" roll="0.0" yaw="-0.2"/>
+    <waypoint x="151.63" y="-61.43" z="0.00" pitch="0.0" roll="0.0" yaw="86.9"/>
     <waypoint x="151.60" y="-27.33" z="0.00" pitch="0.0" roll="0.0" yaw="90.2"/>
+    <waypoint x="151.56" y="12.56" z="0.00" pitch="0.0" roll="0.0" yaw="89.8"/>
     <waypoint x="151.67" y="50.62" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="138.23" y="80.02" z="0.00" pitch="0.0" roll="0.0" yaw="156.6"/>
     <waypoint x="104.43" y="81.55" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
+    <waypoint x="65.45" y="81.49" z="0.00" pitch="0.0" roll="0.0" yaw="179.6"/>
     <waypoint x="27.42" y="81.76" z="0.00" pitch="0.0" roll="0.0" yaw="179.6"/>
+    <waypoint x="-10.55" y="81.98" z="0.00" pitch="0.0" roll="0.0" yaw="179.8"/>
     <waypoint x="-47.80" y="82.04" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
+    <waypoint x="-87.55" y="82.03" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
     <waypoint x="-126.90" y="81.85" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
+    <waypoint x="-151.71" y="61.72" z="0.00" pitch="0.0" roll="0.0" yaw="-93.9"/>
     <waypoint x="-151.81" y="27.91" z="0.00" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="-151.83" y="-12.27" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
     <waypoint x="-151.79" y="-50.11" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
+    <waypoint x="-138.58" y="-79.90" z="0.00" pitch="0.0" roll="0.0" yaw="-22.1"/>
     <waypoint x="-105.11" y="-81.55" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
+    <waypoint x="-85.87" y="-81.96" z="0.00" pitch="0.0" roll="0.0" yaw="-16.7"/>
+    <waypoint x="-77.22" y="-97.17" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
     <waypoint x="-77.12" y="-134.58" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
+    <waypoint x="-77.03" y="-167.17" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
+    <waypoint x="-76.95" y="-200.17" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
     <waypoint x="-93.43" y="-224.90" z="0.00" pitch="0.0" roll="0.0" yaw="-163.2"/>
+    <waypoint x="-138.16" y="-225.99" z="0.00" pitch="0.0" roll="0.0" yaw="-175.7"/>
     <waypoint x="-182.15" y="-229.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-214.88" y="-229.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-246.22" y="-224.50" z="0.00" pitch="0.0" roll="0.0" yaw="157.9"/>
     <waypoint x="-272.41" y="-205.83" z="0.00" pitch="0.0" roll="0.0" yaw="131.1"/>
+    <waypoint x="-287.44" y="-177.30" z="0.00" pitch="0.0" roll="0.0" yaw="104.3"/>
+    <waypoint x="-289.62" y="-144.48" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
     <waypoint x="-289.62" y="-112.84" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="-289.62" y="-79.48" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="-289.62" y="-47.48" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
     <waypoint x="-289.62" y="-15.65" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="-289.62" y="17.52" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="-289.62" y="49.52" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
     <waypoint x="-289.62" y="81.54" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="-289.62" y="114.52" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="-289.62" y="146.52" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
     <waypoint x="-287.12" y="178.50" z="0.00" pitch="0.0" roll="0.0" yaw="74.7"/>
+    <waypoint x="-271.42" y="206.94" z="0.00" pitch="0.0" roll="0.0" yaw="47.8"/>
+    <waypoint x="-245.26" y="224.88" z="0.00" pitch="0.0" roll="0.0" yaw="20.9"/>
     <waypoint x="-213.45" y="229.62" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="-180.85" y="229.62" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="-147.85" y="229.62" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
     <waypoint x="-116.26" y="229.62" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="-82.85" y="229.62" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="-50.85" y="229.62" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
     <waypoint x="-19.08" y="229.62" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
     <waypoint x="-6.93" y="229.62" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
   </route>
   <route id="7" town="Town04">
     <waypoint x="98.74" y="-81.52" z="0.00" pitch="0.0" roll="0.0" yaw="-0.2"/>
+    <waypoint x="137.57" y="-80.27" z="0.00" pitch="0.0" roll="0.0" yaw="21.5"/>
+    <waypoint x="150.76" y="-66.18" z="0.00" pitch="0.0" roll="0.0" yaw="72.7"/>
     <waypoint x="151.66" y="-48.68" z="0.00" pitch="0.0" roll="0.0" yaw="90.2"/>
+    <waypoint x="151.55" y="-10.27" z="0.00" pitch="0.0" roll="0.0" yaw="90.2"/>
     <waypoint x="151.60" y="27.64" z="0.00" pitch="0.0" roll="0.0" yaw="89.8"/>
+    <waypoint x="151.69" y="58.73" z="0.00" pitch="0.0" roll="0.0" yaw="89.8"/>
+    <waypoint x="134.26" y="81.22" z="0.00" pitch="0.0" roll="0.0" yaw="168.0"/>
     <waypoint x="104.43" y="81.55" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
+    <waypoint x="65.29" y="81.49" z="0.00" pitch="0.0" roll="0.0" yaw="179.6"/>
     <waypoint x="27.42" y="81.76" z="0.00" pitch="0.0" roll="0.0" yaw="179.6"/>
+    <waypoint x="7.50" y="80.56" z="0.00" pitch="0.0" roll="0.0" yaw="-154.2"/>
+    <waypoint x="-2.03" y="64.38" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
     <waypoint x="-2.06" y="24.89" z="0.00" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="-2.09" y="-12.62" z="0.00" pitch="0.0" roll="0.0" yaw="-90.1"/>
     <waypoint x="-2.11" y="-49.75" z="0.00" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="-2.16" y="-67.62" z="0.00" pitch="0.0" roll="0.0" yaw="-93.8"/>
+    <waypoint x="-13.58" y="-78.35" z="0.00" pitch="0.0" roll="0.0" yaw="179.6"/>
     <waypoint x="-47.44" y="-78.11" z="0.00" pitch="0.0" roll="0.0" yaw="179.6"/>
+    <waypoint x="-67.38" y="-79.28" z="0.00" pitch="0.0" roll="0.0" yaw="-155.2"/>
+    <waypoint x="-77.22" y="-95.28" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
     <waypoint x="-77.12" y="-134.58" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
+    <waypoint x="-77.03" y="-167.28" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
+    <waypoint x="-76.95" y="-200.28" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
     <waypoint x="-93.43" y="-224.90" z="0.00" pitch="0.0" roll="0.0" yaw="-163.2"/>
+    <waypoint x="-138.27" y="-226.00" z="0.00" pitch="0.0" roll="0.0" yaw="-175.7"/>
     <waypoint x="-181.75" y="-229.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-214.00" y="-229.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-244.46" y="-225.18" z="0.00" pitch="0.0" roll="0.0" yaw="159.3"/>
     <waypoint x="-270.01" y="-208.44" z="0.00" pitch="0.0" roll="0.0" yaw="134.0"/>
+    <waypoint x="-286.37" y="-181.03" z="0.00" pitch="0.0" roll="0.0" yaw="107.9"/>
+    <waypoint x="-289.62" y="-150.37" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
     <waypoint x="-289.62" y="-119.54" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
     <waypoint x="-289.62" y="-107.78" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
   </route>
   <route id="8" town="Town04">
     <waypoint x="1.40" y="-24.41" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="1.43" y="14.59" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
     <waypoint x="1.46" y="51.38" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="0.92" y="70.53" z="0.00" pitch="0.0" roll="0.0" yaw="108.0"/>
+    <waypoint x="-11.97" y="81.88" z="0.00" pitch="0.0" roll="0.0" yaw="171.4"/>
     <waypoint x="-47.80" y="82.04" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
+    <waypoint x="-87.97" y="82.03" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
     <waypoint x="-126.90" y="81.85" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
+    <waypoint x="-151.66" y="62.30" z="0.00" pitch="0.0" roll="0.0" yaw="-96.7"/>
     <waypoint x="-151.81" y="27.91" z="0.00" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="-151.83" y="-11.70" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
     <waypoint x="-151.79" y="-50.11" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
+    <waypoint x="-139.11" y="-79.66" z="0.00" pitch="0.0" roll="0.0" yaw="-25.0"/>
     <waypoint x="-105.11" y="-81.55" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
+    <waypoint x="-66.40" y="-81.48" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
     <waypoint x="-28.09" y="-81.74" z="0.00" pitch="0.0" roll="0.0" yaw="-0.4"/>
+    <waypoint x="9.60" y="-81.86" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
     <waypoint x="47.03" y="-81.61" z="0.00" pitch="0.0" roll="0.0" yaw="0.4"/>
+    <waypoint x="87.60" y="-81.47" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
     <waypoint x="127.77" y="-81.65" z="0.00" pitch="0.0" roll="0.0" yaw="-0.2"/>
+    <waypoint x="144.28" y="-76.26" z="0.00" pitch="0.0" roll="0.0" yaw="41.4"/>
+    <waypoint x="151.64" y="-61.41" z="0.00" pitch="0.0" roll="0.0" yaw="86.9"/>
     <waypoint x="151.60" y="-27.33" z="0.00" pitch="0.0" roll="0.0" yaw="90.2"/>
+    <waypoint x="151.56" y="12.59" z="0.00" pitch="0.0" roll="0.0" yaw="89.8"/>
     <waypoint x="151.67" y="50.62" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="138.21" y="80.02" z="0.00" pitch="0.0" roll="0.0" yaw="156.6"/>
     <waypoint x="104.43" y="81.55" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
+    <waypoint x="84.53" y="82.22" z="0.01" pitch="0.0" roll="0.0" yaw="157.7"/>
+    <waypoint x="76.59" y="97.90" z="0.14" pitch="0.0" roll="0.0" yaw="89.9"/>
     <waypoint x="76.64" y="135.31" z="2.06" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="76.69" y="168.90" z="3.90" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="76.73" y="201.90" z="5.72" pitch="0.0" roll="0.0" yaw="89.9"/>
     <waypoint x="76.78" y="235.04" z="7.00" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="76.82" y="268.90" z="7.00" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="82.75" y="300.44" z="7.00" pitch="0.0" roll="0.0" yaw="48.1"/>
     <waypoint x="113.41" y="308.12" z="7.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="147.55" y="308.12" z="7.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="180.55" y="308.12" z="6.82" pitch="0.0" roll="0.0" yaw="0.0"/>
     <waypoint x="211.33" y="301.37" z="5.04" pitch="0.0" roll="0.0" yaw="-45.5"/>
+    <waypoint x="215.33" y="266.24" z="2.85" pitch="0.0" roll="0.0" yaw="-119.4"/>
     <waypoint x="182.47" y="254.12" z="0.69" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="138.12" y="250.49" z="0.00" pitch="0.0" roll="0.0" yaw="-175.7"/>
     <waypoint x="94.55" y="250.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="62.12" y="250.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="31.12" y="250.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="0.00" y="250.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-31.88" y="250.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-63.88" y="250.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="-94.55" y="250.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-138.88" y="250.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="-181.59" y="250.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-221.88" y="250.35" z="0.00" pitch="0.0" roll="0.0" yaw="-179.0"/>
     <waypoint x="-261.17" y="240.45" z="0.00" pitch="0.0" roll="0.0" yaw="-152.7"/>
   </route>
   <route id="9" town="Town04">
     <waypoint x="-41.26" y="82.03" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
+    <waypoint x="-84.26" y="82.04" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
     <waypoint x="-126.90" y="81.85" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
+    <waypoint x="-151.69" y="62.01" z="0.00" pitch="0.0" roll="0.0" yaw="-93.9"/>
     <waypoint x="-151.81" y="27.91" z="0.00" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="-151.83" y="-11.99" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
     <waypoint x="-151.79" y="-50.11" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
+    <waypoint x="-138.84" y="-79.79" z="0.00" pitch="0.0" roll="0.0" yaw="-25.0"/>
     <waypoint x="-105.11" y="-81.55" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
+    <waypoint x="-66.11" y="-81.48" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
     <waypoint x="-28.09" y="-81.74" z="0.00" pitch="0.0" roll="0.0" yaw="-0.4"/>
+    <waypoint x="9.89" y="-81.86" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
     <waypoint x="47.03" y="-81.61" z="0.00" pitch="0.0" roll="0.0" yaw="0.4"/>
+    <waypoint x="87.89" y="-81.47" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
     <waypoint x="127.77" y="-81.65" z="0.00" pitch="0.0" roll="0.0" yaw="-0.2"/>
+    <waypoint x="144.50" y="-76.06" z="0.00" pitch="0.0" roll="0.0" yaw="41.4"/>
+    <waypoint x="151.65" y="-61.12" z="0.00" pitch="0.0" roll="0.0" yaw="86.9"/>
     <waypoint x="151.60" y="-27.33" z="0.00" pitch="0.0" roll="0.0" yaw="90.2"/>
+    <waypoint x="151.56" y="12.88" z="0.00" pitch="0.0" roll="0.0" yaw="89.8"/>
     <waypoint x="151.67" y="50.62" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="137.94" y="80.13" z="0.00" pitch="0.0" roll="0.0" yaw="159.5"/>
     <waypoint x="104.43" y="81.55" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
+    <waypoint x="84.26" y="82.33" z="0.01" pitch="0.0" roll="0.0" yaw="157.7"/>
+    <waypoint x="76.59" y="98.19" z="0.15" pitch="0.0" roll="0.0" yaw="89.9"/>
     <waypoint x="76.64" y="135.31" z="2.06" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="76.69" y="169.19" z="3.92" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="76.73" y="202.19" z="5.74" pitch="0.0" roll="0.0" yaw="89.9"/>
     <waypoint x="76.78" y="235.04" z="7.00" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="76.82" y="269.19" z="7.00" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="82.95" y="300.65" z="7.00" pitch="0.0" roll="0.0" yaw="48.1"/>
     <waypoint x="113.41" y="308.12" z="7.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="147.84" y="308.12" z="7.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="180.84" y="308.12" z="6.81" pitch="0.0" roll="0.0" yaw="0.0"/>
     <waypoint x="211.33" y="301.37" z="5.04" pitch="0.0" roll="0.0" yaw="-45.5"/>
+    <waypoint x="215.19" y="265.99" z="2.84" pitch="0.0" roll="0.0" yaw="-119.4"/>
     <waypoint x="182.47" y="254.12" z="0.69" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="138.83" y="250.54" z="0.00" pitch="0.0" roll="0.0" yaw="-175.7"/>
     <waypoint x="94.55" y="250.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="62.83" y="250.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="30.83" y="250.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="0.00" y="250.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-32.17" y="250.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-63.17" y="250.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="-94.55" y="250.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-138.17" y="250.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="-181.32" y="250.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-212.17" y="250.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-241.94" y="247.67" z="0.00" pitch="0.0" roll="0.0" yaw="-166.2"/>
     <waypoint x="-269.05" y="235.90" z="0.00" pitch="0.0" roll="0.0" yaw="-147.1"/>
+    <waypoint x="-299.97" y="202.10" z="0.00" pitch="0.0" roll="0.0" yaw="-118.1"/>
     <waypoint x="-310.38" y="159.57" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
     <waypoint x="-310.38" y="125.62" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
   </route>
   <route id="10" town="Town04">
     <waypoint x="-151.81" y="-30.65" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
+    <waypoint x="-146.96" y="-73.54" z="0.00" pitch="0.0" roll="0.0" yaw="-50.6"/>
     <waypoint x="-106.11" y="-81.55" z="0.00" pitch="0.0" roll="0.0" yaw="0.2"/>
+    <waypoint x="-66.44" y="-81.48" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
     <waypoint x="-28.09" y="-81.74" z="0.00" pitch="0.0" roll="0.0" yaw="-0.4"/>
+    <waypoint x="-7.70" y="-80.32" z="0.00" pitch="0.0" roll="0.0" yaw="29.3"/>
+    <waypoint x="1.37" y="-63.86" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
     <waypoint x="1.40" y="-24.87" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="1.43" y="13.14" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
     <waypoint x="1.46" y="49.77" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="1.54" y="68.14" z="0.00" pitch="0.0" roll="0.0" yaw="86.2"/>
+    <waypoint x="13.42" y="78.36" z="0.00" pitch="0.0" roll="0.0" yaw="-0.4"/>
     <waypoint x="46.75" y="78.12" z="0.00" pitch="0.0" roll="0.0" yaw="-0.4"/>
+    <waypoint x="67.17" y="79.52" z="0.01" pitch="0.0" roll="0.0" yaw="28.1"/>
+    <waypoint x="76.59" y="95.80" z="0.09" pitch="0.0" roll="0.0" yaw="89.9"/>
     <waypoint x="76.64" y="135.31" z="2.06" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="76.69" y="168.80" z="3.90" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="76.73" y="201.80" z="5.71" pitch="0.0" roll="0.0" yaw="89.9"/>
     <waypoint x="76.78" y="235.04" z="7.00" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="76.82" y="268.80" z="7.00" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="82.68" y="300.36" z="7.00" pitch="0.0" roll="0.0" yaw="48.1"/>
     <waypoint x="113.41" y="308.12" z="7.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="147.44" y="308.12" z="7.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="180.44" y="308.12" z="6.82" pitch="0.0" roll="0.0" yaw="0.0"/>
     <waypoint x="211.33" y="301.37" z="5.04" pitch="0.0" roll="0.0" yaw="-45.5"/>
+    <waypoint x="215.38" y="266.33" z="2.86" pitch="0.0" roll="0.0" yaw="-117.0"/>
+    <waypoint x="200.88" y="254.89" z="1.73" pitch="0.0" roll="0.0" yaw="-165.1"/>
     <waypoint x="182.47" y="254.12" z="0.69" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="138.23" y="250.50" z="0.00" pitch="0.0" roll="0.0" yaw="-175.7"/>
     <waypoint x="94.64" y="250.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="62.23" y="250.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="31.23" y="250.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="0.36" y="250.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-42.77" y="250.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-84.77" y="250.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-86.00" y="246.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="-94.38" y="246.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-137.00" y="246.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="-179.41" y="246.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-203.00" y="246.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="-226.48" y="246.38" z="0.00" pitch="0.0" roll="0.0" yaw="-175.4"/>
   </route>
   <route id="11" town="Town04">
     <waypoint x="-148.31" y="28.18" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="-145.00" y="70.51" z="0.00" pitch="0.0" roll="0.0" yaw="54.9"/>
     <waypoint x="-104.45" y="78.45" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
+    <waypoint x="-65.60" y="78.57" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
     <waypoint x="-28.12" y="78.51" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
+    <waypoint x="-11.61" y="78.29" z="0.00" pitch="0.0" roll="0.0" yaw="-10.7"/>
+    <waypoint x="-2.03" y="65.83" z="0.00" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="-2.05" y="32.83" z="0.00" pitch="0.0" roll="0.0" yaw="-90.1"/>
     <waypoint x="-2.08" y="0.01" z="0.00" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="-2.10" y="-35.17" z="0.00" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="-1.69" y="-70.12" z="0.00" pitch="0.0" roll="0.0" yaw="-71.9"/>
+    <waypoint x="11.00" y="-81.71" z="0.00" pitch="0.0" roll="0.0" yaw="-8.2"/>
     <waypoint x="27.43" y="-81.74" z="0.00" pitch="0.0" roll="0.0" yaw="0.4"/>
+    <waypoint x="65.99" y="-81.48" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
     <waypoint x="104.80" y="-81.55" z="0.00" pitch="0.0" roll="0.0" yaw="-0.2"/>
+    <waypoint x="135.91" y="-80.82" z="0.00" pitch="0.0" roll="0.0" yaw="15.8"/>
+    <waypoint x="148.40" y="-71.41" z="0.00" pitch="0.0" roll="0.0" yaw="58.5"/>
+    <waypoint x="151.68" y="-57.03" z="0.00" pitch="0.0" roll="0.0" yaw="90.2"/>
     <waypoint x="151.60" y="-27.33" z="0.00" pitch="0.0" roll="0.0" yaw="90.2"/>
+    <waypoint x="151.56" y="12.97" z="0.00" pitch="0.0" roll="0.0" yaw="89.8"/>
     <waypoint x="151.67" y="50.62" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="149.82" y="68.71" z="0.00" pitch="0.0" roll="0.0" yaw="113.9"/>
+    <waypoint x="137.85" y="80.17" z="0.00" pitch="0.0" roll="0.0" yaw="159.5"/>
     <waypoint x="104.43" y="81.55" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
+    <waypoint x="84.17" y="82.36" z="0.01" pitch="0.0" roll="0.0" yaw="157.7"/>
+    <waypoint x="76.59" y="98.29" z="0.15" pitch="0.0" roll="0.0" yaw="89.9"/>
     <waypoint x="76.64" y="135.31" z="2.06" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="76.69" y="169.29" z="3.93" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="76.73" y="202.29" z="5.74" pitch="0.0" roll="0.0" yaw="89.9"/>
     <waypoint x="76.78" y="235.04" z="7.00" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="76.82" y="268.29" z="7.00" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="82.35" y="299.97" z="7.00" pitch="0.0" roll="0.0" yaw="50.4"/>
     <waypoint x="113.41" y="308.12" z="7.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="146.93" y="308.12" z="7.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="179.93" y="308.12" z="6.83" pitch="0.0" roll="0.0" yaw="0.0"/>
     <waypoint x="211.33" y="301.37" z="5.04" pitch="0.0" roll="0.0" yaw="-45.5"/>
+    <waypoint x="215.14" y="265.90" z="2.83" pitch="0.0" roll="0.0" yaw="-119.4"/>
     <waypoint x="182.47" y="254.12" z="0.69" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="139.73" y="250.62" z="0.01" pitch="0.0" roll="0.0" yaw="-174.7"/>
     <waypoint x="97.09" y="250.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="52.74" y="250.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="9.31" y="250.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="-23.60" y="250.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
   </route>
   <route id="12" town="Town04">
     <waypoint x="-2.06" y="18.83" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="-2.09" y="-17.17" z="0.00" pitch="0.0" roll="0.0" yaw="-90.1"/>
     <waypoint x="-2.12" y="-52.06" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="-2.39" y="-69.15" z="0.00" pitch="0.0" roll="0.0" yaw="-106.9"/>
+    <waypoint x="-15.13" y="-78.33" z="0.00" pitch="0.0" roll="0.0" yaw="179.6"/>
     <waypoint x="-47.44" y="-78.11" z="0.00" pitch="0.0" roll="0.0" yaw="179.6"/>
+    <waypoint x="-87.13" y="-77.96" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
     <waypoint x="-126.43" y="-78.14" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
+    <waypoint x="-142.03" y="-73.65" z="0.00" pitch="0.0" roll="0.0" yaw="138.0"/>
+    <waypoint x="-148.27" y="-58.47" z="0.00" pitch="0.0" roll="0.0" yaw="90.1"/>
     <waypoint x="-148.31" y="-26.60" z="0.00" pitch="0.0" roll="0.0" yaw="90.1"/>
+    <waypoint x="-148.33" y="12.53" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
     <waypoint x="-148.29" y="49.42" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="-135.17" y="77.60" z="0.00" pitch="0.0" roll="0.0" yaw="15.1"/>
     <waypoint x="-103.18" y="78.46" z="0.00" pitch="0.0" roll="0.0" yaw="0.2"/>
+    <waypoint x="-65.24" y="78.57" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
     <waypoint x="-28.12" y="78.51" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
+    <waypoint x="9.76" y="78.39" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
     <waypoint x="46.75" y="78.12" z="0.00" pitch="0.0" roll="0.0" yaw="-0.4"/>
+    <waypoint x="67.46" y="79.68" z="0.01" pitch="0.0" roll="0.0" yaw="28.1"/>
+    <waypoint x="76.59" y="96.13" z="0.10" pitch="0.0" roll="0.0" yaw="89.9"/>
     <waypoint x="76.64" y="135.31" z="2.06" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="76.69" y="169.13" z="3.92" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="76.73" y="202.13" z="5.73" pitch="0.0" roll="0.0" yaw="89.9"/>
     <waypoint x="76.78" y="235.04" z="7.00" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="76.82" y="269.13" z="7.00" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="82.91" y="300.61" z="7.00" pitch="0.0" roll="0.0" yaw="48.1"/>
     <waypoint x="113.41" y="308.12" z="7.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="147.78" y="308.12" z="7.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="180.78" y="308.12" z="6.81" pitch="0.0" roll="0.0" yaw="0.0"/>
     <waypoint x="211.33" y="301.37" z="5.04" pitch="0.0" roll="0.0" yaw="-45.5"/>
+    <waypoint x="215.22" y="266.04" z="2.84" pitch="0.0" roll="0.0" yaw="-119.4"/>
     <waypoint x="182.47" y="254.12" z="0.69" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="137.89" y="250.47" z="0.00" pitch="0.0" roll="0.0" yaw="-176.8"/>
     <waypoint x="93.58" y="250.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="60.90" y="250.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="28.90" y="250.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="-3.54" y="250.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-36.10" y="250.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-69.10" y="250.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="-100.65" y="250.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="-112.79" y="250.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
   </route>
   <route id="13" town="Town04">
     <waypoint x="38.79" y="-81.67" z="0.00" pitch="0.0" roll="0.0" yaw="0.4"/>
+    <waypoint x="83.79" y="-81.45" z="0.00" pitch="0.0" roll="0.0" yaw="-0.2"/>
     <waypoint x="127.77" y="-81.65" z="0.00" pitch="0.0" roll="0.0" yaw="-0.2"/>
+    <waypoint x="151.65" y="-61.22" z="0.00" pitch="0.0" roll="0.0" yaw="86.9"/>
     <waypoint x="151.60" y="-27.33" z="0.00" pitch="0.0" roll="0.0" yaw="90.2"/>
+    <waypoint x="151.56" y="12.78" z="0.00" pitch="0.0" roll="0.0" yaw="89.8"/>
     <waypoint x="151.67" y="50.62" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="138.04" y="80.10" z="0.00" pitch="0.0" roll="0.0" yaw="159.5"/>
     <waypoint x="104.43" y="81.55" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
+    <waypoint x="65.24" y="81.49" z="0.00" pitch="0.0" roll="0.0" yaw="179.6"/>
     <waypoint x="27.42" y="81.76" z="0.00" pitch="0.0" roll="0.0" yaw="179.6"/>
+    <waypoint x="-10.76" y="81.98" z="0.00" pitch="0.0" roll="0.0" yaw="179.8"/>
     <waypoint x="-47.80" y="82.04" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
+    <waypoint x="-87.76" y="82.03" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
     <waypoint x="-126.90" y="81.85" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
+    <waypoint x="-151.72" y="61.51" z="0.00" pitch="0.0" roll="0.0" yaw="-93.9"/>
     <waypoint x="-151.81" y="27.91" z="0.00" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="-151.83" y="-12.49" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
     <waypoint x="-151.79" y="-50.11" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
+    <waypoint x="-138.38" y="-79.98" z="0.00" pitch="0.0" roll="0.0" yaw="-22.1"/>
     <waypoint x="-105.11" y="-81.55" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
+    <waypoint x="-85.67" y="-82.02" z="0.00" pitch="0.0" roll="0.0" yaw="-22.2"/>
+    <waypoint x="-77.22" y="-97.38" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
     <waypoint x="-77.12" y="-134.58" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
+    <waypoint x="-77.03" y="-167.38" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
+    <waypoint x="-76.95" y="-200.38" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
     <waypoint x="-93.43" y="-224.90" z="0.00" pitch="0.0" roll="0.0" yaw="-163.2"/>
+    <waypoint x="-138.37" y="-226.01" z="0.00" pitch="0.0" roll="0.0" yaw="-175.7"/>
     <waypoint x="-182.16" y="-229.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-215.09" y="-229.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-246.42" y="-224.42" z="0.00" pitch="0.0" roll="0.0" yaw="157.9"/>
     <waypoint x="-272.48" y="-205.75" z="0.00" pitch="0.0" roll="0.0" yaw="131.1"/>
+    <waypoint x="-287.49" y="-177.09" z="0.00" pitch="0.0" roll="0.0" yaw="104.3"/>
+    <waypoint x="-289.62" y="-144.27" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
     <waypoint x="-289.62" y="-112.64" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="-289.62" y="-79.27" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="-289.62" y="-47.27" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
     <waypoint x="-289.62" y="-15.35" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="-289.62" y="17.73" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="-289.62" y="49.73" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
     <waypoint x="-289.62" y="81.93" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="-289.62" y="114.73" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="-289.62" y="146.73" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
     <waypoint x="-286.99" y="178.98" z="0.00" pitch="0.0" roll="0.0" yaw="73.9"/>
+    <waypoint x="-271.28" y="207.10" z="0.00" pitch="0.0" roll="0.0" yaw="47.8"/>
+    <waypoint x="-244.13" y="225.31" z="0.00" pitch="0.0" roll="0.0" yaw="20.3"/>
     <waypoint x="-212.86" y="229.62" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="-170.64" y="229.62" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
     <waypoint x="-127.74" y="229.62" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
   </route>
   <route id="14" town="Town04">
     <waypoint x="76.89" y="-186.44" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="76.91" y="-147.44" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
     <waypoint x="76.93" y="-108.98" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="87.25" y="-81.55" z="0.00" pitch="0.0" roll="0.0" yaw="10.5"/>
+    <waypoint x="119.25" y="-81.61" z="0.00" pitch="0.0" roll="0.0" yaw="-0.2"/>
     <waypoint x="147.71" y="-72.45" z="0.00" pitch="0.0" roll="0.0" yaw="55.7"/>
+    <waypoint x="151.64" y="-39.76" z="0.00" pitch="0.0" roll="0.0" yaw="90.2"/>
+    <waypoint x="151.54" y="-5.76" z="0.00" pitch="0.0" roll="0.0" yaw="90.1"/>
     <waypoint x="151.60" y="27.64" z="0.00" pitch="0.0" roll="0.0" yaw="89.8"/>
+    <waypoint x="151.69" y="58.24" z="0.00" pitch="0.0" roll="0.0" yaw="89.8"/>
+    <waypoint x="134.74" y="81.12" z="0.00" pitch="0.0" roll="0.0" yaw="168.0"/>
     <waypoint x="104.43" y="81.55" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
+    <waypoint x="65.78" y="81.49" z="0.00" pitch="0.0" roll="0.0" yaw="179.6"/>
     <waypoint x="27.42" y="81.76" z="0.00" pitch="0.0" roll="0.0" yaw="179.6"/>
+    <waypoint x="7.04" y="80.33" z="0.00" pitch="0.0" roll="0.0" yaw="-150.7"/>
+    <waypoint x="-2.03" y="63.87" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
     <waypoint x="-2.06" y="24.89" z="0.00" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="-2.09" y="-13.13" z="0.00" pitch="0.0" roll="0.0" yaw="-90.1"/>
     <waypoint x="-2.11" y="-49.75" z="0.00" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="-2.19" y="-68.13" z="0.00" pitch="0.0" roll="0.0" yaw="-93.8"/>
+    <waypoint x="-14.09" y="-78.34" z="0.00" pitch="0.0" roll="0.0" yaw="179.6"/>
     <waypoint x="-47.44" y="-78.11" z="0.00" pitch="0.0" roll="0.0" yaw="179.6"/>
+    <waypoint x="-67.84" y="-79.50" z="0.00" pitch="0.0" roll="0.0" yaw="-151.8"/>
+    <waypoint x="-77.22" y="-95.79" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
     <waypoint x="-77.12" y="-134.58" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
+    <waypoint x="-77.03" y="-167.79" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
+    <waypoint x="-76.95" y="-200.79" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
     <waypoint x="-93.43" y="-224.90" z="0.00" pitch="0.0" roll="0.0" yaw="-163.2"/>
+    <waypoint x="-138.78" y="-226.04" z="0.00" pitch="0.0" roll="0.0" yaw="-175.7"/>
     <waypoint x="-182.05" y="-229.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-214.51" y="-229.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-245.87" y="-224.64" z="0.00" pitch="0.0" roll="0.0" yaw="157.9"/>
     <waypoint x="-271.82" y="-206.50" z="0.00" pitch="0.0" roll="0.0" yaw="131.8"/>
+    <waypoint x="-287.35" y="-177.66" z="0.00" pitch="0.0" roll="0.0" yaw="105.0"/>
+    <waypoint x="-289.62" y="-145.86" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
     <waypoint x="-289.62" y="-114.52" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="-289.62" y="-81.86" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="-289.62" y="-49.86" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
     <waypoint x="-289.62" y="-18.13" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="-289.62" y="14.14" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="-289.62" y="46.14" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
     <waypoint x="-289.62" y="78.27" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
     <waypoint x="-289.62" y="90.32" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
   </route>
   <route id="15" town="Town04">
     <waypoint x="1.40" y="-34.76" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="1.43" y="8.24" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
     <waypoint x="1.46" y="50.09" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="1.55" y="68.24" z="0.00" pitch="0.0" roll="0.0" yaw="79.3"/>
+    <waypoint x="13.53" y="78.36" z="0.00" pitch="0.0" roll="0.0" yaw="-0.4"/>
     <waypoint x="46.75" y="78.12" z="0.00" pitch="0.0" roll="0.0" yaw="-0.4"/>
+    <waypoint x="86.53" y="77.97" z="0.00" pitch="0.0" roll="0.0" yaw="0.2"/>
     <waypoint x="125.77" y="78.14" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
+    <waypoint x="148.19" y="58.99" z="0.00" pitch="0.0" roll="0.0" yaw="-90.2"/>
     <waypoint x="148.10" y="27.09" z="0.00" pitch="0.0" roll="0.0" yaw="-90.2"/>
+    <waypoint x="148.06" y="-12.01" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
     <waypoint x="148.16" y="-48.66" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
+    <waypoint x="136.37" y="-76.99" z="0.00" pitch="0.0" roll="0.0" yaw="-158.5"/>
     <waypoint x="104.26" y="-78.04" z="0.00" pitch="0.0" roll="0.0" yaw="179.8"/>
+    <waypoint x="65.51" y="-77.98" z="0.00" pitch="0.0" roll="0.0" yaw="-179.6"/>
     <waypoint x="27.40" y="-78.24" z="0.00" pitch="0.0" roll="0.0" yaw="-179.6"/>
+    <waypoint x="-10.49" y="-78.37" z="0.00" pitch="0.0" roll="0.0" yaw="179.7"/>
     <waypoint x="-47.44" y="-78.11" z="0.00" pitch="0.0" roll="0.0" yaw="179.6"/>
+    <waypoint x="-67.30" y="-79.24" z="0.00" pitch="0.0" roll="0.0" yaw="-155.2"/>
+    <waypoint x="-77.22" y="-95.19" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
     <waypoint x="-77.12" y="-134.58" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
+    <waypoint x="-77.03" y="-167.19" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
+    <waypoint x="-76.95" y="-200.19" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
     <waypoint x="-93.43" y="-224.90" z="0.00" pitch="0.0" roll="0.0" yaw="-163.2"/>
+    <waypoint x="-138.19" y="-225.99" z="0.00" pitch="0.0" roll="0.0" yaw="-175.7"/>
     <waypoint x="-182.19" y="-229.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-214.91" y="-229.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-247.17" y="-224.10" z="0.00" pitch="0.0" roll="0.0" yaw="157.2"/>
     <waypoint x="-272.64" y="-205.57" z="0.00" pitch="0.0" roll="0.0" yaw="131.1"/>
+    <waypoint x="-287.69" y="-176.30" z="0.00" pitch="0.0" roll="0.0" yaw="103.5"/>
+    <waypoint x="-289.62" y="-144.46" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
     <waypoint x="-289.62" y="-112.17" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="-289.62" y="-79.46" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="-289.62" y="-46.46" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
     <waypoint x="-289.62" y="-14.67" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="-289.62" y="18.54" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="-289.62" y="50.54" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
     <waypoint x="-289.62" y="82.83" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="-289.62" y="115.54" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="-289.62" y="148.54" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
     <waypoint x="-286.68" y="180.04" z="0.00" pitch="0.0" roll="0.0" yaw="73.2"/>
     <waypoint x="-282.17" y="191.35" z="0.00" pitch="0.0" roll="0.0" yaw="63.0"/>
   </route>
   <route id="16" town="Town04">
     <waypoint x="-148.29" y="47.83" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="-147.37" y="65.73" z="0.00" pitch="0.0" roll="0.0" yaw="71.9"/>
+    <waypoint x="-135.84" y="77.38" z="0.00" pitch="0.0" roll="0.0" yaw="17.9"/>
     <waypoint x="-102.00" y="78.46" z="0.00" pitch="0.0" roll="0.0" yaw="0.2"/>
+    <waypoint x="-63.95" y="78.57" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
     <waypoint x="-28.12" y="78.51" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
+    <waypoint x="-10.98" y="78.12" z="0.00" pitch="0.0" roll="0.0" yaw="-16.8"/>
+    <waypoint x="-2.03" y="65.18" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="-2.05" y="32.18" z="0.00" pitch="0.0" roll="0.0" yaw="-90.1"/>
     <waypoint x="-2.08" y="0.01" z="0.00" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="-2.10" y="-34.82" z="0.00" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="-1.78" y="-69.78" z="0.00" pitch="0.0" roll="0.0" yaw="-76.4"/>
+    <waypoint x="10.65" y="-81.66" z="0.00" pitch="0.0" roll="0.0" yaw="-13.2"/>
     <waypoint x="27.43" y="-81.74" z="0.00" pitch="0.0" roll="0.0" yaw="0.4"/>
+    <waypoint x="66.64" y="-81.48" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
     <waypoint x="104.80" y="-81.55" z="0.00" pitch="0.0" roll="0.0" yaw="-0.2"/>
+    <waypoint x="135.57" y="-80.91" z="0.00" pitch="0.0" roll="0.0" yaw="15.8"/>
+    <waypoint x="151.69" y="-57.38" z="0.00" pitch="0.0" roll="0.0" yaw="90.2"/>
     <waypoint x="151.60" y="-27.33" z="0.00" pitch="0.0" roll="0.0" yaw="90.2"/>
+    <waypoint x="151.56" y="12.62" z="0.00" pitch="0.0" roll="0.0" yaw="89.8"/>
     <waypoint x="151.67" y="50.62" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="149.97" y="68.39" z="0.00" pitch="0.0" roll="0.0" yaw="113.9"/>
+    <waypoint x="138.18" y="80.04" z="0.00" pitch="0.0" roll="0.0" yaw="156.6"/>
     <waypoint x="104.43" y="81.55" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
+    <waypoint x="84.50" y="82.23" z="0.01" pitch="0.0" roll="0.0" yaw="157.7"/>
+    <waypoint x="76.59" y="97.94" z="0.14" pitch="0.0" roll="0.0" yaw="89.9"/>
     <waypoint x="76.64" y="135.31" z="2.06" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="76.69" y="168.94" z="3.91" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="76.73" y="201.94" z="5.72" pitch="0.0" roll="0.0" yaw="89.9"/>
     <waypoint x="76.78" y="235.04" z="7.00" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="76.82" y="268.94" z="7.00" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="82.78" y="300.46" z="7.00" pitch="0.0" roll="0.0" yaw="48.1"/>
     <waypoint x="113.41" y="308.12" z="7.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="147.58" y="308.12" z="7.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="180.58" y="308.12" z="6.81" pitch="0.0" roll="0.0" yaw="0.0"/>
     <waypoint x="211.33" y="301.37" z="5.04" pitch="0.0" roll="0.0" yaw="-45.5"/>
+    <waypoint x="215.32" y="266.21" z="2.85" pitch="0.0" roll="0.0" yaw="-119.4"/>
     <waypoint x="182.47" y="254.12" z="0.69" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="138.09" y="250.49" z="0.00" pitch="0.0" roll="0.0" yaw="-175.7"/>
     <waypoint x="94.38" y="250.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="49.09" y="250.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="5.09" y="250.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="4.00" y="246.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="-0.36" y="246.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-32.00" y="246.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-64.00" y="246.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="-94.64" y="246.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-135.00" y="246.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="-174.49" y="246.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="-178.97" y="246.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
   </route>
   <route id="17" town="Town04">
     <waypoint x="52.23" y="-78.07" z="0.00" pitch="0.0" roll="0.0" yaw="-179.6"/>
+    <waypoint x="12.23" y="-78.35" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
     <waypoint x="-28.06" y="-78.24" z="0.00" pitch="0.0" roll="0.0" yaw="179.6"/>
+    <waypoint x="-66.77" y="-77.98" z="0.00" pitch="0.0" roll="0.0" yaw="179.7"/>
     <waypoint x="-104.57" y="-78.04" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
+    <waypoint x="-145.64" y="-69.35" z="0.00" pitch="0.0" roll="0.0" yaw="120.9"/>
     <waypoint x="-148.31" y="-26.60" z="0.00" pitch="0.0" roll="0.0" yaw="90.1"/>
+    <waypoint x="-148.33" y="12.17" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
     <waypoint x="-148.29" y="49.42" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="-147.27" y="66.06" z="0.00" pitch="0.0" roll="0.0" yaw="71.9"/>
+    <waypoint x="-135.52" y="77.49" z="0.00" pitch="0.0" roll="0.0" yaw="17.9"/>
     <waypoint x="-103.18" y="78.46" z="0.00" pitch="0.0" roll="0.0" yaw="0.2"/>
+    <waypoint x="-65.60" y="78.57" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
     <waypoint x="-28.12" y="78.51" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
+    <waypoint x="9.40" y="78.39" z="0.00" pitch="0.0" roll="0.0" yaw="-0.4"/>
     <waypoint x="46.75" y="78.12" z="0.00" pitch="0.0" roll="0.0" yaw="-0.4"/>
+    <waypoint x="67.15" y="79.51" z="0.01" pitch="0.0" roll="0.0" yaw="28.1"/>
+    <waypoint x="76.59" y="95.77" z="0.09" pitch="0.0" roll="0.0" yaw="89.9"/>
     <waypoint x="76.64" y="135.31" z="2.06" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="76.69" y="168.77" z="3.90" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="76.73" y="201.77" z="5.71" pitch="0.0" roll="0.0" yaw="89.9"/>
     <waypoint x="76.78" y="235.04" z="7.00" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="76.82" y="268.77" z="7.00" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="82.66" y="300.34" z="7.00" pitch="0.0" roll="0.0" yaw="48.1"/>
     <waypoint x="113.41" y="308.12" z="7.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="147.41" y="308.12" z="7.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="180.41" y="308.12" z="6.82" pitch="0.0" roll="0.0" yaw="0.0"/>
     <waypoint x="211.33" y="301.37" z="5.04" pitch="0.0" roll="0.0" yaw="-45.5"/>
+    <waypoint x="214.91" y="265.48" z="2.80" pitch="0.0" roll="0.0" yaw="-121.6"/>
     <waypoint x="182.47" y="254.12" z="0.69" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="143.22" y="251.06" z="0.01" pitch="0.0" roll="0.0" yaw="-171.5"/>
     <waypoint x="105.67" y="250.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="97.56" y="250.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
   </route>
   <route id="18" town="Town04">
     <waypoint x="-148.30" y="40.17" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="-139.17" y="75.88" z="0.00" pitch="0.0" roll="0.0" yaw="29.3"/>
     <waypoint x="-102.95" y="78.46" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
+    <waypoint x="-64.61" y="78.57" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
     <waypoint x="-28.12" y="78.51" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
+    <waypoint x="-11.62" y="78.29" z="0.00" pitch="0.0" roll="0.0" yaw="-10.7"/>
+    <waypoint x="-2.03" y="65.84" z="0.00" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="-2.05" y="32.84" z="0.00" pitch="0.0" roll="0.0" yaw="-90.1"/>
     <waypoint x="-2.08" y="0.01" z="0.00" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="-2.10" y="-35.16" z="0.00" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="-1.69" y="-70.11" z="0.00" pitch="0.0" roll="0.0" yaw="-71.9"/>
+    <waypoint x="10.99" y="-81.71" z="0.00" pitch="0.0" roll="0.0" yaw="-8.2"/>
     <waypoint x="27.43" y="-81.74" z="0.00" pitch="0.0" roll="0.0" yaw="0.4"/>
+    <waypoint x="65.98" y="-81.48" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
     <waypoint x="104.80" y="-81.55" z="0.00" pitch="0.0" roll="0.0" yaw="-0.2"/>
+    <waypoint x="135.90" y="-80.82" z="0.00" pitch="0.0" roll="0.0" yaw="15.8"/>
+    <waypoint x="148.39" y="-71.42" z="0.00" pitch="0.0" roll="0.0" yaw="58.5"/>
+    <waypoint x="151.68" y="-57.04" z="0.00" pitch="0.0" roll="0.0" yaw="90.2"/>
     <waypoint x="151.60" y="-27.33" z="0.00" pitch="0.0" roll="0.0" yaw="90.2"/>
+    <waypoint x="151.56" y="12.96" z="0.00" pitch="0.0" roll="0.0" yaw="89.8"/>
     <waypoint x="151.67" y="50.62" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="149.83" y="68.70" z="0.00" pitch="0.0" roll="0.0" yaw="113.9"/>
+    <waypoint x="137.86" y="80.16" z="0.00" pitch="0.0" roll="0.0" yaw="159.5"/>
     <waypoint x="104.43" y="81.55" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
+    <waypoint x="84.18" y="82.36" z="0.01" pitch="0.0" roll="0.0" yaw="157.7"/>
+    <waypoint x="76.59" y="98.28" z="0.15" pitch="0.0" roll="0.0" yaw="89.9"/>
     <waypoint x="76.64" y="135.31" z="2.06" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="76.69" y="169.28" z="3.93" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="76.73" y="202.28" z="5.74" pitch="0.0" roll="0.0" yaw="89.9"/>
     <waypoint x="76.78" y="235.04" z="7.00" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="76.82" y="268.28" z="7.00" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="82.34" y="299.97" z="7.00" pitch="0.0" roll="0.0" yaw="50.4"/>
     <waypoint x="113.41" y="308.12" z="7.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="146.92" y="308.12" z="7.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="179.92" y="308.12" z="6.83" pitch="0.0" roll="0.0" yaw="0.0"/>
     <waypoint x="211.33" y="301.37" z="5.04" pitch="0.0" roll="0.0" yaw="-45.5"/>
+    <waypoint x="215.15" y="265.91" z="2.83" pitch="0.0" roll="0.0" yaw="-119.4"/>
     <waypoint x="182.47" y="254.12" z="0.69" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="139.74" y="250.63" z="0.01" pitch="0.0" roll="0.0" yaw="-174.7"/>
     <waypoint x="98.05" y="250.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="54.75" y="250.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="12.85" y="250.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="2.20" y="250.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
   </route>
   <route id="19" town="Town04">
     <waypoint x="-139.83" y="75.47" z="0.00" pitch="0.0" roll="0.0" yaw="32.1"/>
+    <waypoint x="-108.38" y="78.44" z="0.00" pitch="0.0" roll="0.0" yaw="0.2"/>
+    <waypoint x="-77.38" y="78.56" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
     <waypoint x="-47.81" y="78.54" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
+    <waypoint x="-15.38" y="78.49" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
+    <waypoint x="-2.74" y="70.52" z="0.00" pitch="0.0" roll="0.0" yaw="-67.9"/>
+    <waypoint x="-2.04" y="55.62" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
     <waypoint x="-2.06" y="24.89" z="0.00" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="-2.09" y="-13.38" z="0.00" pitch="0.0" roll="0.0" yaw="-90.1"/>
     <waypoint x="-2.11" y="-49.75" z="0.00" pitch="0.0" roll="0.0" yaw="-90.1"/>
+    <waypoint x="-2.05" y="-68.38" z="0.00" pitch="0.0" roll="0.0" yaw="-81.5"/>
+    <waypoint x="10.23" y="-81.56" z="0.00" pitch="0.0" roll="0.0" yaw="-13.2"/>
     <waypoint x="47.03" y="-81.61" z="0.00" pitch="0.0" roll="0.0" yaw="0.4"/>
+    <waypoint x="88.20" y="-81.47" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
     <waypoint x="127.77" y="-81.65" z="0.00" pitch="0.0" roll="0.0" yaw="-0.2"/>
+    <waypoint x="144.73" y="-75.86" z="0.00" pitch="0.0" roll="0.0" yaw="41.4"/>
+    <waypoint x="151.67" y="-60.81" z="0.00" pitch="0.0" roll="0.0" yaw="86.9"/>
     <waypoint x="151.60" y="-27.33" z="0.00" pitch="0.0" roll="0.0" yaw="90.2"/>
+    <waypoint x="151.55" y="11.19" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
     <waypoint x="151.67" y="50.62" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="138.58" y="79.87" z="0.00" pitch="0.0" roll="0.0" yaw="156.6"/>
     <waypoint x="104.43" y="81.55" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
+    <waypoint x="84.90" y="82.07" z="0.01" pitch="0.0" roll="0.0" yaw="157.7"/>
+    <waypoint x="76.59" y="97.50" z="0.13" pitch="0.0" roll="0.0" yaw="89.9"/>
     <waypoint x="76.64" y="135.31" z="2.06" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="76.69" y="169.50" z="3.94" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="76.73" y="202.50" z="5.75" pitch="0.0" roll="0.0" yaw="89.9"/>
     <waypoint x="76.78" y="235.04" z="7.00" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="76.82" y="268.50" z="7.00" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="82.49" y="300.14" z="7.00" pitch="0.0" roll="0.0" yaw="48.1"/>
     <waypoint x="113.41" y="308.12" z="7.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="147.15" y="308.12" z="7.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="180.15" y="308.12" z="6.83" pitch="0.0" roll="0.0" yaw="0.0"/>
     <waypoint x="211.33" y="301.37" z="5.04" pitch="0.0" roll="0.0" yaw="-45.5"/>
+    <waypoint x="215.04" y="265.71" z="2.82" pitch="0.0" roll="0.0" yaw="-119.4"/>
     <waypoint x="182.47" y="254.12" z="0.69" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="139.52" y="250.60" z="0.01" pitch="0.0" roll="0.0" yaw="-174.7"/>
     <waypoint x="97.50" y="250.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="66.52" y="250.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="35.52" y="250.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="5.52" y="250.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="4.06" y="246.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-29.00" y="246.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-61.00" y="246.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="-93.44" y="246.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-138.00" y="246.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="-182.02" y="246.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-214.00" y="246.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-245.61" y="242.75" z="0.00" pitch="0.0" roll="0.0" yaw="-162.7"/>
     <waypoint x="-273.88" y="227.83" z="0.00" pitch="0.0" roll="0.0" yaw="-141.5"/>
     <waypoint x="-296.70" y="200.26" z="0.00" pitch="0.0" roll="0.0" yaw="-117.4"/>
   </route>

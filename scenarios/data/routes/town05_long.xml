@@ -3,185 +3,475 @@
 <routes>
   <route id="16" town="Town05">
     <waypoint x="8.95" y="-50.95" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
+    <waypoint x="39.44" y="-53.05" z="0.00" pitch="0.0" roll="0.0" yaw="-35.0"/>
+    <waypoint x="44.82" y="-67.24" z="0.00" pitch="0.0" roll="0.0" yaw="-89.4"/>
+    <waypoint x="44.98" y="-81.24" z="0.00" pitch="0.0" roll="0.0" yaw="-89.3"/>
     <waypoint x="45.32" y="-110.89" z="0.00" pitch="0.0" roll="0.0" yaw="-89.4"/>
+    <waypoint x="43.16" y="-132.83" z="0.00" pitch="0.0" roll="0.0" yaw="-119.1"/>
+    <waypoint x="33.81" y="-139.30" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
+    <waypoint x="23.81" y="-139.28" z="0.00" pitch="0.0" roll="0.0" yaw="179.8"/>
     <waypoint x="-19.39" y="-139.16" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
+    <waypoint x="-39.07" y="-140.08" z="0.00" pitch="0.0" roll="0.0" yaw="-158.4"/>
+    <waypoint x="-51.77" y="-153.42" z="0.00" pitch="0.0" roll="0.0" yaw="-108.4"/>
     <waypoint x="-52.34" y="-190.80" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
+    <waypoint x="-52.28" y="-235.36" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
+    <waypoint x="-45.63" y="-256.37" z="0.00" pitch="0.0" roll="0.0" yaw="-43.0"/>
     <waypoint x="-25.93" y="-261.73" z="0.00" pitch="0.0" roll="0.0" yaw="-0.5"/>
+    <waypoint x="-0.06" y="-261.90" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
     <waypoint x="25.06" y="-261.75" z="0.00" pitch="0.0" roll="0.0" yaw="0.5"/>
+    <waypoint x="43.80" y="-257.13" z="0.00" pitch="0.0" roll="0.0" yaw="40.3"/>
+    <waypoint x="51.41" y="-240.53" z="0.00" pitch="0.0" roll="0.0" yaw="89.3"/>
+    <waypoint x="51.87" y="-203.53" z="0.00" pitch="0.0" roll="0.0" yaw="89.3"/>
+    <waypoint x="55.39" y="-202.35" z="0.00" pitch="0.0" roll="0.0" yaw="89.3"/>
     <waypoint x="55.60" y="-185.68" z="0.00" pitch="0.0" roll="0.0" yaw="89.3"/>
+    <waypoint x="55.87" y="-164.35" z="0.00" pitch="0.0" roll="0.0" yaw="89.3"/>
+    <waypoint x="61.81" y="-145.00" z="0.00" pitch="0.0" roll="0.0" yaw="41.8"/>
     <waypoint x="101.90" y="-141.96" z="0.00" pitch="0.0" roll="0.0" yaw="1.0"/>
+    <waypoint x="124.17" y="-141.58" z="0.00" pitch="0.0" roll="0.0" yaw="1.0"/>
+    <waypoint x="144.81" y="-145.74" z="0.00" pitch="0.0" roll="0.0" yaw="-49.8"/>
     <waypoint x="148.07" y="-189.19" z="0.00" pitch="0.0" roll="0.0" yaw="-89.4"/>
+    <waypoint x="148.38" y="-221.99" z="0.00" pitch="0.0" roll="0.0" yaw="-89.4"/>
+    <waypoint x="150.66" y="-253.59" z="0.00" pitch="0.0" roll="0.0" yaw="-60.0"/>
+    <waypoint x="164.59" y="-261.88" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
     <waypoint x="179.48" y="-261.86" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
+    <waypoint x="223.59" y="-261.79" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
+    <waypoint x="243.63" y="-254.28" z="0.00" pitch="0.0" roll="0.0" yaw="43.2"/>
     <waypoint x="251.80" y="-234.86" z="0.00" pitch="0.0" roll="0.0" yaw="89.8"/>
+    <waypoint x="251.87" y="-201.51" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
     <waypoint x="251.93" y="-169.04" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="251.36" y="-149.58" z="0.00" pitch="0.0" roll="0.0" yaw="107.9"/>
+    <waypoint x="245.59" y="-141.58" z="0.00" pitch="0.0" roll="0.0" yaw="140.6"/>
+    <waypoint x="237.40" y="-138.23" z="0.00" pitch="0.0" roll="0.0" yaw="176.7"/>
     <waypoint x="199.80" y="-137.97" z="0.00" pitch="0.0" roll="0.0" yaw="179.6"/>
+    <waypoint x="160.42" y="-137.47" z="0.00" pitch="0.0" roll="0.0" yaw="163.0"/>
+    <waypoint x="152.68" y="-131.50" z="0.00" pitch="0.0" roll="0.0" yaw="121.4"/>
+    <waypoint x="151.01" y="-121.83" z="0.00" pitch="0.0" roll="0.0" yaw="90.2"/>
     <waypoint x="150.92" y="-102.39" z="0.00" pitch="0.0" roll="0.0" yaw="90.2"/>
     <waypoint x="150.90" y="-96.06" z="0.00" pitch="0.0" roll="0.0" yaw="90.2"/>
   </route>
   <route id="17" town="Town05">
     <waypoint x="-27.97" y="258.26" z="0.00" pitch="0.0" roll="0.0" yaw="-0.7"/>
+    <waypoint x="5.03" y="258.05" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
+    <waypoint x="36.86" y="257.39" z="0.00" pitch="0.0" roll="0.0" yaw="-29.8"/>
+    <waypoint x="45.06" y="243.27" z="0.00" pitch="0.0" roll="0.0" yaw="-88.2"/>
     <waypoint x="44.94" y="228.48" z="0.00" pitch="0.0" roll="0.0" yaw="-90.5"/>
+    <waypoint x="44.65" y="199.27" z="0.00" pitch="0.0" roll="0.0" yaw="-90.5"/>
     <waypoint x="44.39" y="171.86" z="0.00" pitch="0.0" roll="0.0" yaw="-90.5"/>
+    <waypoint x="44.24" y="131.27" z="0.00" pitch="0.0" roll="0.0" yaw="-89.5"/>
     <waypoint x="44.80" y="92.28" z="0.00" pitch="0.0" roll="0.0" yaw="-89.1"/>
+    <waypoint x="45.12" y="71.28" z="0.00" pitch="0.0" roll="0.0" yaw="-89.1"/>
+    <waypoint x="39.04" y="52.59" z="0.00" pitch="0.0" roll="0.0" yaw="-148.3"/>
     <waypoint x="-0.22" y="51.16" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
+    <waypoint x="-41.83" y="54.38" z="0.00" pitch="0.0" roll="0.0" yaw="136.9"/>
     <waypoint x="-45.97" y="93.73" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="-45.96" y="112.14" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="-49.46" y="113.48" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="-51.98" y="131.99" z="0.00" pitch="0.0" roll="0.0" yaw="120.4"/>
+    <waypoint x="-67.22" y="142.15" z="0.00" pitch="0.0" roll="0.0" yaw="177.7"/>
     <waypoint x="-102.90" y="142.16" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-141.22" y="142.14" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="-179.56" y="142.07" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
+    <waypoint x="-211.22" y="142.01" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
+    <waypoint x="-242.90" y="140.19" z="0.00" pitch="0.0" roll="0.0" yaw="-150.2"/>
+    <waypoint x="-251.55" y="127.49" z="0.00" pitch="0.0" roll="0.0" yaw="-92.6"/>
     <waypoint x="-251.49" y="112.82" z="0.00" pitch="0.0" roll="0.0" yaw="-89.7"/>
+    <waypoint x="-251.30" y="80.49" z="0.00" pitch="0.0" roll="0.0" yaw="-89.7"/>
+    <waypoint x="-246.21" y="49.80" z="0.00" pitch="0.0" roll="0.0" yaw="-47.0"/>
     <waypoint x="-216.59" y="43.03" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
+    <waypoint x="-183.29" y="43.21" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
+    <waypoint x="-181.82" y="39.72" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
     <waypoint x="-176.49" y="39.75" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
+    <waypoint x="-147.82" y="39.92" z="0.00" pitch="0.0" roll="0.0" yaw="0.4"/>
     <waypoint x="-119.88" y="40.14" z="0.00" pitch="0.0" roll="0.0" yaw="0.5"/>
     <waypoint x="-112.62" y="40.21" z="0.00" pitch="0.0" roll="0.0" yaw="0.5"/>
   </route>
   <route id="18" town="Town05">
     <waypoint x="79.45" y="-261.64" z="0.00" pitch="0.0" roll="0.0" yaw="-0.2"/>
+    <waypoint x="113.45" y="-261.76" z="0.00" pitch="0.0" roll="0.0" yaw="-0.2"/>
+    <waypoint x="146.45" y="-261.88" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
     <waypoint x="179.48" y="-261.86" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
+    <waypoint x="223.45" y="-261.79" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
+    <waypoint x="243.53" y="-254.38" z="0.00" pitch="0.0" roll="0.0" yaw="43.2"/>
     <waypoint x="251.80" y="-234.86" z="0.00" pitch="0.0" roll="0.0" yaw="89.8"/>
+    <waypoint x="251.87" y="-200.65" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
     <waypoint x="251.93" y="-169.04" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="251.98" y="-136.65" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="251.92" y="-105.65" z="0.00" pitch="0.0" roll="0.0" yaw="90.1"/>
     <waypoint x="251.86" y="-75.64" z="0.00" pitch="0.0" roll="0.0" yaw="90.1"/>
+    <waypoint x="251.76" y="-31.66" z="0.00" pitch="0.0" roll="0.0" yaw="90.2"/>
     <waypoint x="251.62" y="11.24" z="0.00" pitch="0.0" roll="0.0" yaw="90.2"/>
+    <waypoint x="247.90" y="37.50" z="0.00" pitch="0.0" roll="0.0" yaw="125.7"/>
+    <waypoint x="223.75" y="45.96" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
+    <waypoint x="222.26" y="49.46" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
     <waypoint x="197.60" y="49.40" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
+    <waypoint x="156.24" y="53.48" z="0.00" pitch="0.0" roll="0.0" yaw="139.2"/>
     <waypoint x="152.66" y="93.22" z="0.00" pitch="0.0" roll="0.0" yaw="89.5"/>
+    <waypoint x="158.61" y="135.25" z="0.00" pitch="0.0" roll="0.0" yaw="35.7"/>
     <waypoint x="200.71" y="137.83" z="0.00" pitch="0.0" roll="0.0" yaw="0.8"/>
+    <waypoint x="239.12" y="138.56" z="0.00" pitch="0.0" roll="0.0" yaw="14.2"/>
+    <waypoint x="251.63" y="151.57" z="0.00" pitch="0.0" roll="0.0" yaw="81.6"/>
     <waypoint x="251.78" y="169.26" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="251.76" y="213.56" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
     <waypoint x="242.79" y="254.87" z="0.00" pitch="0.0" roll="0.0" yaw="137.3"/>
+    <waypoint x="210.36" y="261.58" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
     <waypoint x="178.32" y="261.44" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
+    <waypoint x="139.36" y="261.40" z="0.00" pitch="0.0" roll="0.0" yaw="179.6"/>
     <waypoint x="102.58" y="261.70" z="0.00" pitch="0.0" roll="0.0" yaw="179.5"/>
     <waypoint x="73.84" y="261.93" z="0.00" pitch="0.0" roll="0.0" yaw="179.5"/>
   </route>
   <route id="19" town="Town05">
     <waypoint x="148.17" y="-199.65" z="0.00" pitch="0.0" roll="0.0" yaw="-89.4"/>
+    <waypoint x="148.55" y="-239.65" z="0.00" pitch="0.0" roll="0.0" yaw="-89.4"/>
+    <waypoint x="147.91" y="-250.55" z="0.00" pitch="0.0" roll="0.0" yaw="-111.9"/>
+    <waypoint x="141.07" y="-257.54" z="0.00" pitch="0.0" roll="0.0" yaw="-157.8"/>
     <waypoint x="122.24" y="-258.30" z="0.00" pitch="0.0" roll="0.0" yaw="179.8"/>
+    <waypoint x="91.19" y="-258.18" z="0.00" pitch="0.0" roll="0.0" yaw="179.8"/>
+    <waypoint x="61.51" y="-256.58" z="0.00" pitch="0.0" roll="0.0" yaw="147.7"/>
     <waypoint x="55.05" y="-228.88" z="0.00" pitch="0.0" roll="0.0" yaw="89.3"/>
+    <waypoint x="55.42" y="-199.66" z="0.00" pitch="0.0" roll="0.0" yaw="89.3"/>
     <waypoint x="55.77" y="-172.12" z="0.00" pitch="0.0" roll="0.0" yaw="89.3"/>
+    <waypoint x="58.50" y="-149.13" z="0.00" pitch="0.0" roll="0.0" yaw="59.0"/>
+    <waypoint x="77.86" y="-142.38" z="0.00" pitch="0.0" roll="0.0" yaw="1.0"/>
     <waypoint x="121.55" y="-141.62" z="0.00" pitch="0.0" roll="0.0" yaw="1.0"/>
+    <waypoint x="143.34" y="-138.93" z="0.00" pitch="0.0" roll="0.0" yaw="33.6"/>
+    <waypoint x="151.00" y="-119.65" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
     <waypoint x="150.81" y="-77.26" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
+    <waypoint x="150.91" y="-32.66" z="0.00" pitch="0.0" roll="0.0" yaw="89.2"/>
     <waypoint x="151.65" y="11.02" z="0.00" pitch="0.0" roll="0.0" yaw="89.0"/>
+    <waypoint x="152.29" y="53.33" z="0.00" pitch="0.0" roll="0.0" yaw="89.4"/>
     <waypoint x="152.66" y="93.22" z="0.00" pitch="0.0" roll="0.0" yaw="89.5"/>
+    <waypoint x="152.95" y="124.33" z="0.00" pitch="0.0" roll="0.0" yaw="89.5"/>
+    <waypoint x="145.95" y="137.95" z="0.00" pitch="0.0" roll="0.0" yaw="143.4"/>
+    <waypoint x="132.59" y="140.85" z="0.00" pitch="0.0" roll="0.0" yaw="179.5"/>
     <waypoint x="102.60" y="141.13" z="0.00" pitch="0.0" roll="0.0" yaw="179.5"/>
+    <waypoint x="59.60" y="141.53" z="0.00" pitch="0.0" roll="0.0" yaw="179.5"/>
     <waypoint x="17.41" y="141.80" z="0.00" pitch="0.0" roll="0.0" yaw="179.7"/>
+    <waypoint x="-14.40" y="141.97" z="0.00" pitch="0.0" roll="0.0" yaw="179.7"/>
+    <waypoint x="-44.56" y="138.40" z="0.00" pitch="0.0" roll="0.0" yaw="-142.2"/>
     <waypoint x="-52.97" y="110.35" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="-52.97" y="79.23" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="-47.61" y="50.68" z="0.00" pitch="0.0" roll="0.0" yaw="-47.4"/>
     <waypoint x="-19.89" y="44.19" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
+    <waypoint x="13.46" y="44.14" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
+    <waypoint x="45.24" y="48.84" z="0.00" pitch="0.0" roll="0.0" yaw="41.7"/>
     <waypoint x="52.01" y="78.62" z="0.00" pitch="0.0" roll="0.0" yaw="90.9"/>
+    <waypoint x="51.66" y="101.67" z="0.00" pitch="0.0" roll="0.0" yaw="90.9"/>
+    <waypoint x="55.13" y="103.42" z="0.00" pitch="0.0" roll="0.0" yaw="90.9"/>
+    <waypoint x="54.69" y="137.41" z="0.00" pitch="0.0" roll="0.0" yaw="90.2"/>
     <waypoint x="54.88" y="171.49" z="0.00" pitch="0.0" roll="0.0" yaw="89.5"/>
+    <waypoint x="55.03" y="186.41" z="0.00" pitch="0.0" roll="0.0" yaw="89.5"/>
+    <waypoint x="51.55" y="188.36" z="0.00" pitch="0.0" roll="0.0" yaw="89.4"/>
     <waypoint x="51.93" y="227.60" z="0.00" pitch="0.0" roll="0.0" yaw="89.4"/>
+    <waypoint x="48.03" y="253.40" z="0.00" pitch="0.0" roll="0.0" yaw="127.1"/>
     <waypoint x="25.13" y="261.77" z="0.00" pitch="0.0" roll="0.0" yaw="-179.2"/>
+    <waypoint x="-0.16" y="261.54" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
     <waypoint x="-25.39" y="261.73" z="0.00" pitch="0.0" roll="0.0" yaw="179.3"/>
+    <waypoint x="-64.16" y="261.99" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
     <waypoint x="-101.19" y="261.93" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
+    <waypoint x="-133.16" y="261.88" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
+    <waypoint x="-147.35" y="256.02" z="0.00" pitch="0.0" roll="0.0" yaw="-129.6"/>
+    <waypoint x="-151.28" y="242.01" z="0.00" pitch="0.0" roll="0.0" yaw="-90.9"/>
     <waypoint x="-151.76" y="210.73" z="0.00" pitch="0.0" roll="0.0" yaw="-90.9"/>
+    <waypoint x="-152.25" y="179.01" z="0.00" pitch="0.0" roll="0.0" yaw="-90.9"/>
+    <waypoint x="-150.93" y="147.33" z="0.00" pitch="0.0" roll="0.0" yaw="-60.9"/>
+    <waypoint x="-138.26" y="138.65" z="0.00" pitch="0.0" roll="0.0" yaw="-3.0"/>
     <waypoint x="-123.03" y="138.65" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="-91.26" y="138.66" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="-59.72" y="141.10" z="0.00" pitch="0.0" roll="0.0" yaw="30.1"/>
+    <waypoint x="-49.83" y="153.24" z="0.00" pitch="0.0" roll="0.0" yaw="74.6"/>
     <waypoint x="-49.09" y="168.24" z="0.00" pitch="0.0" roll="0.0" yaw="89.2"/>
     <waypoint x="-49.01" y="174.58" z="0.00" pitch="0.0" roll="0.0" yaw="89.2"/>
   </route>
   <route id="20" town="Town05">
     <waypoint x="52.32" y="-111.25" z="0.00" pitch="0.0" roll="0.0" yaw="90.6"/>
+    <waypoint x="51.97" y="-80.25" z="0.00" pitch="0.0" roll="0.0" yaw="90.6"/>
+    <waypoint x="46.67" y="-50.61" z="0.00" pitch="0.0" roll="0.0" yaw="133.2"/>
     <waypoint x="19.07" y="-43.89" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
+    <waypoint x="-12.28" y="-44.07" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
+    <waypoint x="-42.36" y="-48.10" z="0.00" pitch="0.0" roll="0.0" yaw="-142.4"/>
+    <waypoint x="-50.68" y="-61.30" z="0.00" pitch="0.0" roll="0.0" yaw="-97.8"/>
     <waypoint x="-51.05" y="-76.12" z="0.00" pitch="0.0" roll="0.0" yaw="-91.2"/>
+    <waypoint x="-51.70" y="-107.28" z="0.00" pitch="0.0" roll="0.0" yaw="-91.2"/>
+    <waypoint x="-47.03" y="-135.95" z="0.00" pitch="0.0" roll="0.0" yaw="-46.9"/>
     <waypoint x="-19.40" y="-142.66" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
+    <waypoint x="14.94" y="-142.75" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
+    <waypoint x="48.94" y="-142.78" z="0.00" pitch="0.0" roll="0.0" yaw="0.4"/>
     <waypoint x="82.26" y="-142.31" z="0.00" pitch="0.0" roll="0.0" yaw="1.0"/>
+    <waypoint x="112.93" y="-141.77" z="0.00" pitch="0.0" roll="0.0" yaw="1.0"/>
+    <waypoint x="142.56" y="-139.43" z="0.00" pitch="0.0" roll="0.0" yaw="30.3"/>
+    <waypoint x="151.02" y="-126.58" z="0.00" pitch="0.0" roll="0.0" yaw="87.3"/>
     <waypoint x="150.97" y="-112.56" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
+    <waypoint x="150.82" y="-78.58" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
+    <waypoint x="150.78" y="-44.58" z="0.00" pitch="0.0" roll="0.0" yaw="89.6"/>
     <waypoint x="151.25" y="-11.98" z="0.00" pitch="0.0" roll="0.0" yaw="89.0"/>
+    <waypoint x="151.81" y="29.41" z="0.00" pitch="0.0" roll="0.0" yaw="95.9"/>
+    <waypoint x="139.02" y="44.99" z="0.00" pitch="0.0" roll="0.0" yaw="157.3"/>
     <waypoint x="119.54" y="46.36" z="0.00" pitch="0.0" roll="0.0" yaw="179.0"/>
+    <waypoint x="86.17" y="46.96" z="0.00" pitch="0.0" roll="0.0" yaw="178.9"/>
+    <waypoint x="55.53" y="42.20" z="0.00" pitch="0.0" roll="0.0" yaw="-137.0"/>
     <waypoint x="48.67" y="12.29" z="0.00" pitch="0.0" roll="0.0" yaw="-90.6"/>
+    <waypoint x="48.37" y="-30.76" z="0.00" pitch="0.0" roll="0.0" yaw="-83.7"/>
+    <waypoint x="62.21" y="-46.58" z="0.00" pitch="0.0" roll="0.0" yaw="-18.8"/>
     <waypoint x="82.57" y="-47.37" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
+    <waypoint x="86.13" y="-47.39" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
+    <waypoint x="87.30" y="-50.90" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
     <waypoint x="121.35" y="-51.06" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
+    <waypoint x="151.30" y="-51.12" z="0.00" pitch="0.0" roll="0.0" yaw="0.2"/>
     <waypoint x="181.00" y="-50.85" z="0.00" pitch="0.0" roll="0.0" yaw="0.6"/>
+    <waypoint x="225.30" y="-50.37" z="0.00" pitch="0.0" roll="0.0" yaw="0.6"/>
+    <waypoint x="245.81" y="-55.68" z="0.00" pitch="0.0" roll="0.0" yaw="-48.0"/>
     <waypoint x="248.36" y="-75.64" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
+    <waypoint x="248.45" y="-118.00" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
+    <waypoint x="242.22" y="-136.68" z="0.00" pitch="0.0" roll="0.0" yaw="-148.8"/>
     <waypoint x="221.44" y="-138.12" z="0.00" pitch="0.0" roll="0.0" yaw="179.6"/>
+    <waypoint x="189.52" y="-137.91" z="0.00" pitch="0.0" roll="0.0" yaw="179.6"/>
+    <waypoint x="157.68" y="-138.78" z="0.00" pitch="0.0" roll="0.0" yaw="-157.8"/>
+    <waypoint x="147.74" y="-151.67" z="0.00" pitch="0.0" roll="0.0" yaw="-92.5"/>
     <waypoint x="147.85" y="-167.08" z="0.00" pitch="0.0" roll="0.0" yaw="-89.4"/>
+    <waypoint x="148.09" y="-191.67" z="0.00" pitch="0.0" roll="0.0" yaw="-89.4"/>
     <waypoint x="148.32" y="-215.48" z="0.00" pitch="0.0" roll="0.0" yaw="-89.4"/>
   </route>
   <route id="21" town="Town05">
     <waypoint x="-176.92" y="50.24" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
+    <waypoint x="-221.92" y="50.00" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
+    <waypoint x="-243.90" y="54.20" z="0.00" pitch="0.0" roll="0.0" yaw="139.7"/>
     <waypoint x="-247.78" y="75.45" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
+    <waypoint x="-247.95" y="106.98" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
+    <waypoint x="-248.12" y="138.98" z="0.00" pitch="0.0" roll="0.0" yaw="90.2"/>
     <waypoint x="-248.17" y="170.40" z="0.00" pitch="0.0" roll="0.0" yaw="90.1"/>
+    <waypoint x="-248.20" y="202.98" z="0.00" pitch="0.0" roll="0.0" yaw="90.1"/>
+    <waypoint x="-248.21" y="235.98" z="0.00" pitch="0.0" roll="0.0" yaw="88.7"/>
     <waypoint x="-228.34" y="258.03" z="0.00" pitch="0.0" roll="0.0" yaw="8.5"/>
+    <waypoint x="-192.54" y="258.31" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
+    <waypoint x="-156.55" y="258.34" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
     <waypoint x="-121.23" y="258.40" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
+    <waypoint x="-89.55" y="258.45" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
+    <waypoint x="-57.55" y="258.49" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
     <waypoint x="-25.43" y="258.23" z="0.00" pitch="0.0" roll="0.0" yaw="-0.7"/>
+    <waypoint x="-7.44" y="248.18" z="0.03" pitch="0.0" roll="0.0" yaw="-70.2"/>
     <waypoint x="-6.32" y="226.31" z="0.60" pitch="0.0" roll="0.0" yaw="-90.0"/>
   </route>
   <route id="22" town="Town05">
     <waypoint x="151.66" y="11.97" z="0.00" pitch="0.0" roll="0.0" yaw="89.0"/>
+    <waypoint x="152.29" y="52.97" z="0.00" pitch="0.0" roll="0.0" yaw="89.4"/>
     <waypoint x="152.66" y="93.22" z="0.00" pitch="0.0" roll="0.0" yaw="89.5"/>
+    <waypoint x="152.94" y="123.96" z="0.00" pitch="0.0" roll="0.0" yaw="89.5"/>
+    <waypoint x="132.96" y="140.84" z="0.00" pitch="0.0" roll="0.0" yaw="179.5"/>
     <waypoint x="102.60" y="141.13" z="0.00" pitch="0.0" roll="0.0" yaw="179.5"/>
+    <waypoint x="59.96" y="144.87" z="0.00" pitch="0.0" roll="0.0" yaw="135.8"/>
+    <waypoint x="55.03" y="186.51" z="0.00" pitch="0.0" roll="0.0" yaw="89.5"/>
+    <waypoint x="51.55" y="188.36" z="0.00" pitch="0.0" roll="0.0" yaw="89.4"/>
     <waypoint x="51.62" y="195.77" z="0.00" pitch="0.0" roll="0.0" yaw="89.4"/>
+    <waypoint x="52.03" y="238.35" z="0.00" pitch="0.0" roll="0.0" yaw="89.5"/>
+    <waypoint x="43.82" y="257.65" z="0.00" pitch="0.0" roll="0.0" yaw="140.8"/>
     <waypoint x="25.13" y="261.77" z="0.00" pitch="0.0" roll="0.0" yaw="-179.2"/>
+    <waypoint x="-0.16" y="261.54" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
     <waypoint x="-25.39" y="261.73" z="0.00" pitch="0.0" roll="0.0" yaw="179.3"/>
+    <waypoint x="-64.16" y="261.99" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
     <waypoint x="-101.19" y="261.93" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
+    <waypoint x="-133.16" y="261.88" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
+    <waypoint x="-147.35" y="256.02" z="0.00" pitch="0.0" roll="0.0" yaw="-129.6"/>
+    <waypoint x="-151.28" y="242.01" z="0.00" pitch="0.0" roll="0.0" yaw="-90.9"/>
     <waypoint x="-151.76" y="210.73" z="0.00" pitch="0.0" roll="0.0" yaw="-90.9"/>
+    <waypoint x="-152.26" y="178.01" z="0.00" pitch="0.0" roll="0.0" yaw="-90.9"/>
+    <waypoint x="-152.71" y="145.02" z="0.00" pitch="0.0" roll="0.0" yaw="-90.2"/>
     <waypoint x="-152.15" y="113.06" z="0.00" pitch="0.0" roll="0.0" yaw="-88.6"/>
+    <waypoint x="-151.30" y="79.03" z="0.00" pitch="0.0" roll="0.0" yaw="-88.6"/>
+    <waypoint x="-150.55" y="45.04" z="0.00" pitch="0.0" roll="0.0" yaw="-89.3"/>
     <waypoint x="-150.45" y="11.52" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="-150.46" y="-32.96" z="0.00" pitch="0.0" roll="0.0" yaw="-90.1"/>
     <waypoint x="-150.80" y="-76.72" z="0.00" pitch="0.0" roll="0.0" yaw="-90.7"/>
+    <waypoint x="-151.30" y="-119.95" z="0.00" pitch="0.0" roll="0.0" yaw="-90.7"/>
+    <waypoint x="-143.30" y="-139.02" z="0.00" pitch="0.0" roll="0.0" yaw="-33.7"/>
     <waypoint x="-122.76" y="-141.38" z="0.00" pitch="0.0" roll="0.0" yaw="-1.0"/>
     <waypoint x="-77.54" y="-142.13" z="0.00" pitch="0.0" roll="0.0" yaw="-1.0"/>
   </route>
   <route id="23" town="Town05">
     <waypoint x="2.23" y="44.16" z="0.00" pitch="0.0" roll="0.0" yaw="-0.1"/>
+    <waypoint x="44.23" y="44.08" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
     <waypoint x="84.72" y="43.48" z="0.00" pitch="0.0" roll="0.0" yaw="-1.0"/>
+    <waypoint x="106.22" y="43.10" z="0.00" pitch="0.0" roll="0.0" yaw="-1.0"/>
+    <waypoint x="108.16" y="39.56" z="0.00" pitch="0.0" roll="0.0" yaw="-1.0"/>
     <waypoint x="120.94" y="39.33" z="0.00" pitch="0.0" roll="0.0" yaw="-1.0"/>
+    <waypoint x="153.15" y="38.86" z="0.00" pitch="0.0" roll="0.0" yaw="-0.4"/>
     <waypoint x="183.22" y="38.87" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
+    <waypoint x="206.15" y="38.92" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
+    <waypoint x="207.96" y="42.43" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
+    <waypoint x="241.46" y="45.07" z="0.00" pitch="0.0" roll="0.0" yaw="30.4"/>
+    <waypoint x="251.47" y="59.36" z="0.00" pitch="0.0" roll="0.0" yaw="83.1"/>
     <waypoint x="251.61" y="75.17" z="0.00" pitch="0.0" roll="0.0" yaw="89.8"/>
+    <waypoint x="251.73" y="120.36" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="243.13" y="140.07" z="0.00" pitch="0.0" roll="0.0" yaw="150.8"/>
     <waypoint x="221.56" y="141.61" z="0.00" pitch="0.0" roll="0.0" yaw="-179.2"/>
+    <waypoint x="188.45" y="141.17" z="0.00" pitch="0.0" roll="0.0" yaw="-179.2"/>
+    <waypoint x="155.46" y="140.76" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
     <waypoint x="123.10" y="140.93" z="0.00" pitch="0.0" roll="0.0" yaw="179.5"/>
+    <waypoint x="90.46" y="141.24" z="0.00" pitch="0.0" roll="0.0" yaw="179.5"/>
+    <waypoint x="58.03" y="138.62" z="0.00" pitch="0.0" roll="0.0" yaw="-147.7"/>
     <waypoint x="48.05" y="109.01" z="0.00" pitch="0.0" roll="0.0" yaw="-89.1"/>
+    <waypoint x="48.71" y="65.32" z="0.00" pitch="0.0" roll="0.0" yaw="-89.1"/>
     <waypoint x="48.76" y="21.86" z="0.00" pitch="0.0" roll="0.0" yaw="-90.6"/>
+    <waypoint x="48.65" y="10.33" z="0.00" pitch="0.0" roll="0.0" yaw="-90.6"/>
+    <waypoint x="45.13" y="8.40" z="0.00" pitch="0.0" roll="0.0" yaw="-90.6"/>
     <waypoint x="44.91" y="-13.08" z="0.00" pitch="0.0" roll="0.0" yaw="-90.6"/>
+    <waypoint x="44.66" y="-44.60" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
     <waypoint x="44.92" y="-75.80" z="0.00" pitch="0.0" roll="0.0" yaw="-89.4"/>
+    <waypoint x="45.39" y="-117.59" z="0.00" pitch="0.0" roll="0.0" yaw="-89.4"/>
+    <waypoint x="39.86" y="-137.01" z="0.00" pitch="0.0" roll="0.0" yaw="-136.8"/>
     <waypoint x="19.65" y="-139.27" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
+    <waypoint x="-12.55" y="-139.18" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
+    <waypoint x="-43.75" y="-142.65" z="0.00" pitch="0.0" roll="0.0" yaw="-144.5"/>
     <waypoint x="-52.37" y="-171.82" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
+    <waypoint x="-52.33" y="-200.71" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
     <waypoint x="-52.29" y="-228.75" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
+    <waypoint x="-48.11" y="-253.71" z="0.00" pitch="0.0" roll="0.0" yaw="-52.2"/>
     <waypoint x="-25.93" y="-261.73" z="0.00" pitch="0.0" roll="0.0" yaw="-0.5"/>
+    <waypoint x="-6.67" y="-257.63" z="0.01" pitch="0.0" roll="0.0" yaw="37.8"/>
+    <waypoint x="2.06" y="-240.58" z="0.07" pitch="0.0" roll="0.0" yaw="90.0"/>
     <waypoint x="2.07" y="-201.10" z="2.01" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="2.08" y="-168.58" z="3.80" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="2.08" y="-135.58" z="5.62" pitch="0.0" roll="0.0" yaw="90.0"/>
     <waypoint x="2.09" y="-103.42" z="6.99" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="2.10" y="-72.58" z="7.00" pitch="0.0" roll="0.0" yaw="90.0"/>
     <waypoint x="2.11" y="-42.36" z="7.00" pitch="0.0" roll="0.0" yaw="90.0"/>
   </route>
   <route id="24" town="Town05">
     <waypoint x="-15.61" y="-47.59" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
+    <waypoint x="-2.61" y="-47.52" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
+    <waypoint x="-1.14" y="-51.01" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
+    <waypoint x="39.85" y="-50.78" z="0.00" pitch="0.0" roll="0.0" yaw="0.2"/>
     <waypoint x="80.48" y="-50.86" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
+    <waypoint x="123.85" y="-51.08" z="0.00" pitch="0.0" roll="0.0" yaw="-0.3"/>
+    <waypoint x="144.26" y="-56.91" z="0.00" pitch="0.0" roll="0.0" yaw="-46.3"/>
     <waypoint x="147.31" y="-77.28" z="0.00" pitch="0.0" roll="0.0" yaw="-89.7"/>
+    <waypoint x="147.45" y="-108.08" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
+    <waypoint x="147.60" y="-138.08" z="0.00" pitch="0.0" roll="0.0" yaw="-89.6"/>
     <waypoint x="147.86" y="-168.00" z="0.00" pitch="0.0" roll="0.0" yaw="-89.4"/>
+    <waypoint x="148.17" y="-200.08" z="0.00" pitch="0.0" roll="0.0" yaw="-89.4"/>
     <waypoint x="148.48" y="-231.57" z="0.00" pitch="0.0" roll="0.0" yaw="-89.4"/>
+    <waypoint x="146.16" y="-253.49" z="0.00" pitch="0.0" roll="0.0" yaw="-129.2"/>
+    <waypoint x="124.76" y="-258.31" z="0.00" pitch="0.0" roll="0.0" yaw="179.8"/>
     <waypoint x="81.19" y="-258.14" z="0.00" pitch="0.0" roll="0.0" yaw="179.8"/>
+    <waypoint x="61.16" y="-256.32" z="0.00" pitch="0.0" roll="0.0" yaw="142.6"/>
+    <waypoint x="54.91" y="-240.22" z="0.00" pitch="0.0" roll="0.0" yaw="89.3"/>
+    <waypoint x="55.36" y="-204.23" z="0.00" pitch="0.0" roll="0.0" yaw="89.3"/>
+    <waypoint x="51.89" y="-202.30" z="0.00" pitch="0.0" roll="0.0" yaw="89.3"/>
     <waypoint x="51.94" y="-197.96" z="0.00" pitch="0.0" roll="0.0" yaw="89.3"/>
+    <waypoint x="52.38" y="-156.31" z="0.00" pitch="0.0" roll="0.0" yaw="96.4"/>
+    <waypoint x="39.88" y="-140.53" z="0.00" pitch="0.0" roll="0.0" yaw="157.3"/>
     <waypoint x="19.65" y="-139.27" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
+    <waypoint x="-13.94" y="-139.18" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
+    <waypoint x="-47.94" y="-139.04" z="0.00" pitch="0.0" roll="0.0" yaw="179.5"/>
     <waypoint x="-82.06" y="-138.56" z="0.00" pitch="0.0" roll="0.0" yaw="179.0"/>
+    <waypoint x="-114.94" y="-138.01" z="0.00" pitch="0.0" roll="0.0" yaw="179.0"/>
+    <waypoint x="-146.93" y="-137.54" z="0.00" pitch="0.0" roll="0.0" yaw="179.7"/>
     <waypoint x="-178.59" y="-137.78" z="0.00" pitch="0.0" roll="0.0" yaw="-179.3"/>
+    <waypoint x="-211.93" y="-138.17" z="0.00" pitch="0.0" roll="0.0" yaw="-179.3"/>
+    <waypoint x="-243.60" y="-140.27" z="0.00" pitch="0.0" roll="0.0" yaw="-149.9"/>
     <waypoint x="-252.19" y="-169.33" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
+    <waypoint x="-251.98" y="-212.99" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
     <waypoint x="-243.31" y="-254.44" z="0.00" pitch="0.0" roll="0.0" yaw="-42.7"/>
+    <waypoint x="-211.98" y="-261.50" z="0.00" pitch="0.0" roll="0.0" yaw="0.4"/>
     <waypoint x="-179.49" y="-261.28" z="0.00" pitch="0.0" roll="0.0" yaw="0.4"/>
+    <waypoint x="-160.05" y="-260.54" z="0.00" pitch="0.0" roll="0.0" yaw="18.2"/>
+    <waypoint x="-148.74" y="-246.54" z="0.00" pitch="0.0" roll="0.0" yaw="86.7"/>
     <waypoint x="-148.49" y="-209.79" z="0.00" pitch="0.0" roll="0.0" yaw="89.6"/>
+    <waypoint x="-148.27" y="-176.54" z="0.00" pitch="0.0" roll="0.0" yaw="89.6"/>
+    <waypoint x="-148.05" y="-144.54" z="0.00" pitch="0.0" roll="0.0" yaw="89.5"/>
     <waypoint x="-147.71" y="-112.32" z="0.00" pitch="0.0" roll="0.0" yaw="89.3"/>
+    <waypoint x="-147.35" y="-80.54" z="0.00" pitch="0.0" roll="0.0" yaw="89.4"/>
+    <waypoint x="-153.09" y="-50.22" z="0.00" pitch="0.0" roll="0.0" yaw="134.2"/>
     <waypoint x="-182.67" y="-44.04" z="0.00" pitch="0.0" roll="0.0" yaw="179.0"/>
+    <waypoint x="-184.40" y="-44.01" z="0.00" pitch="0.0" roll="0.0" yaw="179.0"/>
+    <waypoint x="-186.12" y="-40.48" z="0.00" pitch="0.0" roll="0.0" yaw="179.1"/>
+    <waypoint x="-228.11" y="-39.79" z="0.00" pitch="0.0" roll="0.0" yaw="179.0"/>
+    <waypoint x="-246.95" y="-31.14" z="0.00" pitch="0.0" roll="0.0" yaw="115.7"/>
     <waypoint x="-247.59" y="-11.62" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="-247.60" y="32.77" z="0.00" pitch="0.0" roll="0.0" yaw="90.1"/>
     <waypoint x="-247.78" y="75.45" z="0.00" pitch="0.0" roll="0.0" yaw="90.3"/>
+    <waypoint x="-248.01" y="117.77" z="0.00" pitch="0.0" roll="0.0" yaw="90.4"/>
+    <waypoint x="-241.33" y="137.19" z="0.00" pitch="0.0" roll="0.0" yaw="27.2"/>
     <waypoint x="-221.42" y="138.48" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
+    <waypoint x="-189.55" y="138.55" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
+    <waypoint x="-157.89" y="140.43" z="0.00" pitch="0.0" roll="0.0" yaw="29.3"/>
     <waypoint x="-148.90" y="168.82" z="0.00" pitch="0.0" roll="0.0" yaw="89.1"/>
+    <waypoint x="-148.41" y="201.10" z="0.00" pitch="0.0" roll="0.0" yaw="89.1"/>
     <waypoint x="-147.94" y="231.61" z="0.00" pitch="0.0" roll="0.0" yaw="89.1"/>
+    <waypoint x="-144.44" y="254.22" z="0.00" pitch="0.0" roll="0.0" yaw="46.5"/>
+    <waypoint x="-123.69" y="258.39" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
     <waypoint x="-81.15" y="258.47" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
+    <waypoint x="-52.69" y="258.48" z="0.00" pitch="0.0" roll="0.0" yaw="-0.2"/>
     <waypoint x="-25.43" y="258.23" z="0.00" pitch="0.0" roll="0.0" yaw="-0.7"/>
+    <waypoint x="-10.28" y="253.60" z="0.02" pitch="0.0" roll="0.0" yaw="-53.9"/>
+    <waypoint x="-6.32" y="238.46" z="0.11" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="-6.33" y="206.46" z="1.69" pitch="0.0" roll="0.0" yaw="-90.0"/>
     <waypoint x="-6.33" y="174.80" z="3.43" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="-6.34" y="141.46" z="5.26" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="-6.35" y="108.46" z="6.90" pitch="0.0" roll="0.0" yaw="-90.0"/>
     <waypoint x="-6.36" y="74.99" z="7.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
     <waypoint x="-6.37" y="37.56" z="7.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
   </route>
   <route id="25" town="Town05">
     <waypoint x="-76.43" y="258.47" z="0.00" pitch="0.0" roll="0.0" yaw="0.1"/>
+    <waypoint x="-43.43" y="258.42" z="0.00" pitch="0.0" roll="0.0" yaw="-0.5"/>
+    <waypoint x="-11.39" y="254.94" z="0.01" pitch="0.0" roll="0.0" yaw="-46.8"/>
     <waypoint x="-6.32" y="224.68" z="0.69" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="-6.33" y="186.20" z="2.80" pitch="0.0" roll="0.0" yaw="-90.0"/>
     <waypoint x="-6.34" y="149.68" z="4.81" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="-6.35" y="111.20" z="6.82" pitch="0.0" roll="0.0" yaw="-90.0"/>
     <waypoint x="-6.36" y="74.68" z="7.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="-6.36" y="62.20" z="7.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="-2.61" y="61.18" z="7.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="-2.63" y="17.18" z="7.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
     <waypoint x="-2.64" y="-25.31" z="7.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="-2.65" y="-58.82" z="7.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="-2.65" y="-91.82" z="7.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
     <waypoint x="-2.66" y="-125.27" z="6.18" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="-2.67" y="-158.82" z="4.34" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="-2.68" y="-191.82" z="2.53" pitch="0.0" roll="0.0" yaw="-90.0"/>
     <waypoint x="-2.69" y="-225.24" z="0.69" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="0.64" y="-252.09" z="0.02" pitch="0.0" roll="0.0" yaw="-53.9"/>
+    <waypoint x="12.38" y="-261.03" z="0.01" pitch="0.0" roll="0.0" yaw="-16.9"/>
     <waypoint x="25.06" y="-261.75" z="0.00" pitch="0.0" roll="0.0" yaw="0.5"/>
+    <waypoint x="46.22" y="-254.81" z="0.00" pitch="0.0" roll="0.0" yaw="47.2"/>
+    <waypoint x="51.49" y="-234.18" z="0.00" pitch="0.0" roll="0.0" yaw="89.3"/>
     <waypoint x="52.03" y="-191.00" z="0.00" pitch="0.0" roll="0.0" yaw="89.3"/>
+    <waypoint x="51.73" y="-153.26" z="0.00" pitch="0.0" roll="0.0" yaw="108.4"/>
+    <waypoint x="37.89" y="-139.82" z="0.00" pitch="0.0" roll="0.0" yaw="164.4"/>
     <waypoint x="19.65" y="-139.27" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
+    <waypoint x="-11.06" y="-139.18" z="0.00" pitch="0.0" roll="0.0" yaw="179.9"/>
+    <waypoint x="-40.88" y="-135.45" z="0.00" pitch="0.0" roll="0.0" yaw="132.2"/>
     <waypoint x="-44.70" y="-106.94" z="0.00" pitch="0.0" roll="0.0" yaw="88.8"/>
+    <waypoint x="-44.23" y="-84.45" z="0.00" pitch="0.0" roll="0.0" yaw="88.8"/>
+    <waypoint x="-47.70" y="-83.37" z="0.00" pitch="0.0" roll="0.0" yaw="88.8"/>
+    <waypoint x="-51.80" y="-51.53" z="0.00" pitch="0.0" roll="0.0" yaw="130.9"/>
+    <waypoint x="-66.53" y="-44.34" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
     <waypoint x="-82.68" y="-44.39" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
+    <waypoint x="-114.53" y="-44.49" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
+    <waypoint x="-116.19" y="-41.00" z="0.00" pitch="0.0" roll="0.0" yaw="-179.8"/>
+    <waypoint x="-142.39" y="-37.41" z="0.00" pitch="0.0" roll="0.0" yaw="143.0"/>
     <waypoint x="-146.95" y="-12.73" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="-146.95" y="32.00" z="0.00" pitch="0.0" roll="0.0" yaw="90.2"/>
     <waypoint x="-147.72" y="75.98" z="0.00" pitch="0.0" roll="0.0" yaw="91.4"/>
+    <waypoint x="-148.77" y="117.97" z="0.00" pitch="0.0" roll="0.0" yaw="91.4"/>
+    <waypoint x="-148.88" y="128.96" z="0.00" pitch="0.0" roll="0.0" yaw="80.6"/>
+    <waypoint x="-142.38" y="137.42" z="0.00" pitch="0.0" roll="0.0" yaw="27.5"/>
     <waypoint x="-123.03" y="138.65" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="-91.59" y="138.66" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="-62.19" y="136.34" z="0.00" pitch="0.0" roll="0.0" yaw="-41.6"/>
     <waypoint x="-56.47" y="107.68" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="-56.47" y="103.97" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="-52.97" y="102.93" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="-52.97" y="71.93" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="-52.80" y="41.93" z="0.00" pitch="0.0" roll="0.0" yaw="-89.0"/>
     <waypoint x="-52.04" y="12.18" z="0.00" pitch="0.0" roll="0.0" yaw="-88.4"/>
+    <waypoint x="-50.85" y="-30.05" z="0.00" pitch="0.0" roll="0.0" yaw="-86.1"/>
+    <waypoint x="-37.78" y="-46.51" z="0.00" pitch="0.0" roll="0.0" yaw="-20.9"/>
     <waypoint x="-18.41" y="-47.61" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
+    <waypoint x="-2.94" y="-47.52" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
+    <waypoint x="-1.14" y="-51.01" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
+    <waypoint x="27.86" y="-50.84" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
+    <waypoint x="41.60" y="-54.99" z="0.00" pitch="0.0" roll="0.0" yaw="-46.4"/>
     <waypoint x="44.83" y="-68.33" z="0.00" pitch="0.0" roll="0.0" yaw="-89.3"/>
     <waypoint x="44.85" y="-69.64" z="0.00" pitch="0.0" roll="0.0" yaw="-89.3"/>
   </route>

@@ -3,191 +3,458 @@
 <routes>
   <route id="0" town="Town06">
     <waypoint x="646.57" y="-43.12" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="674.57" y="-43.12" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="676.00" y="-39.38" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="704.98" y="-38.82" z="0.00" pitch="0.0" roll="0.0" yaw="7.4"/>
     <waypoint x="729.83" y="-25.69" z="0.00" pitch="0.0" roll="0.0" yaw="48.5"/>
+    <waypoint x="735.67" y="16.66" z="0.00" pitch="0.0" roll="0.0" yaw="114.5"/>
+    <waypoint x="738.31" y="19.80" z="0.00" pitch="0.0" roll="0.0" yaw="116.4"/>
     <waypoint x="732.86" y="27.92" z="0.00" pitch="0.0" roll="0.0" yaw="129.6"/>
+    <waypoint x="705.08" y="42.53" z="0.00" pitch="0.0" roll="0.0" yaw="173.1"/>
+    <waypoint x="673.10" y="43.12" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="642.50" y="43.12" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="604.10" y="43.12" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="567.50" y="43.12" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="536.10" y="43.12" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="505.10" y="43.12" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="475.10" y="43.12" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="474.00" y="39.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="470.31" y="39.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="439.00" y="39.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="408.00" y="39.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="377.81" y="39.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="341.00" y="39.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="304.00" y="39.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="267.50" y="39.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="230.00" y="39.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="192.50" y="39.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="149.00" y="39.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="105.00" y="39.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="104.00" y="35.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="96.25" y="35.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="64.00" y="35.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="33.00" y="35.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="2.25" y="35.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-33.00" y="35.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="-68.25" y="35.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-111.00" y="35.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="-154.43" y="35.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-185.00" y="35.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-216.00" y="35.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="-246.25" y="35.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="-257.72" y="35.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
   </route>
   <route id="1" town="Town06">
     <waypoint x="504.46" y="-31.88" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="543.46" y="-31.88" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
     <waypoint x="581.26" y="-31.88" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="625.46" y="-31.88" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
     <waypoint x="669.03" y="-31.88" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="710.29" y="-30.13" z="0.00" pitch="0.0" roll="0.0" yaw="17.6"/>
     <waypoint x="731.87" y="0.00" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
+    <waypoint x="707.55" y="30.87" z="0.00" pitch="0.0" roll="0.0" yaw="167.7"/>
     <waypoint x="668.00" y="31.88" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="635.62" y="31.88" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="603.62" y="31.88" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="572.00" y="31.88" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="539.62" y="31.88" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="507.62" y="31.88" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="476.00" y="31.88" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="443.62" y="31.88" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="411.62" y="31.88" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="380.00" y="31.88" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="340.62" y="31.88" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="303.74" y="36.48" z="0.00" pitch="0.0" roll="0.0" yaw="144.0"/>
     <waypoint x="268.52" y="46.88" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="237.84" y="46.88" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="207.22" y="51.18" z="0.00" pitch="0.0" roll="0.0" yaw="169.4"/>
     <waypoint x="177.71" y="57.19" z="0.00" pitch="0.0" roll="0.0" yaw="159.9"/>
+    <waypoint x="154.25" y="81.33" z="0.00" pitch="0.0" roll="0.0" yaw="108.4"/>
+    <waypoint x="152.68" y="116.14" z="0.00" pitch="0.0" roll="0.0" yaw="90.0"/>
     <waypoint x="152.34" y="150.21" z="0.00" pitch="0.0" roll="0.0" yaw="90.7"/>
+    <waypoint x="151.88" y="182.13" z="0.00" pitch="0.0" roll="0.0" yaw="94.8"/>
+    <waypoint x="129.26" y="201.75" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="98.10" y="201.75" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="66.26" y="201.75" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="34.26" y="201.75" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="2.01" y="201.75" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-29.74" y="201.75" z="0.00" pitch="0.0" roll="0.0" yaw="-179.7"/>
+    <waypoint x="-51.65" y="181.37" z="0.00" pitch="0.0" roll="0.0" yaw="-94.3"/>
     <waypoint x="-51.63" y="150.03" z="0.00" pitch="0.0" roll="0.0" yaw="-89.9"/>
+    <waypoint x="-51.71" y="108.38" z="0.00" pitch="0.0" roll="0.0" yaw="-90.2"/>
     <waypoint x="-52.15" y="66.09" z="0.00" pitch="0.0" roll="0.0" yaw="-99.0"/>
+    <waypoint x="-65.52" y="48.88" z="0.00" pitch="0.0" roll="0.0" yaw="-156.1"/>
+    <waypoint x="-86.24" y="46.85" z="0.00" pitch="0.0" roll="0.0" yaw="-178.1"/>
     <waypoint x="-129.42" y="43.12" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-161.96" y="43.12" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="-195.36" y="43.12" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
   </route>
   <route id="2" town="Town06">
     <waypoint x="461.26" y="35.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="423.26" y="35.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="385.78" y="35.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="360.26" y="35.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="335.26" y="35.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="334.00" y="31.88" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="329.17" y="31.88" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="288.18" y="46.47" z="0.00" pitch="0.0" roll="0.0" yaw="165.1"/>
     <waypoint x="245.57" y="46.88" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="214.47" y="49.82" z="0.00" pitch="0.0" roll="0.0" yaw="169.4"/>
+    <waypoint x="184.98" y="55.35" z="0.00" pitch="0.0" roll="0.0" yaw="169.4"/>
     <waypoint x="159.62" y="70.76" z="0.00" pitch="0.0" roll="0.0" yaw="125.5"/>
+    <waypoint x="152.61" y="107.76" z="0.00" pitch="0.0" roll="0.0" yaw="89.1"/>
     <waypoint x="121.81" y="122.66" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="90.09" y="122.64" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
+    <waypoint x="58.09" y="122.61" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
     <waypoint x="26.82" y="122.59" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
+    <waypoint x="-7.91" y="122.56" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-42.69" y="121.21" z="0.00" pitch="0.0" roll="0.0" yaw="-153.4"/>
     <waypoint x="-51.76" y="91.04" z="0.00" pitch="0.0" roll="0.0" yaw="-90.2"/>
+    <waypoint x="-58.60" y="53.63" z="0.00" pitch="0.0" roll="0.0" yaw="-135.5"/>
+    <waypoint x="-94.75" y="45.95" z="0.00" pitch="0.0" roll="0.0" yaw="-170.5"/>
     <waypoint x="-132.17" y="43.12" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-165.52" y="43.12" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-197.52" y="43.12" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="-229.57" y="43.12" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-262.52" y="43.12" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-294.52" y="43.12" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="-326.96" y="43.12" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-359.52" y="43.12" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-392.52" y="43.12" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="-424.35" y="43.12" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-457.52" y="43.12" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-489.52" y="43.12" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="-521.74" y="43.12" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-554.52" y="43.12" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-587.52" y="43.12" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="-619.13" y="43.12" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-658.52" y="43.12" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-697.52" y="43.07" z="0.00" pitch="0.0" roll="0.0" yaw="-178.3"/>
     <waypoint x="-732.53" y="28.31" z="0.00" pitch="0.0" roll="0.0" yaw="-131.5"/>
+    <waypoint x="-743.12" y="0.15" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
     <waypoint x="-732.53" y="-28.31" z="0.00" pitch="0.0" roll="0.0" yaw="-48.5"/>
+    <waypoint x="-690.82" y="-43.15" z="0.00" pitch="0.0" roll="0.0" yaw="0.2"/>
     <waypoint x="-646.93" y="-43.12" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="-602.82" y="-43.12" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
     <waypoint x="-558.76" y="-43.12" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
     <waypoint x="-525.69" y="-43.12" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
   </route>
   <route id="3" town="Town06">
     <waypoint x="729.82" y="11.25" z="0.00" pitch="0.0" roll="0.0" yaw="110.8"/>
+    <waypoint x="706.49" y="31.08" z="0.00" pitch="0.0" roll="0.0" yaw="169.3"/>
+    <waypoint x="674.54" y="31.88" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="644.00" y="31.88" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="611.54" y="31.88" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="579.54" y="31.88" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="548.00" y="31.88" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="515.54" y="31.88" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="483.54" y="31.88" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="452.00" y="31.88" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="418.54" y="31.88" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="387.54" y="31.88" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="356.00" y="31.88" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="324.54" y="31.88" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="297.37" y="41.44" z="0.00" pitch="0.0" roll="0.0" yaw="142.4"/>
     <waypoint x="268.52" y="46.88" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="237.76" y="46.88" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="207.14" y="51.19" z="0.00" pitch="0.0" roll="0.0" yaw="169.4"/>
     <waypoint x="177.71" y="57.19" z="0.00" pitch="0.0" roll="0.0" yaw="159.9"/>
+    <waypoint x="154.55" y="80.46" z="0.00" pitch="0.0" roll="0.0" yaw="109.8"/>
+    <waypoint x="151.23" y="113.98" z="0.00" pitch="0.0" roll="0.0" yaw="116.7"/>
     <waypoint x="121.81" y="122.66" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="89.64" y="122.64" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
+    <waypoint x="57.64" y="122.61" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
     <waypoint x="26.82" y="122.59" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
+    <waypoint x="-8.36" y="122.56" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-42.20" y="121.45" z="0.00" pitch="0.0" roll="0.0" yaw="-157.2"/>
     <waypoint x="-51.76" y="91.04" z="0.00" pitch="0.0" roll="0.0" yaw="-90.2"/>
+    <waypoint x="-58.23" y="54.02" z="0.00" pitch="0.0" roll="0.0" yaw="-133.3"/>
+    <waypoint x="-94.21" y="46.03" z="0.00" pitch="0.0" roll="0.0" yaw="-170.9"/>
     <waypoint x="-131.64" y="43.12" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-162.98" y="43.12" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-193.98" y="43.12" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="-224.77" y="43.12" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-265.98" y="43.12" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="-306.25" y="43.12" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
   </route>
   <route id="4" town="Town06">
     <waypoint x="108.52" y="198.25" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="146.12" y="188.97" z="0.00" pitch="0.0" roll="0.0" yaw="-59.5"/>
     <waypoint x="148.84" y="149.69" z="0.00" pitch="0.0" roll="0.0" yaw="-89.3"/>
+    <waypoint x="137.93" y="122.67" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
+    <waypoint x="105.93" y="122.65" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
     <waypoint x="74.31" y="122.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="41.93" y="122.60" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="9.93" y="122.57" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="-20.68" y="122.55" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
+    <waypoint x="-41.93" y="121.56" z="0.00" pitch="0.0" roll="0.0" yaw="-157.2"/>
+    <waypoint x="-51.72" y="105.65" z="0.00" pitch="0.0" roll="0.0" yaw="-90.2"/>
     <waypoint x="-52.15" y="66.09" z="0.00" pitch="0.0" roll="0.0" yaw="-99.0"/>
+    <waypoint x="-66.18" y="48.60" z="0.00" pitch="0.0" roll="0.0" yaw="-158.5"/>
+    <waypoint x="-87.96" y="46.77" z="0.00" pitch="0.0" roll="0.0" yaw="-175.7"/>
     <waypoint x="-132.17" y="43.12" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-164.68" y="43.12" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-197.68" y="43.12" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="-229.57" y="43.12" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-262.68" y="43.12" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-294.68" y="43.12" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="-326.96" y="43.12" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-359.68" y="43.12" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-392.68" y="43.12" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="-424.35" y="43.12" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-457.68" y="43.12" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-489.68" y="43.12" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="-521.74" y="43.12" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-554.68" y="43.12" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-586.68" y="43.12" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="-619.13" y="43.12" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-658.68" y="43.12" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-697.68" y="43.06" z="0.00" pitch="0.0" roll="0.0" yaw="-178.3"/>
     <waypoint x="-732.53" y="28.31" z="0.00" pitch="0.0" roll="0.0" yaw="-131.5"/>
+    <waypoint x="-743.11" y="-1.01" z="0.00" pitch="0.0" roll="0.0" yaw="-88.1"/>
     <waypoint x="-732.53" y="-28.31" z="0.00" pitch="0.0" roll="0.0" yaw="-48.5"/>
+    <waypoint x="-696.66" y="-43.09" z="0.00" pitch="0.0" roll="0.0" yaw="-1.3"/>
     <waypoint x="-658.62" y="-43.12" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
   </route>
   <route id="5" town="Town06">
     <waypoint x="-35.00" y="-122.02" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
+    <waypoint x="-7.00" y="-121.86" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
     <waypoint x="21.43" y="-121.69" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
+    <waypoint x="41.87" y="-120.69" z="0.00" pitch="0.0" roll="0.0" yaw="23.0"/>
+    <waypoint x="51.83" y="-104.89" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
     <waypoint x="52.28" y="-65.62" z="0.00" pitch="0.0" roll="0.0" yaw="78.8"/>
+    <waypoint x="87.77" y="-46.78" z="0.00" pitch="0.0" roll="0.0" yaw="3.2"/>
     <waypoint x="131.91" y="-43.12" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="163.50" y="-43.12" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="195.50" y="-43.12" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
     <waypoint x="227.21" y="-43.12" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="259.50" y="-43.12" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="291.50" y="-43.12" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
     <waypoint x="322.50" y="-43.12" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="354.50" y="-43.12" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="386.50" y="-43.12" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
     <waypoint x="417.79" y="-43.12" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="449.50" y="-43.12" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="481.50" y="-43.12" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
     <waypoint x="513.09" y="-43.12" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="554.50" y="-43.12" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="594.50" y="-43.12" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="596.00" y="-39.38" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
     <waypoint x="602.50" y="-39.38" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="636.00" y="-39.38" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
     <waypoint x="668.93" y="-39.38" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="710.87" y="-37.72" z="0.00" pitch="0.0" roll="0.0" yaw="14.7"/>
     <waypoint x="738.19" y="-9.56" z="0.00" pitch="0.0" roll="0.0" yaw="76.8"/>
     <waypoint x="738.42" y="8.60" z="0.00" pitch="0.0" roll="0.0" yaw="103.2"/>
+    <waypoint x="735.67" y="16.66" z="0.00" pitch="0.0" roll="0.0" yaw="114.5"/>
+    <waypoint x="731.59" y="16.46" z="0.00" pitch="0.0" roll="0.0" yaw="118.3"/>
     <waypoint x="727.44" y="22.71" z="0.00" pitch="0.0" roll="0.0" yaw="129.7"/>
+    <waypoint x="698.81" y="35.60" z="0.00" pitch="0.0" roll="0.0" yaw="177.9"/>
     <waypoint x="667.50" y="35.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="629.81" y="35.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="592.50" y="35.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="554.81" y="35.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="517.50" y="35.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="486.81" y="35.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="455.81" y="35.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="425.81" y="35.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="424.06" y="31.88" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="393.00" y="31.88" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="362.00" y="31.88" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="331.56" y="31.88" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="302.44" y="37.45" z="0.00" pitch="0.0" roll="0.0" yaw="142.4"/>
+    <waypoint x="275.22" y="46.88" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="245.57" y="46.88" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="214.47" y="49.82" z="0.00" pitch="0.0" roll="0.0" yaw="169.4"/>
+    <waypoint x="184.98" y="55.35" z="0.00" pitch="0.0" roll="0.0" yaw="169.4"/>
     <waypoint x="159.62" y="70.76" z="0.00" pitch="0.0" roll="0.0" yaw="125.5"/>
+    <waypoint x="152.64" y="109.76" z="0.00" pitch="0.0" roll="0.0" yaw="89.4"/>
     <waypoint x="152.34" y="150.05" z="0.00" pitch="0.0" roll="0.0" yaw="90.7"/>
+    <waypoint x="151.91" y="181.75" z="0.00" pitch="0.0" roll="0.0" yaw="94.8"/>
+    <waypoint x="130.64" y="201.74" z="0.00" pitch="0.0" roll="0.0" yaw="177.7"/>
     <waypoint x="99.56" y="201.75" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="69.64" y="201.75" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="40.32" y="201.75" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
   </route>
   <route id="6" town="Town06">
     <waypoint x="40.62" y="122.60" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
+    <waypoint x="9.62" y="122.57" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="-20.36" y="122.55" z="0.00" pitch="0.0" roll="0.0" yaw="-179.9"/>
+    <waypoint x="-41.29" y="121.82" z="0.00" pitch="0.0" roll="0.0" yaw="-161.5"/>
+    <waypoint x="-51.72" y="106.34" z="0.00" pitch="0.0" roll="0.0" yaw="-90.2"/>
     <waypoint x="-52.15" y="66.09" z="0.00" pitch="0.0" roll="0.0" yaw="-99.0"/>
+    <waypoint x="-86.27" y="46.85" z="0.00" pitch="0.0" roll="0.0" yaw="-178.1"/>
     <waypoint x="-129.17" y="43.12" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-166.99" y="43.12" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-204.99" y="43.12" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-206.00" y="39.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="-211.07" y="39.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-243.00" y="39.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-275.00" y="39.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="-307.26" y="39.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-339.00" y="39.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-371.00" y="39.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="-403.45" y="39.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-436.00" y="39.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-468.00" y="39.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="-499.64" y="39.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-532.00" y="39.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-564.00" y="39.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="-595.83" y="39.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-632.00" y="39.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="-667.98" y="39.38" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-700.00" y="39.25" z="0.00" pitch="0.0" roll="0.0" yaw="-176.6"/>
+    <waypoint x="-727.93" y="27.75" z="0.00" pitch="0.0" roll="0.0" yaw="-135.3"/>
     <waypoint x="-739.37" y="0.00" z="0.00" pitch="0.0" roll="0.0" yaw="-90.0"/>
+    <waypoint x="-726.92" y="-28.73" z="0.00" pitch="0.0" roll="0.0" yaw="-42.8"/>
+    <waypoint x="-698.59" y="-39.32" z="0.00" pitch="0.0" roll="0.0" yaw="-2.1"/>
     <waypoint x="-668.28" y="-39.38" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="-627.59" y="-39.38" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
     <waypoint x="-586.21" y="-39.38" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
   </route>
   <route id="7" town="Town06">
     <waypoint x="-521.11" y="-31.88" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="-482.11" y="-31.88" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
     <waypoint x="-442.90" y="-31.88" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="-398.11" y="-31.88" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
     <waypoint x="-353.52" y="-31.88" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="-308.38" y="-33.57" z="0.00" pitch="0.0" roll="0.0" yaw="-27.5"/>
     <waypoint x="-268.50" y="-46.88" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="-237.33" y="-46.88" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="-206.71" y="-51.27" z="0.00" pitch="0.0" roll="0.0" yaw="-10.6"/>
     <waypoint x="-177.50" y="-57.21" z="0.00" pitch="0.0" roll="0.0" yaw="-19.9"/>
+    <waypoint x="-154.18" y="-80.61" z="0.00" pitch="0.0" roll="0.0" yaw="-71.5"/>
+    <waypoint x="-150.64" y="-114.11" z="0.00" pitch="0.0" roll="0.0" yaw="-62.8"/>
     <waypoint x="-121.23" y="-122.54" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
+    <waypoint x="-88.94" y="-122.34" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
+    <waypoint x="-57.94" y="-122.16" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
     <waypoint x="-26.50" y="-121.97" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
+    <waypoint x="8.06" y="-121.77" z="0.00" pitch="0.0" roll="0.0" yaw="0.3"/>
+    <waypoint x="42.84" y="-120.24" z="0.00" pitch="0.0" roll="0.0" yaw="26.9"/>
     <waypoint x="51.84" y="-90.21" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
+    <waypoint x="59.37" y="-52.95" z="0.00" pitch="0.0" roll="0.0" yaw="42.2"/>
+    <waypoint x="95.77" y="-45.77" z="0.00" pitch="0.0" roll="0.0" yaw="10.0"/>
     <waypoint x="132.32" y="-43.12" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="165.56" y="-43.12" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="198.56" y="-43.12" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
     <waypoint x="230.89" y="-43.12" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="263.56" y="-43.12" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="296.56" y="-43.12" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
     <waypoint x="329.46" y="-43.12" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="362.56" y="-43.12" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="395.56" y="-43.12" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
     <waypoint x="428.04" y="-43.12" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="471.56" y="-43.12" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="514.56" y="-43.12" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="516.00" y="-39.38" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
     <waypoint x="524.72" y="-39.38" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="557.00" y="-39.38" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="589.00" y="-39.38" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
     <waypoint x="620.28" y="-39.38" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="658.00" y="-39.38" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="696.00" y="-39.39" z="0.00" pitch="0.0" roll="0.0" yaw="1.2"/>
     <waypoint x="729.56" y="-26.01" z="0.00" pitch="0.0" roll="0.0" yaw="48.5"/>
     <waypoint x="737.87" y="-10.77" z="0.00" pitch="0.0" roll="0.0" yaw="74.9"/>
+    <waypoint x="739.27" y="-2.79" z="0.00" pitch="0.0" roll="0.0" yaw="86.2"/>
+    <waypoint x="735.61" y="-0.91" z="0.00" pitch="0.0" roll="0.0" yaw="88.1"/>
     <waypoint x="734.96" y="6.81" z="0.00" pitch="0.0" roll="0.0" yaw="101.3"/>
     <waypoint x="727.60" y="22.52" z="0.00" pitch="0.0" roll="0.0" yaw="129.7"/>
+    <waypoint x="687.83" y="35.64" z="0.00" pitch="0.0" roll="0.0" yaw="-179.4"/>
     <waypoint x="645.15" y="35.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="613.83" y="35.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="582.83" y="35.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="552.20" y="35.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="511.83" y="35.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="470.87" y="35.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
   </route>
   <route id="8" town="Town06">
     <waypoint x="-494.51" y="35.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-535.51" y="35.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="-576.46" y="35.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-620.51" y="35.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-664.51" y="35.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-666.00" y="31.88" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="-668.75" y="31.88" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
+    <waypoint x="-711.74" y="29.63" z="0.00" pitch="0.0" roll="0.0" yaw="-158.3"/>
     <waypoint x="-731.54" y="-4.60" z="0.00" pitch="0.0" roll="0.0" yaw="-82.4"/>
+    <waypoint x="-728.43" y="-14.41" z="0.00" pitch="0.0" roll="0.0" yaw="-63.6"/>
+    <waypoint x="-730.81" y="-17.87" z="0.00" pitch="0.0" roll="0.0" yaw="-59.8"/>
     <waypoint x="-726.92" y="-23.33" z="0.00" pitch="0.0" roll="0.0" yaw="-48.5"/>
+    <waypoint x="-700.19" y="-35.54" z="0.00" pitch="0.0" roll="0.0" yaw="-3.5"/>
     <waypoint x="-670.83" y="-35.62" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="-633.19" y="-35.62" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="-595.19" y="-35.62" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="-594.00" y="-31.88" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
     <waypoint x="-589.81" y="-31.88" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="-558.00" y="-31.88" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="-527.00" y="-31.88" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
     <waypoint x="-495.96" y="-31.88" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="-464.00" y="-31.88" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="-433.00" y="-31.88" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
     <waypoint x="-402.12" y="-31.88" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="-367.00" y="-31.88" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
     <waypoint x="-331.73" y="-31.88" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="-302.44" y="-37.45" z="0.00" pitch="0.0" roll="0.0" yaw="-37.6"/>
+    <waypoint x="-275.22" y="-46.88" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
     <waypoint x="-245.50" y="-46.88" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="-214.47" y="-49.82" z="0.00" pitch="0.0" roll="0.0" yaw="-10.7"/>
+    <waypoint x="-184.00" y="-55.53" z="0.00" pitch="0.0" roll="0.0" yaw="-10.6"/>
     <waypoint x="-159.34" y="-70.75" z="0.00" pitch="0.0" roll="0.0" yaw="-54.3"/>
+    <waypoint x="-152.14" y="-110.48" z="0.00" pitch="0.0" roll="0.0" yaw="-90.2"/>
     <waypoint x="-151.96" y="-150.26" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
+    <waypoint x="-151.69" y="-182.48" z="0.00" pitch="0.0" roll="0.0" yaw="-82.4"/>
+    <waypoint x="-128.76" y="-201.75" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
     <waypoint x="-97.63" y="-201.75" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="-65.76" y="-201.75" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="-33.76" y="-201.75" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
     <waypoint x="-1.27" y="-201.75" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="31.24" y="-201.71" z="0.00" pitch="0.0" roll="0.0" yaw="2.8"/>
+    <waypoint x="51.72" y="-180.91" z="0.00" pitch="0.0" roll="0.0" yaw="88.7"/>
     <waypoint x="51.72" y="-149.06" z="0.00" pitch="0.0" roll="0.0" yaw="90.1"/>
+    <waypoint x="51.83" y="-106.91" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
     <waypoint x="52.28" y="-65.62" z="0.00" pitch="0.0" roll="0.0" yaw="78.8"/>
+    <waypoint x="65.99" y="-48.69" z="0.00" pitch="0.0" roll="0.0" yaw="23.9"/>
+    <waypoint x="87.75" y="-46.79" z="0.00" pitch="0.0" roll="0.0" yaw="3.2"/>
     <waypoint x="131.39" y="-43.12" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="171.47" y="-43.12" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
     <waypoint x="211.13" y="-43.12" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
   </route>
   <route id="9" town="Town06">
     <waypoint x="-151.93" y="-157.20" z="0.00" pitch="0.0" roll="0.0" yaw="-89.8"/>
+    <waypoint x="-142.29" y="-197.99" z="0.00" pitch="0.0" roll="0.0" yaw="-33.7"/>
     <waypoint x="-101.24" y="-201.75" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="-68.04" y="-201.75" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="-35.04" y="-201.75" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
     <waypoint x="-3.18" y="-201.75" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="29.96" y="-201.75" z="0.00" pitch="0.0" roll="0.0" yaw="0.4"/>
+    <waypoint x="51.70" y="-181.19" z="0.00" pitch="0.0" roll="0.0" yaw="85.8"/>
     <waypoint x="51.72" y="-149.28" z="0.00" pitch="0.0" roll="0.0" yaw="90.1"/>
+    <waypoint x="51.83" y="-107.19" z="0.00" pitch="0.0" roll="0.0" yaw="89.9"/>
     <waypoint x="52.28" y="-65.62" z="0.00" pitch="0.0" roll="0.0" yaw="78.8"/>
+    <waypoint x="66.66" y="-48.43" z="0.00" pitch="0.0" roll="0.0" yaw="21.7"/>
+    <waypoint x="88.47" y="-46.74" z="0.00" pitch="0.0" roll="0.0" yaw="4.3"/>
     <waypoint x="132.50" y="-43.12" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="170.19" y="-43.12" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
     <waypoint x="207.50" y="-43.12" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="245.19" y="-43.12" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
     <waypoint x="282.50" y="-43.12" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="320.19" y="-43.12" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
     <waypoint x="357.50" y="-43.12" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="395.19" y="-43.12" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
     <waypoint x="432.50" y="-43.12" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="470.19" y="-43.12" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
     <waypoint x="507.50" y="-43.12" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="551.19" y="-43.12" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="594.19" y="-43.12" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="596.00" y="-39.38" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
     <waypoint x="601.25" y="-39.38" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="635.00" y="-39.38" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
     <waypoint x="668.75" y="-39.38" z="0.00" pitch="0.0" roll="0.0" yaw="0.0"/>
+    <waypoint x="709.90" y="-37.95" z="0.00" pitch="0.0" roll="0.0" yaw="13.3"/>
     <waypoint x="737.87" y="-10.77" z="0.00" pitch="0.0" roll="0.0" yaw="74.9"/>
+    <waypoint x="739.27" y="-2.79" z="0.00" pitch="0.0" roll="0.0" yaw="86.2"/>
+    <waypoint x="735.61" y="-0.91" z="0.00" pitch="0.0" roll="0.0" yaw="88.1"/>
+    <waypoint x="715.36" y="32.16" z="0.00" pitch="0.0" roll="0.0" yaw="153.6"/>
     <waypoint x="675.86" y="35.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
     <waypoint x="671.71" y="35.62" z="0.00" pitch="0.0" roll="0.0" yaw="-180.0"/>
   </route>
