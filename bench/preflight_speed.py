@@ -1,4 +1,4 @@
-"""What ``leaderboard run``'s checks before the first route cost (leaderboard/preflight).
+"""What the checks of `leaderboard run` before its first route cost (preflight).
 
 Usage::
 
@@ -41,19 +41,20 @@ def main() -> None:
             agent="expert",
             checkpoint=str(Path(tmp) / "r.json"),
         )
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         plan = preflight.check(cfg)
-        cold = time.perf_counter() - t0
-        t0 = time.perf_counter()
+        cold, cold_cpu = time.perf_counter() - t0, time.process_time() - c0
+        t0, c0 = time.perf_counter(), time.process_time()
         preflight.check(cfg)
-        warm = time.perf_counter() - t0
+        warm, warm_cpu = time.perf_counter() - t0, time.process_time() - c0
     n = len({j.route_pos for j in plan.jobs})
     load = " ".join(f"{x:.2f}" for x in os.getloadavg())
     print(
         f"preflight {args.routes} (scenarios {args.scenarios}): {n} routes, "
-        f"{len(plan.scenario_files)} scenario files; {cold:.2f} s in a fresh process "
-        f"(planners built), {warm:.2f} s with the planners cached "
-        f"({n / warm:.0f} routes/s linted and planned); load average {load}"
+        f"{len(plan.scenario_files)} scenario files; {cold:.2f} s wall "
+        f"({cold_cpu:.2f} s CPU) in a fresh process (planners built), {warm:.2f} s "
+        f"({warm_cpu:.2f} s CPU) with the planners cached ({n / warm_cpu:.0f} routes "
+        f"per CPU second linted and planned); load average {load}"
     )
 
 
