@@ -129,7 +129,11 @@ def test_a_crashed_worker_costs_only_its_route(tmp_path):
     x1 = float(suites.load("smoke").routes[1].waypoints[0][0])  # route 1's start
     agent = write_agent(tmp_path / "segv.py", f"ROUTE1_X = {x1!r}\n" + SEGFAULT)
     ckpt = tmp_path / "r.json"
-    p = run_smoke(ckpt, "--workers", "2", agent=f"{agent}:Segfault")
+    # In the worker's process (--agent-in-process) the agent's segfault kills the
+    # worker: a simulator-side crash (in its own process it is "Agent crashed").
+    p = run_smoke(
+        ckpt, "--workers", "2", "--agent-in-process", agent=f"{agent}:Segfault"
+    )
     assert p.returncode == 0, p.stderr
     recs = records(ckpt)
     assert [r["index"] for r in recs] == [0, 1, 2]
