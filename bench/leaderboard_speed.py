@@ -2,9 +2,16 @@
 
 1. the expert on ``town05_long`` (no scenarios, ClearNoon, default traffic), one
    worker: target >= 50x real time per worker (the ~12 km evaluation in minutes);
+   a privileged agent, so it always runs in the evaluator's process;
 2. a dummy agent that requests the rgbd camera suite (front RGB, depth and
    segmentation, 400x300, 20 Hz) and stands still, on one route until the
-   blocked-agent criterion stops it (180 s simulated): target >= 1x real time.
+   blocked-agent criterion stops it (180 s simulated): target >= 1x real time;
+   run with the agent in its own process (the default: readings by shared memory)
+   and with ``--agent-in-process``, alternating ``--repeats`` times; target: the
+   agent process keeps >= 90 % of the in-process rate;
+3. the agent-process round trip alone: one ``run_step`` of that dummy with fresh
+   rgbd readings (1.3 MB a step through shared memory) against the same call in
+   process, no simulation (``--steps`` calls).
 
 The real-time factor is simulated seconds (``duration_game``) over wall seconds:
 "overall" over the wall time of the whole command (start-up and world builds
@@ -15,6 +22,7 @@ includes waiting for that core, so the CPU time the command used (user + system)
 and its real-time factor are printed too, with the load average before and after.
 
     python bench/leaderboard_speed.py [--routes town05_long] [--subset 0-9] [--cpu 0]
+        [--repeats 1] [--steps 2000] [--no-expert] [--no-rgbd]
 """
 
 from __future__ import annotations
@@ -76,39 +84,112 @@ def main() -> None:
     p.add_argument("--subset", default=None, help="route positions, e.g. 0,3-5")
     p.add_argument("--cpu", type=int, default=0, help="core to pin the runs to")
     p.add_argument("--no-rgbd", action="store_true", help="skip the camera run")
+    p.add_argument("--no-expert", action="store_true", help="skip the expert run")
+    p.add_argument("--repeats", type=int, default=1, help="camera runs per mode")
+    p.add_argument("--steps", type=int, default=2000, help="round trips to time")
     args = p.parse_args()
     print(f"{os.cpu_count()} cores, runs pinned to core {args.cpu}; {_load()}")
     with tempfile.TemporaryDirectory() as tmp:
         tmp = Path(tmp)
         extra = ["--routes-subset", args.subset] if args.subset else []
-        wall, cpu_s, game, system, res = run(
-            ["--routes", args.routes, "--agent", "expert", *extra],
-            tmp / "expert.json",
-            args.cpu,
-        )
-        g = res["_checkpoint"]["global_record"]["scores"]
-        print(f"expert on {args.routes}: {len(res['_checkpoint']['records'])} routes, "
-              f"{game:.0f} s simulated in {wall:.1f} s wall "
-              f"({system:.1f} s in the route loops, {cpu_s:.1f} s CPU): "
-              f"{game / wall:.1f}x real time overall, {game / system:.1f}x in the "
-              f"loops, {game / cpu_s:.1f}x per CPU second; DS "
-              f"{g['score_composed']:.2f}, RC {g['score_route']:.2f}, "
-              f"IP {g['score_penalty']:.3f}; {_load()}")  # fmt: skip
-        if args.no_rgbd:
-            return
-        cfg = tmp / "rgbd.json"
-        cfg.write_text(json.dumps({"throttle": 0.0, "brake": 1.0, "track": "rgbd",
-                                   "sensors": RGBD}))  # fmt: skip
-        wall, cpu_s, game, system, _ = run(
-            ["--routes", args.routes, "--routes-subset", "5", "--agent", "constant",
-             "--agent-config", str(cfg)],
-            tmp / "rgbd_results.json",
-            args.cpu,
-        )  # fmt: skip
-        print(f"dummy agent with the rgbd cameras: {game:.0f} s simulated in "
-              f"{wall:.1f} s wall ({cpu_s:.1f} s CPU): {game / wall:.2f}x real time "
-              f"overall, {game / system:.2f}x in the route loop, "
-              f"{game / cpu_s:.2f}x per CPU second; {_load()}")  # fmt: skip
+        if not args.no_expert:
+            expert(args, tmp, extra)
+        if not args.no_rgbd:
+            rgbd(args, tmp)
+        round_trip(args, tmp)
+
+
+def expert(args, tmp: Path, extra: list[str]) -> None:
+    """The expert (privileged: in the evaluator's process) on the suite."""
+    wall, cpu_s, game, system, res = run(
+        ["--routes", args.routes, "--agent", "expert", *extra],
+        tmp / "expert.json",
+        args.cpu,
+    )
+    g = res["_checkpoint"]["global_record"]["scores"]
+    print(f"expert on {args.routes}: {len(res['_checkpoint']['records'])} routes, "
+          f"{game:.0f} s simulated in {wall:.1f} s wall "
+          f"({system:.1f} s in the route loops, {cpu_s:.1f} s CPU): "
+          f"{game / wall:.1f}x real time overall, {game / system:.1f}x in the "
+          f"loops, {game / cpu_s:.1f}x per CPU second; DS "
+          f"{g['score_composed']:.2f}, RC {g['score_route']:.2f}, "
+          f"IP {g['score_penalty']:.3f}; {_load()}")  # fmt: skip
+
+
+def rgbd(args, tmp: Path) -> None:
+    """The standing rgbd dummy, agent process on and off."""
+    cfg = tmp / "rgbd.json"
+    cfg.write_text(json.dumps({"throttle": 0.0, "brake": 1.0, "track": "rgbd",
+                               "sensors": RGBD}))  # fmt: skip
+    modes = {"agent process": [], "in process": ["--agent-in-process"]}
+    rates: dict[str, list[tuple[float, float, float]]] = {m: [] for m in modes}
+    hashes: dict[str, set] = {m: set() for m in modes}
+    for k in range(max(1, args.repeats)):
+        for mode, flag in modes.items():
+            out = tmp / f"rgbd_{k}_{mode.replace(' ', '_')}.json"
+            wall, cpu_s, game, system, res = run(
+                ["--routes", args.routes, "--routes-subset", "5", "--agent",
+                 "constant", "--agent-config", str(cfg), *flag],
+                out, args.cpu,
+            )  # fmt: skip
+            rates[mode].append((game / wall, game / system, game / cpu_s))
+            hashes[mode].update(r["state_hash"] for r in res["_checkpoint"]["records"])
+            print(f"dummy agent with the rgbd cameras, {mode}: {game:.0f} s simulated "
+                  f"in {wall:.1f} s wall ({cpu_s:.1f} s CPU): {game / wall:.2f}x "
+                  f"real time overall, {game / system:.2f}x in the route loop, "
+                  f"{game / cpu_s:.2f}x per CPU second; {_load()}")  # fmt: skip
+    best = {m: [max(r[i] for r in v) for i in range(3)] for m, v in rates.items()}
+    on, off = best["agent process"], best["in process"]
+    same = hashes["agent process"] == hashes["in process"]
+    print(f"rgbd dummy, agent process / in process (best of {args.repeats}): "
+          f"{100 * on[0] / off[0]:.1f} % overall, {100 * on[1] / off[1]:.1f} % in "
+          f"the route loop, {100 * on[2] / off[2]:.1f} % per CPU second (target >= "
+          f"90 %); state hashes {'identical' if same else 'DIFFER'}")  # fmt: skip
+
+
+def round_trip(args, tmp: Path) -> None:
+    """``run_step`` with fresh rgbd readings: agent process vs in process [us]."""
+    import numpy as np
+
+    sys.path.insert(0, str(ROOT))
+    from leaderboard.agent_process import AgentProcess, LocalAgent, RemoteAgent
+    from leaderboard.agents import ConstantAgent, sensor_specs
+
+    cfg = tmp / "rgbd.json"
+    cfg.write_text(json.dumps({"throttle": 0.0, "brake": 1.0, "track": "rgbd",
+                               "sensors": RGBD}))  # fmt: skip
+    specs = sensor_specs(RGBD)
+    rng = np.random.default_rng(0)
+    frames = [
+        {"rgb": rng.integers(0, 255, (300, 400, 3), dtype=np.uint8),
+         "depth": rng.random((300, 400), dtype=np.float32),
+         "seg": rng.integers(0, 23, (300, 400), dtype=np.int32)}
+        for _ in range(4)
+    ]  # fmt: skip
+    proc = AgentProcess("constant", memory_mb=8192)
+    out = {}
+    try:
+        for name, agent in (
+            ("agent process", RemoteAgent(proc, str(cfg), 20.0)),
+            ("in process", LocalAgent(ConstantAgent, str(cfg), 20.0)),
+        ):
+            agent.begin(specs)
+            for k in range(20):  # warm-up
+                agent.step(dict(frames[k % 4]), k, 0.05 * k)
+            t0 = time.perf_counter()
+            for k in range(args.steps):
+                agent.step({s: a.copy() for s, a in frames[k % 4].items()}, k, 0.0)
+            out[name] = (time.perf_counter() - t0) / args.steps
+            agent.end()
+            agent.destroy()
+    finally:
+        proc.close()
+    on, off = out["agent process"], out["in process"]
+    mb = sum(a.nbytes for a in frames[0].values()) / 1e6
+    print(f"run_step round trip with fresh rgbd readings ({mb:.2f} MB): agent "
+          f"process {1e6 * on:.0f} us, in process {1e6 * off:.0f} us (both include "
+          f"copying the readings), {1e6 * (on - off):.0f} us more a step; "
+          f"{_load()}")  # fmt: skip
 
 
 if __name__ == "__main__":
