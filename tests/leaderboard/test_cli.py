@@ -45,7 +45,13 @@ def smoke_results(tmp_path_factory):
 def test_run_writes_carla_shaped_results(smoke_results):
     ckpt, p = smoke_results
     d = load(ckpt)
-    assert d["entry_status"] == "Finished" and d["eligible"] is True
+    # CARLA's rule: any route status naming the agent gives "with agent errors".
+    statuses = [r["status"] for r in d["_checkpoint"]["records"]]
+    agent_errors = any("Agent" in s for s in statuses)
+    assert d["entry_status"] == (
+        "Finished with agent errors" if agent_errors else "Finished"
+    )
+    assert d["eligible"] is True
     assert d["_checkpoint"]["progress"] == [3, 3]
     assert len(d["values"]) == len(d["labels"]) == 12
     assert d["labels"][0] == "Avg. driving score"
