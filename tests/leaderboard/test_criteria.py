@@ -98,6 +98,48 @@ def test_timeout_seconds():
     assert route_timeout_seconds(log.route) == 163  # int(0.8 * 198 + 5) = int(163.4)
 
 
+def _standstill_rows(monitor, t0, n, substeps=False):
+    """Feed ``n`` 20 Hz rows from sim time ``t0`` at the route's start (moving
+    slowly, so only the timeout can fire); the 0-based row that stopped, or None.
+
+    ``substeps`` sums the time as MuJoCo does (5 x 0.01 s per row), with its
+    float noise.
+    """
+    pos, vel = np.array([2.0, 0.0, 0.0]), np.array([0.5, 0.0, 0.0])
+    t = t0
+    for i in range(n):
+        if i:
+            if substeps:
+                for _ in range(5):
+                    t += 0.01
+            else:
+                t = t0 + i / 20.0
+        if monitor.update_values(t, pos, vel) is not None:
+            return i
+    return None
+
+
+@pytest.mark.parametrize("t0", [0.0, 0.05, 12.35])
+@pytest.mark.parametrize("substeps", [False, True])
+def test_timeout_fires_more_than_t_after_the_first_tick(t0, substeps):
+    spec, log, j = judged("timeout")
+    for limit in (7, 19, 163):
+        mon = OnlineMonitor(log.route, road_map(), timeout_s=limit)
+        # CARLA's TimeOut: the clock starts on the first tick and succeeds when
+        # elapsed > T: on row 20 T + 1, the (20 T + 2)-th agent step.
+        assert _standstill_rows(mon, t0, 20 * limit + 5, substeps) == 20 * limit + 1
+        assert mon.stop == StopReason.TIMEOUT and mon.fired == (StopReason.TIMEOUT,)
+        assert mon.t_first == t0
+
+
+def test_timeout_fixture_boundary():
+    spec, log, j = judged("timeout")
+    # row 3261 is 163.05 s after row 0: the first more than 163 s after it
+    assert j.end_step == 3261 and log.t[j.end_step] == pytest.approx(163.05)
+    assert route_timeout(log) == 3261
+    assert route_timeout(log, end=3260) is None
+
+
 def test_red_light_event_fields():
     spec, log, j = judged("collision_and_red_light")
     (ev,) = [

@@ -6,6 +6,7 @@ import json
 import math
 import subprocess
 import sys
+from dataclasses import replace
 from pathlib import Path
 
 import pytest
@@ -22,7 +23,12 @@ from leaderboard.results import (
     entry_status,
     route_status,
 )
-from leaderboard.scoring import INFRACTION_KEYS, score_route
+from leaderboard.scoring import (
+    INFRACTION_KEYS,
+    keypoint_length,
+    score_infractions,
+    score_route,
+)
 
 REPO = Path(__file__).resolve().parents[2]
 CARLA_SAMPLE = Path(__file__).parent / "carla" / "sample_result.json"
@@ -186,6 +192,32 @@ def test_entry_status_carla_rule(three):
     assert Results(progress=(0, 4)).merge(three).finalize(
         crashed=True
     ).entry_status == (EntryStatus.CRASHED)
+
+
+def test_never_driven_route_record_has_ip_one():
+    from leaderboard import outcome
+    from leaderboard.jobs import RunConfig, plan_jobs
+    from scenarios import suites
+
+    suite = suites.load("smoke")
+    config = RunConfig(routes="smoke", scoring="lb1")
+    job = plan_jobs(config, suite)[1]
+    route = suite.routes[job.route_pos]
+    res = outcome.failed(job, route, config, "Agent couldn't be set up", "boom", "")
+    rec = RouteRecord.from_json(res.record)
+    assert rec.status == RouteStatus.AGENT_SETUP
+    assert (rec.score_route, rec.score_penalty, rec.score_composed) == (0.0, 1.0, 0.0)
+    assert rec.rc_distance == 0.0 and rec.extra["message"] == "boom"
+    assert rec.route_length == keypoint_length(route.waypoints) > 0
+    # in a run: the mean IP is not dragged down by the set-up failure
+    done = RouteRecord.from_score(
+        "RouteScenario_0", 0, RouteStatus.COMPLETED, score_infractions([], 100.0)
+    )
+    done = replace(done, score_route=100.0, score_composed=100.0)
+    res = Results(progress=(0, 2)).merge([done, replace(rec, index=1)]).finalize()
+    assert res.global_record.score_penalty == 1.0
+    assert res.global_record.score_composed == 50.0
+    assert res.entry_status == EntryStatus.FINISHED_AGENT_ERRORS
 
 
 def test_route_status_carla_precedence():
