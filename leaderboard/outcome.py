@@ -12,7 +12,7 @@ from __future__ import annotations
 import logging
 
 from leaderboard import criteria, results, scoring
-from leaderboard.status import RouteStatus, route_status
+from leaderboard.status import route_status
 
 log = logging.getLogger(__name__)
 
@@ -65,7 +65,7 @@ def failed(job, route, config, reason: str, message: str, fatal: str):
     rec = results.RouteRecord.from_score(
         route.id,
         job.index,
-        RouteStatus(f"Failed - {reason}"),
+        route_status(None, reason),
         scoring.score_infractions((), length, config.scoring),
         extra=_extra(job, message),
         **_ids(job, route, config),

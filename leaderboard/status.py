@@ -77,15 +77,16 @@ def route_status(judgement, failure: str = "") -> RouteStatus:
     Plain "Failed" when none applies (the log just ended).
 
     Args:
-        judgement: the route's ``criteria.Judgement`` (``completed``, ``fired``).
+        judgement: the route's ``criteria.Judgement`` (``completed``, ``fired``),
+            or None for a route that never drove (set-up, sensors, world build).
         failure: "" or the text after "Failed - " of a run-time failure
             ("Agent crashed", "Simulation crashed", "Physics diverged").
     """
     from leaderboard.criteria import StopReason
 
-    if judgement.completed:
+    if judgement is not None and judgement.completed:
         return RouteStatus.COMPLETED
-    fired = set(judgement.fired)
+    fired = set(judgement.fired) if judgement is not None else set()
     status = RouteStatus(f"Failed - {failure}") if failure else RouteStatus.FAILED
     for reason, st in (
         (StopReason.TIMEOUT, RouteStatus.TIMED_OUT),

@@ -243,6 +243,9 @@ def test_route_status_carla_precedence():
     assert route_status(J(False, [R.TIMEOUT]), "Simulation crashed") == (
         RouteStatus.TIMED_OUT
     )
+    # a route that never drove
+    assert route_status(None, "Agent couldn't be set up") == RouteStatus.AGENT_SETUP
+    assert route_status(None, "Simulation crashed") == RouteStatus.SIM_CRASHED
 
 
 def test_atomic_write_killed_before_replace(three, tmp_path):
