@@ -78,6 +78,8 @@ class LaneGraph:
         junction: ``(n,)`` junction id, -1 outside junctions.
         succ, pred: ``(n, S)`` successor / predecessor ids padded with -1;
             ``n_succ``, ``n_pred``: ``(n,)`` counts.
+        left, right: ``(n,)`` the same-direction neighbour lane to the left /
+            right outside junctions, -1 if none (lane changes).
         stop_sign: ``(n,)`` id of the stop sign at the lane's end, -1 if none.
         conflict: ``(n, n)`` bool, connectors that cross or come within
             ``conflict_distance`` (diverging connectors from one lane excluded).
@@ -107,6 +109,12 @@ class LaneGraph:
         self.is_conn = self.junction >= 0
         self.succ, self.n_succ = _pad([ln.successors for ln in lanes])
         self.pred, self.n_pred = _pad([ln.predecessors for ln in lanes])
+        self.left = np.array(
+            [ln.left if ln.junction_id < 0 else -1 for ln in lanes], dtype=np.int64
+        )
+        self.right = np.array(
+            [ln.right if ln.junction_id < 0 else -1 for ln in lanes], dtype=np.int64
+        )
         first = self.succ[:, 0]
         self.enters_junction = ~self.is_conn & self.is_conn[np.maximum(first, 0)]
         if (self.n_succ == 0).any():

@@ -14,8 +14,10 @@ as it goes. Every step, all in numpy over all vehicles:
 4. IDM acceleration against the most restrictive of those, integration, and a hard
    clamp so that no step carries a front past a leader, a closed stop line or an
    obstacle;
-5. lane advance, stuck detection and out-of-view respawns; poses to the mocap bodies
-   (heading from the chord between points ahead and behind on the path).
+5. lane advance, lane changes (``sim.traffic.lane_change``: MOBIL, signalled,
+   a smooth lateral path), stuck detection and out-of-view respawns; poses to the
+   mocap bodies (heading from the chord between points ahead and behind on the
+   path, shifted onto the lateral path during a lane change).
 
 Multi-rate, for speed (every number of steps staggered): the leader search runs
 every ``LEADER_EVERY`` steps and the ego/pedestrian look-ups every
@@ -34,7 +36,7 @@ from __future__ import annotations
 import mujoco
 import numpy as np
 
-from sim.traffic import geometry, rules, spawning
+from sim.traffic import geometry, lane_change, rules, spawning
 from sim.traffic.actors import PARK_Z, ActorLayout
 from sim.traffic.config import VEHICLE_TYPES, TrafficConfig
 from sim.traffic.geometry import box_corners
@@ -93,6 +95,11 @@ class Vehicles:
         law_abiding: ``(N,)`` bool; False ignores lights and stop signs.
         names: mocap body names ``npc_{i}``.
         respawns: vehicles respawned since reset.
+        blinker: ``(N,)`` int8 turn signal: +1 left, -1 right, 0 off.
+        lane_offset: ``(N,)`` [m] lateral offset of the drawn pose from the lane
+            centre line, left positive (non-zero during a lane change).
+        lc: ``lane_change.LaneChangeState`` (moves, signals, planned turns;
+            ``lc.count`` moves since reset); ``lc_params``: its parameters.
     """
 
     def __init__(
@@ -110,6 +117,7 @@ class Vehicles:
             road_map, config.conflict_distance, config.idm.stop_margin
         )
         self.curve_speed = _curve_speed(road_map)
+        self.lc_params = lane_change.LaneChangeParams()
         # Desired speed per lane before the per-vehicle factor [m/s].
         self.v0_lane = np.minimum(self.graph.speed_limit, self.curve_speed)
         p = config.idm
@@ -166,6 +174,10 @@ class Vehicles:
         self.anchor = np.zeros(n)  # odometer when progress was last made [m]
         self.stop_abs = np.full(n, np.inf)  # odometer at the rule stop point [m]
         self.state = rules.RuleState(n)
+        self.lc = lane_change.LaneChangeState(n)
+        self.blinker = np.zeros(n, dtype=np.int8)
+        self.lane_offset = np.zeros(n)
+        self._offset_drawn = False
         self.rng = np.random.default_rng(0)
         self.respawn_slot = -1
         self.route_slot = -1
@@ -247,6 +259,8 @@ class Vehicles:
             ValueError: a path lane that does not follow its predecessor.
         """
         self._place(i, lane, s, speed, tuple(path or ()))
+        self.lc.allowed[i] = False  # scenario-driven: no lane changes of its own
+        self.lc.want[i] = -1
         self._write_poses()
         if self.on_place is not None:
             self.on_place(i)
@@ -277,7 +291,10 @@ class Vehicles:
         self.stuck[i] = 0.0
         self.anchor[i] = self.odo[i]
         self.state.clear(np.array([i]))
+        self.lc.allowed[i] = True
+        lane_change.clear(self, np.array([i]))
         self._new_lane(np.array([i]))
+        lane_change.entered_lane(self, np.array([i]))
         self._refresh_v0()
 
     def _new_lane(self, i: np.ndarray) -> None:
@@ -308,6 +325,7 @@ class Vehicles:
         self._lane_key[i] = -2.0 * _BIG
         self._lead = None
         self.state.clear(np.array([i]))
+        lane_change.clear(self, np.array([i]))
 
     # ------------------------------------------------------------------ geometry
     def _cum(self) -> tuple[np.ndarray, np.ndarray]:
@@ -347,6 +365,10 @@ class Vehicles:
         sib = (act & (tail < self._sib_reach[lane])).nonzero()[0]
         parts = [self._lane_key + s, self._prev_key[rear] + s[rear]]
         owns = [ar, rear]
+        if self.lc.n_changing:  # shadows in the lanes being left
+            ch = lane_change.changing(self)
+            parts.append(self.lc.from_lane[ch] * _BIG + s[ch] * self.lc.ratio[ch])
+            owns.append(ch)
         if len(sib):
             sl = lane[sib]
             sb = g.siblings[sl]
@@ -377,6 +399,8 @@ class Vehicles:
         k = rel.argmin(1) + self._row0
         gap = rel.ravel()[k] - (s + half)
         self._lead_j = j.ravel()[k]
+        if self.lc.n_changing:
+            lane_change.old_lane_leaders(self, key, e_own, gap, self._lead_j)
         return gap, self.speed[self._lead_j]
 
     # ------------------------------------------------------------------ obstacles
@@ -509,6 +533,8 @@ class Vehicles:
         ar = self._ar
         gap = gk[ar, k] - front
         np.maximum(gap, 0.0, out=gap)
+        if self.lc.n_changing:
+            lane_change.old_lane_obstacles(self, first, last, gap)
         gap[gap > OBSTACLE_RANGE] = np.inf
         who = owner[qrow[ar, k]]
         e = who >= 0
@@ -598,6 +624,7 @@ class Vehicles:
                 if i is not None:
                     acc[i] = float(np.clip(np.asarray(a).reshape(-1)[0], -8.0, 3.0))
                     driven[i] = True
+                    self.lc.hold_until[i] = t + 2.0  # no lane changes while driven
         v_new = np.maximum(v + acc * dt, 0.0)
         dist = 0.5 * (v + v_new) * dt
         allowed = np.minimum(np.minimum(gap_lead, gap_obs) - _HARD_MARGIN, stop - 0.05)
@@ -623,6 +650,14 @@ class Vehicles:
         self.odo += dist
         if np.count_nonzero(self.s > self._lane_len):
             self._advance_lanes()
+        obs_first = gap_obs < gap_lead
+        lane_change.step(
+            self,
+            t + dt,
+            np.where(obs_first, gap_obs, gap_lead),
+            np.where(obs_first, v_obs, v_lead),
+            egos,
+        )
         self._update_routes(t + dt, egos, dt)
         spawning.maybe_respawn(self, t + dt, egos)
         self._write_poses()
@@ -662,6 +697,7 @@ class Vehicles:
             self._cum_cache = None
             rules.entered_lane(self, i)
             self._new_lane(i)
+            lane_change.entered_lane(self, i)
         self._refresh_v0()
 
     # ------------------------------------------------------------------ routes
@@ -758,17 +794,21 @@ class Vehicles:
         s3[:n] = s - over * length
         s3[n : 2 * n] = sa - ahead * length
         s3[2 * n :] = sb + behind * self._prev_len - past * length
-        self._draw(g.xyz(ln3, s3))
+        self._draw(g.xyz(ln3, s3), tau)
 
-    def _draw(self, xyz: np.ndarray) -> None:
+    def _draw(self, xyz: np.ndarray, tau: float = 0.0) -> None:
         """Poses from ``(3N, 3)`` centre, ahead and behind points.
 
-        Sets ``pos``, ``yaw``, ``pitch`` and the mocap bodies' poses.
+        Sets ``pos``, ``yaw``, ``pitch`` and the mocap bodies' poses; vehicles in
+        a lane change are shifted onto their lateral path (``lane_change``).
         """
         n = self.n
         d = xyz[n : 2 * n] - xyz[2 * n :]
-        self.yaw = np.arctan2(d[:, 1], d[:, 0])
+        yaw = np.arctan2(d[:, 1], d[:, 0])
         pos = xyz[:n]
+        if self.lc.n_changing or self._offset_drawn:
+            lane_change.offsets(self, pos, yaw, tau)
+        self.yaw = yaw
         if self._n_parked:
             pos[~self.active] = _PARKED
         self.pos = pos

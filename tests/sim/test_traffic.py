@@ -70,7 +70,9 @@ def _simulate(world, seconds, seed, checks=False):
             for i in np.nonzero(v.active)[0]:
                 lane_i = world.road_map.lanes[v.lane[i]]
                 _, r = lane_i.local_coordinates(v.pos[i, :2])
-                out["max_r"] = max(out["max_r"], abs(float(r)))
+                # Off the centre line only by the drawn lane-change offset.
+                r = float(r) - float(v.lane_offset[i])
+                out["max_r"] = max(out["max_r"], abs(r))
     out["mean_speed"] = float(np.mean(speeds))
     out["pos"] = pos
     return out
@@ -99,10 +101,11 @@ def test_poses_between_vehicle_steps_stay_on_the_path(town05):
         lane = np.where(over, v.path[:, 1], v.lane)
         s = np.where(over, s - v._lane_len, s)
         exact = g.xyz(lane, s)
-        err = np.linalg.norm((v.pos - exact)[:, :2], axis=1)[v.active]
+        straight = v.active & (v.lc.from_lane < 0)  # not in a lane change
+        err = np.linalg.norm((v.pos - exact)[:, :2], axis=1)[straight]
         # Chord heading of the body span there (as Vehicles._write_poses draws).
         a, b = g.xyz(lane, s + v._dw), g.xyz(lane, np.maximum(s - v._dw, 0.0))
-        inside = (s + v._dw < g.length[lane]) & (s - v._dw > 0.0) & v.active
+        inside = (s + v._dw < g.length[lane]) & (s - v._dw > 0.0) & straight
         chord = np.arctan2(a[:, 1] - b[:, 1], a[:, 0] - b[:, 0])
         dyaw = np.abs(np.mod(v.yaw - chord + np.pi, 2 * np.pi) - np.pi)[inside]
         worst, n = max(worst, float(err.max())), n + 1
