@@ -18,8 +18,8 @@ top) and the horizontal centre. Channels (``CHANNELS``):
 The static layers (road, lanes, stop signs) are drawn once per (town, resolution)
 into a north-up raster of the whole town (cached in the process) and cut out per
 step with one ``cv2.warpAffine`` (rotation + translation, nearest neighbour); the
-dynamic layers are filled polygons and lines drawn in the ego frame, all actors of
-one intensity in one OpenCV call. ~0.2 ms per frame at 192 x 192.
+dynamic layers are filled polygons and lines drawn in the ego frame (only actors
+within reach of the image). ~0.3 ms per frame at 192 x 192 with Town05's traffic.
 """
 
 from __future__ import annotations
@@ -98,7 +98,8 @@ def _static_raster(road_map, ppm: float) -> tuple[np.ndarray, float, float]:
     polys = [
         px(s.polygon) for s in road_map.surfaces if s.cls == SemanticClass.ROAD
     ] + [px(_lane_ribbon(ln.centerline, ln.width)) for ln in road_map.lanes]
-    cv2.fillPoly(road, polys, 255, lineType=cv2.LINE_8, shift=shift)
+    for poly in polys:  # one call each: one call would XOR the overlaps
+        cv2.fillPoly(road, [poly], 255, lineType=cv2.LINE_8, shift=shift)
     edges = []
     for ln in road_map.lanes:
         if ln.junction_id >= 0:
@@ -108,8 +109,8 @@ def _static_raster(road_map, ppm: float) -> tuple[np.ndarray, float, float]:
         edges += [px(rib[:m]), px(rib[m:])]
     cv2.polylines(lanes, edges, False, 255, 1, cv2.LINE_8, shift)
     boxes = [px(s.trigger) for s in road_map.stop_signs]
-    if boxes:
-        cv2.fillPoly(stops, boxes, 255, lineType=cv2.LINE_8, shift=shift)
+    for box in boxes:
+        cv2.fillPoly(stops, [box], 255, lineType=cv2.LINE_8, shift=shift)
     img = np.ascontiguousarray(np.stack([road, lanes, stops], -1))
     _STATIC_CACHE[key] = (img, xmin, ymax, road_map)
     return img, xmin, ymax
@@ -271,7 +272,8 @@ class BevRenderer:
                 if not len(vis):
                     continue
                 pts = np.round(self._to_px(box[vis], aff) * k).astype(np.int32)
-                cv2.fillPoly(out[layer], list(pts), int(val), cv2.LINE_8, shift)
+                for q in pts:  # one call each: one call would XOR the overlaps
+                    cv2.fillPoly(out[layer], [q], int(val), cv2.LINE_8, shift)
         if lights is not None and len(self.light_segs):
             d = self._seg_mid - ego
             vis = np.flatnonzero((d * d).sum(1) < r2)

@@ -35,9 +35,16 @@ Truncation:
     every agent after ``max_steps`` control steps (20 Hz).
 
 Arguments:
-    town, n_egos, sensors (a suite name of ``sim.suites`` or a list of specs),
-    traffic (``sim.traffic.TrafficConfig`` or None), max_steps,
-    terminate_on_collision, world_seed, render_mode ("rgb_array": a chase view).
+    town (default Town05, as the Gym env), n_egos, sensors (a suite name of
+    ``sim.suites`` or a list of specs), traffic (``"default"``: the town's
+    densities, as the Gym env; a ``sim.traffic.TrafficConfig``; or None),
+    max_steps, terminate_on_collision, world_seed, render_mode ("rgb_array": a
+    chase view), render_ego (whose chase view), render_size ((height, width) px),
+    render_distance (camera distance [m]).
+
+Spawns:
+    ``reset(seed)`` draws ego_0's spawn point uniformly from all the town's spawn
+    points (``options["spawn"]`` picks one, or one per ego).
 
 Version History:
     v0: first release.
@@ -45,6 +52,7 @@ Version History:
 
 from __future__ import annotations
 
+import os
 from collections.abc import Sequence
 
 import mujoco
@@ -80,6 +88,31 @@ def _resolve_sensors(sensors: str | Sequence[SensorSpec]) -> list[SensorSpec]:
     return suites.load(sensors) if isinstance(sensors, str) else list(sensors)
 
 
+_GL_PID: int | None = None  # the process whose envs opened GL contexts
+
+
+def gl_fork_guard(specs: Sequence[SensorSpec]) -> None:
+    """Refuse to open GL contexts in a process forked after its parent opened some.
+
+    A forked copy of an EGL context hangs on its first render (no error). Call
+    before building a World with cameras: raises ``RuntimeError`` naming the fix
+    when this process is a fork of one whose envs already hold GL contexts.
+    """
+    global _GL_PID
+    if not any(s.type.startswith("sensor.camera") for s in specs):
+        return
+    pid = os.getpid()
+    if _GL_PID is not None and _GL_PID != pid:
+        raise RuntimeError(
+            f"expected a process that did not inherit GL contexts: process {pid} was "
+            f"forked from {_GL_PID}, which had built camera envs (a forked EGL "
+            "context hangs); to fix, build the envs only in the workers (mjtown "
+            "envs build their worlds on the first reset) or use "
+            "AsyncVectorEnv(..., context='spawn')"
+        )
+    _GL_PID = pid
+
+
 class DrivingParallelEnv(ParallelEnv):
     """See the module docstring."""
 
@@ -92,21 +125,31 @@ class DrivingParallelEnv(ParallelEnv):
 
     def __init__(
         self,
-        town: str = "Tiny",
+        town: str = "Town05",
         n_egos: int = 1,
         sensors: str | Sequence[SensorSpec] = "none",
-        traffic=None,
+        traffic="default",
         max_steps: int = 1000,
         terminate_on_collision: bool = False,
         world_seed: int = 0,
         render_mode: str | None = None,
+        render_ego: str = "ego_0",
+        render_size: tuple[int, int] = (240, 320),
+        render_distance: float = 12.0,
     ) -> None:
         if render_mode not in (None, "rgb_array"):
             raise ValueError(
                 f"expected render_mode None or 'rgb_array': got {render_mode!r}"
             )
+        if isinstance(traffic, str) and traffic == "default":
+            from sim.traffic import TrafficConfig
+
+            traffic = TrafficConfig()
         self.render_mode = render_mode
+        self.render_size = (int(render_size[0]), int(render_size[1]))
+        self.render_distance = float(render_distance)
         self.specs = _resolve_sensors(sensors)
+        gl_fork_guard(self.specs)
         self.world = World(
             town,
             sensors=self.specs,
@@ -117,6 +160,11 @@ class DrivingParallelEnv(ParallelEnv):
         self.max_steps = int(max_steps)
         self.terminate_on_collision = terminate_on_collision
         self.ego_ids = list(self.world.ego_names)
+        if render_ego not in self.ego_ids:
+            raise ValueError(
+                f"render_ego: expected one of {self.ego_ids}: got {render_ego!r}"
+            )
+        self.render_ego = render_ego
         tr = self.world.traffic
         self.npc_ids = list(tr.vehicle_names) if tr is not None else []
         self.ped_ids = list(tr.pedestrian_names) if tr is not None else []
@@ -162,7 +210,10 @@ class DrivingParallelEnv(ParallelEnv):
         """See base class. ``options["spawn"]``: spawn index or one per ego."""
         if seed is None:
             seed = int(np.random.SeedSequence().entropy % (2**31))
-        spawn = (options or {}).get("spawn", int(seed) % 97)
+        spawn = (options or {}).get("spawn")
+        if spawn is None:  # uniform over every spawn point of the town
+            n = max(len(self.world.road_map.spawn_points), 1)
+            spawn = int(np.random.default_rng(int(seed)).integers(n))
         self.world.reset(seed=int(seed), spawn=spawn)
         self.agents = list(self.possible_agents)
         self._alive_egos = set(self.ego_ids)
@@ -270,18 +321,21 @@ class DrivingParallelEnv(ParallelEnv):
 
     # -------------------------------------------------------------- rendering
     def render(self) -> np.ndarray | None:
-        """A chase view of ``ego_0`` (``(240, 320, 3)`` uint8), in rgb_array mode."""
+        """A chase view of ``render_ego`` (``(*render_size, 3)`` uint8), rgb_array."""
         if self.render_mode != "rgb_array":
             return None
         if self._renderer is None:
-            self._renderer = mujoco.Renderer(self.world.model, 240, 320)
+            h, w = self.render_size
+            vis = self.world.model.vis.global_
+            vis.offheight, vis.offwidth = max(vis.offheight, h), max(vis.offwidth, w)
+            self._renderer = mujoco.Renderer(self.world.model, h, w)
             self._renderer.scene.flags[mujoco.mjtRndFlag.mjRND_SHADOW] = 0
             self._cam = mujoco.MjvCamera()
             self._opt = mujoco.MjvOption()
             self._opt.geomgroup[:] = (1, 1, 1, 0, 0, 0)
-        st = self.world.ego.state()
+        st = self.world.egos[self.ego_ids.index(self.render_ego)].state()
         self._cam.lookat[:] = st.position + np.array([0.0, 0.0, 1.0])
-        self._cam.distance = 12.0
+        self._cam.distance = self.render_distance
         self._cam.elevation = -20.0
         self._cam.azimuth = float(np.degrees(st.yaw))
         self._renderer.update_scene(self.world.data, self._cam, scene_option=self._opt)

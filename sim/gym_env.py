@@ -40,6 +40,7 @@ from collections.abc import Sequence
 import gymnasium as gym
 import numpy as np
 
+from sim import spaces as sp
 from sim.env import DrivingParallelEnv
 from sim.sensors import SensorSpec
 
@@ -63,45 +64,59 @@ class DrivingEnv(gym.Env):
             from sim.traffic import TrafficConfig
 
             traffic = TrafficConfig()
-        self._env = DrivingParallelEnv(
+        from sim.env import _resolve_sensors
+
+        specs = _resolve_sensors(sensors)
+        self._kwargs = dict(
             town=town,
             n_egos=1,
-            sensors=sensors,
+            sensors=specs,
             traffic=traffic,
             max_steps=max_steps,
             terminate_on_collision=terminate_on_collision,
             world_seed=world_seed,
             render_mode=render_mode,
         )
+        # The World (and its GL contexts) is built on the first reset, so a vector
+        # env's parent, which builds one env to read the spaces, holds no GL
+        # context when it forks the workers.
+        self._env: DrivingParallelEnv | None = None
         self.render_mode = render_mode
-        self.observation_space = self._env.observation_space("ego_0")
-        self.action_space = self._env.action_space("ego_0")
+        self.observation_space = sp.ego_observation_space(specs)
+        self.action_space = sp.ego_action_space()
+
+    def _inner(self) -> DrivingParallelEnv:
+        if self._env is None:
+            self._env = DrivingParallelEnv(**self._kwargs)
+        return self._env
 
     @property
     def world(self):
-        """The underlying ``sim.world.World``."""
-        return self._env.world
+        """The underlying ``sim.world.World`` (built on first use)."""
+        return self._inner().world
 
     def reset(self, *, seed: int | None = None, options: dict | None = None):
         """See base class."""
         super().reset(seed=seed)
         if seed is None:
             seed = int(self.np_random.integers(2**31))
-        obs, infos = self._env.reset(seed=seed, options=options)
+        obs, infos = self._inner().reset(seed=seed, options=options)
         return obs["ego_0"], infos["ego_0"]
 
     def step(self, action: np.ndarray):
         """See base class."""
-        obs, rew, term, trunc, info = self._env.step({"ego_0": action})
+        obs, rew, term, trunc, info = self._inner().step({"ego_0": action})
         return obs["ego_0"], rew["ego_0"], term["ego_0"], trunc["ego_0"], info["ego_0"]
 
     def render(self):
         """See base class."""
-        return self._env.render()
+        return self._inner().render()
 
     def close(self) -> None:
         """See base class."""
-        self._env.close()
+        if self._env is not None:
+            self._env.close()
+            self._env = None
 
 
 def register_envs() -> None:

@@ -58,6 +58,7 @@ from scenarios.events.runner import ScenarioEvents
 from sim import spaces as sp
 from sim import suites as sensor_suites
 from sim.bev import BevConfig
+from sim.env import gl_fork_guard
 from sim.errors import PhysicsDivergedError
 from sim.types import Control, Pose2D
 
@@ -163,6 +164,7 @@ class WorldCache:
         key = (town, weather, traffic) if not hooks else ("props", id(hooks))
         if self.world is None or key != self.key:
             self.close()
+            gl_fork_guard(self.specs)
             self.world = World(
                 town, sensors=self.specs, traffic=traffic, weather=weather,
                 mjcf_hooks=hooks, n_egos=self.n_egos,

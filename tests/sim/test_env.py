@@ -6,7 +6,7 @@ import pytest
 from gymnasium.utils.env_checker import check_env
 from pettingzoo.test import parallel_api_test, parallel_seed_test
 
-import sim  # noqa: F401 - registers mjtown/<Town>-v0
+import sim.gym_env  # noqa: F401 - registers mjtown/<Town>-v0 (the .pth does too)
 from sim.env import DrivingParallelEnv
 from sim.gym_env import DrivingEnv
 from sim.traffic import TrafficConfig
@@ -97,3 +97,89 @@ def test_registered_ids_make_the_env():
     obs, r, term, trunc, info = env.step(env.action_space.sample())
     assert np.isfinite(r) and not term
     env.close()
+
+
+def test_parallel_env_defaults_match_the_gym_env():
+    import inspect
+
+    par = inspect.signature(DrivingParallelEnv).parameters
+    gym_ = inspect.signature(DrivingEnv).parameters
+    for k in ("town", "traffic", "sensors", "max_steps"):
+        assert par[k].default == gym_[k].default, k
+    assert par["traffic"].default == "default" and par["town"].default == "Town05"
+
+
+def test_spawn_is_drawn_over_every_spawn_point():
+    env = _env(traffic=None)
+    pts = env.world.road_map.spawn_points
+    for seed in (0, 1, 7):
+        env.reset(seed=seed)
+        k = int(np.random.default_rng(seed).integers(len(pts)))
+        p = env.world.ego.state().position
+        assert np.hypot(p[0] - pts[k].x, p[1] - pts[k].y) < 0.05
+    env.close()
+    # Town05's 454 points: the draw reaches them all (seed % 97 reached 97).
+    draws = {int(np.random.default_rng(s).integers(454)) for s in range(5000)}
+    assert len(draws) == 454
+
+
+def test_render_is_configurable():
+    env = _env(
+        n_egos=2, traffic=None, render_mode="rgb_array", render_ego="ego_1",
+        render_size=(60, 80),
+    )  # fmt: skip
+    env.reset(seed=0, options={"spawn": [0, 5]})
+    img1 = env.render()
+    assert img1.shape == (60, 80, 3) and img1.dtype == np.uint8
+    env.render_ego = "ego_0"
+    assert np.abs(env.render().astype(int) - img1).mean() > 5.0  # another view
+    env.close()
+    with pytest.raises(ValueError, match="render_ego"):
+        _env(traffic=None, render_ego="ego_3")
+
+
+ASYNC = """
+import sys, numpy as np, gymnasium
+from gymnasium.vector import AsyncVectorEnv
+import sim.gym_env
+def mk():
+    return gymnasium.make("mjtown/Tiny-v0", sensors="cameras", traffic=None)
+if sys.argv[1] == "parent-gl":  # this process holds EGL contexts before forking
+    e = mk(); e.reset(seed=0); e.close()
+venv = AsyncVectorEnv([mk, mk])  # fork on Linux
+try:
+    obs, _ = venv.reset(seed=0)
+    for _ in range(3):
+        obs, *_ = venv.step(np.tile([0.0, 0.5, 0.0], (2, 1)).astype(np.float32))
+    print(obs["rgb"].shape, round(float(obs["rgb"].std()), 1))
+except RuntimeError as exc:
+    print("RuntimeError", exc)
+finally:
+    venv.close(terminate=True)
+"""
+
+
+def _async(mode: str) -> str:
+    import os
+    import subprocess
+    import sys
+
+    env = dict(os.environ, MUJOCO_GL="egl")
+    p = subprocess.run(
+        [sys.executable, "-W", "ignore", "-c", ASYNC, mode], env=env,
+        capture_output=True, text=True, timeout=300,
+    )  # fmt: skip
+    assert p.returncode == 0, p.stderr[-2000:]
+    return p.stdout.strip().splitlines()[-1]
+
+
+def test_async_vector_env_with_cameras_and_the_default_context():
+    out = _async("clean")  # the parent built one env for the spaces: no GL yet
+    shape, std = out.rsplit(" ", 1)
+    assert shape == "(2, 300, 400, 3)" and float(std) > 10.0  # real pictures
+
+
+def test_forked_gl_contexts_fail_with_the_fix_in_the_message():
+    out = _async("parent-gl")
+    assert out.startswith("RuntimeError expected a process that did not inherit GL")
+    assert "context='spawn'" in out
