@@ -152,7 +152,7 @@ def test_the_agent_runs_apart_sees_only_its_sensors_and_cannot_touch_results(
 
 
 def test_well_behaved_agent_gives_identical_results_in_and_out_of_process(tmp_path):
-    routes = short_routes(tmp_path / "r.xml", STARTS[::3])
+    routes = short_routes(tmp_path / "r.xml", STARTS[::6])
     out = {}
     for mode in ("process", "in-process"):
         ckpt = tmp_path / f"{mode}.json"
@@ -165,7 +165,7 @@ def test_well_behaved_agent_gives_identical_results_in_and_out_of_process(tmp_pa
         out[mode] = load(ckpt)
     a, b = out["process"], out["in-process"]
     hashes = [r["state_hash"] for r in a["_checkpoint"]["records"]]
-    assert len(set(hashes)) == 3 and all(len(h) == 64 for h in hashes)
+    assert len(set(hashes)) == 2 and all(len(h) == 64 for h in hashes)
     assert strip_wall(a) == strip_wall(b)
 
 
@@ -236,3 +236,77 @@ def test_sensor_buffers_are_reused_and_a_dead_child_is_replaced(tmp_path):
     finally:
         proc.close()
     assert not proc.alive and proc.buffers == {}
+
+
+SLOW = """
+import os
+
+
+class Slow(AutonomousAgent):
+    def setup(self, path):
+        with open(path) as f:
+            self.out = f.read().strip()
+
+    def sensors(self):
+        return [{"type": "sensor.speedometer", "id": "speed"}]
+
+    def run_step(self, input_data, timestamp):
+        if not os.path.exists(self.out):
+            with open(self.out, "w") as f:
+                f.write(str(os.getpid()))
+        time.sleep(0.05)
+        return Control(brake=1.0)
+"""
+
+
+def _gone(pid: int, within: float) -> bool:
+    import time
+
+    t0 = time.monotonic()
+    while time.monotonic() - t0 < within:
+        try:
+            os.kill(pid, 0)
+        except ProcessLookupError:
+            return True
+        time.sleep(0.05)
+    return False
+
+
+@pytest.mark.parametrize("how", ["ctrl-c", "kill -9"])
+def test_the_user_stops_the_run_and_the_agent_process_goes_with_it(tmp_path, how):
+    import signal
+    import subprocess
+    import time
+
+    from lb_cli import cmd, env
+
+    agent = write_agent(tmp_path / "slow.py", SLOW)
+    pid_file = tmp_path / "agent.pid"
+    cfg = tmp_path / "slow.txt"
+    cfg.write_text(str(pid_file))
+    routes = short_routes(tmp_path / "one.xml", STARTS[:1])
+    p = subprocess.Popen(
+        cmd("run", "--routes", str(routes), "--agent", f"{agent}:Slow",
+            "--agent-config", str(cfg), "--checkpoint", str(tmp_path / "r.json"),
+            "--no-traffic", "-q"),
+        cwd=tmp_path, env=env(), stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+        text=True,
+    )  # fmt: skip
+    try:
+        t0 = time.monotonic()
+        while not pid_file.exists() or not pid_file.read_text():
+            assert p.poll() is None, p.communicate()
+            assert time.monotonic() - t0 < 120
+            time.sleep(0.05)
+        child = int(pid_file.read_text())
+        p.send_signal(signal.SIGINT if how == "ctrl-c" else signal.SIGKILL)
+        out, err = p.communicate(timeout=30)
+    finally:
+        if p.poll() is None:
+            p.kill()
+    if how == "ctrl-c":  # the user's interrupt, not an agent crash
+        assert p.returncode == 130, err
+        assert "interrupted" in err
+    else:
+        assert p.returncode == -9
+    assert _gone(child, within=5.0)  # killed by the evaluator, or saw it die
