@@ -460,6 +460,8 @@ class RouteRunner:
                     )
                 control = check_control(out)
                 actions = events.step(world) if has_events else None
+                if has_events:  # an event may perturb the ego (Scenario1's noise)
+                    control = events.change_control(control)
                 world.advance([control], actions or None)
                 frame += 1
                 obs = world.observe()

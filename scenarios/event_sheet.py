@@ -4,12 +4,14 @@ Usage::
 
     python -m scenarios.event_sheet --out out/events     # writes out/events/events.png
 
-Each registered event is staged in the Tiny town (``demo``): the ego drives a route
-from the east road straight through the signalised junction, with the event's
-trigger on it (12 m into the east road for the straight-road events, 18 m before the
-junction for the junction events), and the frame is taken at the event's
-``showcase_time`` (e.g. half a second after the crossing NPC entered the
-junction). ``demo`` and ``RouteFollower`` also serve the tests.
+Each registered event is staged (``demo``) on a short route: by default in the Tiny
+town from the east road straight through the signalised junction; events that need
+other geometry have their own ``STAGES`` entry (a left or right turn, a junction
+without lights, a two-way lane of 138 m, a Town05 avenue with two lanes each way).
+The trigger lies on the route's first lane (12 m into it for the straight-road
+events, 18 m before its end for the junction events), and the frame is taken at
+the event's ``showcase_time`` (e.g. half a second after the crossing NPC entered
+the junction). ``demo`` and ``RouteFollower`` also serve the tests.
 """
 
 from __future__ import annotations
@@ -30,8 +32,61 @@ from sim.types import Control, Pose2D, VehicleState
 TOWN = "Tiny"
 # East road (lane 1, heading west) straight through junction 0 onto lane 9.
 ROUTE_KEYPOINTS = ((40.0, 2.5, 0.0), (-86.75, -20.0, 0.0))
-STRAIGHT_TRIGGER = 12.0  # [m] along lane 1
+ROUTE_YAWS = (180.0, -90.0)  # [deg] at the keypoints
+STRAIGHT_TRIGGER = 12.0  # [m] along the route's first lane
 JUNCTION_TRIGGER = scenario_gen.JUNCTION_TRIGGER
+
+
+@dataclass(frozen=True)
+class Stage:
+    """Where an event is staged: a town and a route whose first lane has its trigger.
+
+    Attributes:
+        town: town name.
+        keypoints: route keypoints ``((x, y, z), ...)`` [m].
+        yaws: headings at the keypoints [deg].
+        lane: the lane of the trigger (-1: the route's first lane).
+    """
+
+    town: str = TOWN
+    keypoints: tuple = ROUTE_KEYPOINTS
+    yaws: tuple = ROUTE_YAWS
+    lane: int = -1
+
+
+# Events the default route (straight through a signalised junction) cannot show.
+STAGES: dict[str, Stage] = {
+    # East road, left at junction 0 onto the south road.
+    "Scenario8": Stage(
+        keypoints=((40.0, 2.5, 0.0), (-30.0, -30.0, 0.0)), yaws=(180, -45)
+    ),
+    # East road, right at junction 0 onto the north loop.
+    "Scenario9": Stage(
+        keypoints=((40.0, 2.5, 0.0), (-44.5, 25.0, 0.0)), yaws=(180, 90)
+    ),
+    # North loop into junction 1 (stop signs, no lights), straight on south.
+    "Scenario10": Stage(
+        keypoints=((20.0, 33.3, 0.0), (56.0, -20.0, 0.0)), yaws=(0, -90)
+    ),
+    # Up the south loop, straight through junction 1 onto the north loop's 138 m
+    # lane (1 + 1 lanes, the trigger), then right at junction 0.
+    "Scenario6": Stage(
+        keypoints=((56.75, -30.0, 0.0), (56.5, 25.8, 0.0), (-70.0, 1.8, 0.0)),
+        yaws=(90, 102, 180),
+        lane=2,
+    ),
+    # A Town05 avenue (2 + 2 lanes), left lane, northbound.
+    "Scenario5": Stage(
+        town="Town05",
+        keypoints=((-44.6, -241.0, 0.0), (-45.2, -80.0, 0.0)),
+        yaws=(90, 90),
+    ),
+}
+
+
+def stage(name: str) -> Stage:
+    """Where event ``name`` is staged."""
+    return STAGES.get(name, Stage())
 
 
 class RouteFollower:
@@ -65,15 +120,21 @@ class RouteFollower:
         )
 
 
-def demo_route() -> DenseRoute:
-    """The demo route in Tiny (east road, straight through junction 0, west road)."""
-    return planner_for(TOWN).plan(np.array(ROUTE_KEYPOINTS), np.radians([180.0, -90.0]))
+def demo_route(name: str = "") -> DenseRoute:
+    """The route event ``name`` is staged on (``stage``).
+
+    Default: Tiny's east road, straight through junction 0, onto the west road.
+    """
+    st = stage(name)
+    return planner_for(st.town).plan(np.array(st.keypoints), np.radians(st.yaws))
 
 
-def demo_config(name: str, route: DenseRoute):
-    """A configuration of event ``name`` that fits the demo route."""
-    rm = planner_for(TOWN).road_map
-    lane = int(route.lanes[0])
+def demo_config(name: str, route: DenseRoute | None = None):
+    """A configuration of event ``name`` that fits its demo route."""
+    st = stage(name)
+    route = demo_route(name) if route is None else route
+    rm = planner_for(st.town).road_map
+    lane = int(route.lanes[0]) if st.lane < 0 else st.lane
     ln = rm.lanes[lane]
     s = (
         STRAIGHT_TRIGGER
@@ -81,7 +142,7 @@ def demo_config(name: str, route: DenseRoute):
         else ln.length - JUNCTION_TRIGGER
     )
     tf = scenario_gen._pose(rm, lane, s)
-    cfg = scenario_gen.fit_config(name, tf, route, rm, TOWN)
+    cfg = scenario_gen.fit_config(name, tf, route, rm, st.town)
     if cfg is None:
         raise ValueError(f"event {name!r}: expected it to fit the demo route: got not")
     return cfg
@@ -104,22 +165,25 @@ class Demo:
     def step(self) -> None:
         """One control step: event actions, then the world."""
         actions = self.events.step(self.world)
-        self.world.advance([self.driver(self.world.ego.state())], actions)
+        control = self.events.change_control(self.driver(self.world.ego.state()))
+        self.applied = control
+        self.world.advance([control], actions)
 
 
 def demo(name: str, sensors=(), seed: int = 0, n_vehicles: int = 4) -> Demo:
-    """Stage event ``name`` on the demo route in Tiny (world built, reset, set up)."""
+    """Stage event ``name`` on its demo route (world built, reset, set up)."""
     from sim.traffic import TrafficConfig
     from sim.world import World
 
-    route = demo_route()
+    town = stage(name).town
+    route = demo_route(name)
     cfg = demo_config(name, route)
     rng = np.random.default_rng(seed)
-    events = ScenarioEvents.build(route, [cfg], TOWN, rng)
+    events = ScenarioEvents.build(route, [cfg], town, rng)
     if len(events.events) != 1:
         raise RuntimeError(f"event {name!r}: expected 1 event on the demo route")
     world = World(
-        TOWN,
+        town,
         sensors=sensors,
         traffic=TrafficConfig(n_vehicles=n_vehicles, n_pedestrians=2),
         mjcf_hooks=events.mjcf_hooks,

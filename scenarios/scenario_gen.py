@@ -32,8 +32,15 @@ from worlds.roadmap import RoadMap
 JUNCTION_TRIGGER = 18.0  # [m] before the incoming lane's end
 STRAIGHT_FIRST = 12.0  # [m] from a lane's start to its first straight-road trigger
 STRAIGHT_SPACING = 70.0  # [m] between straight-road triggers on a lane
-JUNCTION_TYPES = ("DoubleGreen", "Scenario4", "Scenario7")
-STRAIGHT_TYPES = ("Scenario3", "Scenario2")
+JUNCTION_TYPES = (
+    "DoubleGreen",
+    "Scenario4",
+    "Scenario7",
+    "Scenario8",
+    "Scenario9",
+    "Scenario10",
+)
+STRAIGHT_TYPES = ("Scenario3", "Scenario2", "Scenario1", "Scenario5", "Scenario6")
 
 
 def _pose(road_map: RoadMap, lane: int, s: float) -> Transform:

@@ -14,6 +14,8 @@ Hooks a subclass implements:
 * ``_start(world, t, ego)`` and ``_act(world, t, ego) -> actions``: per-step NPC
   actions for ``World.advance(controls, npc_actions)``, light overrides; call
   ``self.finish(world)`` when done.
+* ``change_control(control) -> control``: optional, perturbs the ego's control
+  (Scenario1's noise); the default returns it unchanged.
 """
 
 from __future__ import annotations
@@ -120,6 +122,19 @@ class ScenarioEvent:
     def _act(self, world, t: float, ego) -> dict[str, np.ndarray]:
         """Per-step NPC actions while TRIGGERED or RUNNING."""
         return {}
+
+    def change_control(self, control):
+        """The ego's control as this event lets it through (CARLA's hook).
+
+        Called every control step after ``update``; the default passes it on.
+
+        Args:
+            control: the agent's ``sim.types.Control``.
+
+        Returns:
+            The ``Control`` to apply.
+        """
+        return control
 
     def showcase_time(self) -> float | None:
         """When the event is best seen (contact sheet) [s]; None: not yet known."""
@@ -282,6 +297,18 @@ class ScenarioEvent:
         half = 0.5 * veh.length[i] + 4.0
         self.clear_lane(world, lane, s - half, s + half)
         veh.place(i, lane, s, speed=speed, path=tuple(path))
+
+    def set_speed_factor(self, world, i: int, factor: float) -> None:
+        """Set vehicle ``i``'s desired-speed factor and apply it at once.
+
+        The vehicle is re-placed where it is (same lane, arc length, speed and
+        planned lanes), which refreshes its desired speed.
+        """
+        veh = world.traffic.vehicles
+        veh.factor[i] = float(factor)
+        if veh.active[i]:
+            path = tuple(int(x) for x in veh.path[i, 1:])
+            veh.place(i, int(veh.lane[i]), float(veh.s[i]), float(veh.speed[i]), path)
 
     def desired_speed(self, world, i: int, lane: int) -> float:
         """The IDM desired speed of vehicle ``i`` on ``lane`` [m/s]."""

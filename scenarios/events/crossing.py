@@ -47,7 +47,7 @@ STUCK_SPEED = 0.5  # [m/s] an NPC slower than this in the junction at the end: r
 
 
 class CrossingEvent(ScenarioEvent):
-    """Base of DoubleGreen, Scenario4 and Scenario7 (see the module docstring).
+    """Base of the junction events (DoubleGreen, Scenario4, 7, 8, 9 and 10).
 
     Attributes:
         entry: the ego's ``geometry.JunctionEntry``.
@@ -59,7 +59,9 @@ class CrossingEvent(ScenarioEvent):
     """
 
     needs_signal: ClassVar[bool] = False
+    no_signal: ClassVar[bool] = False  # only at junctions without lights
     law_abiding: ClassVar[bool] = True
+    npc_speed: ClassVar[float | None] = None  # [m/s] None: the IDM desired speed
     hold: ClassVar[float] = 15.0  # [s] light overrides last this long
 
     def _plan(self) -> None:
@@ -78,13 +80,15 @@ class CrossingEvent(ScenarioEvent):
         self.ego_light = geometry.light_of(rm, e.incoming)
         if self.needs_signal and self.ego_light < 0:
             raise EventNotApplicable(f"{self.name}: the junction has no lights")
+        if self.no_signal and self.ego_light >= 0:
+            raise EventNotApplicable(f"{self.name}: the junction has lights")
         options = [
             (lane, c)
             for lane in geometry.incoming(rm, e.junction)
             if lane != e.incoming
             for c in rm.lanes[lane].successors
             if rm.lanes[c].junction_id == e.junction
-            and geometry.conflicts(rm, e.connector, c)
+            and self._conflicts(e.connector, c)
             and self._suits(lane, c)
         ]
         if not options:
@@ -100,6 +104,20 @@ class CrossingEvent(ScenarioEvent):
     def _suits(self, lane: int, connector: int) -> bool:
         """Whether the movement ``lane -> connector`` fits this event."""
         return True
+
+    def _conflicts(self, ego_connector: int, connector: int) -> bool:
+        """Whether the NPC's connector is in the ego's way (default: they cross)."""
+        return geometry.conflicts(self.road_map, ego_connector, connector)
+
+    def _approach_turn(self, lane: int) -> float:
+        """Heading of incoming ``lane``'s end relative to the ego's incoming [rad].
+
+        ``pi`` (either sign): oncoming; about ``-pi/2``: from the ego's left;
+        about ``+pi/2``: from its right (headings counter-clockwise).
+        """
+        a, inc = self.road_map.lanes[lane], self.road_map.lanes[self.entry.incoming]
+        dh = a.heading_at(a.length) - inc.heading_at(inc.length)
+        return float((dh + np.pi) % (2 * np.pi) - np.pi)
 
     def _prefer_actors(self, options: list[tuple[int, int]]) -> list[tuple[int, int]]:
         want = []
@@ -138,6 +156,10 @@ class CrossingEvent(ScenarioEvent):
         v_e = max(float(ego.speed), EGO_MIN_SPEED)
         t_e = max(self.s_ego_cross - self.s_fired - 2.45, 0.0) / v_e
         i = self.take_vehicle(world, ego, self.other_lane, ln.length - 20.0)
+        self._factor = float(veh.factor[i])
+        if self.npc_speed is not None:  # drive at the scenario's speed (IDM v0)
+            v0 = float(veh.v0_lane[self.other_lane])
+            veh.factor[i] = self.npc_speed / max(v0, 0.1)
         v_n = self.desired_speed(world, i, self.other_lane)
         v_c = min(v_n, self.desired_speed(world, i, self.other_connector))
         t_conn = self.s_other_cross / v_c
@@ -196,4 +218,6 @@ class CrossingEvent(ScenarioEvent):
             if veh.active[i] and inside and float(veh.speed[i]) < STUCK_SPEED:
                 log.info("%s: NPC %d stuck in the junction: removed", self.name, i)
                 veh.park(i)
+            if self.npc_speed is not None and hasattr(self, "_factor"):
+                self.set_speed_factor(world, i, self._factor)
         super().finish(world)

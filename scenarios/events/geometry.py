@@ -185,3 +185,39 @@ class Progress:
         ]
         self.s = float(r.s_cum[self.k] + np.clip(off, -1.0, 1.0))
         return self.s
+
+
+def opposite_lane(road_map: RoadMap, lane: int, xy: np.ndarray) -> tuple[int, float]:
+    """The lane across the centre line from ``lane`` (the oncoming one beside it).
+
+    Among the lanes of the same road that drive the other way at ``xy``, the one
+    nearest ``lane``'s left edge.
+
+    Args:
+        road_map: the town.
+        lane: a road lane (not a connector).
+        xy: ``(2,)`` a point on ``lane`` [m].
+
+    Returns:
+        ``(lane id, lateral distance [m])``: the lateral distance from ``xy`` to the
+        oncoming lane's centre line (positive: on its left, as it should be);
+        ``(-1, nan)`` when the road has no oncoming lane there.
+    """
+    ln = road_map.lanes[lane]
+    if ln.road_id < 0:
+        return -1, math.nan
+    s, _ = ln.local_coordinates(np.asarray(xy, float)[None, :2])
+    yaw = float(ln.heading_at(float(s[0])))
+    best, best_d = -1, math.inf
+    for o in road_map.lanes:
+        if o.road_id != ln.road_id or o.id == lane:
+            continue
+        so, lat = o.local_coordinates(np.asarray(xy, float)[None, :2])
+        if not 0.0 <= float(so[0]) <= o.length:
+            continue
+        dh = (float(o.heading_at(float(so[0]))) - yaw) % (2 * math.pi)
+        if abs(dh - math.pi) > math.radians(30.0) or float(lat[0]) <= 0.0:
+            continue
+        if float(lat[0]) < best_d:
+            best, best_d = o.id, float(lat[0])
+    return (best, best_d) if best >= 0 else (-1, math.nan)

@@ -1,4 +1,4 @@
-"""MJCF props of events: a parked car (static) and a walker (mocap).
+"""MJCF props of events: a car (static, or mocap) and a walker (mocap).
 
 Geoms carry their semantic class in ``user`` (VEHICLE 10, PEDESTRIAN 4), are in
 geom group 0 (rendered, LiDAR-visible) and collide with the ego
@@ -31,9 +31,14 @@ def quat_yaw(yaw: float) -> list[float]:
 
 
 def add_parked_car(
-    root, name: str, xyz: np.ndarray, yaw: float, rgba=(0.55, 0.08, 0.08, 1.0)
+    root,
+    name: str,
+    xyz: np.ndarray,
+    yaw: float,
+    rgba=(0.55, 0.08, 0.08, 1.0),
+    mocap: bool = False,
 ) -> None:
-    """A static car: lower body, glass band and roof boxes (as the NPC cars).
+    """A car: lower body, glass band and roof boxes (as the NPC cars).
 
     Args:
         root: PyMJCF root.
@@ -41,10 +46,12 @@ def add_parked_car(
         xyz: ``(3,)`` centre of the footprint at road level [m].
         yaw: heading [rad].
         rgba: paint colour.
+        mocap: a mocap body an event moves (default: static).
     """
     length, width, height = CAR_SIZE
+    extra = {"mocap": "true"} if mocap else {}
     body = root.worldbody.add(
-        "body", name=name, pos=[float(v) for v in xyz], quat=quat_yaw(yaw)
+        "body", name=name, pos=[float(v) for v in xyz], quat=quat_yaw(yaw), **extra
     )
     lower = 0.55 * height
     cab_l, cab_x = 0.55 * length, -0.05 * length

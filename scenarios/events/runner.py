@@ -9,6 +9,7 @@ Example::
     events.setup(world)                      # after every reset
     while ...:
         actions = events.step(world)         # before advancing
+        control = events.change_control(control)   # Scenario1's noise
         world.advance([control], actions)
 
 Matching follows the leaderboard (``RouteParser.scan_route_for_scenarios``): a
@@ -155,6 +156,23 @@ class ScenarioEvents:
         for e in self.events:
             out.update(e.update(world, world.time, ego, s))
         return out
+
+    def change_control(self, control):
+        """The ego's control after every event's ``change_control`` (in order).
+
+        Call after ``step`` and before ``World.advance``; the result is clipped to
+        the control ranges.
+
+        Args:
+            control: the agent's ``sim.types.Control``.
+
+        Returns:
+            The ``Control`` to apply.
+        """
+        out = control
+        for e in self.events:
+            out = e.change_control(out)
+        return out if out is control else out.clipped()
 
     @property
     def done(self) -> bool:
