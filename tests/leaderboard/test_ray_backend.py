@@ -77,7 +77,9 @@ class Mixed(AutonomousAgent):
 def test_a_dead_actor_costs_only_its_route(tmp_path, reference):
     agent = write_agent(tmp_path / "mixed.py", MIXED)
     ckpt = tmp_path / "r.json"
-    p = run_smoke(ckpt, *RAY2, agent=f"{agent}:Mixed")
+    # In process: the segfault takes the actor down (in its own process, only the
+    # agent's; tests/leaderboard/test_agent_process.py).
+    p = run_smoke(ckpt, *RAY2, "--agent-in-process", agent=f"{agent}:Mixed")
     assert p.returncode == 0, p.stderr
     recs = records(ckpt)
     assert [r["index"] for r in recs] == [0, 1, 2]
