@@ -15,6 +15,16 @@ A sample is a frame ``t`` of a finished route folder (``done.json``) whose frame
 * ``steer``, ``throttle``, ``brake`` (expert, before noise), ``red_light``
   (``is_red_light_present``), ``stop_sign`` (``is_stop_sign_present``): () float32.
 
+Long stationary waits (the expert waiting at a red light or behind a car: often
+more than half of all frames) can be thinned with ``stationary_keep=N``: a frame is
+*redundant* when the ego stands (speed < ``stationary_speed``), stood at the previous
+frame too, its labels (brake, red light, stop sign, command) equal the previous
+frame's and its future waypoints stay within ``STILL_M`` of the ego; in every run
+of consecutive redundant frames the 1st, (N+1)th, ... are kept. The frame that
+starts a wait and the frames where the ego moves off (its waypoints leave the
+ego) always stay, so every label change survives. Deterministic (no RNG);
+``stationary_keep=1`` keeps every frame.
+
 NaN theta -> 0. Labels are computed once from the measurements at construction;
 images are decoded with OpenCV on access and, with ``cache=True``, kept in memory
 in their compact form (uint8 RGB/seg, float32 depth, uint8 LiDAR counts). With a
@@ -40,6 +50,45 @@ from policy.data.preprocess import prepare_camera, seg_labels
 from sim.sensors.depth import carla_depth_decode
 
 _LABELS = ("steer", "throttle", "brake", "is_red_light_present", "is_stop_sign_present")
+STILL_M = 0.5  # [m] future waypoints closer than this to the ego: it stays put
+
+
+def stationary_mask(
+    speed: np.ndarray,
+    labels: np.ndarray,
+    waypoints: np.ndarray,
+    keep_every: int,
+    still_speed: float = 0.1,
+) -> np.ndarray:
+    """Which consecutive frames of one route to keep when thinning waits.
+
+    Args:
+        speed: (T,) ego speed [m/s] of consecutive frames.
+        labels: (T, L) labels that must not change inside a thinned wait (brake,
+            red light, stop sign, command).
+        waypoints: (T, P, 2) future ego positions in each frame's ego frame [m].
+        keep_every: N: keep 1 in N redundant frames of a wait (1 = keep all).
+        still_speed: speed below which the ego stands [m/s].
+
+    Returns:
+        (T,) bool: True = keep (see the module docstring for "redundant").
+    """
+    t = len(speed)
+    keep = np.ones(t, dtype=bool)
+    if keep_every <= 1 or t < 2:
+        return keep
+    still = (np.asarray(speed) < still_speed) & (
+        np.abs(waypoints).reshape(t, -1).max(axis=1) < STILL_M
+    )
+    run = 0
+    for i in range(1, t):
+        same = bool(np.array_equal(labels[i], labels[i - 1]))
+        if still[i] and still[i - 1] and same:
+            keep[i] = run % keep_every == keep_every - 1
+            run += 1
+        else:
+            run = 0
+    return keep
 
 
 def read_rgb(path: str | os.PathLike) -> np.ndarray:
@@ -87,9 +136,13 @@ class DrivingDataset(Dataset):
         cache: keep decoded frames in memory.
         crop: centre-crop side [px] before the resize.
         done_only: skip route folders without ``done.json`` (being written).
+        stationary_keep: keep 1 in N redundant frames of a stationary wait (module
+            docstring; 1 = every frame).
+        stationary_speed: "standing" speed threshold [m/s].
 
     Attributes:
         samples: ``[(route folder, frame index), ...]`` in item order.
+        dropped: frames left out by ``stationary_keep``.
 
     Raises:
         ValueError: no samples under ``roots``.
@@ -104,7 +157,17 @@ class DrivingDataset(Dataset):
         cache: bool = True,
         crop: int = 256,
         done_only: bool = True,
+        stationary_keep: int = 1,
+        stationary_speed: float = 0.1,
     ) -> None:
+        if int(stationary_keep) < 1:
+            raise ValueError(
+                f"stationary_keep: expected >= 1: got {stationary_keep}; to fix, pass "
+                "1 (keep all) or N (1 in N frames of a wait)"
+            )
+        self.stationary_keep = int(stationary_keep)
+        self.stationary_speed = float(stationary_speed)
+        self.dropped = 0
         if not isinstance(image_size, int):
             crop = int(getattr(image_size, "crop", crop))
             image_size = int(image_size.image_size)
@@ -172,7 +235,28 @@ class DrivingDataset(Dataset):
             rows.append(row)
         if not out:
             return None
-        return out, np.asarray(rows, dtype=np.float64)
+        arr = np.asarray(rows, dtype=np.float64)
+        if self.stationary_keep > 1:
+            # Consecutive frames only: a gap in the indices breaks a wait.
+            frames = np.array([t for _, t in out])
+            wp = arr[:, : 2 * p].reshape(-1, p, 2)
+            rest = arr[:, 2 * p :]
+            lab = rest[:, [3, 6, 7, 8]]  # command, brake, red light, stop sign
+            speed = rest[:, 2]
+            keep = np.ones(len(out), dtype=bool)
+            starts = np.flatnonzero(np.diff(frames, prepend=frames[0] - 2) != 1)
+            for a, b in zip(starts, [*starts[1:], len(out)], strict=True):
+                keep[a:b] = stationary_mask(
+                    speed[a:b],
+                    lab[a:b],
+                    wp[a:b],
+                    self.stationary_keep,
+                    self.stationary_speed,
+                )
+            self.dropped += int((~keep).sum())
+            out = [o for o, k in zip(out, keep, strict=True) if k]
+            arr = arr[keep]
+        return out, arr
 
     def __len__(self) -> int:
         """Number of samples."""
@@ -226,6 +310,10 @@ class DrivingDataset(Dataset):
         if lidar is not None:
             out["lidar"] = torch.from_numpy(lidar.astype(np.float32) / HIST_MAX)
         return out
+
+    def brake_labels(self) -> np.ndarray:
+        """(N,) float32 expert brake of every sample (item order)."""
+        return self._ctrl[:, 2].copy()
 
     def frames(self) -> Sequence[tuple[Path, int]]:
         """``(route folder, frame)`` of every sample (same as ``samples``)."""

@@ -10,6 +10,12 @@ loads with ``weights_only=True``)::
 
 ``load_checkpoint`` rebuilds the model from ``model`` and ``config`` alone, through
 the ``policy.models`` registry.
+
+``weights_only=True`` (``best_model.pth``) drops optimizer, scheduler, history and
+extra (stored as None / [] / {}): the file is the weights plus the small JSON-able
+entries, e.g. x13 at the paper preset 84.9 MB (20,985,934 float32 parameters plus
+the BatchNorm buffers), against about 3x that with AdamW's two moments
+(``recent_model.pth``, which keeps everything ``--resume`` needs).
 """
 
 from __future__ import annotations
@@ -50,6 +56,7 @@ def save_checkpoint(
     history: Sequence[Mapping[str, Any]] | None = None,
     train_config: Any = None,
     extra: Mapping[str, Any] | None = None,
+    weights_only: bool = False,
 ) -> Path:
     """Write a checkpoint atomically (``sim.fileio.atomic_write``: tmp, fsync, replace).
 
@@ -64,6 +71,7 @@ def save_checkpoint(
         history: the per-epoch log rows so far.
         train_config: the ``TrainConfig`` (stored as a dict).
         extra: more JSON-able values (e.g. MGN state, RNG states, best val).
+        weights_only: leave out optimizer, scheduler, history and extra.
 
     Returns:
         The path written.
@@ -76,6 +84,9 @@ def save_checkpoint(
         weights = [float(loss_weights[t]) for t in tasks]
     else:
         weights = [float(w) for w in loss_weights]
+    if weights_only:
+        optimizer = scheduler = None
+        history, extra = None, None
     blob = {
         "format": FORMAT,
         "model": str(model.name),

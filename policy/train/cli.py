@@ -5,6 +5,11 @@ Example::
     policy train --model x13 --data data/clear --config cpu --out runs/x13
     policy train --model x13 --data data/clear --out runs/x13 --resume
 
+``--stationary-keep N`` keeps 1 in N redundant frames of the expert's stationary
+waits in the training data (validation data is never thinned; default 1: all);
+``--brake-loss l1`` trains x13 / s13's brake unit with the paper code's L1 instead
+of the class-balanced logit (``policy.train.brake``).
+
 Without ``--val-data`` the last ``val_fraction`` (10 %) of the training samples (in
 route order, so mostly whole routes) is held out for validation.
 """
@@ -44,6 +49,9 @@ def register(subparsers) -> None:
     p.add_argument("--workers", type=int, default=None, help="DataLoader workers")
     p.add_argument("--threads", type=int, default=None, help="torch CPU threads")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    p.add_argument("--stationary-keep", type=int, default=None,
+                   help="keep 1 in N frames of stationary waits")  # fmt: skip
+    p.add_argument("--brake-loss", choices=("bce", "l1"), default=None)
     p.set_defaults(func=run)
 
 
@@ -61,6 +69,8 @@ def _train_config(args, blob: dict | None):
         "mgn_variant": args.mgn_variant,
         "device": args.device,
         "num_workers": args.workers,
+        "stationary_keep": getattr(args, "stationary_keep", None),
+        "brake_loss": getattr(args, "brake_loss", None),
     }
     over = {k: v for k, v in over.items() if v is not None}
     if args.no_mgn:
@@ -86,13 +96,20 @@ def _build_model(args, blob: dict | None):
     return build_model(args.model, args.config, **over)
 
 
-def _datasets(args, model, val_fraction: float):
+def _datasets(args, model, val_fraction: float, stationary_keep: int = 1):
     from torch.utils.data import Subset
 
     from policy.data.dataset import DrivingDataset
 
     kw = {"with_lidar": "lidar" in tuple(getattr(model, "INPUTS", ()))}
-    train_set = DrivingDataset(args.data, model.config, **kw)
+    keep = stationary_keep if args.val_data else 1  # a held-out tail stays whole
+    train_set = DrivingDataset(args.data, model.config, stationary_keep=keep, **kw)
+    if train_set.dropped:
+        print(
+            f"policy train: stationary waits thinned 1 in {keep}: "
+            f"{train_set.dropped} frames left out, {len(train_set)} kept",
+            file=sys.stderr,
+        )
     if args.val_data:
         return train_set, DrivingDataset(args.val_data, model.config, **kw)
     n = len(train_set)
@@ -127,7 +144,9 @@ def run(args: argparse.Namespace) -> int:
         cfg = _train_config(args, blob)
         torch.manual_seed(cfg.seed)
         model = _build_model(args, blob)
-        train_set, val_set = _datasets(args, model, cfg.val_fraction)
+        train_set, val_set = _datasets(
+            args, model, cfg.val_fraction, cfg.stationary_keep
+        )
         res = train(model, train_set, val_set, cfg, out, resume=args.resume)
     except (CheckpointError, FileExistsError, FileNotFoundError, ValueError) as err:
         print(f"policy train: {err}", file=sys.stderr)

@@ -34,6 +34,12 @@ class TrainConfig:
         tensorboard: also write TensorBoard scalars (if the package imports).
         progress: show a rich progress bar.
         device: "cpu", "cuda", ... (None = cuda if available, else cpu).
+        brake_loss: "bce" (x13 / s13 brake unit as a class-balanced logit,
+            ``policy.train.brake``) or "l1" (the paper code's L1 on ReLU output).
+        brake_pos_weight: BCE weight of braking frames (None = n_no_brake /
+            n_brake of the training set).
+        stationary_keep: ``policy train`` keeps 1 in N redundant frames of a
+            stationary wait in the training set (``DrivingDataset``; 1 = all).
     """
 
     preset: str = "paper"
@@ -55,6 +61,9 @@ class TrainConfig:
     tensorboard: bool = True
     progress: bool = True
     device: str | None = None
+    brake_loss: str = "bce"
+    brake_pos_weight: float | None = None
+    stationary_keep: int = 1
 
     def __post_init__(self) -> None:
         if self.batch_size < 1:
@@ -66,6 +75,16 @@ class TrainConfig:
             raise ValueError(
                 f"TrainConfig.mgn_variant: expected 'paper' or 'code': got "
                 f"{self.mgn_variant!r}; to fix, pass one of those"
+            )
+        if self.brake_loss not in ("bce", "l1"):
+            raise ValueError(
+                f"TrainConfig.brake_loss: expected 'bce' or 'l1': got "
+                f"{self.brake_loss!r}; to fix, pass one of those"
+            )
+        if self.stationary_keep < 1:
+            raise ValueError(
+                f"TrainConfig.stationary_keep: expected >= 1: got "
+                f"{self.stationary_keep}; to fix, pass 1 (all frames) or more"
             )
 
     @classmethod

@@ -11,7 +11,10 @@ Epoch 0 is the validation pass before training (its train columns are empty).
 its checkpoint stores); the paper code logs the weights used during the epoch, i.e.
 our previous row's. ``train_loss`` is the weighted total, ``val_loss`` the
 unweighted one; both are sample-weighted means over the epoch.
-Other models get the same columns over their own TASKS.
+Other models get the same columns over their own TASKS. Models with an MLP brake
+unit (x13, s13) also get ``val_brk_l1``, ``val_brk_acc`` and ``val_brk_std`` after
+the per-task validation columns (``policy.train.brake``: the paper's brake L1, the
+rounded brake's accuracy, the std of the brake output over the set).
 """
 
 from __future__ import annotations
@@ -34,12 +37,13 @@ def column(task: str) -> str:
     return _ALIAS.get(task, task)
 
 
-def csv_columns(tasks: Sequence[str]) -> list[str]:
-    """The CSV header for ``tasks``."""
+def csv_columns(tasks: Sequence[str], extra: Sequence[str] = ()) -> list[str]:
+    """The CSV header for ``tasks`` (``extra``: validation metrics, no suffix)."""
     names = [column(t) for t in tasks]
     return (
         ["epoch", "best_model", "val_loss"]
         + [f"val_{n}_loss" for n in names]
+        + [f"val_{m}" for m in extra]
         + ["train_loss"]
         + [f"train_{n}_loss" for n in names]
         + ["lrate", "stop_counter", "lgrad_loss"]
@@ -84,6 +88,9 @@ def epoch_row(
     row["val_loss"] = float(val["total"])
     for t in tasks:
         row[f"val_{column(t)}_loss"] = float(val[t])
+    for k, v in val.items():
+        if k != "total" and k not in tasks:
+            row[f"val_{k}"] = float(v)
     row["train_loss"] = None if train is None else float(train["total"])
     for t in tasks:
         row[f"train_{column(t)}_loss"] = None if train is None else float(train[t])
@@ -97,9 +104,14 @@ def epoch_row(
     return row
 
 
-def write_csv(path: str | Path, tasks: Sequence[str], rows: Sequence[Mapping]) -> None:
+def write_csv(
+    path: str | Path,
+    tasks: Sequence[str],
+    rows: Sequence[Mapping],
+    extra: Sequence[str] = (),
+) -> None:
     """Rewrite the whole CSV atomically from ``rows`` (history so far)."""
-    cols = csv_columns(tasks)
+    cols = csv_columns(tasks, extra)
     buf = io.StringIO()
     w = csv.DictWriter(buf, fieldnames=cols, extrasaction="ignore", lineterminator="\n")
     w.writeheader()

@@ -6,8 +6,9 @@ A model follows the policy contract: ``TASKS``, ``forward(batch)``,
 
 Per run: validation pass before training (epoch 0); then per epoch: train with
 ``sum_i w_i L_i`` (AdamW), MGN on the last batch, renormalise the weights, validate
-(unweighted total), ReduceLROnPlateau on it, save ``recent_model.pth`` and (new
-lowest val total) ``best_model.pth``, append a ``trainval_log.csv`` row; stop after
+(unweighted total), ReduceLROnPlateau on it, save ``recent_model.pth`` (everything
+``resume`` needs) and (new lowest val total) ``best_model.pth`` (weights, config and
+loss weights only), append a ``trainval_log.csv`` row; stop after
 ``early_stop`` epochs without improvement or at ``epochs``.
 """
 
@@ -24,6 +25,13 @@ from typing import Any
 import torch
 from torch.utils.data import DataLoader, Dataset
 
+from policy.train.brake import (
+    EXTRA_METRICS,
+    BrakeStats,
+    LossFn,
+    balanced_pos_weight,
+    brake_labels,
+)
 from policy.train.checkpoint import read_checkpoint, save_checkpoint
 from policy.train.config import TrainConfig
 from policy.train.logs import CSV_NAME, TensorBoard, epoch_row, write_csv
@@ -129,9 +137,15 @@ def evaluate(
     max_batches: int | None = None,
     progress: Any = None,
     label: str = "val",
+    loss_fn: LossFn | None = None,
 ) -> dict[str, float]:
-    """Sample-weighted mean losses and their unweighted sum ("total") over a loader."""
+    """Sample-weighted mean losses and their unweighted sum ("total") over a loader.
+
+    With a ``loss_fn`` that measures a brake unit, also brk_l1 / brk_acc / brk_std
+    (``policy.train.brake``; not in the total).
+    """
     model.eval()
+    stats = BrakeStats()
     sums = dict.fromkeys(tasks, 0.0)
     count = 0
     n, batches = _limited(loader, max_batches)
@@ -139,7 +153,11 @@ def evaluate(
     t0 = time.perf_counter()
     for batch in batches:
         batch = to_device(batch, device)
-        losses = model.losses(model(batch), batch)
+        if loss_fn is not None:
+            losses, z = loss_fn(batch)
+            stats.add(z, batch)
+        else:
+            losses = model.losses(model(batch), batch)
         b = int(next(v for v in batch.values() if isinstance(v, torch.Tensor)).shape[0])
         for t in tasks:
             sums[t] += float(losses[t]) * b
@@ -155,6 +173,7 @@ def evaluate(
         )
     out = {t: sums[t] / count for t in tasks}
     out["total"] = sum(out[t] for t in tasks)
+    out.update(stats.result())
     return out
 
 
@@ -186,6 +205,7 @@ def train_epoch(
     tb: TensorBoard | None = None,
     step0: int = 0,
     label: str = "train",
+    loss_fn: LossFn | None = None,
 ) -> tuple[dict[str, float], float, float]:
     """One training epoch.
 
@@ -202,7 +222,10 @@ def train_epoch(
     t0 = time.perf_counter()
     for i, batch in enumerate(batches):
         batch = to_device(batch, device)
-        losses = model.losses(model(batch), batch)
+        if loss_fn is not None:
+            losses = loss_fn(batch)[0]
+        else:
+            losses = model.losses(model(batch), batch)
         if i == 0:
             mgn.set_initial(losses)
         total = mgn.total(losses)
@@ -318,11 +341,17 @@ def train(
     train_loader = make_loader(train_set, cfg, train=True, generator=gen)
     val_loader = make_loader(val_set, cfg, train=False)
     tb = TensorBoard(out, enabled=cfg.tensorboard)
+    pos_weight = cfg.brake_pos_weight
+    if pos_weight is None:
+        pos_weight = balanced_pos_weight(brake_labels(train_set))
+    loss_fn = LossFn(model, cfg.brake_loss, pos_weight)
+    extra_cols = EXTRA_METRICS if loss_fn.measured else ()
 
-    def save(path: Path, ep: int) -> None:
+    def save(path: Path, ep: int, weights_only: bool = False) -> None:
         save_checkpoint(
             path,
             model,
+            weights_only=weights_only,
             loss_weights=mgn.as_list(),
             epoch=ep,
             optimizer=optimizer,
@@ -336,6 +365,7 @@ def train(
                 "stop": stop,
                 "torch_rng": torch.get_rng_state(),
                 "loader_rng": gen.get_state(),
+                "brake_pos_weight": pos_weight,
             },
         )
 
@@ -344,7 +374,14 @@ def train(
         if not history:
             t0 = time.perf_counter()
             val = evaluate(
-                model, val_loader, tasks, device, cfg.max_batches, progress, "val ep 0"
+                model,
+                val_loader,
+                tasks,
+                device,
+                cfg.max_batches,
+                progress,
+                "val ep 0",
+                loss_fn,
             )
             history.append(
                 epoch_row(
@@ -362,7 +399,7 @@ def train(
                 )
             )
             tb.scalars("v_", {f"{k}_l": v for k, v in val.items()}, 0)
-            write_csv(out / CSV_NAME, tasks, history)
+            write_csv(out / CSV_NAME, tasks, history, extra_cols)
             save(recent, 0)
         while stop > 0 and (cfg.epochs is None or epoch < cfg.epochs):
             epoch += 1
@@ -381,6 +418,7 @@ def train(
                 tb=tb,
                 step0=(epoch - 1) * n_train,
                 label=f"train ep {epoch}",
+                loss_fn=loss_fn,
             )
             val = evaluate(
                 model,
@@ -390,6 +428,7 @@ def train(
                 cfg.max_batches,
                 progress,
                 f"val ep {epoch}",
+                loss_fn,
             )
             scheduler.step(val["total"])
             lr = optimizer.param_groups[0]["lr"]
@@ -419,10 +458,11 @@ def train(
             tb.scalars(
                 "", {"lrate": lr, "lgrad_loss": lgrad, "samples_per_s": sps}, epoch
             )
-            write_csv(out / CSV_NAME, tasks, history)
+            write_csv(out / CSV_NAME, tasks, history, extra_cols)
             if best:
-                save(out / BEST, epoch)
+                save(out / BEST, epoch, weights_only=True)
             save(recent, epoch)
             stopped = stop == 0
     tb.close()
+    loss_fn.close()
     return TrainResult(out, epoch, best_epoch, lowest, stopped, history)

@@ -114,3 +114,39 @@ def test_nan_theta_is_zero(tmp_path):
 def test_no_data_is_a_clear_error(tmp_path):
     with pytest.raises(ValueError, match="policy collect"):
         DrivingDataset(tmp_path, 64)
+
+
+def _wait_route(root, n_drive=3, n_wait=12, n_go=5):
+    """Drive 2 m/frame, stand at a red light for ``n_wait`` frames, drive on."""
+    rd = root / "Town01_tiny" / "wait_route0_rep0"
+    w = FrameWriter(rd)
+    rgb = np.zeros((300, 400, 3), np.uint8)
+    depth = np.full((300, 400), 20.0, np.float32)
+    seg = np.zeros((300, 400), np.uint8)
+    x = 100.0
+    for i in range(n_drive + n_wait + n_go):
+        waiting = n_drive <= i < n_drive + n_wait
+        m = _meas(x, -40.0, 0.0, x + 20.0, -40.0, speed=0.0 if waiting else 4.0,
+                  brake=float(waiting), is_red_light_present=int(waiting))  # fmt: skip
+        w.write(i, rgb, depth, seg, None, m)
+        if not waiting or i == n_drive + n_wait - 1:
+            x += 2.0
+    w.write_done({"frames": n_drive + n_wait + n_go})
+    return rd
+
+
+def test_stationary_waits_thinned_one_in_n(tmp_path):
+    _wait_route(tmp_path)  # 20 frames, 16 samples (pred_len 4)
+    full = DrivingDataset(tmp_path, 32)
+    thin = DrivingDataset(tmp_path, 32, stationary_keep=4)
+    assert len(full) == 16 and full.dropped == 0
+    frames = [t for _, t in thin.samples]
+    # frames 3..14 stand; 3 starts the wait (kept); 11..14 see the ego move off
+    # within 4 frames (their waypoints leave it: kept); redundant 4..10 -> 1 in 4
+    assert frames == [0, 1, 2, 3, 7, 11, 12, 13, 14, 15]
+    assert thin.dropped == 6
+    assert DrivingDataset(tmp_path, 32, stationary_keep=4).samples == thin.samples
+    b = thin.brake_labels()
+    assert b.tolist() == [0, 0, 0, 1, 1, 1, 1, 1, 1, 0]
+    with pytest.raises(ValueError, match="stationary_keep"):
+        DrivingDataset(tmp_path, 32, stationary_keep=0)

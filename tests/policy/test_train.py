@@ -330,3 +330,106 @@ def test_one_batch_overfit_x13(x13_small):
         total.backward()
         opt.step()
     assert min(totals[-5:]) < 0.6 * totals[0], totals
+
+
+# ------------------------------------------------------------- brake, checkpoints
+
+
+def _brake_data(n, seed, s=32):
+    """Frames where 40 % brake (standing, red light) and the rest drive at 4-5 m/s:
+    the paper's brake share; speed tells the two apart, so a working head learns it."""
+    g = torch.Generator().manual_seed(seed)
+    torch.manual_seed(seed)
+    out = []
+    for i in range(n):
+        brk = float(i % 5 < 2)
+        fwd = torch.tensor([[0.0, 2.0 * (k + 1)] for k in range(4)])
+        out.append({
+            "rgb": torch.rand(3, s, s, generator=g) * 255,
+            "depth": torch.rand(1, s, s, generator=g) * 50,
+            "seg": torch.randint(0, 23, (s, s), generator=g),
+            "speed": torch.tensor([0.0 if brk else 4.0 + float(torch.rand(1))]),
+            "target_point": torch.tensor([0.0, 10.0]),
+            "command": torch.tensor(3),
+            "waypoints": torch.zeros(4, 2) if brk else fwd,
+            "steer": torch.tensor(0.0),
+            "throttle": torch.tensor(0.0 if brk else 0.5),
+            "brake": torch.tensor(brk),
+            "red_light": torch.tensor(brk),
+            "stop_sign": torch.tensor(0.0),
+        })  # fmt: skip
+    return out
+
+
+def _train_brake(tmp_path, mode):
+    from policy.models import build_model
+
+    torch.manual_seed(0)
+    model = build_model("x13", "cpu", image_size=32, sdc_cells=32)
+    cfg = _cfg(lr=1e-3, epochs=2, batch_size=8, brake_loss=mode)
+    held_out = _brake_data(10, 1)  # 4 of 10 brake
+    res = train(model, _brake_data(24, 0), held_out, cfg, tmp_path / mode)
+    model.eval()
+    batch = {k: torch.stack([d[k] for d in held_out]) for k in held_out[0]}
+    with torch.no_grad():
+        brake = model(batch)["mlp"][:, 2]
+    return res, brake, batch["brake"]
+
+
+def test_brake_head_learns_to_brake(tmp_path, one_thread):
+    # x13's MLP ends in ReLU: at initialisation (and under the paper's L1) the
+    # brake output is 0 on every frame. A perfect 0/1 head on a 40 % braking batch
+    # has std sqrt(0.4 * 0.6) = 0.49; we require > 0.1 (a fifth of that) after two
+    # short epochs, and the held-out braking frames must get more brake than the
+    # driving ones.
+    res, brake, gt = _train_brake(tmp_path, "bce")
+    assert float(res.history[0]["val_brk_std"]) == 0.0  # dead at epoch 0
+    assert float(brake.std(unbiased=False)) > 0.1, brake
+    assert float(brake[gt > 0.5].mean()) > float(brake[gt < 0.5].mean()) + 0.2
+    rows = read_csv(tmp_path / "bce" / "trainval_log.csv")
+    cols = list(rows[0])
+    assert cols.index("val_brk_std") > cols.index("val_stops_loss")
+    assert float(rows[-1]["val_brk_std"]) > 0.1
+    assert float(rows[-1]["val_brk_acc"]) > float(rows[0]["val_brk_acc"])  # 0.6
+
+
+@pytest.mark.slow
+def test_brake_head_collapses_under_the_paper_l1(tmp_path, one_thread):
+    res, brake, gt = _train_brake(tmp_path, "l1")
+    # the defect: brake L1 stays at the share of braking frames, output constant 0
+    assert float(brake.std(unbiased=False)) == 0.0
+    assert [float(r["val_brk_loss"]) for r in res.history] == pytest.approx([0.4] * 3)
+
+
+def test_best_checkpoint_holds_weights_only_recent_holds_resume(tmp_path):
+    train(_toy(), _data(24, 0), _data(8, 1), _cfg(epochs=1), tmp_path / "run")
+    best = read_checkpoint(tmp_path / "run" / BEST)
+    recent = read_checkpoint(tmp_path / "run" / RECENT)
+    assert best["optimizer"] is None and best["scheduler"] is None
+    assert best["history"] == [] and best["extra"] == {}
+    assert best["loss_weights"] == recent["loss_weights"] and len(best["tasks"]) == 7
+    assert recent["optimizer"]["state"] and recent["scheduler"] is not None
+    assert {"mgn", "torch_rng", "loader_rng", "lowest"} <= set(recent["extra"])
+    assert [r["epoch"] for r in recent["history"]] == [0, 1]
+
+
+def test_x13_paper_best_checkpoint_size(tmp_path):
+    # 20,985,934 float32 parameters (83.94 MB) + BatchNorm buffers = 84.9 MB
+    from policy.models import build_model
+
+    model = build_model("x13", "paper")
+    path = save_checkpoint(
+        tmp_path / BEST, model, loss_weights=None, epoch=1, weights_only=True
+    )
+    n = sum(p.numel() for p in model.parameters())
+    assert n == 20_985_934
+    size = path.stat().st_size / 1e6
+    assert size == pytest.approx(84.9, abs=0.3), size
+    with_opt = torch.optim.AdamW(model.parameters())
+    for p in model.parameters():
+        p.grad = torch.zeros_like(p)
+    with_opt.step()
+    full = save_checkpoint(
+        tmp_path / RECENT, model, loss_weights=None, epoch=1, optimizer=with_opt
+    )
+    assert full.stat().st_size / 1e6 > 2.9 * size  # AdamW's two moments
