@@ -536,6 +536,8 @@ class RouteRunner:
         from leaderboard.evaluate import sensor_icons
 
         result.extra.update(sensors=sensor_icons(specs), track=track)
+        if has_events:  # the scenario events that fired, in order
+            result.extra["scenario_events"] = [name for _, name in ep.events]
         return result
 
 

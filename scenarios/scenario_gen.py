@@ -4,13 +4,16 @@ As CARLA's ``town05_all_scenarios.json`` lists trigger points along the towns' r
 these files list, for every town with routes, where each registered event can
 happen on some route of its route sets (``scenarios.route_sets``):
 
-* junction events (``DoubleGreen``, ``Scenario4``, ``Scenario7``): on every incoming
-  lane a route drives into a junction, ``JUNCTION_TRIGGER`` metres before the lane's
-  end, for each type that fits at least one route through it (``other_actors`` give
-  the approach of the crossing NPC);
-* straight-road events (``Scenario2``, ``Scenario3``): on every road lane a route
-  drives, every ``STRAIGHT_SPACING`` metres from ``STRAIGHT_FIRST``, alternating the
-  two types, where the event fits the route.
+* junction events (``JUNCTION_TYPES``: ``DoubleGreen``, ``Scenario4``, 7, 8, 9 and
+  10): on every incoming lane a route drives into a junction, ``JUNCTION_TRIGGER``
+  metres before the lane's end, for each type that fits at least one route through
+  it (``other_actors`` give the approach of the crossing NPC);
+* straight-road events (``STRAIGHT_TYPES``: ``Scenario1``, 2, 3, 5 and 6): on every
+  road lane a route drives, every ``STRAIGHT_SPACING`` metres from
+  ``STRAIGHT_FIRST``, each type that fits the route there.
+
+Every type a route passes a fitting trigger of is thus in the file; at one trigger
+position (several types) the leaderboard draws one per route, as CARLA does.
 
 Positions are lane-based, so routes sharing a road share its triggers; the output is
 deterministic. Regenerate with ``python -m scenarios generate-scenarios``.
@@ -107,10 +110,11 @@ def route_candidates(
             s = STRAIGHT_FIRST + m * STRAIGHT_SPACING
             if s > lanes[lid].length - 5.0:
                 break
-            kind = STRAIGHT_TYPES[(lid + m) % len(STRAIGHT_TYPES)]
-            cfg = fit_config(kind, _pose(road_map, lid, s), route, road_map, town)
-            if cfg is not None:
-                out.append(cfg)
+            tf = _pose(road_map, lid, s)
+            for kind in STRAIGHT_TYPES:
+                cfg = fit_config(kind, tf, route, road_map, town)
+                if cfg is not None:
+                    out.append(cfg)
     return out
 
 

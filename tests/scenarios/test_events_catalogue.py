@@ -292,3 +292,23 @@ def test_scenario10_car_crosses_a_junction_without_lights_at_speed():
     assert r["v"][k] > 8.0
     assert np.nanmax(r["v"]) <= 15.0 + 1e-6
     assert 0.0 < ev.s_ego_cross - r["s"][k] < 30.0
+
+
+# -- the committed scenario files --------------------------------------------------
+
+
+def test_town05_file_places_all_eleven_types_along_town05_long():
+    from scenarios import route_sets, scenario_file
+    from scenarios.events import registry
+    from scenarios.events.runner import match
+    from scenarios.planner import plan_route
+    from scenarios.routes import read_routes
+
+    assert len(registry.names()) == 11
+    configs = scenario_file.read(scenario_file.all_file("Town05"))
+    assert {c.type for c in configs} == set(registry.names())
+    routes = [
+        plan_route(r) for r in read_routes(route_sets.DATA_DIR / "town05_long.xml")
+    ]
+    along = {c.type for c in configs if any(match(d, c) >= 0 for d in routes)}
+    assert along == set(registry.names())
