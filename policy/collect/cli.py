@@ -38,6 +38,8 @@ def register(subparsers) -> argparse.ArgumentParser:
     p.add_argument("--no-lidar", action="store_true", help="do not record the LiDAR")
     p.add_argument("--steer-noise", type=float, default=0.0,
                    help="expert execution noise std (TF: 0.01)")  # fmt: skip
+    p.add_argument("--weather-every", type=int, default=None,
+                   help="ticks per weather change (all: 10, clear: 0)")  # fmt: skip
     p.add_argument("--no-progress", action="store_true", help="log lines, no bar")
     p.set_defaults(func=_main)
     return p
@@ -61,6 +63,7 @@ def _main(args: argparse.Namespace) -> int:
         lidar=not args.no_lidar,
         steer_noise=args.steer_noise,
         progress=not args.no_progress,
+        weather_every=args.weather_every,
     )
     s = collect(opts)
     print(

@@ -20,7 +20,11 @@ hazard flags are the expert's.
 
 Config (``--agent-config``, JSON): ``out`` (required: the output dir),
 ``max_frames`` (None: no cap; the frames already finished under ``out`` count),
-``lidar`` (True), ``steer_noise`` (0.0: TF uses 0.01), ``frame_every`` (10).
+``lidar`` (True), ``steer_noise`` (0.0: TF uses 0.01), ``frame_every`` (10),
+``weather_every`` (0: the route's weather throughout; N: a new preset every N
+ticks drawn from the route's seed, ``policy.collect.weather_switch``; the paper's
+14-weather data use 10). Each frame's ``weather`` / ``weather_id`` are those it
+was rendered under.
 The route folder is named from the runner's ``set_route_info`` hook;
 ``done.json`` is written when the route ends (``destroy``).
 """
@@ -150,6 +154,8 @@ class CollectorAgent(ExpertAgent):
         self._far = G.RoutePlanner(*FAR_PLANNER)
         self._weather: dict = {}
         self._weather_id = -1
+        self.weather_every = int(o.get("weather_every", 0) or 0)
+        self._switcher = None
 
     def sensors(self) -> list:
         """The data rig (``collector_sensors``). See base class."""
@@ -183,6 +189,9 @@ class CollectorAgent(ExpertAgent):
     def destroy(self) -> None:
         """Finish the folder: ``done.json`` if it drove, else remove it."""
         w, self.writer = self.writer, None
+        sw, self._switcher = self._switcher, None
+        if sw is not None:
+            sw.restore()  # the runner reuses the world for the next route
         try:
             if w is not None:
                 if self.tick == 0:
@@ -234,8 +243,26 @@ class CollectorAgent(ExpertAgent):
         if self.tick % self.every == 0:
             self._save(input_data, timestamp, control, pos, theta, near, near_cmd, far,
                        far_cmd)  # fmt: skip
+        if self.weather_every > 0:
+            self._maybe_switch_weather()
         self.tick += 1
         return control
+
+    def _maybe_switch_weather(self) -> None:
+        """After this tick's frame: a new preset for the next renders, if due."""
+        from policy.collect.weather_switch import WeatherSwitcher
+        from scenarios import weather as wx
+
+        if self._switcher is None:
+            if self.world is None or self.world.weather is None:
+                return
+            seed = int(self.info.get("seed", 0))
+            self._switcher = WeatherSwitcher(self.world, seed, self.weather_every)
+        sw = self._switcher
+        if sw.due(self.tick + 1):
+            name = sw.switch()
+            self._weather = self.world.weather.to_dict()
+            self._weather_id = wx.PRESET_NAMES.index(name)
 
     def _save(self, inp, t, control, pos, theta, near, near_cmd, far, far_cmd) -> None:
         rgb = inp["rgb_front"][1]

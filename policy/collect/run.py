@@ -8,15 +8,22 @@ driven here so that it can stop at ``max_frames`` and show frames per second:
 1. Jobs: the suite's routes (``routes_subset``) x ``repetitions``. ``weather="clear"``
    runs ClearNoon everywhere; ``"all"`` gives every route one of the 14 presets,
    drawn from its episode seed (``weather_for_seed``), so the choice survives
-   resumes and subsets (TF's switch every 10 ticks is not done: a weather change
-   rebuilds the world). Jobs are dispatched grouped by (town, weather) so the
-   runner reuses its world.
+   resumes and subsets; that is the route's first weather, and every
+   ``weather_every`` ticks (10, TF's autopilot's cadence) the collector switches
+   to a new preset drawn from the same seed (``policy.collect.weather_switch``:
+   the world is re-coloured in place, not rebuilt). Jobs are dispatched grouped
+   by (town, weather) so the runner reuses its world.
 2. Resume: a job whose route folder has ``done.json`` is skipped; a folder without
    one (half-written) is removed and the route runs again. Re-running the same
    command continues where it stopped.
 3. ``max_frames``: counts every finished frame under ``out``; once reached, no
-   more routes start and the running route stops at the cap (its ``done.json``
-   says ``"end": "max_frames"``; the leaderboard records it as an agent failure).
+   more routes start and the running route stops at the cap. The collector ends
+   it by raising ``FrameBudgetReached`` (an agent has no other way to end a route
+   early), which the runner files as "Failed - Agent crashed"; ``collect`` turns
+   that back into a normal end: the record's status becomes ``"Failed"`` (the
+   route did not complete, no agent error; ``"Completed"`` if it had), its
+   message ``"stopped at max_frames"``, and ``done.json`` says ``"end":
+   "max_frames"`` with that status.
    With ``workers > 1`` routes already running finish their own count, so the
    total may overshoot by what they write.
 4. After each route its ``done.json`` gets the leaderboard status, and the
@@ -40,6 +47,7 @@ import numpy as np
 from leaderboard import scoring
 from leaderboard.jobs import ONE_WEATHER, Job, RunConfig, load_suite, plan_jobs
 from leaderboard.results import Results, RouteRecord
+from leaderboard.status import RouteStatus
 from policy.collect.collector import frames_done
 from policy.collect.writer import read_done, write_done
 from policy.data import layout
@@ -71,6 +79,8 @@ class CollectOptions:
         step_budget: wall-clock budget of one agent step [s].
         progress: show the progress bar (a TTY) or log lines.
         agent: the agent spec (a ``CollectorAgent`` or a subclass of it).
+        weather_every: ticks between in-route weather changes (None: 10 under
+            ``weather="all"``, as the paper's 14-weather data, 0 under "clear").
     """
 
     suite: str
@@ -87,6 +97,7 @@ class CollectOptions:
     step_budget: float = 60.0
     progress: bool = True
     agent: str = AGENT
+    weather_every: int | None = None
 
     def __post_init__(self) -> None:
         if self.weather not in WEATHER_MODES:
@@ -131,6 +142,23 @@ def weather_for_seed(seed: int) -> str:
     return wx.PRESET_NAMES[int(rng.integers(len(wx.PRESET_NAMES)))]
 
 
+MAX_FRAMES_END = "stopped at max_frames"
+
+
+def capped_record(rec: RouteRecord) -> RouteRecord:
+    """A route stopped by the frame cap as a normal end (module docstring, 3.)."""
+    if rec.status != RouteStatus.AGENT_CRASHED:
+        return rec
+    done = rec.score_route >= 100.0
+    extra = dict(rec.extra)
+    extra["message"] = MAX_FRAMES_END
+    return dataclasses.replace(
+        rec,
+        status=RouteStatus.COMPLETED if done else RouteStatus.FAILED,
+        extra=extra,
+    )
+
+
 def run_config(opts: CollectOptions) -> RunConfig:
     """The leaderboard ``RunConfig`` of a collection (writes the agent config)."""
     out = Path(opts.out)
@@ -141,6 +169,11 @@ def run_config(opts: CollectOptions) -> RunConfig:
         "lidar": opts.lidar,
         "steer_noise": opts.steer_noise,
         "frame_every": layout.FRAME_EVERY,
+        "weather_every": (
+            opts.weather_every
+            if opts.weather_every is not None
+            else (10 if opts.weather == "all" else 0)
+        ),
     }
     path = atomic_write(out / layout.CONFIG_FILE, json.dumps(agent_cfg, indent=1))
     return RunConfig(
@@ -283,6 +316,8 @@ def collect(opts: CollectOptions) -> CollectSummary:
         folder = folders.get(rec.index)
         info = read_done(folder) if folder is not None else None
         frames = 0
+        if info is not None and info.get("end") == "max_frames":
+            rec = capped_record(rec)
         if info is not None:
             frames = int(info.get("frames", 0))
             info.update(

@@ -62,9 +62,14 @@ def test_collect_writes_every_file_of_every_frame(first):
     done = json.loads((rd / layout.DONE_FILE).read_text())
     assert done["frames"] == 4 and done["end"] == "max_frames"
     assert done["frames"] == (done["steps"] - 1) // 10 + 1  # frames at ticks 0, 10, ..
-    assert done["status"].startswith("Failed") and done["stale_frames"] == 0
+    assert done["stale_frames"] == 0
+    # the frame cap is a normal end: "Failed" (not completed), not an agent crash
+    assert done["status"] == "Failed"
     res = json.loads((out / layout.RESULTS_FILE).read_text())
     assert len(res["_checkpoint"]["records"]) == 1
+    rec = res["_checkpoint"]["records"][0]
+    assert rec["status"] == "Failed" and rec["message"] == "stopped at max_frames"
+    assert s.per_route[0][2] == "Failed"
     assert layout.frame_indices(rd) == [0, 1, 2, 3]
     for i in range(4):
         for kind in layout.SUBDIRS:
@@ -141,3 +146,33 @@ def test_full_route_frame_count(tmp_path):
     assert done["status"] == "Completed" and done["end"] == "route_end"
     assert done["frames"] == (done["steps"] - 1) // 10 + 1 == s.frames
     assert layout.frame_indices(rd) == list(range(done["frames"]))
+
+
+@pytest.mark.render
+def test_weather_changes_within_a_route(tmp_path):
+    _gl_or_skip()
+    from policy.collect.weather_switch import weather_sequence
+    from scenarios import weather as wx
+
+    s = collect(_opts(tmp_path, routes_subset="0", max_frames=6, weather="all"))
+    assert s.frames == 6
+    rd = tmp_path / "Tiny_smoke" / "smoke_route0_rep0"
+    done = json.loads((rd / layout.DONE_FILE).read_text())
+    ms = [json.loads(layout.frame_path(rd, "measurements", i).read_text())
+          for i in range(6)]  # fmt: skip
+    first = weather_for_seed(done["seed"])
+    # frame 0 under the route's preset, then a new draw every 10 ticks (each frame)
+    want = [first, *weather_sequence(done["seed"], 5)]
+    assert [m["weather_id"] for m in ms] == [wx.PRESET_NAMES.index(n) for n in want]
+    assert len(set(want)) >= 3
+    for m, n in zip(ms, want, strict=True):
+        assert m["weather"] == wx.load(n).to_dict()
+    # the images follow: the sky's brightness (top rows) tracks the sun altitude
+    sky = [float(read_rgb(layout.frame_path(rd, "rgb", i))[:40].mean()) for i in
+           range(6)]  # fmt: skip
+    alt = [m["weather"]["sun_altitude_angle"] for m in ms]
+    pairs = [(a, b) for a, b in zip(alt, sky, strict=True)]
+    noon = [b for a, b in pairs if a > 30]
+    dusk = [b for a, b in pairs if a <= 30]
+    # smoke route 0: presets at altitude 15 and 75 deg; measured 82-112 vs 151-154
+    assert noon and dusk and min(noon) - max(dusk) > 20.0, pairs
