@@ -46,6 +46,9 @@ Additions to TF21 (documented, each switchable in ``ExpertConfig``):
   ahead of its front bumper is clear of vehicles and pedestrians (full brake
   otherwise); creeping ends when the normal rules see no vehicle, the blocking
   vehicle moves, or after ``creep_max`` s.
+* Overtaking (``overtake``): a stopped or crawling vehicle that blocks the lane
+  (not at a junction, not in a queue) is passed by the neighbour lane, or by the
+  opposite lane when it is clear long enough, after ``overtake.wait`` s.
 * Lane changes: the dense route's sideways jump is spread over the
   ``lane_change_length`` before it (``smooth_lane_changes``) for steering.
 * Route recovery: the planners' ``catch_up`` and a route localisation that
@@ -67,6 +70,7 @@ from policy.expert.controllers import (
     PIDController,
     PIDGains,
 )
+from policy.expert.overtake import OvertakeConfig, Overtaker
 from policy.expert.planner import FAR_PLANNER, NEAR_PLANNER, RoutePlanner
 from sim import car_constants as cc
 from sim.types import Control
@@ -113,6 +117,7 @@ class ExpertConfig:
         creep_after, creep_max: [s]. creep_speed: [m/s].
         creep_box: length of the creep safety box ahead of the bumper [m];
             creep_box_margin: its half-width beyond the ego half-width [m].
+        overtake: passing a blocking vehicle (``policy.expert.overtake``).
     """
 
     cruise_speed: float = 7.0
@@ -154,6 +159,7 @@ class ExpertConfig:
     creep_speed: float = 1.5
     creep_box: float = 2.0
     creep_box_margin: float = 0.05
+    overtake: OvertakeConfig = field(default_factory=OvertakeConfig)
 
     def __post_init__(self) -> None:
         if self.vehicle_rule not in ("route", "tf"):
@@ -284,6 +290,7 @@ class ExpertAgent(AutonomousAgent):
         self._yield_t = 0.0
         self._stuck = 0.0
         self._creep_t = -1.0
+        self.overtake = Overtaker(cfg.overtake)
         self._reset_outputs()
 
     def _reset_outputs(self) -> None:
@@ -328,6 +335,7 @@ class ExpertAgent(AutonomousAgent):
         self._py = self._pts[:, 1].tolist()
         self._idx = 0
         self._events = None
+        self.overtake.reset()
         if not self._far_ready:
             keep = route.downsample()
             self.far_planner.set_route(route.points[keep, :2], route.options[keep])
@@ -485,6 +493,7 @@ class ExpertAgent(AutonomousAgent):
 
         s1 = max(cfg.vehicle_min_range, cfg.vehicle_speed_gain * abs(speed))
         veh = self._vehicle_hazard(x, y, yaw, s1, s_ego)
+        veh = self.overtake.step(self, x, y, yaw, speed, s_ego, s1, veh, t, dt)
         ped = self._walker_hazard(x, y, yaw, s1, s_ego, float(st.position[2]))
         light, light_brake, light_cap = self._light_hazard(s_ego, speed)
         yv, y_brake, y_cap = self._junction_yield(x, y, s_ego, speed, dt)
@@ -549,8 +558,8 @@ class ExpertAgent(AutonomousAgent):
         sel = (s >= s_from) & (s <= s_to)
         return self._pts[i0:i1][sel]
 
-    def _vehicle_hazard(self, x, y, yaw, s1, s_ego) -> int:
-        """Index of the nearest vehicle to brake for, or -1."""
+    def _vehicle_hazard(self, x, y, yaw, s1, s_ego, ignore: int = -1) -> int:
+        """Index of the nearest vehicle to brake for (not ``ignore``), or -1."""
         tr = self.world.traffic
         if tr is None or tr.vehicles.n == 0:
             return -1
@@ -560,9 +569,11 @@ class ExpertAgent(AutonomousAgent):
         dist = np.hypot(dx, dy)
         if self.config.vehicle_rule == "tf":
             hit = H.vehicle_cone(np.array([x, y]), yaw, s1, pos, v.yaw, v.active)
+            hit[ignore] = hit[ignore] and ignore < 0
         else:
             ahead = dx * math.cos(yaw) + dy * math.sin(yaw) > 0.0
             cand = np.flatnonzero(v.active & (dist <= s1) & ahead)
+            cand = cand[cand != ignore]
             if not len(cand):
                 return -1
             path = self._path(s_ego + 1.0, s_ego + s1 + 1.0)

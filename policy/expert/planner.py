@@ -99,6 +99,22 @@ class RoutePlanner:
         self._cl = self._cum.tolist()
         self.head = 0
 
+    def replace_points(self, points: np.ndarray) -> None:
+        """Move the route's points (same count and commands; the head is kept).
+
+        Args:
+            points: ``(K, 2+)`` [m], K as the current route.
+        """
+        pts = np.ascontiguousarray(np.asarray(points, dtype=np.float64)[:, :2])
+        if pts.shape != self.points.shape:
+            raise ValueError(
+                f"expected {self.points.shape} points: got {pts.shape}; to fix, "
+                "call set_route for a new route"
+            )
+        head = self.head
+        self.set_route(pts, self.commands)
+        self.head = head
+
     def __len__(self) -> int:
         """Points left (``route[head:]``), as the length of TF's deque."""
         return len(self.points) - self.head

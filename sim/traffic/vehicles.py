@@ -152,6 +152,7 @@ class Vehicles:
         self._sib_reach = np.where(g.siblings >= 0, g.split, -np.inf).max(1)
         self.respawns = 0
         self.on_place = None  # callable(i) after place(i) (Traffic's collision cull)
+        self._static_hits = None  # lane points under static obstacles (kept on reset)
         self._alloc(n)
 
     def _alloc(self, n: int) -> None:
@@ -317,6 +318,34 @@ class Vehicles:
         hold = g.enters_junction[lane] & (d > 0.0)
         self.stop_abs[i] = self.odo[i] + np.where(hold, at, np.inf)
 
+    def set_static_obstacles(self, xyz, yaw, length, width) -> None:
+        """Static boxes that block lanes (props, broken-down vehicles).
+
+        NPCs stop behind them (as for a standing pedestrian) or pass them by a
+        neighbour lane (``lane_change``); they stay across ``reset``. An empty
+        ``xyz`` removes them.
+
+        Args:
+            xyz: ``(K, 3)`` box centres at road level [m].
+            yaw: ``(K,)`` headings [rad].
+            length: ``(K,)`` box lengths [m].
+            width: ``(K,)`` box widths [m].
+        """
+        xyz = np.asarray(xyz, dtype=np.float64).reshape(-1, 3)
+        yaw = np.asarray(yaw, dtype=np.float64).reshape(-1)
+        length = np.broadcast_to(np.asarray(length, dtype=np.float64), yaw.shape)
+        width = np.broadcast_to(np.asarray(width, dtype=np.float64), yaw.shape)
+        pts, ds = [], []
+        for k in range(len(xyz)):
+            half = (0.5 * float(length[k]), 0.5 * float(width[k]))
+            _, pt, d = geometry.ego_points(
+                self.graph, xyz[k : k + 1], yaw[k : k + 1], half
+            )
+            pts.append(pt)
+            ds.append(d)
+        self._static_hits = (np.concatenate(pts), np.concatenate(ds)) if pts else None
+        self._table = None
+
     def park(self, i: int) -> None:
         """Deactivate vehicle ``i`` (parked out of sight at z = -50)."""
         self.active[i] = False
@@ -478,11 +507,12 @@ class Vehicles:
             rows.append(d)
             ss.append(pt)
             who.append(q)
-        if self._ped_hits is not None:
-            pt, d = self._ped_hits
-            rows.append(d)
-            ss.append(pt)
-            who.append(np.full(len(pt), -1))
+        for hits in (self._ped_hits, self._static_hits):
+            if hits is not None:
+                pt, d = hits
+                rows.append(d)
+                ss.append(pt)
+                who.append(np.full(len(pt), -1))
         if len(rows) > 1:
             d, pt, w = (np.concatenate(x) for x in (rows, ss, who))
         elif rows:

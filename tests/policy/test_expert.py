@@ -13,6 +13,7 @@ import pytest
 from leaderboard.agents import AutonomousAgent, load_agent
 from policy.expert import ExpertAgent, ExpertConfig
 from policy.expert import hazards as H
+from policy.expert.overtake import OvertakeConfig
 from policy.expert.rollout import drive_route
 from scenarios import planner, suites
 from sim import car_constants as cc
@@ -20,6 +21,9 @@ from sim.traffic import LightState, TrafficConfig
 from sim.world import World
 
 HALF_L = 0.5 * cc.LENGTH
+# Waiting and creeping behind a stopped car where passing it is not an option
+# (passing: tests/policy/test_expert_overtake.py).
+NO_PASSING = ExpertConfig(overtake=OvertakeConfig(enabled=False))
 
 
 @pytest.fixture(scope="module")
@@ -118,6 +122,7 @@ def test_stops_behind_a_stopped_car(world, grp):
         callback=log,
         npc_actions={"npc_0": np.array([-8.0])},  # hold it at rest
         max_time=18.0,  # stopped before the 20 s creep fallback
+        config=NO_PASSING,
     )
     a = np.array(rows)
     gap = (80.0 - 0.5 * v.length[0]) - (a[:, 0] + HALF_L)
@@ -142,6 +147,7 @@ def test_creeps_when_blocked_for_long_but_never_touches(world, grp):
         callback=log,
         npc_actions={"npc_0": np.array([-8.0])},
         max_time=40.0,
+        config=NO_PASSING,
     )
     a = np.array(rows)
     gap = (80.0 - 0.5 * v.length[0]) - (a[:, 0] + HALF_L)

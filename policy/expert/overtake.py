@@ -1,0 +1,384 @@
+"""The expert passes a lane-blocking vehicle by the neighbour or the opposite lane.
+
+A vehicle counts as blocking when it is the expert's vehicle hazard, slower than
+``blocker_speed``, not waiting at a junction (its front more than
+``junction_clear`` before a lane end into a junction, not on a connector) and not
+queueing (no other vehicle within ``queue_gap`` ahead of it). Once the ego has
+stood (slower than 1 m/s) behind the same blocker for ``wait`` s, the expert
+tries, in order, the same-direction lane to its left, the one to its right, and
+the opposite lane (left of the leftmost lane, where a lane of the other
+direction lies there), taking the first that is clear:
+
+* the manoeuvre: the route is shifted sideways by the distance between lane
+  centres, ramping in from the ego over ``ramp`` m (quintic smooth step), held
+  until ``past`` m beyond the blocker's front, ramping back over ``ramp`` m; the
+  route ahead over the manoeuvre plus ``junction_clear`` must stay off
+  junctions, the manoeuvre (+ 5 m) nearly straight (< 20 deg of heading
+  change), and the shifted
+  path must run on a lane centre (within 1 m) of the right direction;
+* clear (same direction): no vehicle in the target lane from ``rear_min`` (or
+  ``rear_time`` s at its speed) behind the ego to ``ahead_clear`` beyond the
+  return; no pedestrian on the shifted path;
+* clear long enough (opposite lane, as CARLA 2.0's reference drivers): no
+  vehicle in the lane over the manoeuvre, and every oncoming vehicle reaches the
+  return point no sooner than the manoeuvre takes at ``pass_speed`` plus
+  ``oncoming_time`` s.
+
+While passing, the blocker itself is not a vehicle hazard (the shifted corridor
+keeps every other rule: vehicles, walkers, lights); before the ego is alongside
+the blocker, a hazard on the shifted path or a lane that is no longer clear
+aborts the manoeuvre (the route is restored and the wait starts again). The route
+is restored once the ego has passed the return ramp.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from sim import car_constants as cc
+
+IDLE, PASSING = 0, 1
+_SIDES = ("left", "right", "opposite")
+
+
+@dataclass(frozen=True)
+class OvertakeConfig:
+    """Tunables of the overtaking rule (module docstring).
+
+    Attributes:
+        enabled: False: never pass (TF's expert waits, then creeps).
+        wait: stood behind the same blocker this long first [s].
+        blocker_speed: a hazard vehicle slower than this blocks [m/s].
+        ramp: lateral transition length out and back [m].
+        past: held offset beyond the blocker's front [m].
+        ahead_clear: the target lane is free this far beyond the return [m].
+        rear_min, rear_time: vehicles behind in a same-direction target lane are
+            farther than ``rear_min`` [m] and ``rear_time`` [s] at their speed.
+        oncoming_time: margin on the oncoming vehicles' arrival [s].
+        pass_speed: mean speed assumed over the manoeuvre [m/s].
+        junction_clear: no junction within the manoeuvre plus this [m].
+        queue_gap: a blocker with another vehicle this close ahead queues [m].
+        cooldown: after an abort, wait this long again [s].
+    """
+
+    enabled: bool = True
+    wait: float = 3.0
+    blocker_speed: float = 1.0
+    ramp: float = 10.0
+    past: float = 6.0
+    ahead_clear: float = 15.0
+    rear_min: float = 15.0
+    rear_time: float = 4.0
+    oncoming_time: float = 4.0
+    pass_speed: float = 4.0
+    junction_clear: float = 25.0
+    queue_gap: float = 12.0
+    cooldown: float = 2.0
+
+
+def _smooth(u: np.ndarray) -> np.ndarray:
+    u = np.clip(u, 0.0, 1.0)
+    return u * u * u * (10.0 - 15.0 * u + 6.0 * u * u)
+
+
+class Overtaker:
+    """Per-route state of the overtaking rule (held by ``ExpertAgent.overtake``).
+
+    Attributes:
+        phase: ``IDLE`` or ``PASSING``.
+        blocker: vehicle index being waited for or passed, -1 if none.
+        side: "left", "right" or "opposite" while passing, else "".
+        passes: manoeuvres started on this route; aborts: of them abandoned.
+    """
+
+    def __init__(self, config: OvertakeConfig | None = None) -> None:
+        self.config = config or OvertakeConfig()
+        self.reset()
+
+    def reset(self) -> None:
+        """Forget everything (a new route)."""
+        self.phase = IDLE
+        self.blocker = -1
+        self.side = ""
+        self.passes = 0
+        self.aborts = 0
+        self._wait = 0.0
+        self._base = None
+        self._span = (0.0, 0.0, 0.0)  # (start, blocker rear, end) route arc [m]
+        self._offset = 0.0  # [m] left positive
+        self._t_ok = -math.inf
+
+    # ------------------------------------------------------------------ step
+    def step(self, agent, x, y, yaw, speed, s_ego, s1, veh: int, t: float, dt: float):
+        """Update the rule; return the vehicle hazard the expert brakes for.
+
+        Args:
+            agent: the ``ExpertAgent`` (world, route, points, hazard tests).
+            x: ego position east [m].
+            y: ego position north [m].
+            yaw: ego heading [rad].
+            speed: ego speed [m/s].
+            s_ego: its route arc length [m].
+            s1: the vehicle hazard range [m].
+            veh: the vehicle hazard found on the route (-1: none).
+            t: time [s].
+            dt: control step [s].
+        """
+        cfg = self.config
+        if not cfg.enabled or agent.world.traffic is None:
+            return veh
+        if self.phase == PASSING:
+            return self._passing(agent, x, y, yaw, s_ego, s1, t)
+        if veh < 0 or t < self._t_ok or not self._blocks(agent, veh):
+            self._wait, self.blocker = 0.0, -1
+            return veh
+        if veh != self.blocker:
+            self._wait, self.blocker = 0.0, veh
+        if speed < 1.0:
+            self._wait += dt
+        if self._wait < cfg.wait:
+            return veh
+        for side in _SIDES:
+            plan = self._plan(agent, side, s_ego, veh)
+            if plan is not None:
+                plan["side"] = side
+                if self._clear(agent, plan, s_ego, veh):
+                    self._start(agent, plan, side)
+                    return agent._vehicle_hazard(x, y, yaw, s1, s_ego, ignore=veh)
+        return veh
+
+    def _blocks(self, agent, i: int) -> bool:
+        """Vehicle ``i`` is slow, off junctions and not in a queue."""
+        cfg = self.config
+        v = agent.world.traffic.vehicles
+        g = v.graph
+        if not v.active[i] or float(v.speed[i]) >= cfg.blocker_speed:
+            return False
+        lane = int(v.lane[i])
+        if g.is_conn[lane]:
+            return False
+        to_end = float(g.length[lane] - v.s[i] - 0.5 * v.length[i])
+        if g.enters_junction[lane] and to_end < cfg.junction_clear:
+            return False
+        ahead = v.active & (v.lane == lane) & (v.s > v.s[i])
+        gap = v.s[ahead] - 0.5 * v.length[ahead] - (v.s[i] + 0.5 * v.length[i])
+        return not (gap < cfg.queue_gap).any()
+
+    # ------------------------------------------------------------------ plan
+    def _plan(self, agent, side, s_ego, i):
+        """The shifted span for ``side``, or None where no such lane is there."""
+        cfg, rm, r = self.config, agent.world.road_map, agent.route
+        v = agent.world.traffic.vehicles
+        g = v.graph
+        idx = agent._idx
+        lane = int(r.lanes[idx])
+        if rm.lanes[lane].junction_id >= 0:
+            return None
+        if side == "left":
+            other = int(g.left[lane])
+        elif side == "right":
+            other = int(g.right[lane])
+        else:
+            other = -1 if g.left[lane] >= 0 else lane
+        if other < 0:
+            return None
+        w = 0.5 * float(g.width[lane] + g.width[other])
+        if side == "right":
+            w = -w
+        # Blocker on the route.
+        d2 = (agent._pts[idx : idx + 80, 0] - v.pos[i, 0]) ** 2 + (
+            agent._pts[idx : idx + 80, 1] - v.pos[i, 1]
+        ) ** 2
+        if not len(d2):
+            return None
+        k = idx + int(np.argmin(d2))
+        s_blk = float(r.s_cum[k])
+        half = 0.5 * float(v.length[i])
+        s_a = s_ego
+        s_b = s_blk + half + cfg.past
+        s_end = s_b + cfg.ramp
+        # Off junctions and nearly straight over the span (+ junction_clear).
+        sel = (r.s_cum >= s_a) & (r.s_cum <= s_end + cfg.junction_clear)
+        lanes = np.unique(r.lanes[sel])
+        if any(rm.lanes[int(ln)].junction_id >= 0 for ln in lanes):
+            return None
+        bend = (r.s_cum >= s_a) & (r.s_cum <= s_end + 5.0)
+        h = np.unwrap(r.yaw[bend])
+        if len(h) < 2 or np.ptp(h) > math.radians(20.0):
+            return None
+        # The shifted centre lies on a lane of the right direction.
+        want = -1.0 if side == "opposite" else 1.0
+        probe = np.flatnonzero(sel & (r.s_cum >= s_a + cfg.ramp) & (r.s_cum <= s_b))
+        if not len(probe):
+            return None
+        hits = []
+        for j in np.r_[probe[:: max(1, len(probe) // 4)], probe[-1]]:
+            hj = float(r.yaw[j])
+            p = agent._pts[j] + w * np.array([-math.sin(hj), math.cos(hj)])
+            hit = _on_lane(rm, p, hj, want)
+            if hit is None:
+                return None
+            hits.append(hit)
+        # Where traffic in the target lane enters the manoeuvre's region: for the
+        # opposite lane its point beside the return, else beside the ego.
+        ref = hits[-1] if side == "opposite" else hits[0]
+        if side != "opposite":
+            x0, y0 = agent._pts[idx]
+            s_o, _ = rm.lanes[ref[0]].local_coordinates(np.array([x0, y0]))
+            ref = (ref[0], float(s_o))
+        return dict(s_a=s_a, s_rear=s_blk - half, s_b=s_b, s_end=s_end, w=w, ref=ref)
+
+    def _shifted(self, agent, plan) -> np.ndarray:
+        r = agent.route
+        s = r.s_cum
+        up = _smooth((s - plan["s_a"]) / self.config.ramp)
+        down = 1.0 - _smooth((s - plan["s_b"]) / self.config.ramp)
+        f = np.minimum(up, down) * plan["w"]
+        base = self._base if self._base is not None else agent._pts
+        nrm = np.stack([-np.sin(r.yaw), np.cos(r.yaw)], axis=1)
+        return base + f[:, None] * nrm
+
+    def _clear(self, agent, plan, s_ego, i) -> bool:
+        """No vehicle in the target lane's window and no walker on the path.
+
+        Positions are taken in the frame of the unshifted route point nearest the
+        ego (x along the route, y to its left).
+        """
+        cfg = self.config
+        v = agent.world.traffic.vehicles
+        base = self._base if self._base is not None else agent._pts
+        x, y = float(base[agent._idx, 0]), float(base[agent._idx, 1])
+        yaw = float(agent.route.yaw[agent._idx])
+        c, s = math.cos(yaw), math.sin(yaw)
+        dx, dy = v.pos[:, 0] - x, v.pos[:, 1] - y
+        along = dx * c + dy * s
+        lat = -dx * s + dy * c
+        w = plan["w"]
+        in_lane = v.active & (np.abs(lat - w) < 0.5 * abs(w) + 0.6)
+        in_lane[i] = False
+        head = np.cos(v.yaw - yaw)
+        span = plan["s_end"] - s_ego
+        if plan["side"] == "opposite":
+            t_man = span / cfg.pass_speed
+            if (in_lane & (along > -cfg.rear_min) & (along < span)).any():
+                return False  # something in the lane over the manoeuvre
+            # Oncoming along the lane graph (around bends and out of junctions).
+            reach = _upstream(v, *plan["ref"], 200.0)
+            reach[i] = np.inf
+            if (reach < v.speed * (t_man + cfg.oncoming_time) + 5.0).any():
+                return False
+        else:
+            same = in_lane & (head > 0.5)
+            ahead = same & (along > -cc.LENGTH) & (along < span + cfg.ahead_clear)
+            if ahead.any():
+                return False
+            dist = _upstream(v, *plan["ref"], 150.0) - cc.LENGTH
+            dist[i] = np.inf
+            if ((dist < cfg.rear_min) | (dist < v.speed * cfg.rear_time)).any():
+                return False
+        # Walkers on the shifted path.
+        pts = self._shifted(agent, plan)
+        r = agent.route
+        sel = (r.s_cum >= s_ego) & (r.s_cum <= plan["s_end"] + 5.0)
+        walkers = agent._walkers()
+        if walkers is not None and sel.any():
+            from policy.expert import hazards as H
+
+            pos, vel, _, act = walkers
+            k = np.flatnonzero(act)
+            if len(k):
+                samples = np.stack([pos[k, :2], pos[k, :2] + 2.0 * vel[k]], axis=1)
+                half = 0.5 * cc.WIDTH + 0.8
+                if H.in_corridor(samples, pts[sel], half).any():
+                    return False
+        return True
+
+    def _start(self, agent, plan, side) -> None:
+        pts = self._shifted(agent, plan)
+        self._base = agent._pts.copy()
+        self._plan_now = plan
+        self.phase, self.side = PASSING, side
+        self.passes += 1
+        set_points(agent, pts)
+
+    def _restore(self, agent) -> None:
+        if self._base is not None:
+            set_points(agent, self._base)
+        self._base = None
+        self.phase, self.side = IDLE, ""
+        self._wait, self.blocker = 0.0, -1
+
+    def _passing(self, agent, x, y, yaw, s_ego, s1, t):
+        plan = self._plan_now
+        i = self.blocker
+        if s_ego - 0.5 * cc.LENGTH > plan["s_end"]:
+            self._restore(agent)
+            return agent._vehicle_hazard(x, y, yaw, s1, s_ego)
+        hz = agent._vehicle_hazard(x, y, yaw, s1, s_ego, ignore=i)
+        front = s_ego + 0.5 * cc.LENGTH
+        if front < plan["s_rear"] - 1.0:
+            if hz >= 0 or not self._clear(agent, plan, s_ego, i):
+                self.aborts += 1
+                self._restore(agent)
+                self._t_ok = t + self.config.cooldown
+                return agent._vehicle_hazard(x, y, yaw, s1, s_ego)
+        return hz
+
+
+def set_points(agent, pts: np.ndarray) -> None:
+    """Give the expert new dense route points (same count; planners keep heads)."""
+    agent._pts = pts
+    agent._px = pts[:, 0].tolist()
+    agent._py = pts[:, 1].tolist()
+    agent.near_planner.replace_points(pts)
+
+
+def _on_lane(rm, p: np.ndarray, heading: float, want: float):
+    """Find a lane centre near ``p`` running along ``want`` x ``heading``.
+
+    Returns:
+        ``(lane, s)`` of a non-junction lane whose centre line passes within 1 m
+        of ``p``, or None.
+    """
+    for lid in rm.nearest_lanes(p, k=3):
+        ln = rm.lanes[lid]
+        if ln.junction_id >= 0:
+            continue
+        s, r = ln.local_coordinates(np.asarray(p, dtype=np.float64))
+        if abs(float(r)) > 1.0 or not 0.0 < float(s) < ln.length:
+            continue
+        if math.cos(float(ln.heading_at(float(s))) - heading) * want > 0.7:
+            return lid, float(s)
+    return None
+
+
+def _upstream(v, lane: int, s_ref: float, reach: float) -> np.ndarray:
+    """Distance along the lane graph from each vehicle's front to a lane point.
+
+    Returns:
+        ``(N,)`` [m] to ``s_ref`` on ``lane`` for vehicles upstream of it within
+        ``reach`` [m] (0 beside it), inf for the others.
+    """
+    g = v.graph
+    off = {int(lane): float(s_ref)}  # distance from each lane's start to s_ref
+    todo = [int(lane)]
+    while todo:
+        q = todo.pop()
+        for p in g.pred[q, : g.n_pred[q]]:
+            p = int(p)
+            o = off[q] + float(g.length[p])
+            if p in off or o - float(g.length[p]) > reach:
+                continue
+            off[p] = o
+            todo.append(p)
+    out = np.full(v.n, np.inf)
+    lanes = np.fromiter(off, dtype=np.int64)
+    k = np.flatnonzero(v.active & np.isin(v.lane, lanes))
+    if len(k):
+        o = np.array([off[int(x)] for x in v.lane[k]])
+        d = o - v.s[k] - 0.5 * v.length[k]
+        out[k] = np.where(d >= -0.5 * v.length[k], np.maximum(d, 0.0), np.inf)
+    return out
