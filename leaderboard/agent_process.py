@@ -314,9 +314,12 @@ class AgentProcess:
             "memory_mb": self.memory_mb,
             "sys_path": [p or cwd for p in sys.path],
         }
-        self.request(
-            ("init", init), SETUP_TIMEOUT, "loading the agent", AgentSetupError
-        )
+        msg = ("init", init)
+        try:
+            self.request(msg, SETUP_TIMEOUT, "loading the agent", AgentSetupError)
+        except AgentSetupError:
+            self.kill()  # a child without its agent class is of no use
+            raise
 
     def request(self, msg: tuple, timeout: float, what: str, error: type):
         """Send ``msg`` and wait for the reply's payload.
@@ -426,7 +429,8 @@ class RemoteAgent:
         self.budget = float(budget)
         self._raw = out["sensors"]
         self.track = out["track"]
-        self._kinds: dict[str, str] | None = None
+        self._kinds: dict[str, str] = {}
+        self._kinds_sent = False
         self._last: dict[str, object] = {}
         self._done = False
 

@@ -310,3 +310,29 @@ def test_the_user_stops_the_run_and_the_agent_process_goes_with_it(tmp_path, how
     else:
         assert p.returncode == -9
     assert _gone(child, within=5.0)  # killed by the evaluator, or saw it die
+
+
+PARENT_ONLY = """
+import os
+
+if os.path.basename(os.getcwd()).startswith("mjtown-agent-"):
+    raise ImportError("weights.bin not found next to " + os.getcwd())
+
+
+class ParentOnly(AutonomousAgent):
+    pass
+"""
+
+
+def test_an_agent_that_cannot_load_in_its_process_fails_set_up(tmp_path):
+    from leaderboard.agent_process import AgentSetupError
+
+    f = write_agent(tmp_path / "parent_only.py", PARENT_ONLY)
+    assert load_agent(f"{f}:ParentOnly").__name__ == "ParentOnly"  # here it loads
+    proc = AgentProcess(f"{f}:ParentOnly")
+    try:
+        with pytest.raises(AgentSetupError, match="raised ImportError: weights.bin"):
+            RemoteAgent(proc, "", budget=5.0)
+        assert not proc.alive and proc.starts == 1
+    finally:
+        proc.close()
