@@ -537,7 +537,7 @@ class RouteRunner:
 
         result.extra.update(sensors=sensor_icons(specs), track=track)
         if has_events:  # the scenario events that fired, in order
-            result.extra["scenario_events"] = [name for _, name in ep.events]
+            result.record["scenario_events"] = [name for _, name in ep.events]
         return result
 
 

@@ -91,7 +91,7 @@ class ManeuverOppositeDirection(ScenarioEvent):
     infractions_tested = ("collisions_vehicle",)
     has_props = True
     timeout = 30.0
-    sheet_delay = 0.8
+    sheet_delay = 1.6
 
     def _plan(self) -> None:
         r, rm = self.route, self.road_map
