@@ -36,7 +36,15 @@ from __future__ import annotations
 import mujoco
 import numpy as np
 
-from sim.traffic import geometry, lane_change, rules, spawning
+from sim.traffic import (
+    geometry,
+    lane_change,
+    obstacles,
+    poses,
+    routing,
+    rules,
+    spawning,
+)
 from sim.traffic.actors import PARK_Z, ActorLayout
 from sim.traffic.config import VEHICLE_TYPES, TrafficConfig
 from sim.traffic.geometry import box_corners
@@ -44,19 +52,15 @@ from sim.traffic.lanegraph import LaneGraph
 from worlds.roadmap import RoadMap
 
 PATH_LANES = 5  # current lane + 4 planned ahead
-OBSTACLE_RANGE = 80.0  # egos and pedestrians farther ahead on the path are ignored [m]
 RULE_EVERY = 4  # right-of-way rules run every this many control steps (phase 1)
 LEADER_EVERY = 4  # leader search every this many steps (phase 0; odometers between)
 # Ego and pedestrian look-ups run every this many steps (phase 2; between, the gap
 # shrinks by our travel and by every ego's speed x dt, conservatively).
 OBSTACLE_EVERY = 4
-ROUTE_EVERY = 1.0  # blocked-lane routing updates per simulated second
-EGO_LENGTH, EGO_WIDTH = 4.9, 2.1  # sim.car_constants
 PED_RADIUS = 0.3
 _LAT_ACCEL = 3.0  # comfortable lateral acceleration on connectors [m/s^2]
 _HARD_MARGIN = 0.3  # a front never gets closer than this to what it follows [m]
 _BIG = 1.0e4  # key stride per lane in the sorted leader table [m]
-_PARKED = np.array([0.0, 0.0, PARK_Z])
 _SENTINEL = np.array([np.inf])  # last entry of the leader table
 _SENTINEL_OWN = np.array([-1])  # owned by nobody
 
@@ -319,11 +323,7 @@ class Vehicles:
         self.stop_abs[i] = self.odo[i] + np.where(hold, at, np.inf)
 
     def set_static_obstacles(self, xyz, yaw, length, width) -> None:
-        """Static boxes that block lanes (props, broken-down vehicles).
-
-        NPCs stop behind them (as for a standing pedestrian) or pass them by a
-        neighbour lane (``lane_change``); they stay across ``reset``. An empty
-        ``xyz`` removes them.
+        """Static boxes that block lanes (``obstacles.set_static``; kept on reset).
 
         Args:
             xyz: ``(K, 3)`` box centres at road level [m].
@@ -331,20 +331,7 @@ class Vehicles:
             length: ``(K,)`` box lengths [m].
             width: ``(K,)`` box widths [m].
         """
-        xyz = np.asarray(xyz, dtype=np.float64).reshape(-1, 3)
-        yaw = np.asarray(yaw, dtype=np.float64).reshape(-1)
-        length = np.broadcast_to(np.asarray(length, dtype=np.float64), yaw.shape)
-        width = np.broadcast_to(np.asarray(width, dtype=np.float64), yaw.shape)
-        pts, ds = [], []
-        for k in range(len(xyz)):
-            half = (0.5 * float(length[k]), 0.5 * float(width[k]))
-            _, pt, d = geometry.ego_points(
-                self.graph, xyz[k : k + 1], yaw[k : k + 1], half
-            )
-            pts.append(pt)
-            ds.append(d)
-        self._static_hits = (np.concatenate(pts), np.concatenate(ds)) if pts else None
-        self._table = None
+        obstacles.set_static(self, xyz, yaw, length, width)
 
     def park(self, i: int) -> None:
         """Deactivate vehicle ``i`` (parked out of sight at z = -50)."""
@@ -432,148 +419,6 @@ class Vehicles:
             lane_change.old_lane_leaders(self, key, e_own, gap, self._lead_j)
         return gap, self.speed[self._lead_j]
 
-    # ------------------------------------------------------------------ obstacles
-    def _obstacle_table(self, egos, peds) -> None:
-        """Sorted table of the lane points that egos and pedestrians block.
-
-        Each covered centre-line point (``geometry.ego_points``, ``ped_points``;
-        pedestrians where they are and where they will be in 1 s and 2 s) enters
-        once per vehicle half-width class it blocks, keyed by
-        ``(class * n_lanes + lane) * _BIG + s``. Pedestrian entries are reused
-        while the pedestrians have not moved, ego entries while the egos have not.
-        """
-        g = self.graph
-        ekey = tuple(
-            (
-                round(float(e.position[0]), 3),
-                round(float(e.position[1]), 3),
-                round(float(e.yaw), 4),
-                round(float(e.speed), 2),
-            )
-            for e in egos
-        )
-        if ekey != self._ego_key:
-            self._ego_key = ekey
-            if egos:
-                pos = np.array([e.position for e in egos], dtype=np.float64)
-                yaw = np.array([e.yaw for e in egos], dtype=np.float64)
-                q, pt, d = geometry.ego_points(
-                    g, pos, yaw, (0.5 * EGO_LENGTH, 0.5 * EGO_WIDTH)
-                )
-                self._ego_hits = (pt, d, q)
-                lanes = g.pt_lane[pt[d <= 0.0]]
-                self.ego_connectors = np.unique(lanes[g.is_conn[lanes]])
-            else:
-                self._ego_hits = None
-                self.ego_connectors = np.zeros(0, dtype=np.int64)
-            self._table = None
-        pp = None
-        if peds is not None and len(getattr(peds, "pos", ())):
-            pp = peds.pos
-        if pp is None:
-            if self._ped_pos is not None:
-                self._ped_pos, self._ped_hits, self._table = None, None, None
-        elif self._ped_pos is None or not np.array_equal(pp, self._ped_pos):
-            self._ped_pos = np.array(pp, dtype=np.float64)
-            self._ped_hits = self._ped_points(self._ped_pos, peds)
-            self._table = None
-        if self._table is None:
-            self._table = self._build_table(egos)
-
-    def _ped_points(self, pp: np.ndarray, peds):
-        m = len(pp)
-        pv = np.asarray(getattr(peds, "vel", np.zeros((m, 2))), dtype=np.float64)
-        q = np.empty((3 * m, 3))
-        q[:m] = pp
-        q[m:, 2] = np.tile(pp[:, 2], 2)
-        q[m : 2 * m, :2] = pp[:, :2] + pv
-        q[2 * m :, :2] = pp[:, :2] + 2.0 * pv
-        q = q[self.graph.on_road(q)]
-        if len(q) == 0:
-            return None
-        return geometry.ped_points(self.graph, q)
-
-    def _build_table(self, egos):
-        """Per (class, lane): nearest and farthest blocked arc length, and who.
-
-        Returns ``(first, last, who, ego_vel)``: ``(C * n_lanes,)`` min and max
-        ``s`` [m] of blocked points (inf / -inf where none), the ego index of the
-        row (-1: a pedestrian, then speed 0) and ``(E, 2)`` ego velocities.
-        """
-        g = self.graph
-        rows, ss, who = [], [], []
-        if self._ego_hits is not None:
-            pt, d, q = self._ego_hits
-            rows.append(d)
-            ss.append(pt)
-            who.append(q)
-        for hits in (self._ped_hits, self._static_hits):
-            if hits is not None:
-                pt, d = hits
-                rows.append(d)
-                ss.append(pt)
-                who.append(np.full(len(pt), -1))
-        if len(rows) > 1:
-            d, pt, w = (np.concatenate(x) for x in (rows, ss, who))
-        elif rows:
-            d, pt, w = rows[0], ss[0], who[0]
-        else:
-            return None
-        if len(pt) == 0:
-            return None
-        # A point blocking class c blocks every wider class too.
-        m = d[None] < geometry.HW_CLASS[:, None]  # (C, H)
-        row = (self._cls_base + g.pt_lane[pt][None])[m]
-        es = np.broadcast_to(g.pt_s[pt], m.shape)[m]
-        w = np.broadcast_to(w, m.shape)[m]
-        first, last, owner = self._first, self._last, self._owner
-        old = self._rows_set
-        first[old], last[old], owner[old] = np.inf, -np.inf, -2
-        np.minimum.at(first, row, es)
-        np.maximum.at(last, row, es)
-        owner[row] = w  # egos first, pedestrians (-1, speed 0) last: they win
-        self._rows_set = row
-        vel = np.array([e.velocity[:2] for e in egos], dtype=np.float64)
-        return first, last, owner, vel.reshape(-1, 2)
-
-    def _obstacles(self, egos, peds, cum) -> tuple[np.ndarray, np.ndarray]:
-        """Gap [m] and speed [m/s] of the first ego or pedestrian on the path.
-
-        The gap is from the front to the first blocked lane point on the path
-        lanes (within ``OBSTACLE_RANGE``); the speed is the ego's along our
-        heading (0 for pedestrians). On the current lane only points ahead of
-        the front (less 0.5 m) count; where a lane has blocked points both behind
-        and ahead of it, the gap is 0 (conservative).
-        """
-        self._obstacle_table(egos, peds)
-        tab = self._table
-        n = self.n
-        if tab is None:
-            return np.full(n, np.inf), np.zeros(n)
-        first, last, owner, vel = tab
-        front = self.s + self._half
-        qrow = self._cls_row + self.path  # (N, P)
-        gk = first[qrow] + cum
-        f0 = gk[:, 0]
-        here = f0 < front - 0.5
-        if np.count_nonzero(here):
-            ahead = last[qrow[:, 0]] >= front - 0.5
-            f0[here] = np.where(ahead[here], front[here], np.inf)
-        k = gk.argmin(1)
-        ar = self._ar
-        gap = gk[ar, k] - front
-        np.maximum(gap, 0.0, out=gap)
-        if self.lc.n_changing:
-            lane_change.old_lane_obstacles(self, first, last, gap)
-        gap[gap > OBSTACLE_RANGE] = np.inf
-        who = owner[qrow[ar, k]]
-        e = who >= 0
-        if not np.count_nonzero(e):
-            return gap, self._zeros.copy()
-        w = vel[np.maximum(who, 0)]
-        ve = w[:, 0] * np.cos(self.yaw) + w[:, 1] * np.sin(self.yaw)
-        return gap, np.where(e & (gap < np.inf), np.maximum(ve, 0.0), 0.0)
-
     # ------------------------------------------------------------------ step
     def step(self, t: float, dt: float, signals, egos, peds=None, actions=None) -> None:
         """Advance every vehicle by ``dt`` [s] and write the mocap poses.
@@ -599,7 +444,7 @@ class Vehicles:
             gap_lead = g0 - self.odo + (self.odo[j] - oj)
             v_lead = self.speed[j]
         if self._tick % OBSTACLE_EVERY == 2 or self._obs is None:
-            gap_obs, v_obs = self._obstacles(egos, peds, cum)
+            gap_obs, v_obs = obstacles.find(self, egos, peds, cum)
             close = max((abs(float(e.speed)) for e in egos), default=0.0) * dt
             self._obs = (gap_obs + self.odo, v_obs, close)
         else:  # moved on by our odometer; egos assumed to come at us head-on
@@ -688,7 +533,7 @@ class Vehicles:
             np.where(obs_first, v_obs, v_lead),
             egos,
         )
-        self._update_routes(t + dt, egos, dt)
+        routing.update(self, t + dt, egos, dt)
         spawning.maybe_respawn(self, t + dt, egos)
         self._write_poses()
 
@@ -730,176 +575,17 @@ class Vehicles:
             lane_change.entered_lane(self, i)
         self._refresh_v0()
 
-    # ------------------------------------------------------------------ routes
-    def _update_routes(self, t: float, egos, dt: float) -> None:
-        """Keep paths off lanes held by an ego parked for ``ego_block_time``.
-
-        Once per ``ROUTE_EVERY`` s: the lanes under a parked ego are blocked; new
-        path lanes are drawn among successors that do not lead into a blocked
-        lane (when there is a choice), and planned paths through one are redrawn
-        from the last branch before it (not through a connector already granted).
-        """
-        cfg = self.config
-        if len(self._ego_still) != len(egos):
-            self._ego_still = [0.0] * len(egos)
-        for k, e in enumerate(egos):
-            still = abs(float(e.speed)) < 0.3
-            self._ego_still[k] = self._ego_still[k] + dt if still else 0.0
-        slot = int(t / ROUTE_EVERY)
-        if slot == self.route_slot:
-            return
-        self.route_slot = slot
-        rules.after_move(self, t - self._route_t)  # stuck timers
-        self._route_t = t
-        g = self.graph
-        blocked = np.zeros(g.n, dtype=bool)
-        parked = [k for k, x in enumerate(self._ego_still) if x >= cfg.ego_block_time]
-        if parked and self._ego_hits is not None:
-            pt, d, q = self._ego_hits
-            on = np.isin(q, parked) & (d < 1.0)
-            blocked[g.pt_lane[pt[on]]] = True
-        if not np.array_equal(blocked, self.blocked):
-            self.blocked = blocked
-            self._succ_pick, self._n_pick = _route_table(g, blocked)
-        if np.count_nonzero(blocked):
-            self._replan()
-
-    def _replan(self) -> None:
-        g = self.graph
-        bad = self._bad
-        hit = self.active[:, None] & bad[self.path]
-        hit[:, 0] = False
-        rows = (hit.any(1)).nonzero()[0]
-        for i in rows:
-            k = int(np.argmax(hit[i]))
-            if k == 1 and self.state.claim[i] >= 0:
-                continue  # granted: committed to the junction
-            base = int(self.path[i, k - 1])
-            opts = self._succ_pick[base, : self._n_pick[base]]
-            if bad[opts].all():
-                continue
-            path = list(self.path[i, :k])
-            path.append(int(opts[self.rng.integers(len(opts))]))
-            while len(path) < PATH_LANES:
-                last = path[-1]
-                j = self.rng.integers(self._n_pick[last])
-                path.append(int(self._succ_pick[last, j]))
-            self.path[i] = path
-            self._cum_cache = None
-        if len(rows):
-            self._refresh_v0()
-        del g
-
-    @property
-    def _bad(self) -> np.ndarray:
-        """``(n_lanes,)`` lanes blocked, or connectors that only lead into one."""
-        g = self.graph
-        nxt = g.succ
-        into = (self.blocked[np.maximum(nxt, 0)] | (nxt < 0)).all(1)
-        return self.blocked | (g.is_conn & into)
-
     def draw_ahead(self, tau: float) -> None:
         """Draw every vehicle ``speed * tau`` further along its path (between steps).
 
         ``pos``, ``yaw``, ``pitch`` and the mocap poses become those of ``s +
-        speed * tau`` (on this lane or the next), drawn as ``_write_poses`` does
-        (heading from the chord over the body span); the lane state is untouched.
-        The caller keeps the previous ``pos``/``yaw``/``pitch`` to restore them.
+        speed * tau``; the lane state is untouched (``poses.draw_ahead``). The
+        caller keeps the previous ``pos``/``yaw``/``pitch`` to restore them.
 
         Args:
             tau: time since the last vehicle step [s].
         """
-        if self.n == 0:
-            return
-        g, n = self.graph, self.n
-        s = self.s + self.speed * tau
-        lane, nxt, length = self.lane, self.path[:, 1], self._lane_len
-        dw = self._dw
-        ln3, s3 = self._ln3, self._s3
-        sa, sb = s + dw, s - dw
-        over, ahead, behind, past = s > length, sa > length, sb < 0.0, sb > length
-        ln3[:n] = np.where(over, nxt, lane)
-        ln3[n : 2 * n] = np.where(ahead, nxt, lane)
-        ln3[2 * n :] = np.where(behind, self.prev, np.where(past, nxt, lane))
-        s3[:n] = s - over * length
-        s3[n : 2 * n] = sa - ahead * length
-        s3[2 * n :] = sb + behind * self._prev_len - past * length
-        self._draw(g.xyz(ln3, s3), tau)
-
-    def _draw(self, xyz: np.ndarray, tau: float = 0.0) -> None:
-        """Poses from ``(3N, 3)`` centre, ahead and behind points.
-
-        Sets ``pos``, ``yaw``, ``pitch`` and the mocap bodies' poses; vehicles in
-        a lane change are shifted onto their lateral path (``lane_change``).
-        """
-        n = self.n
-        d = xyz[n : 2 * n] - xyz[2 * n :]
-        yaw = np.arctan2(d[:, 1], d[:, 0])
-        pos = xyz[:n]
-        if self.lc.n_changing or self._offset_drawn:
-            lane_change.offsets(self, pos, yaw, tau)
-        self.yaw = yaw
-        if self._n_parked:
-            pos[~self.active] = _PARKED
-        self.pos = pos
-        quat = self._quat
-        if np.count_nonzero(d[:, 2]):
-            self.pitch = np.arctan2(d[:, 2], np.hypot(d[:, 0], d[:, 1]))
-            h = np.empty((2, n))
-            h[0], h[1] = 0.5 * self.yaw, -0.5 * self.pitch
-            c, sn = np.cos(h), np.sin(h)
-            cy, cp, sy, sp = c[0], c[1], sn[0], sn[1]
-            self._pitched = True
-            quat[:, 0] = cy * cp
-            quat[:, 1] = -sy * sp
-            quat[:, 2] = cy * sp
-            quat[:, 3] = sy * cp
-        else:  # level: a rotation about z only
-            self.pitch = self._zeros.copy()
-            h = 0.5 * self.yaw
-            quat[:, 0] = np.cos(h)
-            if self._pitched:
-                quat[:, 1:3] = 0.0
-                self._pitched = False
-            quat[:, 3] = np.sin(h)
-        self.data.mocap_pos[self._rows] = pos
-        self.data.mocap_quat[self._rows] = quat
+        poses.draw_ahead(self, tau)
 
     def _write_poses(self) -> None:
-        """Poses from the lane positions to the mocap bodies.
-
-        The heading (and pitch) is the chord between the path points ``0.3 L``
-        ahead and behind, as a car's body spans its axles: entering a curve the
-        rear still follows the lane behind.
-        """
-        if self.n == 0:
-            return
-        g, s, lane, n = self.graph, self.s, self.lane, self.n
-        dw = self._dw
-        sf, sr = s + dw, s - dw
-        ahead = sf > self._lane_len
-        behind = sr < 0.0
-        ln3 = self._ln3
-        ln3[:n] = lane
-        ln3[n : 2 * n] = np.where(ahead, self.path[:, 1], lane)
-        ln3[2 * n :] = np.where(behind, self.prev, lane)
-        s3 = self._s3
-        s3[:n] = s
-        s3[n : 2 * n] = sf - ahead * self._lane_len
-        s3[2 * n :] = sr + behind * self._prev_len
-        self._draw(g.xyz(ln3, s3))
-
-
-def _route_table(g, blocked: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Successor choices avoiding ``blocked`` lanes where possible: ``(n, S)``, n."""
-    nxt = g.succ
-    into = (blocked[np.maximum(nxt, 0)] | (nxt < 0)).all(1)
-    bad = blocked | (g.is_conn & into)
-    pick = np.full_like(nxt, -1)
-    n_pick = np.zeros(g.n, dtype=np.int64)
-    for lane in range(g.n):
-        opts = [int(x) for x in nxt[lane, : g.n_succ[lane]]]
-        good = [x for x in opts if not bad[x]] or opts
-        pick[lane, : len(good)] = good
-        n_pick[lane] = len(good)
-    return pick, n_pick
+        poses.write(self)
