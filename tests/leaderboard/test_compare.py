@@ -233,3 +233,24 @@ def test_committed_baseline_against_itself_passes():
     assert c.passed and c.mean_diff == 0.0 and c.ci == (0.0, 0.0)
     p = lb("compare", str(BASELINE), str(BASELINE), "--max-ds-drop", "5")
     assert p.returncode == 0 and p.stdout.rstrip().endswith("OK: no regression")
+
+
+@pytest.mark.slow
+def test_real_runs_two_seeds_pass_and_a_worse_agent_fails(tmp_path):
+    # A constant-throttle agent on 20 Town03 tiny routes in traffic: route DS moves
+    # by up to 30 points between seeds 0 and 1 (measured: means 46.1 and 51.1).
+    runs = {}
+    plan = [("c0", "constant", 0), ("c1", "constant", 1), ("e0", "expert", 0)]
+    for name, agent, seed in plan:
+        runs[name] = tmp_path / f"{name}.json"
+        subset = ("--routes", "town03_tiny", "--routes-subset", "0-19")
+        ckpt = ("--checkpoint", str(runs[name]), "-q")
+        args = (*subset, "--agent", agent, "--seed", str(seed), *ckpt)
+        p = lb("run", *args, timeout=1500)
+        assert p.returncode == 0, p.stderr
+    for new, base in (("c1", "c0"), ("c0", "c1")):
+        rc, d, _ = compare_json(runs[new], runs[base], "--max-ds-drop", "0")
+        assert rc == 0 and d["ci"][0] < 0.0 < d["ci"][1], d["ci"]
+        assert max(abs(r["diff"]) for r in d["routes"]) > 10.0  # real noise
+    rc, d, _ = compare_json(runs["c0"], runs["e0"], "--max-ds-drop", "20")
+    assert rc == 1 and d["mean_ds_diff"] < -20.0 and d["significant"]
