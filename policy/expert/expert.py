@@ -71,7 +71,12 @@ from policy.expert.controllers import (
     PIDGains,
 )
 from policy.expert.overtake import OvertakeConfig, Overtaker
-from policy.expert.planner import FAR_PLANNER, NEAR_PLANNER, RoutePlanner
+from policy.expert.planner import (
+    FAR_PLANNER,
+    NEAR_PLANNER,
+    RoutePlanner,
+    smooth_lane_changes,
+)
 from sim import car_constants as cc
 from sim.types import Control
 
@@ -177,43 +182,6 @@ def _bearing_deg(x: float, y: float, yaw: float, tx: float, ty: float) -> float:
     if ax == 0.0 and ay == 0.0:
         return 0.0
     return -math.degrees(math.atan2(ay, ax))
-
-
-def smooth_lane_changes(
-    points: np.ndarray, options: np.ndarray, length: float
-) -> np.ndarray:
-    """Spread each lane-change jump of a dense route over the preceding points.
-
-    The dense route jumps sideways by a lane width between the last point on the
-    old lane and the first on the new one (CARLA's and ours); steering at a 4 m
-    target through that jump overshoots. The ``length`` [m] of points before each
-    jump are shifted towards the new lane linearly (0 at the start, full at the
-    jump), so the change is a diagonal ending where the route reaches the new
-    lane.
-
-    Args:
-        points: ``(N, 2)`` dense points [m], 1 m apart.
-        options: ``(N,)`` RoadOptions (CHANGELANELEFT 5 / RIGHT 6 mark the jumps).
-        length: blend length [m]; 0 keeps the points.
-
-    Returns:
-        ``(N, 2)`` points (a copy).
-    """
-    out = np.array(points, dtype=np.float64)[:, :2]
-    n_blend = int(round(length))
-    if n_blend < 1 or len(out) < 3:
-        return out
-    change = np.isin(options, (5, 6))
-    for i in np.flatnonzero(change[1:] & change[:-1]) + 1:
-        a, b = out[i - 1], out[i]
-        t = a - out[i - 2] if i >= 2 else b - a
-        t = t / max(float(np.hypot(*t)), 1e-9)
-        jump = b - a
-        lat = jump - float(jump @ t) * t  # sideways part of the jump
-        k0 = max(i - n_blend, 0)
-        w = (np.arange(k0, i) - (i - n_blend) + 1) / n_blend  # (0, 1]
-        out[k0:i] += w[:, None] * lat[None, :]
-    return out
 
 
 def _xy(p) -> tuple[float, float]:
