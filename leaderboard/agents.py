@@ -109,6 +109,8 @@ BUILTIN_AGENTS: Mapping[str, str] = {
     "lf": "policy.agents.learned:LFAgent",
     "gf": "policy.agents.learned:GFAgent",
     "tf": "policy.agents.learned:TFAgent",
+    # A PPO policy of `policy rl-train` (rl extra; --agent-config RUN/final.zip).
+    "rl": "policy.rl.agent:RLAgent",
 }
 
 

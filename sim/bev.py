@@ -73,7 +73,7 @@ def _lane_ribbon(centerline: np.ndarray, width: float) -> np.ndarray:
 
 
 def _static_raster(road_map, ppm: float) -> tuple[np.ndarray, float, float]:
-    """``(H, W, 3)`` north-up raster (road, lanes, stops) and its (xmin, ymax)."""
+    """North-up ``(H, W)`` rasters (road, lanes, stops) and their (xmin, ymax)."""
     key = (id(road_map), float(ppm))
     hit = _STATIC_CACHE.get(key)
     if hit is not None and hit[3] is road_map:
@@ -111,7 +111,7 @@ def _static_raster(road_map, ppm: float) -> tuple[np.ndarray, float, float]:
     boxes = [px(s.trigger) for s in road_map.stop_signs]
     for box in boxes:
         cv2.fillPoly(stops, [box], 255, lineType=cv2.LINE_8, shift=shift)
-    img = np.ascontiguousarray(np.stack([road, lanes, stops], -1))
+    img = (road, lanes, stops)
     _STATIC_CACHE[key] = (img, xmin, ymax, road_map)
     return img, xmin, ymax
 
@@ -144,16 +144,20 @@ def light_stop_lines(road_map) -> tuple[np.ndarray, np.ndarray]:
     )
 
 
+_SF = np.array([1.0, 1.0, -1.0, -1.0])  # corner signs along the heading
+_SL = np.array([1.0, -1.0, -1.0, 1.0])  # and across it
+
+
 def _boxes(xy, yaw, length, width) -> np.ndarray:
-    """``(N, 4, 2)`` corners [m] of oriented boxes."""
-    c, s = np.cos(yaw), np.sin(yaw)
-    hl, hw = 0.5 * np.asarray(length), 0.5 * np.asarray(width)
-    f = np.stack([c, s], -1) * hl[:, None]
-    l_ = np.stack([-s, c], -1) * hw[:, None]
-    p = np.asarray(xy)[:, None, :2]
-    return np.stack(
-        [p[:, 0] + f + l_, p[:, 0] + f - l_, p[:, 0] - f - l_, p[:, 0] - f + l_], 1
-    )
+    """``(N, 4, 2)`` corners [m] of oriented boxes (front-left, clockwise)."""
+    xy = np.asarray(xy, dtype=np.float64)
+    c, s = np.cos(yaw)[:, None], np.sin(yaw)[:, None]
+    a = 0.5 * np.asarray(length)[:, None] * _SF  # (N, 4) along
+    b = 0.5 * np.asarray(width)[:, None] * _SL  # (N, 4) across
+    out = np.empty((len(xy), 4, 2))
+    out[..., 0] = xy[:, :1] + a * c - b * s
+    out[..., 1] = xy[:, 1:2] + a * s + b * c
+    return out
 
 
 class BevRenderer:
@@ -241,10 +245,11 @@ class BevRenderer:
                 [-c, s, self._cy - ppm * (-c * ex + s * ey)],
             ]
         )
-        st = cv2.warpAffine(
-            self.static, m, (n, n), flags=cv2.INTER_NEAREST, borderValue=0
-        )
-        out[0], out[1], out[6] = st[..., 0], st[..., 1], st[..., 2]
+        for plane, layer in zip(self.static, (0, 1, 6), strict=True):
+            cv2.warpAffine(
+                plane, m, (n, n), dst=out[layer], flags=cv2.INTER_NEAREST,
+                borderMode=cv2.BORDER_CONSTANT, borderValue=0,
+            )  # fmt: skip
         shift = 2
         k = float(1 << shift)
         aff = self._affine(ego, c, s)
@@ -272,8 +277,9 @@ class BevRenderer:
                 if not len(vis):
                     continue
                 pts = np.round(self._to_px(box[vis], aff) * k).astype(np.int32)
-                for q in pts:  # one call each: one call would XOR the overlaps
-                    cv2.fillPoly(out[layer], [q], int(val), cv2.LINE_8, shift)
+                # One call per step and layer: actors of one step do not overlap
+                # (where they would, one call XORs the overlap).
+                cv2.fillPoly(out[layer], list(pts), int(val), cv2.LINE_8, shift)
         if lights is not None and len(self.light_segs):
             d = self._seg_mid - ego
             vis = np.flatnonzero((d * d).sum(1) < r2)
