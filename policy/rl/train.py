@@ -10,7 +10,8 @@ Writes to ``--out``:
   DS of the leaderboard's route record, how it ended), appended on resume;
 - ``tb/``: TensorBoard logs (SB3's).
 
-``policy rl-plot --out DIR`` draws ``learning_curve.png`` from ``episodes.csv``.
+``policy rl-plot --out DIR`` draws ``learning_curve.png`` from ``episodes.csv`` and
+writes ``curve.csv`` (means per bin of env steps).
 """
 
 from __future__ import annotations
@@ -254,7 +255,24 @@ def plot(args: argparse.Namespace) -> int:
     tmp = out / "learning_curve.tmp.png"
     fig.savefig(tmp, dpi=110)
     os.replace(tmp, out / "learning_curve.png")
-    print(out / "learning_curve.png")
+    # Binned means (the numbers behind the plot), one row per --bin env steps.
+    b = np.floor(x / float(args.bin)).astype(int)
+    lines = ["steps_from,steps_to,episodes,rc,ds,ip,return,completed"]
+    for k in np.unique(b):
+        sel = [r for r, bk in zip(rows, b, strict=True) if bk == k]
+        mean = {
+            key: np.mean([float(r[key]) for r in sel])
+            for key in ("rc", "ds", "ip", "return")
+        }
+        done = np.mean([r["ended_by"] == "completed" for r in sel])
+        lines.append(
+            f"{k * args.bin},{(k + 1) * args.bin},{len(sel)},{mean['rc']:.2f},"
+            f"{mean['ds']:.2f},{mean['ip']:.3f},{mean['return']:.2f},{done:.3f}"
+        )
+    tmp = out / "curve.tmp.csv"
+    tmp.write_text("\n".join(lines) + "\n")
+    os.replace(tmp, out / "curve.csv")
+    print(out / "learning_curve.png", out / "curve.csv")
     return 0
 
 
@@ -291,4 +309,5 @@ def register(sub) -> None:
     q.add_argument("--out", required=True)
     q.add_argument("--window", type=int, default=50)
     q.add_argument("--title", default="town05_tiny")
+    q.add_argument("--bin", type=int, default=10_000, help="curve.csv bin [steps]")
     q.set_defaults(func=plot)
