@@ -325,14 +325,17 @@ def world_actors(world) -> tuple[np.ndarray, np.ndarray]:
     return veh, wlk
 
 
-def colorize(bev: np.ndarray) -> np.ndarray:
-    """An ``(H, W, 3)`` uint8 RGB picture of a ``(C, H, W)`` raster (for videos)."""
+def colorize(bev: np.ndarray, config: BevConfig | None = None) -> np.ndarray:
+    """An ``(H, W, 3)`` uint8 RGB picture of a ``(C, H, W)`` raster (for videos).
+
+    With ``config``, the ego's box (4.9 x 2.1 m) is outlined in white.
+    """
     _, h, w = bev.shape
     img = np.full((h, w, 3), 20, np.uint8)
     img[bev[0] > 0] = (70, 70, 70)
     img[bev[6] > 0] = (120, 90, 40)
     img[bev[1] > 0] = (200, 200, 200)
-    img[bev[2] > 0] = (40, 90, 160)
+    img[bev[2] > 0] = (30, 120, 60)
     for ch, rgb in ((3, (40, 120, 255)), (4, (230, 60, 230))):
         a = bev[ch].astype(np.float32)[..., None] / 255.0
         img = (img * (1 - a) + np.array(rgb) * a).astype(np.uint8)
@@ -340,4 +343,10 @@ def colorize(bev: np.ndarray) -> np.ndarray:
     img[lt == 85] = (0, 200, 0)
     img[lt == 170] = (230, 200, 0)
     img[lt == 255] = (230, 0, 0)
+    if config is not None:
+        ppm, cx, cy = config.px_per_m, 0.5 * w, config.ego_row * h
+        hl, hw = 2.45 * ppm, 1.05 * ppm
+        p1 = (int(round(cx - hw)), int(round(cy - hl)))
+        p2 = (int(round(cx + hw)), int(round(cy + hl)))
+        cv2.rectangle(img, p1, p2, (255, 255, 255), 1)
     return img
