@@ -258,10 +258,10 @@ class MultiRouteEnv(ParallelEnv):
             b = self.builders[a]
             st = self.world.ego_state(i)
             k = max(self.tasks[a].monitor.index, 0)
-            img = colorize(
-                b.renderer.render(st.position[:2], st.yaw, b.points[k : k + 80, :2],
-                                  lights)
-            )  # fmt: skip
+            bev = b.renderer.render(
+                st.position[:2], st.yaw, b.points[k : k + 80, :2], lights
+            )
+            img = colorize(bev, self.bev)
             tiles.append(img)
         img = np.concatenate(tiles, axis=1)
         s = self.render_scale

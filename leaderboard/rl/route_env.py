@@ -362,7 +362,7 @@ class RouteEnv(gym.Env):
             self._obs_builder.points[max(self.task.monitor.index, 0):][:80, :2],
             world.traffic.signals.states if world.traffic is not None else None,
         )  # fmt: skip
-        return colorize(obs)
+        return colorize(obs, self.bev)
 
     def close(self) -> None:
         """See base class."""
