@@ -6,7 +6,8 @@ Prints
    lane follower (target: >= 50x with full traffic);
 2. the cost of ``Traffic.step`` per control step (mean, median, p99) [ms];
 3. the mean NPC speed in every 60 s window of a long run (ego parked at its spawn,
-   braked) and how many vehicles were respawned (target: never below 2 m/s);
+   braked), how many vehicles were respawned (target: never below 2 m/s) and how
+   many lane changes the NPCs made (per km of multi-lane road);
 4. the load average of the machine before and after (other processes skew times).
 
     python bench/traffic_speed.py --town Town05 --minutes 30
@@ -71,11 +72,15 @@ def long_run(town: str, minutes: float) -> dict:
             windows.append(float(np.mean(speeds[-per_window:])))
     wall = time.perf_counter() - t0
     c = np.array(cost) * 1e3
+    g = v.graph
+    multi = ((g.left >= 0) | (g.right >= 0)) & ~g.is_conn
     out = dict(
         n_vehicles=v.n,
         n_pedestrians=tr.n_pedestrians,
         windows=windows,
         respawns=v.respawns,
+        lane_changes=v.lc.count,
+        multi_lane_km=float(g.length[multi].sum()) / 1000.0,
         cost_mean=float(c.mean()),
         cost_median=float(np.median(c)),
         cost_p99=float(np.percentile(c, 99)),
@@ -119,6 +124,12 @@ def main() -> None:
     print("  " + " ".join(f"{x:.2f}" for x in w))
     print(f"  min {min(w):.2f}, mean {np.mean(w):.2f}  (target: never below 2 m/s)")
     print(f"respawned vehicles: {r['respawns']}")
+    km = r["multi_lane_km"]
+    per = r["lane_changes"] / km if km > 0 else 0.0
+    print(
+        f"lane changes: {r['lane_changes']} ({per:.1f} per km of the {km:.1f} km "
+        f"of multi-lane road)"
+    )
     print("load average after: " + " ".join(f"{x:.2f}" for x in os.getloadavg()))
 
 

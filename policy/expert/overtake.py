@@ -1,34 +1,40 @@
 """The expert passes a lane-blocking vehicle by the neighbour or the opposite lane.
 
 A vehicle counts as blocking when it is the expert's vehicle hazard, slower than
-``blocker_speed``, not waiting at a junction (its front more than
-``junction_clear`` before a lane end into a junction, not on a connector) and not
-queueing (no other vehicle within ``queue_gap`` ahead of it). Once the ego has
-stood (slower than 1 m/s) behind the same blocker for ``wait`` s, the expert
-tries, in order, the same-direction lane to its left, the one to its right, and
-the opposite lane (left of the leftmost lane, where a lane of the other
-direction lies there), taking the first that is clear:
+``blocker_speed`` (or, as a slow leader, than ``slow_speed``: then only a
+same-direction lane is tried, after ``slow_wait`` s following it), not waiting at
+a junction (its front more than ``junction_clear`` before a lane end into a
+junction, not on a connector) and not queueing (no other vehicle within
+``queue_gap`` ahead of it). Once the ego has stood (slower than 1 m/s) behind the
+same blocker for ``wait`` s, the expert tries, in order, the same-direction lane
+to its left, the one to its right, and the opposite lane (left of the leftmost
+lane, where a lane of the other direction lies there), taking the first that is
+clear:
 
 * the manoeuvre: the route is shifted sideways by the distance between lane
   centres, ramping in from the ego over ``ramp`` m (quintic smooth step), held
   until ``past`` m beyond the blocker's front, ramping back over ``ramp`` m; the
   route ahead over the manoeuvre plus ``junction_clear`` must stay off
   junctions, the manoeuvre (+ 5 m) nearly straight (< 20 deg of heading
-  change), and the shifted
-  path must run on a lane centre (within 1 m) of the right direction;
+  change), and the shifted path must run on a lane centre (within 1 m) of the
+  right direction;
 * clear (same direction): no vehicle in the target lane from ``rear_min`` (or
-  ``rear_time`` s at its speed) behind the ego to ``ahead_clear`` beyond the
-  return; no pedestrian on the shifted path;
+  ``rear_time`` s at its speed, found along the lane graph) behind the ego to
+  ``ahead_clear`` beyond the return, except vehicles ahead faster than the
+  expert's cruise speed; no pedestrian on the shifted path;
 * clear long enough (opposite lane, as CARLA 2.0's reference drivers): no
-  vehicle in the lane over the manoeuvre, and every oncoming vehicle reaches the
-  return point no sooner than the manoeuvre takes at ``pass_speed`` plus
+  vehicle in the lane over the manoeuvre, and every oncoming vehicle (found
+  along the lane graph, around bends and out of junctions) reaches the return
+  point no sooner than the manoeuvre takes at ``pass_speed`` plus
   ``oncoming_time`` s.
 
-While passing, the blocker itself is not a vehicle hazard (the shifted corridor
-keeps every other rule: vehicles, walkers, lights); before the ego is alongside
-the blocker, a hazard on the shifted path or a lane that is no longer clear
-aborts the manoeuvre (the route is restored and the wait starts again). The route
-is restored once the ego has passed the return ramp.
+A moving blocker pushes the return ramp ahead (``past`` beyond its front) while
+the road allows. Until the return ramp the blocker itself is not a vehicle
+hazard (the shifted corridor keeps every other rule: vehicles, walkers,
+lights); before the ego is alongside the blocker, a hazard on the shifted path
+or a lane that is no longer clear aborts the manoeuvre (the route is restored
+and the wait starts again). The route is restored once the ego has passed the
+return ramp.
 """
 
 from __future__ import annotations
@@ -52,6 +58,9 @@ class OvertakeConfig:
         enabled: False: never pass (TF's expert waits, then creeps).
         wait: stood behind the same blocker this long first [s].
         blocker_speed: a hazard vehicle slower than this blocks [m/s].
+        slow_speed: a moving hazard vehicle slower than this is a slow leader,
+            passed by a same-direction lane only [m/s] ...
+        slow_wait: ... after following it (at most 1.5 m/s faster) this long [s].
         ramp: lateral transition length out and back [m].
         past: held offset beyond the blocker's front [m].
         ahead_clear: the target lane is free this far beyond the return [m].
@@ -67,6 +76,8 @@ class OvertakeConfig:
     enabled: bool = True
     wait: float = 3.0
     blocker_speed: float = 1.0
+    slow_speed: float = 5.25
+    slow_wait: float = 5.0
     ramp: float = 10.0
     past: float = 6.0
     ahead_clear: float = 15.0
@@ -132,31 +143,41 @@ class Overtaker:
             return veh
         if self.phase == PASSING:
             return self._passing(agent, x, y, yaw, s_ego, s1, t)
-        if veh < 0 or t < self._t_ok or not self._blocks(agent, veh):
+        cand = veh
+        if cand < 0 and self.blocker >= 0:  # following: the hazard comes and goes
+            s_blk = _route_s(agent, agent.world.traffic.vehicles, self.blocker)
+            if s_blk is not None and 0.0 < s_blk - s_ego < s1 + 10.0:
+                cand = self.blocker
+        kind = 0 if cand < 0 or t < self._t_ok else self._blocks(agent, cand)
+        if not kind:
             self._wait, self.blocker = 0.0, -1
             return veh
-        if veh != self.blocker:
-            self._wait, self.blocker = 0.0, veh
-        if speed < 1.0:
+        if cand != self.blocker:
+            self._wait, self.blocker = 0.0, cand
+        v_blk = float(agent.world.traffic.vehicles.speed[cand])
+        if speed < (1.0 if kind == 1 else v_blk + 1.5):
             self._wait += dt
-        if self._wait < cfg.wait:
+        if self._wait < (cfg.wait if kind == 1 else cfg.slow_wait):
             return veh
-        for side in _SIDES:
-            plan = self._plan(agent, side, s_ego, veh)
+        for side in _SIDES if kind == 1 else _SIDES[:2]:
+            plan = self._plan(agent, side, s_ego, cand)
             if plan is not None:
                 plan["side"] = side
-                if self._clear(agent, plan, s_ego, veh):
+                if self._clear(agent, plan, s_ego, cand):
                     self._start(agent, plan, side)
-                    return agent._vehicle_hazard(x, y, yaw, s1, s_ego, ignore=veh)
+                    return agent._vehicle_hazard(x, y, yaw, s1, s_ego, ignore=cand)
         return veh
 
-    def _blocks(self, agent, i: int) -> bool:
-        """Vehicle ``i`` is slow, off junctions and not in a queue."""
+    def _blocks(self, agent, i: int) -> int:
+        """1: vehicle ``i`` blocks (stopped), 2: a slow leader, 0: neither.
+
+        Either way off junctions and not in a queue.
+        """
         cfg = self.config
         v = agent.world.traffic.vehicles
         g = v.graph
-        if not v.active[i] or float(v.speed[i]) >= cfg.blocker_speed:
-            return False
+        if not v.active[i] or float(v.speed[i]) >= cfg.slow_speed:
+            return 0
         lane = int(v.lane[i])
         if g.is_conn[lane]:
             return False
@@ -165,7 +186,9 @@ class Overtaker:
             return False
         ahead = v.active & (v.lane == lane) & (v.s > v.s[i])
         gap = v.s[ahead] - 0.5 * v.length[ahead] - (v.s[i] + 0.5 * v.length[i])
-        return not (gap < cfg.queue_gap).any()
+        if (gap < cfg.queue_gap).any():
+            return 0
+        return 1 if float(v.speed[i]) < cfg.blocker_speed else 2
 
     # ------------------------------------------------------------------ plan
     def _plan(self, agent, side, s_ego, i):
@@ -188,14 +211,9 @@ class Overtaker:
         w = 0.5 * float(g.width[lane] + g.width[other])
         if side == "right":
             w = -w
-        # Blocker on the route.
-        d2 = (agent._pts[idx : idx + 80, 0] - v.pos[i, 0]) ** 2 + (
-            agent._pts[idx : idx + 80, 1] - v.pos[i, 1]
-        ) ** 2
-        if not len(d2):
+        s_blk = _route_s(agent, v, i)
+        if s_blk is None:
             return None
-        k = idx + int(np.argmin(d2))
-        s_blk = float(r.s_cum[k])
         half = 0.5 * float(v.length[i])
         s_a = s_ego
         s_b = s_blk + half + cfg.past
@@ -273,6 +291,7 @@ class Overtaker:
         else:
             same = in_lane & (head > 0.5)
             ahead = same & (along > -cc.LENGTH) & (along < span + cfg.ahead_clear)
+            ahead &= ~((along > cc.LENGTH) & (v.speed > agent.config.cruise_speed))
             if ahead.any():
                 return False
             dist = _upstream(v, *plan["ref"], 150.0) - cc.LENGTH
@@ -317,7 +336,10 @@ class Overtaker:
         if s_ego - 0.5 * cc.LENGTH > plan["s_end"]:
             self._restore(agent)
             return agent._vehicle_hazard(x, y, yaw, s1, s_ego)
-        hz = agent._vehicle_hazard(x, y, yaw, s1, s_ego, ignore=i)
+        if s_ego < plan["s_b"]:
+            self._follow(agent, plan, i)
+        ign = i if s_ego < plan["s_b"] else -1  # then passed: it is behind
+        hz = agent._vehicle_hazard(x, y, yaw, s1, s_ego, ignore=ign)
         front = s_ego + 0.5 * cc.LENGTH
         if front < plan["s_rear"] - 1.0:
             if hz >= 0 or not self._clear(agent, plan, s_ego, i):
@@ -326,6 +348,44 @@ class Overtaker:
                 self._t_ok = t + self.config.cooldown
                 return agent._vehicle_hazard(x, y, yaw, s1, s_ego)
         return hz
+
+    def _follow(self, agent, plan, i) -> None:
+        """A moving blocker: hold the offset until ``past`` beyond its front."""
+        cfg, r, rm = self.config, agent.route, agent.world.road_map
+        v = agent.world.traffic.vehicles
+        if i < 0 or not v.active[i] or float(v.speed[i]) < 0.1:
+            return
+        s_blk = _route_s(agent, v, i)
+        if s_blk is None:
+            return
+        half = 0.5 * float(v.length[i])
+        s_b = s_blk + half + cfg.past
+        if s_b < plan["s_b"] + 0.5:
+            return
+        end = s_b + cfg.ramp + cfg.junction_clear
+        sel = (r.s_cum >= plan["s_b"]) & (r.s_cum <= end)
+        if any(rm.lanes[int(ln)].junction_id >= 0 for ln in np.unique(r.lanes[sel])):
+            return  # no room further on: return as planned
+        plan.update(s_rear=s_blk - half, s_b=s_b, s_end=s_b + cfg.ramp)
+        set_points(agent, self._shifted(agent, plan))
+
+
+def _route_s(agent, v, i: int):
+    """Route arc length [m] of vehicle ``i``, or None off this stretch.
+
+    The nearest unshifted route point from 30 behind the ego to 120 ahead, if
+    within 5 m of the vehicle.
+    """
+    lo = max(agent._idx - 30, 0)
+    base = agent.overtake._base
+    pts = (base if base is not None else agent._pts)[lo : agent._idx + 120]
+    if not len(pts):
+        return None
+    d2 = (pts[:, 0] - v.pos[i, 0]) ** 2 + (pts[:, 1] - v.pos[i, 1]) ** 2
+    k = int(np.argmin(d2))
+    if d2[k] > 25.0:
+        return None
+    return float(agent.route.s_cum[lo + k])
 
 
 def set_points(agent, pts: np.ndarray) -> None:

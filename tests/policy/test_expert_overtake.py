@@ -162,3 +162,43 @@ def test_passes_by_the_neighbour_lane_on_town05():
         width = float(v.graph.width[159])
         assert width - 0.5 < r.max() < width + 1.3  # in lane 158 beside it
         assert abs(r[-1]) < 1.0 and s[-1] > 250.0
+
+
+def test_passes_a_slow_leader_by_the_neighbour_lane_on_town05():
+    """A leader at 3 m/s (the expert cruises at 7) with a faster car (12.5 m/s)
+    beside it, as Scenario5: after following it 5 s the expert passes it by
+    the left lane behind the faster car, holding the offset until it is by."""
+    with World("Town05", traffic=TrafficConfig(n_vehicles=2, n_pedestrians=0)) as w:
+        rm = w.road_map
+        lane = rm.lanes[159]
+        route = planner.GlobalRoutePlanner(rm).plan(
+            [lane.position_at(60.0), lane.position_at(420.0)]
+        )
+        v = w.traffic.vehicles
+        rows = []
+
+        def setup(w):
+            v.place(0, 159, 110.0, speed=3.0)
+            v.place(1, 158, 111.0, speed=12.5)
+
+        def log(step, agent, w):
+            st = w.ego.state()
+            s, r = lane.local_coordinates(st.position[:2])
+            touch = _min_clearance(w, v, 0) or _min_clearance(w, v, 1)
+            rows.append((float(s), float(r), agent.overtake.side, touch, v.s[0]))
+
+        keep = {"npc_0": np.array([0.0]), "npc_1": np.array([0.0])}
+        res = drive_route(
+            w, route, setup=setup, callback=log, npc_actions=keep, max_time=80.0
+        )
+        s = np.array([x[0] for x in rows])
+        r = np.array([x[1] for x in rows])
+        side = np.array([x[2] for x in rows])
+        assert res.completed and res.collisions == ()
+        assert not any(x[3] for x in rows)
+        assert set(side) - {""} == {"left"}
+        k0 = int(np.argmax(side == "left"))
+        assert k0 * DT > 5.0  # followed it first
+        k1 = len(side) - int(np.argmax(side[::-1] == "left"))
+        assert s[k1 - 1] > rows[k1 - 1][4] + 4.0  # back in lane ahead of it
+        assert r.max() > 3.0 and abs(r[-1]) < 1.0
