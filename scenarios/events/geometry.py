@@ -176,14 +176,14 @@ class Progress:
         """Advance to the nearest point in the window; return the arc length [m]."""
         r = self.route
         hi = min(len(r), self.k + self.window)
-        d = np.linalg.norm(r.points[self.k : hi, :2] - np.asarray(xy)[:2], axis=1)
-        self.k += int(np.argmin(d))
-        yaw = r.yaw[self.k]
-        off = (np.asarray(xy)[:2] - r.points[self.k, :2]) @ [
-            math.cos(yaw),
-            math.sin(yaw),
-        ]
-        self.s = float(r.s_cum[self.k] + np.clip(off, -1.0, 1.0))
+        x, y = float(xy[0]), float(xy[1])
+        p = r.points[self.k : hi]
+        dx, dy = p[:, 0] - x, p[:, 1] - y
+        self.k += int(np.argmin(dx * dx + dy * dy))
+        yaw = float(r.yaw[self.k])
+        px, py = r.points[self.k, 0], r.points[self.k, 1]
+        off = (x - px) * math.cos(yaw) + (y - py) * math.sin(yaw)
+        self.s = float(r.s_cum[self.k]) + min(max(float(off), -1.0), 1.0)
         return self.s
 
 

@@ -119,6 +119,8 @@ class ManeuverOppositeDirection(ScenarioEvent):
         if (so < 0.0).any() or (so > opp.length).any() or (lat <= 0.5).any():
             raise EventNotApplicable(f"{self.name}: the oncoming lane does not run on")
         self._ks, self._w = ks, lat  # route indices and lane separation [m]
+        self._s, self._pts = r.s_cum[ks], r.points[ks]
+        self._yaw = np.unwrap(r.yaw[ks])
         self.s_obstacle = self.s_trigger + OBSTACLE_AHEAD
         half = 0.5 * props.CAR_SIZE[0]
         # Obstacle: an NPC car, assumed up to 4.6 m long (the layout's cars).
@@ -132,31 +134,26 @@ class ManeuverOppositeDirection(ScenarioEvent):
     def pose_at(self, c) -> tuple[np.ndarray, np.ndarray]:
         """Overtaker centre ``(M, 3)`` [m] and heading ``(M,)`` [rad] at arc ``c``."""
         c = np.atleast_1d(np.asarray(c, float))
-        r, ks = self.route, self._ks
-        s = r.s_cum[ks]
-        yaw = np.unwrap(r.yaw[ks])
-        w = np.interp(c, s, self._w) * _profile(c, self.c_out, self.c_back)
-        y = np.interp(c, s, yaw)
-        p = np.stack([np.interp(c, s, r.points[ks, j]) for j in range(3)], axis=1)
+        cc = np.concatenate([c, c - 0.5, c + 0.5])  # centre, ahead, behind
+        s = self._s
+        w = np.interp(cc, s, self._w) * _profile(cc, self.c_out, self.c_back)
+        y = np.interp(cc, s, self._yaw)
+        p = np.stack([np.interp(cc, s, self._pts[:, j]) for j in range(3)], axis=1)
         p[:, 0] -= np.sin(y) * w
         p[:, 1] += np.cos(y) * w
-        ahead = self._xy(c - 0.5)
-        behind = self._xy(c + 0.5)
-        d = ahead - behind
-        return p, np.arctan2(d[:, 1], d[:, 0])
+        m = len(c)
+        d = p[m : 2 * m, :2] - p[2 * m :, :2]
+        return p[:m], np.arctan2(d[:, 1], d[:, 0])
 
     def _xy(self, c: np.ndarray) -> np.ndarray:
-        r, ks = self.route, self._ks
-        s = r.s_cum[ks]
-        yaw = np.interp(c, s, np.unwrap(r.yaw[ks]))
-        w = np.interp(c, s, self._w) * _profile(c, self.c_out, self.c_back)
-        x = np.interp(c, s, r.points[ks, 0]) - np.sin(yaw) * w
-        y = np.interp(c, s, r.points[ks, 1]) + np.cos(yaw) * w
-        return np.stack([x, y], axis=1)
+        return self.pose_at(c)[0][:, :2]
 
     def corners(self, c) -> np.ndarray:
         """``(M, 4, 2)`` footprint corners of the overtaker at arc ``c`` [m]."""
-        p, yaw = self.pose_at(c)
+        return self._corners(*self.pose_at(c))
+
+    @staticmethod
+    def _corners(p: np.ndarray, yaw: np.ndarray) -> np.ndarray:
         length, width, _ = props.CAR_SIZE
         cs, sn = np.cos(yaw)[:, None], np.sin(yaw)[:, None]
         lx = 0.5 * length * np.array([1.0, -1.0, -1.0, 1.0])
@@ -167,8 +164,10 @@ class ManeuverOppositeDirection(ScenarioEvent):
 
     def in_ego_lane(self, c) -> np.ndarray:
         """``(M,)`` bool: the footprint at arc ``c`` reaches into the ego's lane."""
+        return self._inside(self.corners(c))
+
+    def _inside(self, q: np.ndarray) -> np.ndarray:
         ln = self.road_map.lanes[self.lane]
-        q = self.corners(c)
         _, lat = ln.local_coordinates(q.reshape(-1, 2))
         return (lat.reshape(-1, 4) < 0.5 * ln.width).any(axis=1)
 
@@ -205,6 +204,7 @@ class ManeuverOppositeDirection(ScenarioEvent):
         self.speed = 0.0
         self.entered: tuple[float, float] | None = None
         self._obstacle = -1
+        self._in_lane = False
         self._hide(world)
 
     def _hide(self, world) -> None:
@@ -212,10 +212,14 @@ class ManeuverOppositeDirection(ScenarioEvent):
         world.data.mocap_pos[self._mocap] = [p[0, 0], p[0, 1], HIDDEN_Z]
         world.data.mocap_quat[self._mocap] = props.quat_yaw(float(yaw[0]))
 
-    def _write(self, world) -> None:
+    def _write(self, world) -> bool:
+        """Pose the overtaker at ``self.c``; return whether it is in the ego lane."""
         p, yaw = self.pose_at(self.c)
         world.data.mocap_pos[self._mocap] = p[0]
         world.data.mocap_quat[self._mocap] = props.quat_yaw(float(yaw[0]))
+        if self.c > self.c_out:
+            return False  # not pulled out yet
+        return bool(self._inside(self._corners(p, yaw))[0])
 
     def _target_s_ego(self, v_ego: float) -> float:
         """Where the ego should be when the overtaker starts to pull out [m]."""
@@ -246,7 +250,7 @@ class ManeuverOppositeDirection(ScenarioEvent):
         s_f = float(ln.local_coordinates(r.points[self._ks[-1], :2][None])[0][0])
         self.clear_lane(world, self.lane, s_e + 3.0, s_f)
         del veh
-        self._write(world)
+        self._in_lane = self._write(world)
 
     def _act(self, world, t: float, ego) -> dict[str, np.ndarray]:
         dt = world.config.control_dt
@@ -257,15 +261,14 @@ class ManeuverOppositeDirection(ScenarioEvent):
             want = (self.c - self.c_out) / t_left if t_left > dt else MAX_SPEED
             self.speed = float(np.clip(want, 0.0, MAX_SPEED))
         else:
-            in_lane = bool(self.in_ego_lane(np.array([self.c]))[0])
             stop_d = self.speed * self.speed / (2.0 * BRAKE) + STOP_MARGIN
-            if in_lane and -5.0 < gap < stop_d:
+            if self._in_lane and -5.0 < gap < stop_d:
                 self.speed = max(self.speed - BRAKE * dt, 0.0)
             else:
                 self.speed = min(self.speed + 2.0 * dt, SPEED)
         self.c -= self.speed * dt
-        self._write(world)
-        if self.entered is None and bool(self.in_ego_lane(np.array([self.c]))[0]):
+        self._in_lane = self._write(world)
+        if self.entered is None and self._in_lane:
             self.entered = (float(t), self.gap(self.c, self.s_ego))
         out = {}
         if self._obstacle >= 0:

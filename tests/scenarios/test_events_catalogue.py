@@ -135,6 +135,7 @@ def test_scenario1_noise_has_carlas_amplitude_over_its_stretch():
     unclipped = seen & (r["thr0"] + ev.throttle_noise <= 1.0)
     assert unclipped.sum() > 100
     np.testing.assert_allclose(dthr[unclipped], ev.throttle_noise, atol=1e-12)
+    assert np.all(r["thr1"][seen & ~unclipped] == 1.0)  # clipped to the range
     assert np.all(ds[~seen] == 0.0) and np.all(dthr[~seen] == 0.0)
     # Duration: the stretch (55.5 m here) at the ego's speed.
     stretch = ev.s_off - ev.s_on
