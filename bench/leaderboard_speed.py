@@ -22,7 +22,11 @@ includes waiting for that core, so the CPU time the command used (user + system)
 and its real-time factor are printed too, with the load average before and after.
 
     python bench/leaderboard_speed.py [--routes town05_long] [--subset 0-9] [--cpu 0]
-        [--repeats 1] [--steps 2000] [--no-expert] [--no-rgbd]
+        [--repeats 1] [--steps 2000] [--no-expert] [--no-rgbd] [--workers 1,2]
+
+``--workers 1,2`` runs the expert once per count (N workers pinned to N cores from
+``--cpu``) and prints the wall-clock speed-up over the first count; on a loaded
+machine compare the CPU seconds per simulated second instead (printed per run).
 """
 
 from __future__ import annotations
@@ -48,8 +52,17 @@ RGBD = [
 ]  # fmt: skip
 
 
-def run(args: list[str], out: Path, cpu: int) -> tuple:
-    """Run the CLI on core ``cpu``.
+def _cores(cpu: int, workers: int) -> set[int]:
+    """``workers`` cores from ``cpu`` on (wrapping), among those allowed here."""
+    avail = sorted(os.sched_getaffinity(0))
+    k = avail.index(cpu) if cpu in avail else 0
+    return {avail[(k + i) % len(avail)] for i in range(min(workers, len(avail)))}
+
+
+def run(args: list[str], out: Path, cpu: int, workers: int = 1) -> tuple:
+    """Run the CLI on core ``cpu`` (``workers`` > 1: on that many cores from it).
+
+    The CPU time is the children's (the CLI and its worker processes).
 
     Returns:
         ``(wall s, CPU s, summed game s, summed system s, results)``.
@@ -60,9 +73,10 @@ def run(args: list[str], out: Path, cpu: int) -> tuple:
     r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
     t0 = time.perf_counter()
     subprocess.run(
-        [*LB, "run", *args, "--workers", "1", "--checkpoint", str(out), "-q"],
+        [*LB, "run", *args, "--workers", str(workers), "--checkpoint", str(out),
+         "-q"],
         check=True, cwd=ROOT, env=env,
-        preexec_fn=lambda: os.sched_setaffinity(0, {cpu}),
+        preexec_fn=lambda: os.sched_setaffinity(0, _cores(cpu, workers)),
     )  # fmt: skip
     wall = time.perf_counter() - t0
     r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
@@ -87,6 +101,9 @@ def main() -> None:
     p.add_argument("--no-expert", action="store_true", help="skip the expert run")
     p.add_argument("--repeats", type=int, default=1, help="camera runs per mode")
     p.add_argument("--steps", type=int, default=2000, help="round trips to time")
+    p.add_argument("--workers", default="1",
+                   help="expert run with each of these worker counts, e.g. 1,2 "
+                   "(prints the speed-up over the first)")  # fmt: skip
     args = p.parse_args()
     print(f"{os.cpu_count()} cores, runs pinned to core {args.cpu}; {_load()}")
     with tempfile.TemporaryDirectory() as tmp:
@@ -100,20 +117,39 @@ def main() -> None:
 
 
 def expert(args, tmp: Path, extra: list[str]) -> None:
-    """The expert (privileged: in the evaluator's process) on the suite."""
-    wall, cpu_s, game, system, res = run(
-        ["--routes", args.routes, "--agent", "expert", *extra],
-        tmp / "expert.json",
-        args.cpu,
-    )
-    g = res["_checkpoint"]["global_record"]["scores"]
-    print(f"expert on {args.routes}: {len(res['_checkpoint']['records'])} routes, "
-          f"{game:.0f} s simulated in {wall:.1f} s wall "
-          f"({system:.1f} s in the route loops, {cpu_s:.1f} s CPU): "
-          f"{game / wall:.1f}x real time overall, {game / system:.1f}x in the "
-          f"loops, {game / cpu_s:.1f}x per CPU second; DS "
-          f"{g['score_composed']:.2f}, RC {g['score_route']:.2f}, "
-          f"IP {g['score_penalty']:.3f}; {_load()}")  # fmt: skip
+    """The expert (privileged: in the evaluator's process) on the suite.
+
+    With several ``--workers`` counts: one run each, then the wall-clock speed-up
+    over the first count, the CPU seconds per simulated second of each (the cost,
+    which parallelism should leave unchanged) and whether the state hashes agree.
+    """
+    counts = [int(w) for w in str(args.workers).split(",") if w.strip()]
+    runs = []
+    for n in counts:
+        wall, cpu_s, game, system, res = run(
+            ["--routes", args.routes, "--agent", "expert", *extra],
+            tmp / f"expert_w{n}.json",
+            args.cpu,
+            n,
+        )
+        recs = res["_checkpoint"]["records"]
+        runs.append((n, wall, cpu_s, game, [r["state_hash"] for r in recs]))
+        g = res["_checkpoint"]["global_record"]["scores"]
+        print(f"expert on {args.routes}, {n} worker(s) on cores "
+              f"{sorted(_cores(args.cpu, n))}: {len(recs)} routes, "
+              f"{game:.0f} s simulated in {wall:.1f} s wall "
+              f"({system:.1f} s in the route loops, {cpu_s:.1f} s CPU): "
+              f"{game / wall:.1f}x real time overall, {game / system:.1f}x in the "
+              f"loops (per worker), {game / cpu_s:.1f}x per CPU second "
+              f"({1000 * cpu_s / game:.2f} ms CPU per simulated s); DS "
+              f"{g['score_composed']:.2f}, RC {g['score_route']:.2f}, "
+              f"IP {g['score_penalty']:.3f}; {_load()}")  # fmt: skip
+    n0, wall0, cpu0, _, h0 = runs[0]
+    for n, wall, cpu_s, _, h in runs[1:]:
+        print(f"speed-up {n} workers over {n0}: {wall0 / wall:.2f}x wall clock "
+              f"(ideal {n / n0:.0f}x on idle cores), CPU per simulated second "
+              f"{cpu_s / cpu0:.2f}x of {n0} worker(s); state hashes "
+              f"{'identical' if h == h0 else 'DIFFER'}")  # fmt: skip
 
 
 def rgbd(args, tmp: Path) -> None:
