@@ -23,7 +23,9 @@ drives the route as the paper's agents do (REFERENCE.md §1.7-1.8):
      "model_every": 1, "threads": 1}
 
 ``model_every`` runs the network every n-th tick (TF21's agents use 2) and keeps
-the last outputs in between; the PID runs every tick.
+the last outputs in between; the PID runs every tick. The cameras then refresh
+only on those ticks (``sensor_tick = 0.05 x model_every`` s: ticks 0, n, 2n, ...,
+the ones the network reads), so nothing is rendered that the model never sees.
 """
 
 from __future__ import annotations
@@ -165,9 +167,12 @@ class LearnedAgent(AutonomousAgent):
         """Front cameras (and LiDAR) the model reads, plus GNSS, IMU, speed."""
         from policy.collect.collector import collector_sensors
 
-        out: list = [{"type": S.CAMERA_RGB, "id": "rgb", **CAMERA}]
+        cam = dict(CAMERA)
+        if self.model_every > 1:  # render only on the ticks the network runs
+            cam["sensor_tick"] = 0.05 * self.model_every
+        out: list = [{"type": S.CAMERA_RGB, "id": "rgb", **cam}]
         if "depth" in self.inputs:
-            out.append({"type": S.CAMERA_DEPTH, "id": "depth", **CAMERA})
+            out.append({"type": S.CAMERA_DEPTH, "id": "depth", **cam})
         if "lidar" in self.inputs:  # the collection rig's LiDAR, a sweep per 0.1 s
             rig = {s.id: s for s in collector_sensors(lidar=True)}
             out.append(dataclasses.replace(rig["lidar"], rate_hz=10.0))

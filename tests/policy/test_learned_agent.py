@@ -119,6 +119,12 @@ def test_model_every_reuses_outputs_between_network_runs(aim_ckpt, tmp_path):
         runs.append(agent.last_out["waypoints"].copy())
     assert np.array_equal(runs[0], runs[1]) and np.array_equal(runs[1], runs[2])
     assert not np.array_equal(runs[2], runs[3])  # new images at tick 3
+    # the camera renders only on the network's ticks: 20 Hz / 3
+    rgb = next(s for s in sensor_specs(agent.sensors()) if s.type == S.CAMERA_RGB)
+    assert rgb.rate_hz == pytest.approx(20.0 / 3.0)
+    plain = load_agent("aim")(str(aim_ckpt))
+    rgb = next(s for s in sensor_specs(plain.sensors()) if s.type == S.CAMERA_RGB)
+    assert rgb.rate_hz == 0.0  # 0: refreshed on every tick
 
 
 def test_seg_iou_and_flag_accuracy_numbers():
