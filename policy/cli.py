@@ -7,6 +7,7 @@ clear line, not a traceback::
     policy collect --suite training --weather clear --out data/clear
     policy train --model x13 --data data/clear --config cpu --out runs/x13
     policy evaluate --ckpt runs/x13/best_model.pth --data data/clear
+    policy study --preset tiny --out runs/study-tiny
 """
 
 from __future__ import annotations
@@ -22,6 +23,7 @@ COMMANDS: dict[str, str] = {
     "train": "policy.train.cli",
     "evaluate": "policy.evaluate",
     "rl-train": "policy.rl.train",  # also registers rl-plot (needs the rl extra)
+    "study": "policy.study.cli",
 }
 
 

@@ -67,7 +67,8 @@ class CollectOptions:
     Attributes:
         suite: suite name (``scenarios.suites``) or a routes ``.xml`` path.
         out: output directory.
-        weather: "clear" (ClearNoon) or "all" (one of 14 presets per route).
+        weather: "clear" (ClearNoon), "all" (one of 14 presets per route) or one
+            preset name (every route starts in it; e.g. the task-wise drives).
         workers: route processes.
         seed: base seed (episode seeds derive from it, ``leaderboard.jobs``).
         routes_subset: CARLA's "0,3-5" selection of route positions, or None.
@@ -79,6 +80,8 @@ class CollectOptions:
         step_budget: wall-clock budget of one agent step [s].
         progress: show the progress bar (a TTY) or log lines.
         agent: the agent spec (a ``CollectorAgent`` or a subclass of it).
+        scenarios: the leaderboard's scenario set ("none", "all" or a file): the
+            adversarial events the expert meets.
         weather_every: ticks between in-route weather changes (None: 10 under
             ``weather="all"``, as the paper's 14-weather data, 0 under "clear").
     """
@@ -98,12 +101,13 @@ class CollectOptions:
     progress: bool = True
     agent: str = AGENT
     weather_every: int | None = None
+    scenarios: str = "none"
 
     def __post_init__(self) -> None:
-        if self.weather not in WEATHER_MODES:
+        if self.weather not in WEATHER_MODES and self.weather not in wx.PRESET_NAMES:
             raise ValueError(
-                f"--weather: expected one of {list(WEATHER_MODES)}: got "
-                f"{self.weather!r}; to fix, pass clear or all"
+                f"--weather: expected one of {list(WEATHER_MODES)} or a preset name: "
+                f"got {self.weather!r}; to fix, pass clear, all or e.g. WetNoon"
             )
         if self.max_frames is not None and self.max_frames < 1:
             raise ValueError(f"--max-frames: expected >= 1: got {self.max_frames}")
@@ -180,7 +184,8 @@ def run_config(opts: CollectOptions) -> RunConfig:
         routes=opts.suite,
         agent=opts.agent,
         agent_config=str(path.resolve()),
-        weather=ONE_WEATHER if opts.weather == "clear" else "all",
+        weather=ONE_WEATHER if opts.weather == "clear" else opts.weather,
+        scenarios=opts.scenarios,
         seed=opts.seed,
         checkpoint=str(out / layout.RESULTS_FILE),
         routes_subset=opts.routes_subset,
