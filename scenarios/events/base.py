@@ -301,14 +301,14 @@ class ScenarioEvent:
     def set_speed_factor(self, world, i: int, factor: float) -> None:
         """Set vehicle ``i``'s desired-speed factor and apply it at once.
 
-        The vehicle is re-placed where it is (same lane, arc length, speed and
-        planned lanes), which refreshes its desired speed.
+        Only the desired speeds are recomputed (the vehicle keeps its lane, junction
+        grant and plan); ``Vehicles`` applies a factor on its next lane otherwise.
         """
         veh = world.traffic.vehicles
         veh.factor[i] = float(factor)
-        if veh.active[i]:
-            path = tuple(int(x) for x in veh.path[i, 1:])
-            veh.place(i, int(veh.lane[i]), float(veh.s[i]), float(veh.speed[i]), path)
+        refresh = getattr(veh, "_refresh_v0", None)  # no public hook in sim.traffic
+        if callable(refresh):
+            refresh()
 
     def desired_speed(self, world, i: int, lane: int) -> float:
         """The IDM desired speed of vehicle ``i`` on ``lane`` [m/s]."""
