@@ -59,8 +59,9 @@ class BevConfig:
 
     @property
     def radius(self) -> float:
-        """Distance [m] from the ego beyond which no pixel lies."""
-        return float(np.hypot(self.size, self.size) / self.px_per_m)
+        """Distance [m] from the ego to the farthest image corner."""
+        back = max(self.ego_row, 1.0 - self.ego_row)
+        return float(np.hypot(0.5 * self.size, back * self.size) / self.px_per_m)
 
 
 def _lane_ribbon(centerline: np.ndarray, width: float) -> np.ndarray:
@@ -213,7 +214,9 @@ class BevRenderer:
 
     def _to_px(self, xy: np.ndarray, aff: np.ndarray) -> np.ndarray:
         """World ``(..., 2)`` [m] to image (col, row) [px], float."""
-        return xy @ aff[:2] + aff[2]
+        xy = np.asarray(xy)
+        # (M, 2) @ (2, 2) (a stacked (..., 2) matmul is far slower)
+        return (xy.reshape(-1, 2) @ aff[:2] + aff[2]).reshape(xy.shape)
 
     def render(
         self,
@@ -253,7 +256,7 @@ class BevRenderer:
         shift = 2
         k = float(1 << shift)
         aff = self._affine(ego, c, s)
-        r2 = (cfg.radius + 10.0) ** 2  # [m^2] actors beyond cannot show
+        r2 = (cfg.radius + 8.0) ** 2  # [m^2] actors beyond cannot show
         if route is not None and len(route) > 1:
             p = np.round(self._to_px(np.asarray(route)[:, :2], aff) * k)
             cv2.polylines(
@@ -266,20 +269,31 @@ class BevRenderer:
                 shift,
             )
         hist = list(self._hist)
-        for back, val in zip(HISTORY[::-1], _FADE[::-1], strict=True):
-            if back >= len(hist):
+        frames = [
+            (back, val) for back, val in zip(HISTORY[::-1], _FADE[::-1], strict=True)
+            if back < len(hist)
+        ]  # fmt: skip
+        for li, layer in ((0, 3), (1, 4)):
+            # All frames of the layer at once: one transform, one visibility test.
+            parts = [hist[-1 - back][li] for back, _ in frames]
+            sizes = [len(b) for b, _ in parts]
+            if not sum(sizes):
                 continue
-            for layer, (box, centre) in zip((3, 4), hist[-1 - back], strict=True):
-                if not len(box):
-                    continue
-                d = centre - ego
-                vis = np.flatnonzero((d * d).sum(1) < r2)
-                if not len(vis):
-                    continue
-                pts = np.round(self._to_px(box[vis], aff) * k).astype(np.int32)
-                # One call per step and layer: actors of one step do not overlap
-                # (where they would, one call XORs the overlap).
-                cv2.fillPoly(out[layer], list(pts), int(val), cv2.LINE_8, shift)
+            box = np.concatenate([b for b, _ in parts])
+            cen = np.concatenate([c for _, c in parts])
+            d = cen - ego
+            idx = np.flatnonzero((d * d).sum(1) < r2)
+            if not len(idx):
+                continue
+            pts = np.round(self._to_px(box[idx], aff) * k).astype(np.int32)
+            frame = np.searchsorted(np.cumsum(sizes), idx, side="right")
+            for f, (_, val) in enumerate(frames):
+                sel = frame == f
+                if sel.any():
+                    # One call per step and layer: actors of one step do not
+                    # overlap (where they would, one call XORs the overlap).
+                    poly = list(pts[sel])
+                    cv2.fillPoly(out[layer], poly, int(val), cv2.LINE_8, shift)
         if lights is not None and len(self.light_segs):
             d = self._seg_mid - ego
             vis = np.flatnonzero((d * d).sum(1) < r2)
