@@ -17,9 +17,9 @@ top) and the horizontal centre. Channels (``CHANNELS``):
 
 The static layers (road, lanes, stop signs) are drawn once per (town, resolution)
 into a north-up raster of the whole town (cached in the process) and cut out per
-step with one ``cv2.warpAffine`` (rotation + translation, nearest neighbour); the
+step with ``cv2.warpAffine`` (rotation + translation, nearest neighbour); the
 dynamic layers are filled polygons and lines drawn in the ego frame (only actors
-within reach of the image). ~0.3 ms per frame at 192 x 192 with Town05's traffic.
+within reach of the image). ``bench/rl_speed.py`` times it inside the route env.
 """
 
 from __future__ import annotations
