@@ -22,8 +22,9 @@ import numpy as np
 
 from sim.semantics import LIDAR_GEOMGROUP
 from sim.sensors.ground import GroundLabeler
+from sim.sensors.heap import keep_heap
 from sim.sensors.noise import add_gaussian
-from sim.sensors.raygrid import SUPPORTED, RayGrid, ray_eligible
+from sim.sensors.raygrid import RayGrid, ray_eligible
 from sim.sensors.rayscene import RayScene
 from sim.sensors.specs import SensorSpec
 
@@ -133,6 +134,9 @@ class Lidar:
         self.geom_class = geom_class
         ray_model = scene.model if scene is not None else model
         self.is_plane = ray_model.geom_type == mujoco.mjtGeom.mjGEOM_PLANE
+        self._planes = np.flatnonzero(self.is_plane)
+        # classes by geom id, plus one entry (index ngeom) for rays without a hit
+        self._class_table = np.append(np.asarray(geom_class, dtype=np.int32), 0)
         self.dirs = ray_directions(spec)  # (N, 3) sensor frame
         self._dir_cols = [np.ascontiguousarray(self.dirs[:, i]) for i in range(3)]
         self.grid = RayGrid(channel_elevations(spec), spec.points_per_channel)
@@ -141,13 +145,13 @@ class Lidar:
         self._geomid = np.empty(n, dtype=np.int32)
         self._dist = np.empty(n)
         self._group = np.array(LIDAR_GEOMGROUP, dtype=np.uint8)
-        self._supported = np.array(sorted(SUPPORTED))
         self.threads = max(1, int(threads))
         self._pool = None
         if self.threads > 1 and method == "multiray":
             self._pool = ThreadPoolExecutor(self.threads - 1)
         self.last_method = method  # the caster of the latest sweep
         self.last_pairs = 0  # (ray, geom) pairs the latest grid sweep tested
+        keep_heap()  # sweeps churn ~1 MB temporaries: no page faults for them
 
     def _ray_model(self) -> tuple[mujoco.MjModel, mujoco.MjData]:
         if self.scene is not None:
@@ -176,6 +180,40 @@ class Lidar:
         for f in futs:
             f.result()
 
+    def _nearest(self, method: str | None = None) -> tuple[np.ndarray, np.ndarray]:
+        """Nearest hit of every ray within range.
+
+        Returns:
+            ``geom, dist``: ``(N,)`` int64 and float64. A ray hits iff ``dist <=
+            range``: ``dist`` is then its distance [m] and ``geom`` the geom of the
+            ray model; elsewhere ``geom`` is some id in ``[0, ngeom]``.
+        """
+        if self.scene is not None:
+            self.scene.sync(self.data)
+        m, d = self._ray_model()
+        rot = self.data.site_xmat[self.site_id].reshape(3, 3)
+        pnt = self.data.site_xpos[self.site_id].copy()
+        method = self.method if method is None else method
+        if method == "grid":
+            eligible = ray_eligible(m, self._group, self.exclude_body)
+            try:
+                geom, dist = self.grid.cast(m, d, pnt, rot, eligible, self.spec.range)
+            except ValueError:  # a mesh, height field or SDF: every ray, every geom
+                method = "multiray"
+            else:
+                self.last_pairs = self.grid.last_pairs
+                self.last_method = method
+                return geom, dist
+        self.last_method = method
+        # (N, 3) world directions. einsum, not matmul: a BLAS call here wakes
+        # OpenBLAS's worker threads, whose spin-wait then halves mj_multiRay's
+        # speed on a 2-core machine (measured 92 -> 40 ms for 64 x 938 rays).
+        np.einsum("ij,kj->ik", self.dirs, rot, out=self._world)
+        self._multiray(pnt)
+        g, r = self._geomid, self._dist
+        ok = (g >= 0) & (r >= 0.0) & (r <= self.spec.range)
+        return np.where(ok, g, m.ngeom).astype(np.int64), np.where(ok, r, np.inf)
+
     def cast(self, method: str | None = None) -> tuple[np.ndarray, np.ndarray]:
         """Nearest hit of every ray at the current state, before noise and labels.
 
@@ -184,71 +222,43 @@ class Lidar:
 
         Returns:
             ``geomid, dist``: ``(N,)`` int32 geom of the ray model (-1: no hit
-            within range) and ``(N,)`` float64 distance [m]; views, overwritten by
-            the next call.
+            within range) and ``(N,)`` float64 distance [m] (-1 likewise).
         """
-        if self.scene is not None:
-            self.scene.sync(self.data)
-        m, d = self._ray_model()
-        rot = self.data.site_xmat[self.site_id].reshape(3, 3)
-        pnt = self.data.site_xpos[self.site_id].copy()
-        method = self.method if method is None else method
-        eligible = None
-        if method == "grid":
-            eligible = ray_eligible(m, self._group, self.exclude_body)
-            if not np.isin(m.geom_type[eligible], self._supported).all():
-                method = "multiray"
-        self.last_method = method
-        if method == "grid":
-            self.last_pairs = self.grid.cast(
-                m, d, pnt, rot, eligible, self.spec.range, self._geomid, self._dist
-            )
-        else:
-            # (N, 3) world directions. einsum, not matmul: a BLAS call here wakes
-            # OpenBLAS's worker threads, whose spin-wait then halves mj_multiRay's
-            # speed on a 2-core machine (measured 92 -> 40 ms for 64 x 938 rays).
-            np.einsum("ij,kj->ik", self.dirs, rot, out=self._world)
-            self._multiray(pnt)
-            far = (self._dist < 0.0) | (self._dist > self.spec.range)
-            self._geomid[far] = -1
-        return self._geomid, self._dist
+        geom, dist = self._nearest(method)
+        hit = dist <= self.spec.range
+        return np.where(hit, geom, -1).astype(np.int32), np.where(hit, dist, -1.0)
 
     def sweep(self) -> np.ndarray:
         """Cast one full sweep at the current state.
 
         Returns:
-            ``(K, 4)`` float32 hits: x, y, z [m] in the sensor frame, class id.
+            ``(K, 4)`` float32 hits: x, y, z [m] in the sensor frame, class id,
+            in ray order (channel-major).
         """
-        gid_all, dist_all = self.cast()
-        hit = np.flatnonzero(gid_all >= 0)
-        dist = dist_all[hit]
-        gid = gid_all[hit]
+        geom, dist = self._nearest()
+        ok = dist <= self.spec.range
+        hit = np.flatnonzero(ok)
         if self.rng is not None and self.spec.noise_std > 0.0:
-            dist = np.maximum(add_gaussian(dist, self.spec.noise_std, self.rng), 0.0)
-        cls = self.geom_class[gid]
-        d = [c[hit] for c in self._dir_cols]  # sensor-frame directions of the hits
-        if self.labeler is not None:
-            ground = np.flatnonzero(self.is_plane[gid])
+            noisy = add_gaussian(dist.take(hit), self.spec.noise_std, self.rng)
+            dist[hit] = np.maximum(noisy, 0.0)
+        cls = self._class_table.take(geom)
+        if self.labeler is not None and len(self._planes):
+            ground = geom == self._planes[0]
+            for p in self._planes[1:]:
+                ground |= geom == p
+            ground = np.flatnonzero(ground & ok)
             if len(ground):
                 rot = self.data.site_xmat[self.site_id].reshape(3, 3)
                 pnt = self.data.site_xpos[self.site_id]
-                r = dist[ground]
-                dg = [c[ground] for c in d]
-                x = (
-                    pnt[0]
-                    + (dg[0] * rot[0, 0] + dg[1] * rot[0, 1] + dg[2] * rot[0, 2]) * r
-                )
-                y = (
-                    pnt[1]
-                    + (dg[0] * rot[1, 0] + dg[1] * rot[1, 1] + dg[2] * rot[1, 2]) * r
-                )
-                cls = cls.copy()
-                cls[ground] = ground_classes(self.labeler, x, y)
+                r = dist.take(ground)
+                xy = [pnt[i] + self.grid.dot(rot[i]).take(ground) * r for i in (0, 1)]
+                cls[ground] = ground_classes(self.labeler, *xy)
         out = np.empty((len(dist), 4), dtype=np.float32)
-        for i in range(3):
-            out[:, i] = d[i] * dist
+        with np.errstate(invalid="ignore", over="ignore"):  # rows of misses: dropped
+            for i in range(3):
+                np.multiply(self._dir_cols[i], dist, out=out[:, i], casting="unsafe")
         out[:, 3] = cls
-        return out
+        return out.take(hit, axis=0)
 
     def close(self) -> None:
         """Stop the worker threads."""

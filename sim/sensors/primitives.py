@@ -154,7 +154,7 @@ def plane(p: Cols, v: Cols, s: Cols, bounded: bool = True) -> Hits:
         bounded: False skips the rectangle test (the caller knows every hit of
             interest lies inside it).
     """
-    front = v[2] < -MINVAL
+    front = v[2] <= -MINVAL  # mj_ray rejects lvec[2] > -mjMINVAL
     with np.errstate(divide="ignore", invalid="ignore"):
         x = -p[2] / v[2]
     ok = front & (x >= 0.0)

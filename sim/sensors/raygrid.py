@@ -43,8 +43,8 @@ ANALYTIC = {
 BOX = int(_G.mjGEOM_BOX)
 PLANE = int(_G.mjGEOM_PLANE)
 SUPPORTED = frozenset(ANALYTIC) | {PLANE}
+_SUPPORTED_LUT = np.array([t in SUPPORTED for t in range(int(_G.mjNGEOMTYPES) + 1)])
 ANGLE_MARGIN = 1e-9  # [rad] on every angular bound (rounding of ray directions)
-_NO_GEOM = np.iinfo(np.int64).max
 
 # Box corners: bit 0 -> x, bit 1 -> y, bit 2 -> z (sign -1 when clear).
 _SIGNS = np.array(
@@ -147,8 +147,12 @@ class RayGrid:
         return c0, nc, np.where(full, 0, k0), np.where(full, self.P, nk)
 
     # ------------------------------------------------------------------ casting
-    def _pairs(self, amat, lp, size, corners, kind):
+    def _pairs(self, amat, lp, size, corners, kind, gid):
         """Test every (ray, geom) pair in the geoms' angular rectangles.
+
+        Pairs run geom by geom (geoms sorted by type), within a geom azimuth by
+        azimuth and within an azimuth channel by channel, so per-geom and
+        per-azimuth values reach the pairs by ``repeat``.
 
         Args:
             amat: ``(B, 3, 3)`` sensor-frame direction -> geom frame.
@@ -156,60 +160,54 @@ class RayGrid:
             size: ``(B, 3)`` geom sizes.
             corners: ``(B, 8, 3)`` bounding-box corners, sensor frame [m].
             kind: ``(B,)`` geom types, sorted.
+            gid: ``(B,)`` geom ids.
 
         Returns:
-            ``(ray, dist, geom)`` of the hits within the cutoff (``geom`` indexes
-            the B geoms), and the number of pairs tested.
+            ``(ray, dist, geom)`` per pair (``dist`` inf where it misses or lies
+            beyond the cutoff), or None when no pair; and the number of pairs.
         """
         c0, nc, k0, nk = self.bounds(corners)
         cnt = nc * nk
         total = int(cnt.sum())
         if total == 0:
             return None, 0
-        boxes = np.flatnonzero(cnt)
-        c0, nc, k0, nk = c0[boxes], nc[boxes], k0[boxes], nk[boxes]
-        amat, lp, size, kind = amat[boxes], lp[boxes], size[boxes], kind[boxes]
-        # (geom, azimuth) table: U_i = A_i0 cos a + A_i1 sin a.
+        keep = np.flatnonzero(cnt)
+        c0, nc, k0, nk, cnt = c0[keep], nc[keep], k0[keep], nk[keep], cnt[keep]
+        amat, lp, size = amat[keep], lp[keep], size[keep]
+        kind, gid = kind[keep], gid[keep]
+        # (geom, azimuth) entries: their azimuth index and U_i = A_i0 cos + A_i1 sin.
         kq = _ranges(k0, nk) % self.P
-        ca, sa = self.cos_az[kq], self.sin_az[kq]
-        u = [np.repeat(amat[:, i, 0], nk) * ca + np.repeat(amat[:, i, 1], nk) * sa
+        ca, sa = self.cos_az.take(kq), self.sin_az.take(kq)
+        e_nc = nc.repeat(nk)  # channels per entry
+        u = [amat[:, i, 0].repeat(nk) * ca + amat[:, i, 1].repeat(nk) * sa
              for i in range(3)]  # fmt: skip
-        # (geom, channel) rows, then one pair per (row, azimuth).
-        row_box = np.repeat(np.arange(len(boxes)), nc)
-        row_c = _ranges(c0, nc)
-        row_len = nk[row_box]
-        q0 = np.cumsum(nk) - nk  # first table entry of each geom
-        qp = _ranges(q0[row_box], row_len)  # per pair: its (geom, azimuth) entry
-        ce = np.repeat(self.cos_el[row_c], row_len)
-        se = np.repeat(self.sin_el[row_c], row_len)
-        v = tuple(
-            ce * u[i][qp] + se * np.repeat(amat[row_box, i, 2], row_len)
-            for i in range(3)
-        )
-        # Pairs run geom by geom and geoms type by type: one slice per type.
+        # One pair per (entry, channel).
+        c = _ranges(c0.repeat(nk), e_nc)
+        ce, se = self.cos_el.take(c), self.sin_el.take(c)
+        v = [ce * u[i].repeat(e_nc) for i in range(3)]
+        for i in range(3):
+            v[i] += se * amat[:, i, 2].repeat(cnt)
+        ray = c * self.P + kq.repeat(e_nc)
+        # Pairs of one geom type are contiguous: one slice per type.
         kinds, first = np.unique(kind, return_index=True)
-        cuts = np.append(np.cumsum(cnt[boxes])[first] - cnt[boxes][first], total)
+        ends = np.append(first[1:], len(kind))
+        pair_end = np.cumsum(cnt)
         dist = np.empty(total)
-        ok = np.empty(total, dtype=bool)
-        for j, kd in enumerate(kinds):
-            sl = slice(int(cuts[j]), int(cuts[j + 1]))
-            rows = slice(*np.searchsorted(row_box, [first[j], len(boxes) if
-                         j + 1 == len(kinds) else first[j + 1]]))  # fmt: skip
-            rb, rl = row_box[rows], row_len[rows]
+        for kd, b0, b1 in zip(kinds, first, ends, strict=True):
+            sl = slice(int(pair_end[b0] - cnt[b0]), int(pair_end[b1 - 1]))
+            bs, reps = slice(b0, b1), cnt[b0:b1]
             vs = tuple(x[sl] for x in v)
-            if int(kd) == BOX:
-                # slab bounds -s - p and s - p, per pair
-                lo = tuple(np.repeat(-size[rb, i] - lp[rb, i], rl) for i in range(3))
-                hi = tuple(np.repeat(size[rb, i] - lp[rb, i], rl) for i in range(3))
-                dist[sl], ok[sl] = primitives.box_slabs(lo, hi, vs, self._inside)
+            if int(kd) == BOX:  # slab offsets -s - p and s - p, per pair
+                lo = [(-size[bs, i] - lp[bs, i]).repeat(reps) for i in range(3)]
+                hi = [(size[bs, i] - lp[bs, i]).repeat(reps) for i in range(3)]
+                d, ok = primitives.box_slabs(lo, hi, vs, self._inside)
             else:
-                ps = tuple(np.repeat(lp[rb, i], rl) for i in range(3))
-                ss = tuple(np.repeat(size[rb, i], rl) for i in range(3))
-                dist[sl], ok[sl] = ANALYTIC[int(kd)](ps, vs, ss)
-        hit = np.flatnonzero(ok & (dist <= self._cutoff))
-        ray = np.repeat(row_c * self.P, row_len)[hit] + kq[qp[hit]]
-        geom = boxes[np.repeat(row_box, row_len)[hit]]
-        return (ray, dist[hit], geom), total
+                ps = tuple(lp[bs, i].repeat(reps) for i in range(3))
+                ss = tuple(size[bs, i].repeat(reps) for i in range(3))
+                d, ok = ANALYTIC[int(kd)](ps, vs, ss)
+            d[~(ok & (d <= self._cutoff))] = np.inf
+            dist[sl] = d
+        return (ray, dist, gid.repeat(cnt)), total
 
     def cast(
         self,
@@ -219,9 +217,7 @@ class RayGrid:
         rot: np.ndarray,
         eligible: np.ndarray,
         cutoff: float,
-        geomid: np.ndarray,
-        dist: np.ndarray,
-    ) -> int:
+    ) -> tuple[np.ndarray, np.ndarray]:
         """Nearest hit within ``cutoff`` of every ray of the grid.
 
         Args:
@@ -231,11 +227,15 @@ class RayGrid:
             rot: ``(3, 3)`` sensor orientation (columns: sensor axes in world).
             eligible: ``(ngeom,)`` bool, the geoms rays may hit (``ray_eligible``).
             cutoff: the range [m]; farther hits are reported as none.
-            geomid: ``(C * P,)`` int32 out: hit geom, -1 where none.
-            dist: ``(C * P,)`` float64 out: distance [m], -1 where none.
 
         Returns:
-            The number of (ray, geom) pairs tested (a plane counts every ray).
+            ``geom, dist``: ``(C * P,)`` int64 and float64, channel-major. A ray
+            hits iff ``dist <= cutoff``; then ``dist`` is the distance [m] and
+            ``geom`` the geom id (the lowest of equally near ones). Elsewhere
+            ``dist`` is larger than the cutoff and ``geom`` an id in
+            ``[0, ngeom]`` (``ngeom`` itself when no plane is eligible).
+            ``last_pairs`` holds the number of (ray, geom) pairs tested (a plane
+            counts every ray).
 
         Raises:
             ValueError: an eligible geom of a type without analytic test (mesh,
@@ -246,59 +246,65 @@ class RayGrid:
         gtype = model.geom_type
         ids = np.flatnonzero(eligible)
         kinds = gtype[ids]
-        bad = ~np.isin(kinds, list(SUPPORTED))
-        if bad.any():
+        lut = _SUPPORTED_LUT
+        bad = np.flatnonzero(~lut[np.minimum(kinds, len(lut) - 1)])
+        if len(bad):
             raise ValueError(
-                f"RayGrid: geom {int(ids[bad][0])} of type "
-                f"{_G(int(kinds[bad][0])).name} has no analytic ray test"
+                f"RayGrid: geom {int(ids[bad[0]])} of type "
+                f"{_G(int(kinds[bad[0]])).name} has no analytic ray test"
             )
         pos = data.geom_xpos
         mat = data.geom_xmat.reshape(-1, 3, 3)
-        best = np.full(n, np.inf)  # nearest distance so far
-        first = np.full(n, _NO_GEOM, dtype=np.int64)  # its geom
-        tested = 0
+        best = first = None
+        self.last_pairs = 0
         for g in ids[kinds == PLANE]:
             d = self._plane(model, g, pos[g], mat[g], pnt, rot)
-            first[d < best] = g
-            tie = (d == best) & (d < np.inf)
-            first[tie] = np.minimum(first[tie], g)
+            self.last_pairs += n
+            if best is None:
+                best, first = d, np.full(n, g)
+                continue
+            tie = (d == best) & (d <= cutoff)
+            first = np.where(d < best, g, np.where(tie, np.minimum(first, g), first))
             best = np.minimum(best, d)
-            tested += n
+        if best is None:
+            best, first = np.full(n, np.inf), np.full(n, model.ngeom)
         ids = ids[kinds != PLANE]
         rel = pos[ids] - pnt
         near = (rel * rel).sum(axis=1) <= (cutoff + model.geom_rbound[ids]) ** 2
         ids = ids[near]
         ids = ids[np.argsort(gtype[ids], kind="stable")]
-        if len(ids):
-            m = mat[ids]  # (B, 3, 3) geom axes in world
-            amat = np.einsum("bji,jk->bik", m, rot)  # sensor dir -> geom frame
-            lp = np.einsum("bji,bj->bi", m, pnt - pos[ids])  # sensor, geom frame
-            aabb = model.geom_aabb[ids]
-            local = aabb[:, None, :3] + _SIGNS[None] * aabb[:, None, 3:]  # (B, 8, 3)
-            # corners in the sensor frame: R^T (pos + M local - pnt)
-            corners = np.einsum("bij,bvj->bvi", np.transpose(amat, (0, 2, 1)),
-                                local - lp[:, None])  # fmt: skip
-            self._inside = bool(
-                np.any(np.all(np.abs(lp - aabb[:, :3]) <= aabb[:, 3:], axis=1))
-            )
-            hits, k = self._pairs(amat, lp, model.geom_size[ids], corners, gtype[ids])
-            tested += k
-            if hits is not None:
-                r, d, box = hits
-                plane_best = best.copy()
-                np.minimum.at(best, r, d)
-                # the planes' winner stays where no primitive is nearer
-                first = np.where(plane_best == best, first, _NO_GEOM)
-                win = d == best[r]
-                np.minimum.at(first, r[win], ids[box[win]])
-        hit = first != _NO_GEOM
-        geomid[:] = -1
-        dist[:] = -1.0
-        geomid[hit] = first[hit]
-        dist[hit] = best[hit]
-        return tested
+        if not len(ids):
+            return first, best
+        m = mat[ids]  # (B, 3, 3) geom axes in world
+        amat = np.einsum("bji,jk->bik", m, rot)  # sensor dir -> geom frame
+        lp = np.einsum("bji,bj->bi", m, pnt - pos[ids])  # sensor, geom frame
+        aabb = model.geom_aabb[ids]
+        local = aabb[:, None, :3] + _SIGNS[None] * aabb[:, None, 3:]  # (B, 8, 3)
+        # corners in the sensor frame: R^T (pos + M local - pnt)
+        corners = np.einsum("bij,bvj->bvi", np.transpose(amat, (0, 2, 1)),
+                            local - lp[:, None])  # fmt: skip
+        self._inside = bool(
+            np.any(np.all(np.abs(lp - aabb[:, :3]) <= aabb[:, 3:], axis=1))
+        )
+        hits, pairs = self._pairs(
+            amat, lp, model.geom_size[ids], corners, gtype[ids], ids
+        )
+        self.last_pairs += pairs
+        if hits is None:
+            return first, best
+        r, d, g = hits
+        plane_best = best.copy()
+        np.minimum.at(best, r, d)
+        # Rays a primitive wins or ties: the planes' geom stays only on a tie,
+        # and the lowest id of the tied geoms wins.
+        win = np.flatnonzero((d == best.take(r)) & (d <= cutoff))
+        rw, gw = r.take(win), g.take(win)
+        tied = plane_best.take(rw) == best.take(rw)
+        first[rw] = np.where(tied, first.take(rw), model.ngeom)
+        np.minimum.at(first, rw, gw)
+        return first, best
 
-    def _dot(self, a: np.ndarray) -> np.ndarray:
+    def dot(self, a: np.ndarray) -> np.ndarray:
         """``(N,)`` dot product of every ray direction with ``a`` (sensor frame)."""
         u = a[0] * self.cos_az + a[1] * self.sin_az  # (P,)
         out = np.multiply.outer(self.cos_el, u)
@@ -306,19 +312,22 @@ class RayGrid:
         return out.reshape(-1)
 
     def _plane(self, model, g, pos, mat, pnt, rot):
-        """``(N,)`` distance of every ray to plane ``g`` [m], inf where none."""
-        a2 = np.einsum("i,ij->j", mat[:, 2], rot)  # plane normal, sensor frame
+        """``(N,)`` distance of every ray to plane ``g`` [m]; > cutoff where none."""
+        vz = self.dot(np.einsum("i,ij->j", mat[:, 2], rot))  # normal . ray
         lp = np.einsum("ji,j->i", mat, pnt - pos)
-        vz = self._dot(a2)
         size = model.geom_size[g]
         # Every hit within the cutoff lies within the rectangle: skip its test.
-        bounded = not all(
+        inside = all(
             size[i] <= 0.0 or abs(lp[i]) + self._cutoff <= size[i] for i in (0, 1)
         )
-        if bounded:
-            vx = self._dot(np.einsum("i,ij->j", mat[:, 0], rot))
-            vy = self._dot(np.einsum("i,ij->j", mat[:, 1], rot))
-        else:
+        if inside and lp[2] > 0.0:
+            # Above the plane: a ray hits iff it points down (vz <= -MINVAL), at
+            # -lp_z / vz; the others get lp_z / MINVAL, beyond any cutoff.
+            return -lp[2] / np.minimum(vz, -primitives.MINVAL)
+        if inside:
             vx = vy = vz
-        d, ok = primitives.plane(tuple(lp), (vx, vy, vz), tuple(size), bounded)
+        else:
+            vx = self.dot(np.einsum("i,ij->j", mat[:, 0], rot))
+            vy = self.dot(np.einsum("i,ij->j", mat[:, 1], rot))
+        d, ok = primitives.plane(tuple(lp), (vx, vy, vz), tuple(size), not inside)
         return np.where(ok & (d <= self._cutoff), d, np.inf)

@@ -195,7 +195,7 @@ def test_grid_falls_back_to_multiray_for_meshes():
     with pytest.raises(ValueError, match="mjGEOM_MESH"):
         RayGrid(channel_elevations(spec), 90).cast(
             model, data, data.site_xpos[0], np.eye(3),
-            ray_eligible(model, GROUP, 1), 100.0, lidar._geomid, lidar._dist,
+            ray_eligible(model, GROUP, 1), 100.0,
         )  # fmt: skip
     with pytest.raises(ValueError, match="method"):
         Lidar(model, data, spec, 0, np.zeros(model.ngeom, np.int32), method="bvh")
