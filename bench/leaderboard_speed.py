@@ -23,6 +23,10 @@ and its real-time factor are printed too, with the load average before and after
 
     python bench/leaderboard_speed.py [--routes town05_long] [--subset 0-9] [--cpu 0]
         [--repeats 1] [--steps 2000] [--no-expert] [--no-rgbd] [--workers 1,2]
+        [--learned x13 [--learned-ckpt CKPT] [--model-every 1]]
+
+``--learned x13`` also runs that learned agent with one worker per core and
+prints "x13 (cpu preset) closed loop: N x real time" for the whole machine.
 
 ``--workers 1,2`` runs the expert once per count (N workers pinned to N cores from
 ``--cpu``) and prints the wall-clock speed-up over the first count; on a loaded
@@ -104,6 +108,10 @@ def main() -> None:
     p.add_argument("--workers", default="1",
                    help="expert run with each of these worker counts, e.g. 1,2 "
                    "(prints the speed-up over the first)")  # fmt: skip
+    p.add_argument("--learned", default=None, help="a learned agent too, e.g. x13")
+    p.add_argument("--learned-ckpt", default=None,
+                   help="its checkpoint (default: untrained cpu preset)")  # fmt: skip
+    p.add_argument("--model-every", type=int, default=1, help="learned agent cadence")
     args = p.parse_args()
     print(f"{os.cpu_count()} cores, runs pinned to core {args.cpu}; {_load()}")
     with tempfile.TemporaryDirectory() as tmp:
@@ -113,7 +121,41 @@ def main() -> None:
             expert(args, tmp, extra)
         if not args.no_rgbd:
             rgbd(args, tmp)
+        if args.learned:
+            learned(args, tmp, extra)
         round_trip(args, tmp)
+
+
+def learned(args, tmp: Path, extra: list[str]) -> None:
+    """A learned agent (``--learned``) on the whole machine: one worker per core.
+
+    Without ``--learned-ckpt`` the model is the cpu preset with seed-0 weights
+    (untrained: it drives badly, but its per-tick cost is a trained one's).
+    """
+    import torch
+
+    sys.path.insert(0, str(ROOT))
+    from policy.models import build_model
+    from policy.train.checkpoint import save_checkpoint
+
+    name = args.learned
+    ckpt = args.learned_ckpt
+    if ckpt is None:
+        torch.manual_seed(0)
+        ckpt = str(tmp / f"{name}.pth")
+        save_checkpoint(ckpt, build_model(name, "cpu"), loss_weights=None, epoch=0)
+    cfg = tmp / f"{name}_agent.json"
+    cfg.write_text(json.dumps({"checkpoint": ckpt, "model_every": args.model_every,
+                               "threads": 1}))  # fmt: skip
+    n = len(os.sched_getaffinity(0))
+    wall, cpu_s, game, system, res = run(
+        ["--routes", args.routes, "--agent", name, "--agent-config", str(cfg),
+         *extra], tmp / f"{name}.json", args.cpu, n,
+    )  # fmt: skip
+    print(f"{name} (cpu preset) closed loop: {game / wall:.2f} x real time with {n} "
+          f"workers ({game:.0f} s simulated in {wall:.1f} s wall, {cpu_s:.1f} s "
+          f"CPU, {game / cpu_s:.2f}x per CPU second, network every "
+          f"{args.model_every} tick(s)); {_load()}")  # fmt: skip
 
 
 def expert(args, tmp: Path, extra: list[str]) -> None:

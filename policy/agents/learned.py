@@ -142,7 +142,9 @@ class LearnedAgent(AutonomousAgent):
     def _make_controller(self) -> None:
         from policy.control import controller_for, controller_weights, fuse
 
-        self.pid = controller_for(self.model.name)
+        # CILRS outputs its controls: no waypoints, no PID.
+        cilrs = "controls" in self._output_kinds()
+        self.pid = None if cilrs else controller_for(self.model.name)
         self.fuse = fuse
         lw = self.meta.get("loss_weights")
         tasks = tuple(getattr(self.model, "TASKS", ()))

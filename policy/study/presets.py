@@ -132,7 +132,7 @@ TINY = StudyPreset(
     weathers_aw=("WetSunset",),
     traffic=False,
     model_every=10,
-    taskwise_frames=4,
+    taskwise_frames=6,
     reductions=(
         "data: smoke route 0 (train, 8 frames per data set) and route 1 "
         "(validation, 6 frames) in Tiny instead of the paper's towns",
@@ -140,7 +140,7 @@ TINY = StudyPreset(
         "closed loop on one 31 m stretch of smoke route 1, no background traffic",
         "1W: 1 run (seed S) instead of 3; AW: 1 weather (WetSunset) instead of 14",
         "learned agents run the network every 10th tick (paper: every tick)",
-        "task-wise: 4 expert frames per condition",
+        "task-wise: 6 expert frames per condition (2 samples: 4 future frames each)",
     ),
 )
 

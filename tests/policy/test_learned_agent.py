@@ -156,3 +156,19 @@ def test_summary_mean_and_std_over_runs(tmp_path):
     paths = ev.write_reports(table, tmp_path, "aim")
     lines = paths[1].read_text().splitlines()
     assert lines[0] == "run,frames,wp_mae" and lines[-2].startswith("mean,,4.0")
+
+
+def test_cilrs_agent_sets_up_and_drives_on_its_own_controls(tmp_path):
+    torch.manual_seed(0)
+    path = tmp_path / "cilrs.pth"
+    save_checkpoint(path, build_model("cilrs", "cpu", image_size=64), loss_weights=None,
+                    epoch=0)  # fmt: skip
+    agent = load_agent("cilrs")(str(path))
+    assert agent.pid is None and agent.cw is None
+    gps, world = _plan([(0.0, 0.0), (0.0, 60.0)])
+    agent.set_global_plan(gps, world)
+    c = agent.run_step(_inputs(), 0.0)
+    out = agent.last_out["controls"]
+    assert c.steer == pytest.approx(float(out[0])) and c.throttle == pytest.approx(
+        float(out[1])
+    )
