@@ -22,7 +22,6 @@ import numpy as np
 
 from sim.semantics import LIDAR_GEOMGROUP
 from sim.sensors.ground import GroundLabeler
-from sim.sensors.heap import keep_heap
 from sim.sensors.noise import add_gaussian
 from sim.sensors.raygrid import RayGrid, ray_eligible
 from sim.sensors.rayscene import RayScene
@@ -151,7 +150,6 @@ class Lidar:
             self._pool = ThreadPoolExecutor(self.threads - 1)
         self.last_method = method  # the caster of the latest sweep
         self.last_pairs = 0  # (ray, geom) pairs the latest grid sweep tested
-        keep_heap()  # sweeps churn ~1 MB temporaries: no page faults for them
 
     def _ray_model(self) -> tuple[mujoco.MjModel, mujoco.MjData]:
         if self.scene is not None:
