@@ -240,8 +240,18 @@ class RouteRunner:
         self._world = None
         self._world_key: tuple | None = None
         self._actors: list[str] = []
+        # Town -> road map, loaded once per runner: the criteria's lane index and
+        # light geometry are cached per road map object, so they are built once too.
+        self._road_maps: dict[str, Any] = {}
 
     # ------------------------------------------------------------------ world
+    def _road_map(self, town: str):
+        """The town's road map (``planner.road_map_for``), loaded once."""
+        rm = self._road_maps.get(town)
+        if rm is None:
+            rm = self._road_maps[town] = planner.road_map_for(town)
+        return rm
+
     def _world_for(self, key: tuple, build: Callable[[], Any]):
         if self._world is not None and self._world_key == key:
             return self._world
@@ -275,7 +285,7 @@ class RouteRunner:
         t_wall = time.perf_counter()
         try:
             dense = planner.plan_route(route)
-            road_map = planner.road_map_for(route.town)
+            road_map = self._road_map(route.town)
         except Exception as exc:
             return judge.failed(
                 job, route, cfg, SIM_CRASHED, f"route planning failed: {exc}", "Crashed"
@@ -448,12 +458,20 @@ class RouteRunner:
         budget = cfg.step_budget
         last_report = -1.0
         has_events = bool(events.events)
+        # The loop's per-step calls, bound once (the loop is the evaluation's hot
+        # path: about 20 steps a simulated second).
+        clock = time.perf_counter
+        agent_step, advance, observe = agent.step, world.advance, world.observe
+        append, motion = ep.append, ep.motion
+        update = monitor.update_values if monitor is not None else None
+        signals = world.traffic.signals if world.traffic is not None else None
+        progress = self.progress
         agent.begin(specs)  # in process: the SIGALRM budget, installed once per route
         try:
             while True:
-                t0 = time.perf_counter()
-                out = agent.step(obs.sensors, frame, obs.time)  # AgentError
-                wall = time.perf_counter() - t0
+                t0 = clock()
+                out = agent_step(obs.sensors, frame, obs.time)  # AgentError
+                wall = clock() - t0
                 if wall > budget:
                     raise AgentError(
                         f"run_step took {wall:.2f} s: more than its {budget:g} s budget"
@@ -462,15 +480,11 @@ class RouteRunner:
                 actions = events.step(world) if has_events else None
                 if has_events:  # an event may perturb the ego (Scenario1's noise)
                     control = events.change_control(control)
-                world.advance([control], actions or None)
+                advance([control], actions or None)
                 frame += 1
-                obs = world.observe()
+                obs = observe()
                 st = obs.ego
-                lights = (
-                    world.traffic.signals.states
-                    if world.traffic is not None
-                    else lights_off
-                )
+                lights = signals.states if signals is not None else lights_off
                 contacts = obs.contacts
                 actors = cpos = None
                 if len(contacts):
@@ -478,7 +492,7 @@ class RouteRunner:
                     cpos = contact_positions(world.data, ego_geoms, contacts[:, 0])
                     bad = ~np.isfinite(cpos).all(axis=1)
                     cpos[bad] = st.position
-                row = ep.append(
+                row = append(
                     obs.time,
                     st.position,
                     st.yaw,
@@ -495,13 +509,13 @@ class RouteRunner:
                     _log_events(ep, events, row)
                 if recorder is not None and frame % REC_EVERY == 0:
                     recorder.add(obs, world)
-                if monitor is not None:
-                    stop = judge.monitor_update(monitor, ep, row)
+                if update is not None:  # judge.monitor_update, inlined
+                    stop = update(*motion(row))
                     if stop is not None:
                         break
-                if self.progress is not None and obs.time - last_report >= 1.0:
+                if progress is not None and obs.time - last_report >= 1.0:
                     last_report = obs.time
-                    self.progress(job, judge.fraction(monitor), {"t": obs.time})
+                    progress(job, judge.fraction(monitor), {"t": obs.time})
         except AgentError as exc:
             failure, message = AGENT_CRASHED, str(exc)
         except PhysicsDivergedError as exc:

@@ -11,6 +11,8 @@ either side of the lane's end point, across the lane).
 
 from __future__ import annotations
 
+import weakref
+
 import numpy as np
 
 from leaderboard.criteria.base import Infraction, InfractionType, red_light_message
@@ -72,6 +74,20 @@ def light_geometry(road_map):
     return out
 
 
+_GEOMETRY: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
+
+
+def _geometry(road_map) -> tuple[list, np.ndarray, list[int]]:
+    """``light_geometry``, the ``(L, 3)`` centres and the lights' lane ids (cached)."""
+    hit = _GEOMETRY.get(road_map)
+    if hit is None:
+        geo = light_geometry(road_map)
+        centres = np.array([g[0] for g in geo])
+        lanes = [lid for g in geo for lid, *_ in g[1]]
+        hit = _GEOMETRY[road_map] = (geo, centres, lanes)
+    return hit
+
+
 def red_lights(log, road_map, end: int | None = None) -> list[Infraction]:
     """Red lights run, in order.
 
@@ -83,8 +99,7 @@ def red_lights(log, road_map, end: int | None = None) -> list[Infraction]:
     if not road_map.traffic_lights or log.lights.shape[1] == 0:
         return []
     last = len(log) - 1 if end is None else min(end, len(log) - 1)
-    geo = light_geometry(road_map)
-    centres = np.array([g[0] for g in geo])  # (L, 3)
+    geo, centres, light_lanes = _geometry(road_map)  # centres (L, 3)
     ext = 0.5 * float(log.header.ego_length)
     pos, yaw, lights, t = log.pos, log.yaw, log.lights, log.t
     idx = lane_index(road_map)
@@ -101,7 +116,7 @@ def red_lights(log, road_map, end: int | None = None) -> list[Infraction]:
     tail[:, 2] = pos[rows, 2]
     tail_lanes = idx.query(tail).lane
     # Only a tail on a light's lane can run it.
-    on = np.isin(tail_lanes, [lid for g in geo for lid, *_ in g[1]])
+    on = np.isin(tail_lanes, light_lanes)
     rows, tail_lanes = rows[on], tail_lanes[on]
     for i, tail_lane in zip(rows.tolist(), tail_lanes.tolist(), strict=True):
         cand = np.flatnonzero((gap[i] <= DISTANCE_LIGHT) & red[i])
