@@ -11,7 +11,8 @@ fatal)``:
   and ``track``.
 * ``("plan", gps, world)``: ``set_global_plan``.
 * ``("step", frame, timestamp, changes, kinds)``: read the changed sensors from
-  their shared blocks (copies: the agent may keep them), call ``run_step`` and
+  their shared blocks (into last step's array when the agent kept no reference to
+  it, else a new one: what an agent keeps never changes), call ``run_step`` and
   answer the control (a ``sim.types.Control``, or the type name of what was not
   one).
 * ``("destroy",)``: ``destroy()``. ``None`` or a closed socket: exit.
@@ -30,6 +31,7 @@ import time
 from multiprocessing.connection import Connection
 
 _CONTROL_KEYS = ("steer", "throttle", "brake")
+_PAGE = 4096
 
 
 def _watch_parent(ppid: int) -> None:
@@ -78,6 +80,7 @@ class _Child:
         self.kinds: dict[str, str] = {}
         self.values: dict[str, object] = {}
         self.blocks: dict = {}  # sensor id -> attached SharedMemory
+        self.own: dict = {}  # sensor id -> (raw bytes, the array viewing them)
         self.memory_mb = 0.0
 
     def init(self, opts: dict):
@@ -123,11 +126,49 @@ class _Child:
                 if old is not None:
                     old.close()
                 self.blocks[sid] = _attach_quietly(name)
-            shape, dtype = meta
-            view = np.ndarray(shape, np.dtype(dtype), buffer=self.blocks[sid].buf)
-            value = view.copy()
+            shape, dtype, off = meta
+            buf = self.blocks[sid].buf
+            view = np.ndarray(shape, np.dtype(dtype), buffer=buf, offset=off)
+            value = self._target(sid, view)
+            np.copyto(value, view)
             del view
         self.values[sid] = ag.carla_reading(self.kinds.get(sid, ""), value)
+
+    def _target(self, sid: str, view):
+        """The array sensor ``sid``'s reading (``view``, in its block) is copied into.
+
+        Last step's array when nothing but this process refers to it or to its
+        memory (the agent kept neither it, a view of it, nor ``input_data``): no
+        allocation and no page faults. Otherwise a new one, so what an agent keeps
+        never changes. Arrays start half a page off the reading in its block,
+        clear of the slow copies of ``agent_process.aliases``.
+        """
+        import numpy as np
+
+        from leaderboard.agent_process import aliases
+
+        shape, dtype = view.shape, view.dtype
+        own = self.own.get(sid)
+        if own is not None:
+            raw, arr = own
+            # References: the tuple, the local name, getrefcount's argument, and
+            # self.values if it holds the array; raw: also arr's base.
+            ours = 3 + (self.values.get(sid) is arr)
+            if (
+                arr.shape == shape
+                and arr.dtype == dtype
+                and sys.getrefcount(arr) == ours
+                and sys.getrefcount(raw) == 4
+                and not aliases(arr.ctypes.data, view.ctypes.data)
+            ):
+                return arr
+            del raw, arr, own
+        nbytes = int(np.prod(shape, dtype=np.int64)) * dtype.itemsize
+        raw = np.empty(nbytes + _PAGE, np.uint8)
+        off = (view.ctypes.data + _PAGE // 2 - raw.ctypes.data) % _PAGE
+        arr = raw[off : off + nbytes].view(dtype).reshape(shape)
+        self.own[sid] = (raw, arr)
+        return arr
 
     def step(self, frame: int, timestamp: float, changes, kinds):
         if kinds is not None:

@@ -51,6 +51,19 @@ from leaderboard import agents as ag
 SETUP_TIMEOUT = 300.0  # [s] to start the child, build an agent, give it its plan
 CLOSE_TIMEOUT = 5.0  # [s] for destroy() and a polite exit
 MIN_BUFFER = 4096  # [bytes] smallest shared block
+PAGE = 4096  # [bytes] the page size of copies' alignment rule (``aliases``)
+
+
+def aliases(dst: int, src: int) -> bool:
+    """True if copying ``src`` to ``dst`` (addresses) would run several times slower.
+
+    On some CPUs (measured: AMD EPYC) a copy whose destination lies a few bytes
+    *after* its source modulo 4096 runs ~15x slower (1 ms instead of 60 us for
+    480 kB); copies stay clear of that band.
+    """
+    return 0 < (dst - src) % PAGE < 128
+
+
 _PKG_ROOT = str(Path(__file__).resolve().parents[1])
 
 
@@ -357,7 +370,8 @@ class AgentProcess:
         return self._proc.poll()
 
     def buffer(self, sid: str, nbytes: int) -> SharedMemory:
-        """The shared block of sensor ``sid`` with room for ``nbytes``."""
+        """Sensor ``sid``'s shared block: ``nbytes`` fit from any offset < PAGE."""
+        nbytes += PAGE
         shm = self.buffers.get(sid)
         if shm is None or shm.size < nbytes:
             if shm is not None:
@@ -460,10 +474,14 @@ class RemoteAgent:
                 changes.append((sid, "obj", arr))
                 continue
             shm = proc.buffer(sid, arr.nbytes)
-            np.copyto(np.ndarray(arr.shape, arr.dtype, buffer=shm.buf), arr)
+            # The block is page-aligned: at its start unless that aliases the source.
+            off = PAGE // 2 if aliases(0, arr.ctypes.data) else 0
+            dst = np.ndarray(arr.shape, arr.dtype, buffer=shm.buf, offset=off)
+            np.copyto(dst, arr)
+            del dst
             name = None if proc.known.get(sid) == shm.name else shm.name
             proc.known[sid] = shm.name
-            changes.append((sid, name, (arr.shape, arr.dtype.str)))
+            changes.append((sid, name, (arr.shape, arr.dtype.str, off)))
         gone = [sid for sid in last if sid not in sensors]
         for sid in gone:
             del last[sid]

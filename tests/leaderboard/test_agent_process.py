@@ -217,9 +217,10 @@ def test_sensor_buffers_are_reused_and_a_dead_child_is_replaced(tmp_path):
             assert (c.steer, c.throttle, c.brake) == (k / 5, n_points / 1000, k / 4)
             names.append({s: b.name for s, b in proc.buffers.items()})
         assert len({n["cam"] for n in names}) == 1  # one block, reused
-        # LiDAR: 100 points fit 4096 bytes (1600 B); 400 points (6400 B) regrow it.
+        # LiDAR, a reading plus a page of offset room, 25 % spare: 100 points
+        # (1600 B) get 7120 B; 400 points (6400 B) a new block, 300 fit it.
         assert names[0]["lidar"] != names[1]["lidar"] == names[3]["lidar"]
-        assert proc.buffers["lidar"].size == 6400 + 1600
+        assert proc.buffers["lidar"].size == (6400 + 4096) * 5 // 4
         agent.destroy()
         # A child killed under the runner's feet: an AgentError, then a new child.
         agent = RemoteAgent(proc, "", budget=5.0)
@@ -336,3 +337,44 @@ def test_an_agent_that_cannot_load_in_its_process_fails_set_up(tmp_path):
         assert not proc.alive and proc.starts == 1
     finally:
         proc.close()
+
+
+def test_readings_are_refilled_in_place_only_when_the_agent_kept_nothing():
+    from multiprocessing.shared_memory import SharedMemory
+
+    from leaderboard.agent_child import _Child
+
+    child = _Child()
+    child.kinds = {"cam": "sensor.camera.rgb"}
+    shm = SharedMemory(create=True, size=4096)
+    src = np.ndarray((4, 8, 3), np.uint8, buffer=shm.buf)
+    kept, ids = [], []
+    try:
+        for k, keep in enumerate([None, None, "array", "view", "input", None, None]):
+            src[...] = k
+            child._read("cam", shm.name if k == 0 else None, ((4, 8, 3), "|u1", 0))
+            arr = child.values["cam"]
+            assert int(arr.sum()) == 96 * k and arr.flags.writeable
+            assert (arr.ctypes.data - src.ctypes.data) % 4096 == 2048  # no aliasing
+            ids.append(id(arr))
+            if keep == "array":
+                kept.append((k, arr))
+            elif keep == "view":
+                kept.append((k, arr[:, :, :1]))
+            elif keep == "input":  # the whole input_data, as a dict
+                kept.append((k, {"cam": (k, arr)}))
+            del arr
+        # Refilled while nothing held it; a new array after each step that kept.
+        assert ids[0] == ids[1] == ids[2] and ids[5] == ids[6]
+        assert len({ids[2], ids[3], ids[4], ids[5]}) == 4
+        for k, a in kept:  # what the agent kept never changed
+            a = a["cam"][1] if isinstance(a, dict) else a
+            assert int(a.min()) == int(a.max()) == k
+    finally:
+        child.values.clear()
+        child.own.clear()
+        for b in child.blocks.values():
+            b.close()
+        del src
+        shm.close()
+        shm.unlink()
