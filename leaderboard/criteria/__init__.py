@@ -29,6 +29,7 @@ from leaderboard.criteria.base import (
 from leaderboard.criteria.blocked import BlockedTracker
 from leaderboard.criteria.collision import collisions
 from leaderboard.criteria.in_route import InRouteTracker
+from leaderboard.criteria.lanes import lane_index
 from leaderboard.criteria.outside_lanes import outside_route_lanes
 from leaderboard.criteria.red_light import red_lights
 from leaderboard.criteria.route_completion import RouteCompletionTracker
@@ -199,8 +200,10 @@ def judge(log, road_map, route=None, monitor=None) -> Judgement:
     ev: list[Infraction] = []
     ev += collisions(log, end)
     ev += red_lights(log, road_map, end)
-    ev += stop_signs(log, road_map, route, index, end)
-    out_ev, flags = outside_route_lanes(log, road_map, route, end)
+    # The nearest lane of every judged row, queried once for both criteria.
+    lanes = lane_index(road_map).query(pos[: end + 1]) if end >= 0 else None
+    ev += stop_signs(log, road_map, route, index, end, lanes=lanes)
+    out_ev, flags = outside_route_lanes(log, road_map, route, end, lanes=lanes)
     ev += out_ev
     if end >= 0:
         p, te = pos[end].copy(), float(t[end])

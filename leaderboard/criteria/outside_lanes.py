@@ -30,7 +30,7 @@ MAX_ALLOWED_WAYPOINT_ANGLE = 150.0  # [deg]
 WINDOW = 3
 
 
-def outside_route_lanes(log, road_map, route=None, end=None):
+def outside_route_lanes(log, road_map, route=None, end=None, lanes=None):
     """The outside-route-lanes summary event of a log.
 
     Args:
@@ -38,6 +38,8 @@ def outside_route_lanes(log, road_map, route=None, end=None):
         road_map: the town's road map.
         route: the dense route (default ``log.route``).
         end: last row judged (inclusive).
+        lanes: ``lane_index(road_map).query(log.pos[: end + 1])`` if already
+            computed (``judge`` shares one query between the criteria).
 
     Returns:
         ``(events, flags)``: a list with zero or one ``Infraction`` (data:
@@ -51,7 +53,7 @@ def outside_route_lanes(log, road_map, route=None, end=None):
     if last < 0:
         return [], flags
     pos, yaw = log.pos, log.yaw
-    q = lane_index(road_map).query(pos[: last + 1])
+    q = lane_index(road_map).query(pos[: last + 1]) if lanes is None else lanes
     outside = q.dist > q.width / 2 + ALLOWED_OUT_DISTANCE
     pts = np.asarray(route.points, dtype=np.float64).reshape(-1, 3)
     ryaw = np.asarray(route.yaw, dtype=np.float64)

@@ -39,7 +39,7 @@ def inside_box(points: np.ndarray, corners: np.ndarray) -> np.ndarray:
 
 
 def stop_signs(
-    log, road_map, route=None, route_index=None, end=None
+    log, road_map, route=None, route_index=None, end=None, lanes=None
 ) -> list[Infraction]:
     """Stop signs run, in order.
 
@@ -50,6 +50,8 @@ def stop_signs(
         route_index: ``(T,)`` route index per row (``route_completion``'s); default
             computed.
         end: last row judged (inclusive).
+        lanes: ``lane_index(road_map).query(log.pos[: end + 1])`` if already
+            computed (``judge`` shares one query between the criteria).
     """
     signs = road_map.stop_signs
     if not signs:
@@ -65,7 +67,10 @@ def stop_signs(
     pos, yaw, t = log.pos, log.yaw, log.t
     speed = speed_norm(log.vel)
     idx = lane_index(road_map)
-    lane_yaw = idx.query(pos[: last + 1]).yaw if last >= 0 else np.zeros(0)
+    if last < 0:
+        lane_yaw = np.zeros(0)
+    else:
+        lane_yaw = (idx.query(pos[: last + 1]) if lanes is None else lanes).yaw
 
     def affected(i: int, s: int) -> bool:
         if np.linalg.norm(sign_xyz[s] - pos[i]) > PROXIMITY_THRESHOLD:
