@@ -135,7 +135,7 @@ class Lidar:
         self.is_plane = ray_model.geom_type == mujoco.mjtGeom.mjGEOM_PLANE
         self._planes = np.flatnonzero(self.is_plane)
         # classes by geom id, plus one entry (index ngeom) for rays without a hit
-        self._class_table = np.append(np.asarray(geom_class, dtype=np.int32), 0)
+        self._class_table = np.append(geom_class, 0).astype(np.float32)
         self.dirs = ray_directions(spec)  # (N, 3) sensor frame
         self._dir_cols = [np.ascontiguousarray(self.dirs[:, i]) for i in range(3)]
         self.grid = RayGrid(channel_elevations(spec), spec.points_per_channel)

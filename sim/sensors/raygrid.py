@@ -295,13 +295,15 @@ class RayGrid:
         r, d, g = hits
         plane_best = best.copy()
         np.minimum.at(best, r, d)
-        # Rays a primitive wins or ties: the planes' geom stays only on a tie,
-        # and the lowest id of the tied geoms wins.
+        # The planes' geom stays where no primitive is nearer (ties included);
+        # elsewhere the lowest id of the equally near primitives wins.
+        kept = plane_best == best
+        if first.min() == first.max():  # one plane: first is constant
+            first = model.ngeom - (model.ngeom - first[0]) * kept.astype(np.int64)
+        else:
+            first = np.where(kept, first, model.ngeom)
         win = np.flatnonzero((d == best.take(r)) & (d <= cutoff))
-        rw, gw = r.take(win), g.take(win)
-        tied = plane_best.take(rw) == best.take(rw)
-        first[rw] = np.where(tied, first.take(rw), model.ngeom)
-        np.minimum.at(first, rw, gw)
+        np.minimum.at(first, r.take(win), g.take(win))
         return first, best
 
     def dot(self, a: np.ndarray) -> np.ndarray:
