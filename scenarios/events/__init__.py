@@ -17,7 +17,8 @@ Registered events (``EVENTS``, one module each), CARLA's ten and our own:
 ``ScenarioEvents.build(route, configs, town, rng, mode)`` matches a scenario file's
 configurations (``scenarios.scenario_file``) to a route; ``ScenarioEvents.step``
 gives the NPC actions and ``ScenarioEvents.change_control`` the ego's control as
-the events let it through.
+the events let it through. ``EventVehicles(world)`` lists the events' own moving
+cars (Scenario6's overtaker), which ``world.traffic`` does not.
 """
 
 from scenarios.events import (  # noqa: F401  (registration order)
@@ -36,6 +37,7 @@ from scenarios.events import (  # noqa: F401  (registration order)
     triggers,
     turn_across,
 )
+from scenarios.events.actors import EventVehicles
 from scenarios.events.base import EventNotApplicable, EventState, ScenarioEvent
 from scenarios.events.registry import EVENTS, load, names, register_event
 from scenarios.events.runner import MODES, ScenarioEvents, match
@@ -45,6 +47,7 @@ __all__ = [
     "MODES",
     "EventNotApplicable",
     "EventState",
+    "EventVehicles",
     "ScenarioEvent",
     "ScenarioEvents",
     "load",

@@ -313,3 +313,33 @@ def test_town05_file_places_all_eleven_types_along_town05_long():
     ]
     along = {c.type for c in configs if any(match(d, c) >= 0 for d in routes)}
     assert along == set(registry.names())
+
+
+def test_event_vehicles_lists_the_overtaker_with_its_state():
+    from scenarios.events.actors import EventVehicles
+
+    d = demo("Scenario6")
+    w, ev = d.world, d.event
+    try:
+        cars = EventVehicles(w)
+        assert cars.names == (ev.car,)  # not the traffic NPCs, not the walkers
+        assert cars.length[0] == pytest.approx(4.5) and cars.width[0] == 1.9
+        seen = []
+        for _ in range(int(20.0 / DT)):
+            d.step()
+            pos, yaw, speed, _, _, active = cars.update()
+            seen.append((bool(active[0]), float(speed[0]), ev.speed, ev.state))
+            if active[0]:
+                np.testing.assert_allclose(pos[0], w.data.mocap_pos[ev._mocap])
+            if ev.entered is not None and w.time > ev.entered[0] + 1.0:
+                break
+        act = np.array([s[0] for s in seen])
+        assert not act[0] and act[-1]  # hidden before the trigger, then in play
+        k = _first(act)
+        assert seen[k][1] == 0.0  # no speed from the jump out of hiding
+        # Pulling out: CARLA's 5.56 m/s along the road plus the lateral move (3.5 m
+        # over 8 m: at most sqrt(1 + (pi/2 * 3.5/8)^2) = 1.22 times that).
+        v = np.array([s[1] for s in seen[-10:]])
+        assert (v >= mo.SPEED - 1e-6).all() and (v < mo.SPEED * 1.23).all()
+    finally:
+        w.close()
