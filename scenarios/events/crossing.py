@@ -22,6 +22,12 @@ stopped nose to side in each other's way, each yielding to the other for ever):
 
 ``other_actors`` of the configuration, when given, choose the other incoming lane:
 the first actor transform that snaps to a suitable lane wins.
+
+Subclass knobs: ``needs_signal`` / ``no_signal`` (junctions with or without lights
+only), ``law_abiding`` (the NPC's rules), ``npc_speed`` (the NPC's IDM desired speed
+during the event, its own speed factor restored at the end), ``hold`` (light
+overrides), ``_suits`` (which movement) and ``_conflicts`` (crossing paths by
+default; Scenario9 adds merging ones).
 """
 
 from __future__ import annotations
