@@ -241,6 +241,12 @@ def sheet(names: list[str], cols: int = 3) -> np.ndarray:
     return out
 
 
+def _number(name: str) -> tuple:
+    """Sort key: CARLA's ScenarioN by N, then our own events by name."""
+    digits = name.removeprefix("Scenario")
+    return (0, int(digits), "") if digits.isdigit() else (1, 0, name)
+
+
 def main(argv: list[str] | None = None) -> int:
     """Write ``<out>/events.png``."""
     import cv2
@@ -249,7 +255,7 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--out", default="out/events", help="output directory")
     p.add_argument("--events", nargs="*", default=None, help="only these events")
     ns = p.parse_args(argv)
-    names = ns.events or registry.names()
+    names = ns.events or sorted(registry.names(), key=_number)
     img = sheet(names)
     out = Path(ns.out)
     out.mkdir(parents=True, exist_ok=True)

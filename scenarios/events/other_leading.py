@@ -62,7 +62,7 @@ class OtherLeadingVehicle(ScenarioEvent):
     description = "slow vehicles ahead in the ego lane and the next one"
     infractions_tested = ("collisions_vehicle",)
     timeout = 80.0  # CARLA's
-    sheet_delay = 4.0
+    sheet_delay = 8.0
 
     def _plan(self) -> None:
         r, rm = self.route, self.road_map

@@ -44,7 +44,7 @@ class SignalizedRightTurn(CrossingEvent):
     """CARLA Scenario 9; see the module docstring."""
 
     name = "Scenario9"
-    description = "the ego turns right while crossing traffic comes from its left"
+    description = "the ego turns right as traffic from its left comes"
     infractions_tested = ("collisions_vehicle",)
     needs_signal = True
     npc_speed = NPC_SPEED
