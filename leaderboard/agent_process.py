@@ -16,7 +16,8 @@
   (``sys.exit``, ``os._exit``), a signal (SIGSEGV), running past the per-step
   budget (the child is killed) or past its memory limit — is an ``AgentError``
   (the route is "Failed - Agent crashed"); the child is replaced for the next
-  route unless the fault was an ordinary exception. The memory limit is
+  route unless the fault was an ``Exception`` other than ``MemoryError``
+  (module state then carries over, as it does in process). The memory limit is
   ``RLIMIT_DATA`` (private writable memory: heap and anonymous maps), not
   ``RLIMIT_AS``: PyTorch, OpenMP and CUDA reserve far more address space than they
   use, and the shared sensor buffers are not the agent's to pay for.
