@@ -26,13 +26,13 @@ MODELS = ("x13", "s13", "cilrs", "aim", "lf", "gf", "tf")
 DATASETS = ("1W", "AW")
 SCENARIOS = ("1W-N", "1W-A", "AW-N", "AW-A")
 ABLATION_POLICIES = ("mlp_only", "pid_only", "both_must")  # one_of = x13's cell
-# A short stretch of the smoke suite's route 1 in Tiny (31 m, through the
-# Scenario4 trigger at x = -14.3 m), for the tiny preset's closed loop.
+# A short stretch of the smoke suite's route 1 in Tiny (16 m, through the
+# Scenario4 trigger at x = -14.3 m; route timeout 17 s), for the tiny preset.
 TINY_ROUTE_XML = """<?xml version="1.0" encoding="utf-8"?>
 <routes>
   <route id="0" town="Tiny">
-    <waypoint x="15.01" y="2.28" z="0.00" pitch="0.0" roll="0.0" yaw="-179.5"/>
-    <waypoint x="-16.00" y="2.03" z="0.00" pitch="0.0" roll="0.0" yaw="-179.5"/>
+    <waypoint x="-4.00" y="2.13" z="0.00" pitch="0.0" roll="0.0" yaw="-179.5"/>
+    <waypoint x="-20.00" y="2.00" z="0.00" pitch="0.0" roll="0.0" yaw="-179.5"/>
   </route>
 </routes>
 """
@@ -124,7 +124,7 @@ TINY = StudyPreset(
     model_preset="cpu",
     image_size=32,
     epochs=1,
-    max_batches=2,
+    max_batches=1,
     batch_size=2,
     stationary_keep=5,
     eval_routes="tiny",
@@ -136,8 +136,8 @@ TINY = StudyPreset(
     reductions=(
         "data: smoke route 0 (train, 8 frames per data set) and route 1 "
         "(validation, 6 frames) in Tiny instead of the paper's towns",
-        "models at 32 px (SDC 32 cells), 1 epoch of 2 batches of 2",
-        "closed loop on one 31 m stretch of smoke route 1, no background traffic",
+        "models at 32 px (SDC 32 cells), 1 epoch of 1 batch of 2",
+        "closed loop on one 16 m stretch of smoke route 1, no background traffic",
         "1W: 1 run (seed S) instead of 3; AW: 1 weather (WetSunset) instead of 14",
         "learned agents run the network every 10th tick (paper: every tick)",
         "task-wise: 6 expert frames per condition (2 samples: 4 future frames each)",

@@ -40,6 +40,12 @@ from policy.study.presets import (
 from sim.fileio import atomic_write
 
 BEST = "best_model.pth"
+# Statuses that say the agent or the simulator never drove: a bug, not a score.
+_NOT_A_SCORE = (
+    "Failed - Agent couldn't be set up",
+    "Failed - Agent's sensors were invalid",
+    "Failed - Simulation crashed",
+)
 
 
 def jdir(root: Path, job: Job | str) -> Path:
@@ -202,6 +208,14 @@ def _eval(agent: str, ckpt: str | None, opts: dict[str, Any], runtime: dict):
         out = evaluate.run(
             cfg, show_progress=False, backend=runtime.get("backend", "process")
         )
+        bad = [r.status.value for r in out.results.records
+               if r.status.value in _NOT_A_SCORE]  # fmt: skip
+        if out.fatal or bad:
+            msgs = [r.extra.get("message", "") for r in out.results.records]
+            raise RuntimeError(
+                f"{folder.name}: expected a scored run: got {out.fatal or bad[0]} "
+                f"({'; '.join(m for m in msgs if m)[:300]}); the job stays undone"
+            )
         g = out.results.global_record
         return {
             "results": str(folder / "results.json"),
