@@ -14,7 +14,10 @@ opens within ``max(20 m, v^2 / (2 b) + 15 m)`` of the line; it is granted when
   lanes turning differently);
 * no eligible vehicle that arrived earlier (first come, first served; ties by
   index) wants a conflicting connector;
-* there is room beyond the connector (do not block the box), or the leader moves.
+* there is room beyond the connector for the whole vehicle (do not block the
+  box), now or, behind a moving leader (> 1 m/s), ``ROOM_AHEAD`` s on at its
+  speed (a leader that merely moves let vehicles stop with their tails in the
+  box on short links, closing gridlock cycles around blocks).
 
 A grant is revoked if the light turns against a vehicle that can still stop, and
 after 8 s if the vehicle still has not reached the line (anti-deadlock timeout).
@@ -32,6 +35,7 @@ GRANT_TIMEOUT = 8.0  # [s]
 LONG_VEHICLE = 6.0  # vehicles longer than this swing their tails in turns [m]
 YELLOW_MARGIN = 0.5  # go on yellow only if the line is reached this long before red [s]
 STOP_SIGN_REACH = 3.0  # the front must be this close to the line when stopped [m]
+ROOM_AHEAD = 2.0  # a moving leader's room beyond the junction counts this far on [s]
 
 
 class RuleState:
@@ -155,8 +159,10 @@ def apply(veh, t: float, signals, d: np.ndarray, gap_lead, v_lead) -> np.ndarray
             sw[:, cl_lane] & (long_e[:, None] | (own_len > LONG_VEHICLE))
         )
         blocked = (c_cl & (cl_own[None, :] != e[:, None])).any(1)
-        room = gap_lead[e] >= da[el] + g.length[ce] + veh.length[e] + 1.0
-        room |= v_lead[e] > 1.0
+        span = da[el] + g.length[ce] + veh.length[e] + 1.0  # room needed [m]
+        room = gap_lead[e] >= span
+        # A moving leader: room once it has driven on for ROOM_AHEAD s.
+        room |= (v_lead[e] > 1.0) & (gap_lead[e] + ROOM_AHEAD * v_lead[e] >= span)
         ae = arr[el]
         earlier = (ae[None, :] < ae[:, None]) | (
             (ae[None, :] == ae[:, None]) & (e[None, :] < e[:, None])
