@@ -100,9 +100,12 @@ def test_verdicts_from_intervals():
 @pytest.fixture(scope="module")
 def tiny_study(tmp_path_factory):
     pytest.importorskip("torch")
-    from tests.policy.test_collect import _gl_or_skip
+    import mujoco
 
-    _gl_or_skip()
+    try:
+        mujoco.Renderer(mujoco.MjModel.from_xml_string("<mujoco/>"), 8, 8).close()
+    except Exception as exc:  # noqa: BLE001 - any GL failure means no context
+        pytest.skip(f"no GL context: {exc}")
     from policy.study.run import run_study
 
     out = tmp_path_factory.mktemp("study")
@@ -161,3 +164,81 @@ def test_tiny_study_end_to_end_and_resume(tiny_study):
     new = read_log(out)[n_before:]
     assert sorted(e["job"] for e in new if e["event"] == "start") == sorted(gone)
     assert sum(1 for e in new if e["event"] == "skip") == len(first["ran"]) - 2
+
+
+def _fake_results(preset, root, ds_of):
+    """Job results of a whole study with DS drawn from ``ds_of(model, run)``."""
+    params = {"x13": 20_985_934, "s13": 13_975_470, "cilrs": 12_693_331,
+              "aim": 21_470_722, "lf": 32_644_098, "gf": 40_919_554,
+              "tf": 66_293_634}  # fmt: skip
+    out = {}
+    for job in plan(preset, root):
+        jid = job.id
+        if job.stage == "eval":
+            parts = jid.split("-")
+            # ablation-x13-<policy>-...: the policy; eval-<model>-...: the model
+            model = parts[2] if parts[0] == "ablation" else parts[1]
+            k = int(parts[-1])
+            ds = ds_of(model, k)
+            rc = min(100.0, 1.5 * ds)
+            out[jid] = {"results": f"{jid}/results.json", "checkpoint": "ck",
+                        "ds": ds, "rc": rc, "ip": ds / max(rc, 1.0),
+                        "per_km": {"red_light": 0.1}, "routes": 2, "statuses": [],
+                        "duration_game": 1.0}  # fmt: skip
+        elif job.stage == "taskwise":
+            m = job.config["model"]
+            good = m == "x13"
+            out[jid] = {"checkpoint": "ck", "taskwise": "t.json", "runs": 3,
+                        "std_over": "runs",
+                        "mean": {"wp_mae": 0.1 if good else 0.3,
+                                 "steer_mae": 0.03 if good else 0.02},
+                        "std": {"wp_mae": 0.01, "steer_mae": 0.001}}  # fmt: skip
+        elif job.stage == "specs":
+            out[jid] = {"models": {m: {"params": params[m], "size_mb": 1.0,
+                                       "latency_ms": 1.0, "image_size": 128,
+                                       "memory_mb": None, "checkpoint": "ck"}
+                                   for m in MODELS}, "memory": "n/a"}  # fmt: skip
+        else:
+            out[jid] = {}
+    return out
+
+
+def test_report_tables_plots_and_verdicts_on_known_numbers(tmp_path):
+    pytest.importorskip("torch")
+    from policy.study import report
+
+    preset = get_preset("cpu")  # 3 runs in 1W, 4 weathers in AW
+    level = {"x13": 50.0, "one_of": 50.0, "s13": 30.0, "mlp_only": 35.0,
+             "pid_only": 40.0, "both_must": 33.0, "cilrs": 8.0, "aim": 40.0,
+             "lf": 20.0, "gf": 15.0, "tf": 10.0, "expert": 90.0}  # fmt: skip
+    res = _fake_results(preset, tmp_path, lambda m, k: level[m] + 0.5 * k)
+    paths = report.write_all(preset, tmp_path, res, {"a": "b"})
+    study = json.loads((tmp_path / "study.json").read_text())
+    cell = study["driving"]["1W-N"]["x13"]
+    assert cell["runs"] == 3 and cell["ds"] == pytest.approx(50.5)
+    assert cell["ds_std"] == pytest.approx(0.5)  # sample std of 50, 50.5, 51
+    assert cell["sources"] == [f"eval-x13-1W-1W-N-{k}/results.json" for k in range(3)]
+    aw = study["driving"]["AW-A"]["aim"]
+    assert aw["runs"] == 4 and aw["ds"] == pytest.approx(40.75)
+    assert study["ablation"]["1W-A"]["mlp_only"]["ds"] == pytest.approx(35.5)
+    verdict = {f["n"]: f["verdict"] for f in study["findings"]}
+    # x13 is best everywhere, its ablations below it, fewer params than AIM
+    assert verdict[2] == HOLDS and verdict[6] == HOLDS and verdict[3] == HOLDS
+    # same DS in every scenario: "all models suffer" has only overlaps
+    assert verdict[1] == OPEN
+    # RC 1.5 DS: x13's RC (75) beats AIM's (60): AIM is not the highest
+    assert verdict[4] == FAILS
+    # waypoints better (holds), steer worse than CILRS (holds), comparators not run
+    f7 = study["findings"][6]
+    assert f7["verdict"] == OPEN and f7["counts"][FAILS] == 0
+    assert f7["counts"][HOLDS] == 4 * 4 + 4  # wp vs 4 models + steer, per scenario
+    rows = (tmp_path / "driving.csv").read_text().splitlines()
+    assert rows[0].startswith("scenario,row,DS,DS_std,runs,RC,IP")
+    assert len(rows) == 1 + 4 * 8
+    first = rows[1].split(",")
+    assert first[:5] == ["1W-N", "x13", "50.500", "0.500", "3"]
+    assert first[-4:] == ["48.428", "1.467", "84.270", "0.625"]  # the paper's
+    assert "not run" in (tmp_path / "taskwise.md").read_text()
+    assert any(p.endswith("ds.png") for p in paths)
+    assert (tmp_path / "plots" / "rc_ip.png").read_bytes()[:4] == b"\x89PNG"
+    assert "**Verdict: holds**" in (tmp_path / "findings.md").read_text()
