@@ -246,10 +246,14 @@ class RouteRunner:
 
     # ------------------------------------------------------------------ world
     def _road_map(self, town: str):
-        """The town's road map (``planner.road_map_for``), loaded once."""
+        """The town's road map (``planner.road_map_for``), loaded once.
+
+        The route planner's (``planner.planner_for``, cached per process, which
+        ``plan_route`` has just used): the same seed-0 road map, not read again.
+        """
         rm = self._road_maps.get(town)
         if rm is None:
-            rm = self._road_maps[town] = planner.road_map_for(town)
+            rm = self._road_maps[town] = planner.planner_for(town).road_map
         return rm
 
     def _world_for(self, key: tuple, build: Callable[[], Any]):
