@@ -89,7 +89,7 @@ class LaneChangeParams:
     turn_plan: float = 0.5
     mandatory: float = 5.0
     ego_rear: float = 10.0
-    every: int = 4
+    every: int = 8
 
 
 class LaneChangeState:
@@ -129,6 +129,7 @@ class LaneChangeState:
         self.count = 0
         self.count_turn = 0
         self.n_changing = 0
+        self.idx = np.zeros(0, dtype=np.int64)  # vehicles in a move
         self.t = 0.0  # time of the last vehicle step [s]
 
 
@@ -142,12 +143,17 @@ def clear(veh, i: np.ndarray) -> None:
     st.want_conn[i] = -1
     veh.blinker[i] = 0
     veh.lane_offset[i] = 0.0
-    st.n_changing = int(np.count_nonzero(st.from_lane >= 0))
+    _reindex(st)
+
+
+def _reindex(st) -> None:
+    st.idx = (st.from_lane >= 0).nonzero()[0]
+    st.n_changing = len(st.idx)
 
 
 def changing(veh) -> np.ndarray:
     """Indices of the vehicles in a move."""
-    return (veh.lc.from_lane >= 0).nonzero()[0]
+    return veh.lc.idx
 
 
 def _progress(veh, i: np.ndarray, tau: float = 0.0) -> np.ndarray:
@@ -298,11 +304,9 @@ def offsets(veh, pos: np.ndarray, yaw: np.ndarray, tau: float = 0.0) -> None:
     """
     st = veh.lc
     if not st.n_changing:
-        if veh._offset_drawn:
-            veh.lane_offset[:] = 0.0
-            veh._offset_drawn = False
+        veh._offset_drawn = False
         return
-    ch = changing(veh)
+    ch = st.idx
     u = _progress(veh, ch, tau)
     uu = u * u
     q = uu * u * (10.0 - 15.0 * u + 6.0 * uu)
@@ -313,7 +317,6 @@ def offsets(veh, pos: np.ndarray, yaw: np.ndarray, tau: float = 0.0) -> None:
     pos[ch, 0] -= off * np.sin(h)
     pos[ch, 1] += off * np.cos(h)
     yaw[ch] = h + np.arctan(slope)
-    veh.lane_offset[:] = 0.0
     veh.lane_offset[ch] = off
     veh._offset_drawn = True
 
@@ -336,7 +339,8 @@ def step(veh, t: float, gap_cur, v_cur, egos) -> None:
         if len(done):
             st.from_lane[done] = -1
             veh.blinker[done] = 0
-            st.n_changing -= len(done)
+            veh.lane_offset[done] = 0.0
+            _reindex(st)
     if not p.enabled or veh._tick % p.every != 3:
         return
     _decide(veh, t, gap_cur, v_cur, egos)
@@ -494,11 +498,23 @@ def _decide(veh, t: float, gap_cur, v_cur, egos) -> None:
         if lane_t in taken:
             continue
         taken.add(lane_t)
-        _start(veh, int(ci[k]), lane_t, float(s_t[k]), float(li[k]), t)
+        near = (
+            int(jl[k]),
+            float(gap_l[k]),
+            int(jf[k]) if has_f[k] else -1,
+            float(gap_x[k]),
+        )
+        _start(veh, int(ci[k]), lane_t, float(s_t[k]), float(li[k]), t, near)
 
 
-def _start(veh, i: int, lane_t: int, s_t: float, length: float, t: float) -> None:
-    """Move vehicle ``i``'s lane state onto ``lane_t``; its pose keeps an offset."""
+def _start(veh, i: int, lane_t: int, s_t: float, length: float, t: float, near):
+    """Move vehicle ``i``'s lane state onto ``lane_t``; its pose keeps an offset.
+
+    ``near`` is ``(leader, gap [m], follower, obstacle gap [m])`` in the target
+    lane (-1 / inf: none): the odometer leader and obstacle tables of
+    ``Vehicles`` are updated for the mover and its new follower until their
+    next searches.
+    """
     g, st = veh.graph, veh.lc
     old, s_old = int(veh.lane[i]), float(veh.s[i])
     p_old = g.xyz(np.array([old]), np.array([s_old]))[0]
@@ -520,7 +536,7 @@ def _start(veh, i: int, lane_t: int, s_t: float, length: float, t: float) -> Non
     st.signal_t[i] = np.inf
     st.count += 1
     st.count_turn += int(st.want[i] >= 0)
-    st.n_changing += 1
+    _reindex(st)
     veh.lane[i], veh.s[i] = lane_t, s_t
     path = [lane_t]
     if st.want[i] == lane_t and st.want_conn[i] >= 0:
@@ -535,5 +551,23 @@ def _start(veh, i: int, lane_t: int, s_t: float, length: float, t: float) -> Non
     veh.state.clear(np.array([i]))
     veh._new_lane(np.array([i]))
     veh._cum_cache = None
-    veh._lead = veh._obs = None
+    lead, gap, follower, gap_x = near
+    if veh._lead is not None:
+        g0, j, oj = veh._lead
+        odo = veh.odo
+        if lead >= 0 and math.isfinite(gap):
+            g0[i], j[i], oj[i] = gap - 0.2 + odo[i], lead, odo[lead]
+        else:
+            g0[i], j[i], oj[i] = np.inf, i, odo[i]
+        if follower >= 0:
+            now = g0[follower] - odo[follower] + (odo[j[follower]] - oj[follower])
+            f_gap = (s_t - veh._half[i]) - (veh.s[follower] + veh._half[follower])
+            if veh.lane[follower] != lane_t:  # on the lane before
+                f_gap += float(g.length[veh.lane[follower]])
+            if f_gap < now:
+                g0[follower] = f_gap - 0.2 + odo[follower]
+                j[follower], oj[follower] = i, odo[i]
+    if veh._obs is not None:
+        veh._obs[0][i] = gap_x + veh.odo[i]
+        veh._obs[1][i] = 0.0
     veh._refresh_v0()
