@@ -30,7 +30,10 @@ prints "x13 (cpu preset) closed loop: N x real time" for the whole machine.
 
 ``--workers 1,2`` runs the expert once per count (N workers pinned to N cores from
 ``--cpu``) and prints the wall-clock speed-up over the first count; on a loaded
-machine compare the CPU seconds per simulated second instead (printed per run).
+machine compare the CPU seconds per simulated second instead (printed per run), and
+the speed-up they bound. Linux's scheduler autogroup shares the CPU per session, so
+on a busy machine N workers of one command get about the CPU time of one: the
+wall-clock speed-up is only meaningful on idle cores.
 """
 
 from __future__ import annotations
@@ -190,7 +193,9 @@ def expert(args, tmp: Path, extra: list[str]) -> None:
     for n, wall, cpu_s, _, h in runs[1:]:
         print(f"speed-up {n} workers over {n0}: {wall0 / wall:.2f}x wall clock "
               f"(ideal {n / n0:.0f}x on idle cores), CPU per simulated second "
-              f"{cpu_s / cpu0:.2f}x of {n0} worker(s); state hashes "
+              f"{cpu_s / cpu0:.2f}x of {n0} worker(s), so at most "
+              f"{n * cpu0 / (n0 * cpu_s):.2f}x on {n} idle cores (routes perfectly "
+              f"balanced); state hashes "
               f"{'identical' if h == h0 else 'DIFFER'}")  # fmt: skip
 
 
