@@ -15,9 +15,9 @@ opens within ``max(20 m, v^2 / (2 b) + 15 m)`` of the line; it is granted when
 * no eligible vehicle that arrived earlier (first come, first served; ties by
   index) wants a conflicting connector;
 * there is room beyond the connector for the whole vehicle (do not block the
-  box), now or, behind a moving leader (> 1 m/s), ``ROOM_AHEAD`` s on at its
-  speed (a leader that merely moves let vehicles stop with their tails in the
-  box on short links, closing gridlock cycles around blocks).
+  box), now (``ROOM_AHEAD`` = 0 s of a moving leader's travel counted: a leader
+  that merely moved let vehicles stop with their tails in the box on Town05's
+  16 m links, closing gridlock cycles around blocks).
 
 A grant is revoked if the light turns against a vehicle that can still stop, and
 after 8 s if the vehicle still has not reached the line (anti-deadlock timeout).
@@ -35,7 +35,7 @@ GRANT_TIMEOUT = 8.0  # [s]
 LONG_VEHICLE = 6.0  # vehicles longer than this swing their tails in turns [m]
 YELLOW_MARGIN = 0.5  # go on yellow only if the line is reached this long before red [s]
 STOP_SIGN_REACH = 3.0  # the front must be this close to the line when stopped [m]
-ROOM_AHEAD = 2.0  # a moving leader's room beyond the junction counts this far on [s]
+ROOM_AHEAD = 0.0  # a moving leader's travel counted as room [s] (none)
 
 
 class RuleState:
