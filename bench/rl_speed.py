@@ -8,7 +8,8 @@
    actions keep the car moving along the route (a pure-pursuit driver, its cost
    excluded from the rate).
 2. ``gymnasium.vector.AsyncVectorEnv`` with N worker processes (default context):
-   env steps/s of all workers together, and the scaling over N = 1.
+   env steps/s of all workers together, the scaling over N = 1, and env steps per
+   CPU second of all processes (flat in N: the wall rate scales with free cores).
 
 Also prints the load average and the CPUs, since other jobs share the machine.
 """
@@ -74,22 +75,42 @@ def _make(routes: str, size: int, ppm: float):
     return thunk
 
 
-def vector(routes: str, steps: int, procs: int, size: int, ppm: float) -> float:
-    """Env steps/s (all workers) of AsyncVectorEnv with ``procs`` workers."""
+def vector(routes: str, steps: int, procs: int, size: int, ppm: float):
+    """``(env steps/s, env steps per CPU second)`` of AsyncVectorEnv, ``procs`` workers.
+
+    The CPU seconds are the workers' (counted when they exit) plus this process's,
+    set-up and warm-up excluded by subtracting a run of the same set-up without the
+    timed steps; equal per-CPU-second rates for 1 and N workers mean the work per
+    step does not grow with N, i.e. the wall rate scales with free cores.
+    """
+    import resource
+
     from gymnasium.vector import AsyncVectorEnv
 
-    venv = AsyncVectorEnv([_make(routes, size, ppm) for _ in range(procs)])
-    venv.reset(seed=0)
-    act = np.tile(np.array([0.0, 0.4], np.float32), (procs, 1))
-    for _ in range(20):
-        venv.step(act)
-    t0 = time.perf_counter()
+    def run(k: int) -> tuple[float, float]:
+        ru0 = resource.getrusage(resource.RUSAGE_CHILDREN)
+        c0 = time.process_time()
+        venv = AsyncVectorEnv([_make(routes, size, ppm) for _ in range(procs)])
+        venv.reset(seed=0)
+        act = np.tile(np.array([0.0, 0.4], np.float32), (procs, 1))
+        for _ in range(20):
+            venv.step(act)
+        t0 = time.perf_counter()
+        for _ in range(k):
+            venv.step(act)
+        wall = time.perf_counter() - t0
+        venv.close()
+        ru1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+        cpu = (ru1.ru_utime + ru1.ru_stime - ru0.ru_utime - ru0.ru_stime) + (
+            time.process_time() - c0
+        )
+        return wall, cpu
+
     k = max(steps // procs, 1)
-    for _ in range(k):
-        venv.step(act)
-    rate = k * procs / (time.perf_counter() - t0)
-    venv.close()
-    return rate
+    wall, cpu = run(k)
+    _, cpu0 = run(0)  # the same set-up and warm-up, no timed steps
+    n = k * procs
+    return n / wall, n / max(cpu - cpu0, 1e-9)
 
 
 def main() -> int:
@@ -119,11 +140,12 @@ def main() -> int:
         os.sched_setaffinity(0, allowed)
     base = None
     for n in a.procs:
-        rate = vector(a.routes, a.steps, n, 64, 2.0)
+        rate, per_cpu = vector(a.routes, a.steps, n, 64, 2.0)
         base = base or rate
         print(
             f"AsyncVectorEnv, {n} process(es), BEV 64 px: {rate:.0f} env steps/s "
-            f"(x{rate / base:.2f} over 1)"
+            f"(x{rate / base:.2f} over 1), {per_cpu:.0f} env steps per CPU second "
+            f"of all processes; load average {os.getloadavg()[0]:.1f}"
         )
     return 0
 
