@@ -1,6 +1,6 @@
 """Build hook: ``mjtown-gymnasium.pth`` at the wheel root (regular, editable).
 
-See ``leaderboard/rl/autoload.py``; everything else is in pyproject.toml.
+See ``mjtown_gym_autoload.py``; everything else is in pyproject.toml.
 """
 
 import os

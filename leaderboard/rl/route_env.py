@@ -373,7 +373,7 @@ def register_envs() -> None:
     """Register ``mjtown/Route-v0`` (idempotent; also done on gymnasium's import)."""
     from gymnasium.envs import registration
 
-    from leaderboard.rl.autoload import register_all
+    from mjtown_gym_autoload import register_all
 
     register_all(registration)
 
