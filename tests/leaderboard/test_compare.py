@@ -244,7 +244,7 @@ def test_real_runs_two_seeds_pass_and_a_worse_agent_fails(tmp_path):
     for name, agent, seed in plan:
         runs[name] = tmp_path / f"{name}.json"
         subset = ("--routes", "town03_tiny", "--routes-subset", "0-19")
-        ckpt = ("--checkpoint", str(runs[name]), "-q")
+        ckpt = ("--checkpoint", str(runs[name]), "--workers", "2", "-q")
         args = (*subset, "--agent", agent, "--seed", str(seed), *ckpt)
         p = lb("run", *args, timeout=1500)
         assert p.returncode == 0, p.stderr
