@@ -130,6 +130,7 @@ class LaneChangeState:
         self.count_turn = 0
         self.n_changing = 0
         self.idx = np.zeros(0, dtype=np.int64)  # vehicles in a move
+        self.conns: dict[int, list] = {}  # lane -> (lane of its road, connector)
         self.t = 0.0  # time of the last vehicle step [s]
 
 
@@ -204,16 +205,17 @@ def entered_lane(veh, i: np.ndarray) -> None:
         & ((g.left[lane] >= 0) | (g.right[lane] >= 0))
         & st.allowed[i]
     ]
+    cache = st.conns
     for k in cand:
         if veh.rng.random() >= p.turn_plan:
             continue
         lane_k = int(veh.lane[k])
-        conns = [
-            (w, int(c))
-            for w in _group(g, lane_k)
-            for c in g.succ[w, : g.n_succ[w]]
-            if not veh.blocked[c]
-        ]
+        every = cache.get(lane_k)
+        if every is None:
+            every = cache[lane_k] = [
+                (w, int(c)) for w in _group(g, lane_k) for c in g.succ[w, : g.n_succ[w]]
+            ]
+        conns = [wc for wc in every if not veh.blocked[wc[1]]]
         if not conns:
             continue
         w, c = conns[int(veh.rng.integers(len(conns)))]
