@@ -15,11 +15,11 @@ $(STAMP): pyproject.toml
 	$(VENV)/bin/pip install -q -e '.[test]'
 	touch $(STAMP)
 
-# The policy side (torch CPU build, efficientnet-pytorch, tensorboard) and the Ray
-# backend: tests and `policy ...`; the benchmark itself (`make run`) installs and
-# runs without them.
+# The policy side (torch CPU build, efficientnet-pytorch, tensorboard), the Ray
+# backend and PPO (stable-baselines3): tests and `policy ...`; the benchmark
+# itself (`make run`) installs and runs without them.
 $(PSTAMP): $(STAMP)
-	$(VENV)/bin/pip install -q -e '.[test,policy,ray]'
+	$(VENV)/bin/pip install -q -e '.[test,policy,ray,rl]'
 	touch $(PSTAMP)
 
 gl:
