@@ -117,8 +117,12 @@ class _SigintWatch:
     def __init__(self) -> None:
         self.watching = False
         self.user = False
+        self.ignored = False
 
     def __enter__(self):
+        # SIGINT ignored (e.g. a job started in the background by a shell): no
+        # Ctrl-C can reach the evaluator, so a KeyboardInterrupt is the agent's.
+        self.ignored = signal.getsignal(signal.SIGINT) is signal.SIG_IGN
         if (
             threading.current_thread() is threading.main_thread()
             and signal.getsignal(signal.SIGINT) is signal.default_int_handler
@@ -138,7 +142,7 @@ class _SigintWatch:
 
     def agents_own(self) -> bool:
         """True if a ``KeyboardInterrupt`` just caught came from the agent."""
-        return self.watching and not self.user
+        return self.ignored or (self.watching and not self.user)
 
 
 def fault_message(what: str, exc: BaseException) -> str:

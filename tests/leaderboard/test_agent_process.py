@@ -2,6 +2,7 @@
 
 import json
 import os
+import signal
 from pathlib import Path
 
 import numpy as np
@@ -31,6 +32,11 @@ MESSAGES = {
     "sleep10": "run_step took more than its 1 s budget",
     "alloc4g": "run_step raised MemoryError",
 }
+
+
+def _default_sigint() -> None:
+    """Ctrl-C reaches the evaluator even when the tests run with SIGINT ignored."""
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
 
 
 def short_routes(path: Path, starts=STARTS) -> Path:
@@ -291,7 +297,7 @@ def test_the_user_stops_the_run_and_the_agent_process_goes_with_it(tmp_path, how
             "--agent-config", str(cfg), "--checkpoint", str(tmp_path / "r.json"),
             "--no-traffic", "-q"),
         cwd=tmp_path, env=env(), stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-        text=True,
+        text=True, preexec_fn=_default_sigint,
     )  # fmt: skip
     try:
         t0 = time.monotonic()
