@@ -165,14 +165,8 @@ class Comparison:
 
 
 def load(path) -> Results:
-    """``Results.load`` with a one-line error naming the file."""
-    try:
-        return Results.load(path)
-    except (OSError, ValueError, KeyError, TypeError) as exc:
-        raise ValueError(
-            f"results file {str(path)!r}: expected a leaderboard results JSON: "
-            f"{' '.join(str(exc).split())}; to fix, pass the --checkpoint file of a run"
-        ) from exc
+    """``Results.load_checked``: a one-line error naming the file."""
+    return Results.load_checked(path)
 
 
 def keyed(records: Sequence[RouteRecord]) -> dict[Key, RouteRecord]:

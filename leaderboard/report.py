@@ -42,14 +42,8 @@ THUMB_QUALITY = 88  # JPEG quality of infraction thumbnails
 
 
 def load_results(path) -> Results:
-    """``Results.load`` with a one-line error naming the file."""
-    try:
-        return Results.load(path)
-    except (OSError, ValueError, KeyError, TypeError) as exc:
-        raise ValueError(
-            f"results file {str(path)!r}: expected a leaderboard results JSON: "
-            f"{' '.join(str(exc).split())}; to fix, pass the --checkpoint file of a run"
-        ) from exc
+    """``Results.load_checked``: a one-line error naming the file."""
+    return Results.load_checked(path)
 
 
 @dataclass

@@ -505,6 +505,18 @@ class Results:
         with open(path, encoding="utf-8") as f:
             return cls.from_json(json.load(f))
 
+    @classmethod
+    def load_checked(cls, path: str | os.PathLike) -> Results:
+        """``load`` with a one-line ``ValueError`` naming the file and the fix."""
+        try:
+            return cls.load(path)
+        except (OSError, ValueError, KeyError, TypeError) as exc:
+            raise ValueError(
+                f"results file {str(path)!r}: expected a leaderboard results JSON: "
+                f"{' '.join(str(exc).split())}; to fix, pass the --checkpoint file "
+                "of a run"
+            ) from exc
+
     def merge(self, new: Iterable[RouteRecord], total: int | None = None) -> Results:
         """Add route records (resume): a new record for an index replaces the old.
 

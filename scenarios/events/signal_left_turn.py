@@ -23,38 +23,19 @@ from __future__ import annotations
 
 import math
 
-from scenarios.events.base import EventNotApplicable
-from scenarios.events.crossing import CrossingEvent
 from scenarios.events.registry import register_event
-from sim.traffic.signals import LightState
+from scenarios.events.signal_turn import SignalizedTurn
 
 ONCOMING_TOLERANCE = math.radians(35.0)  # [rad] off exactly opposite headings
-NPC_SPEED = 6.9  # [m/s] CARLA's _target_vel
 
 
 @register_event
-class SignalizedLeftTurn(CrossingEvent):
+class SignalizedLeftTurn(SignalizedTurn):
     """CARLA Scenario 8; see the module docstring."""
 
     name = "Scenario8"
     description = "the ego turns left across oncoming traffic with right of way"
-    infractions_tested = ("collisions_vehicle",)
-    needs_signal = True
-    npc_speed = NPC_SPEED
-    hold = 20.0
+    ego_turn = "left"
 
-    def _plan(self) -> None:
-        super()._plan()
-        if self.road_map.lanes[self.entry.connector].turn != "left":
-            raise EventNotApplicable(f"{self.name}: the ego does not turn left")
-
-    def _suits(self, lane: int, connector: int) -> bool:
-        if self.road_map.lanes[self.entry.connector].turn != "left":
-            return False
-        if self.road_map.lanes[connector].turn != "straight":
-            return False
+    def _approach_suits(self, lane: int) -> bool:
         return abs(abs(self._approach_turn(lane)) - math.pi) < ONCOMING_TOLERANCE
-
-    def _signals(self, world, t: float) -> None:
-        for light in (self.ego_light, self.other_light):
-            self.hold_light(world, light, LightState.GREEN, t + self.hold)

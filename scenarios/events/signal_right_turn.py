@@ -30,30 +30,19 @@ from __future__ import annotations
 import math
 
 from scenarios.events import geometry
-from scenarios.events.base import EventNotApplicable
-from scenarios.events.crossing import CrossingEvent
 from scenarios.events.registry import register_event
-from sim.traffic.signals import LightState
+from scenarios.events.signal_turn import SignalizedTurn
 
 SIDE_TOLERANCE = math.radians(35.0)  # [rad] off a right-angle approach
-NPC_SPEED = 6.9  # [m/s] CARLA's _target_vel
 
 
 @register_event
-class SignalizedRightTurn(CrossingEvent):
+class SignalizedRightTurn(SignalizedTurn):
     """CARLA Scenario 9; see the module docstring."""
 
     name = "Scenario9"
     description = "the ego turns right as traffic from its left comes"
-    infractions_tested = ("collisions_vehicle",)
-    needs_signal = True
-    npc_speed = NPC_SPEED
-    hold = 20.0
-
-    def _plan(self) -> None:
-        super()._plan()
-        if self.road_map.lanes[self.entry.connector].turn != "right":
-            raise EventNotApplicable(f"{self.name}: the ego does not turn right")
+    ego_turn = "right"
 
     def _conflicts(self, ego_connector: int, connector: int) -> bool:
         rm = self.road_map
@@ -61,17 +50,8 @@ class SignalizedRightTurn(CrossingEvent):
         merge = bool(set(a.successors) & set(b.successors))
         return merge or geometry.conflicts(rm, ego_connector, connector)
 
-    def _suits(self, lane: int, connector: int) -> bool:
-        rm = self.road_map
-        if rm.lanes[self.entry.connector].turn != "right":
-            return False
-        if rm.lanes[connector].turn != "straight":
-            return False
-        if geometry.light_of(rm, lane) < 0:
+    def _approach_suits(self, lane: int) -> bool:
+        if geometry.light_of(self.road_map, lane) < 0:
             return False
         # From the ego's left: its heading is the ego's turned 90 deg clockwise.
         return abs(self._approach_turn(lane) + 0.5 * math.pi) < SIDE_TOLERANCE
-
-    def _signals(self, world, t: float) -> None:
-        for light in (self.ego_light, self.other_light):
-            self.hold_light(world, light, LightState.GREEN, t + self.hold)
