@@ -44,7 +44,7 @@ from leaderboard.rl.route_env import (
 )
 from leaderboard.rl.task import RewardConfig, RouteTask
 from leaderboard.runner import contact_positions
-from sim.errors import PhysicsDivergedError
+from worlds.errors import PhysicsDivergedError
 from sim.types import Control, Pose2D
 
 

@@ -59,7 +59,7 @@ from sim import spaces as sp
 from sim import suites as sensor_suites
 from sim.bev import BevConfig
 from sim.env import gl_fork_guard
-from sim.errors import PhysicsDivergedError
+from worlds.errors import PhysicsDivergedError
 from sim.types import Control, Pose2D
 
 DIVERGED = "Physics diverged"

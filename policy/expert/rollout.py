@@ -21,7 +21,7 @@ import numpy as np
 
 from policy.expert.expert import ExpertAgent, ExpertConfig
 from sim import car_constants as cc
-from sim.semantics import SemanticClass
+from worlds.semantics import SemanticClass
 from sim.types import Pose2D
 
 _DRIVABLE = {

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 from dm_control import mjcf
 
-from sim import semantics
+from worlds import semantics
 from sim.traffic.config import (
     VEHICLE_TYPES,
     TrafficConfig,

@@ -40,7 +40,7 @@ import numpy as np
 from dm_control import mjcf
 
 from sim import car_constants as cc
-from sim import semantics
+from worlds import semantics
 from sim.traffic.walkgraph import (
     SEG_CUM,
     SEG_DIR,

@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 from dm_control import mjcf
 
-from sim import semantics
+from worlds import semantics
 from sim.car import Car, CarHandle
 from sim.sensors import GroundLabeler
 from sim.testing_worlds import flat_world

@@ -1,9 +1,19 @@
-"""Errors raised by the simulator: each says what was expected, what came, the fix."""
+"""The project's errors: one root, ``MjtownError``; each says expected, got, the fix.
+
+Every error class of mjtown derives from ``MjtownError``, so a caller can catch all
+of them in one clause. ``SimError`` is the root of the errors raised while building
+or running a world (and of the file errors of the scenario layer above it); errors
+specific to a higher layer derive from ``MjtownError`` where they are defined.
+"""
 
 from __future__ import annotations
 
 
-class SimError(Exception):
+class MjtownError(Exception):
+    """Base class of every mjtown error."""
+
+
+class SimError(MjtownError):
     """Base class of mjtown simulator errors."""
 
 
