@@ -15,7 +15,7 @@ import time
 import mujoco
 import numpy as np
 
-from sim import semantics
+from worlds import semantics
 from sim.car import Car, CarHandle, flat_world
 from sim.types import Control, Pose2D
 

@@ -44,7 +44,7 @@ from leaderboard.autoagents.autonomous_agent import (
     Track,
     downsample_route,
 )
-from sim.errors import InvalidSensorConfigError, SimError
+from worlds.errors import InvalidSensorConfigError, SimError
 from sim.sensors import specs as S
 from sim.sensors.specs import SensorSpec
 from sim.types import Control

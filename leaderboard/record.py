@@ -18,7 +18,7 @@ Columns (T rows, one per 20 Hz control step):
 | ``wall`` | (T,) | float64 | wall-clock seconds in the agent's ``run_step`` |
 
 Contacts are a ragged table (C rows): ``contact_step``, ``contact_geom``,
-``contact_class`` (``sim.semantics.SemanticClass``), ``contact_actor`` (a stable id:
+``contact_class`` (``worlds.semantics.SemanticClass``), ``contact_actor`` (a stable id:
 ``"npc_3"``, ``"ped_7"`` or ``"static:<geom id>"``) and ``contact_pos`` (C, 3) [m].
 Events are ``(step, name)`` pairs (scenario events triggered, for the report).
 """
@@ -38,7 +38,7 @@ from typing import Any, NamedTuple
 import numpy as np
 
 from scenarios.planner import DenseRoute
-from sim.errors import EpisodeFinishedError
+from worlds.errors import EpisodeFinishedError
 from sim.fileio import atomic_write
 
 RECORD_FORMAT = 1

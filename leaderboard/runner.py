@@ -55,7 +55,7 @@ from scenarios import planner, scenario_file, suites
 from scenarios import weather as wx
 from scenarios.events.runner import ScenarioEvents
 from sim import car_constants as cc
-from sim.errors import PhysicsDivergedError
+from worlds.errors import PhysicsDivergedError
 from sim.sensors.specs import CAMERA_RGB, CAMERA_SEG, SensorSpec
 from sim.types import Control, Pose2D
 

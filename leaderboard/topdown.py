@@ -18,7 +18,7 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
-from sim.semantics import GROUP_STATIC_COLLISION, SemanticClass
+from worlds.semantics import GROUP_STATIC_COLLISION, SemanticClass
 
 C = SemanticClass
 FONT = cv2.FONT_HERSHEY_SIMPLEX

@@ -31,7 +31,7 @@ import cv2
 import numpy as np
 
 from leaderboard import topdown
-from sim import semantics
+from worlds import semantics
 from sim.fileio import atomic_write
 
 log = logging.getLogger(__name__)

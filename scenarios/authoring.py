@@ -41,7 +41,7 @@ from scenarios.authoring_check import Parsed, check_file
 from scenarios.authoring_meta import ActorSpec, MetaReader, Placement
 from scenarios.authoring_place import PlacementError, resolve
 from scenarios.lint import Problem
-from sim.errors import SimError
+from worlds.errors import SimError
 
 
 class ScenarioFileError(SimError, ValueError):

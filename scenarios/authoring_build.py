@@ -21,7 +21,7 @@ from dm_control import mjcf
 
 from scenarios.authoring_check import GeomInfo, Parsed, _elements
 from scenarios.lint import Problem
-from sim import semantics
+from worlds import semantics
 
 _SKIP = {"class", "childclass"}
 _ELEMENT_NAME = re.compile(r"Element name '([^']*)'")

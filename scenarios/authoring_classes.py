@@ -3,7 +3,7 @@
 A geom says what it is with ``class="NAME"`` (on the geom, or ``childclass`` on a
 body above it) or with ``user="ID"``; the loader turns that into the geom's
 ``user`` (the class id that segmentation and LiDAR read), its geom groups and its
-contact bits (``sim.semantics``). Names are the 23 CARLA 0.9.10 tags in snake case
+contact bits (``worlds.semantics``). Names are the 23 CARLA 0.9.10 tags in snake case
 (``traffic_sign``, ``guard_rail``, ...; ``unlabeled`` and ``sky`` excepted: no
 prop is either) plus a few prop aliases, which also pick a default colour:
 
@@ -26,8 +26,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from sim import semantics
-from sim.semantics import PALETTE, SemanticClass
+from worlds import semantics
+from worlds.semantics import PALETTE, SemanticClass
 
 # Classes whose surfaces wheels drive on: their collision geoms carry the ground
 # bit as well as the obstacle bit (as the town's bridge decks do).
@@ -52,9 +52,9 @@ class ClassInfo:
 
     Attributes:
         name: the name written in ``class=`` (a CARLA tag or an alias).
-        cls: semantic class id (``sim.semantics.SemanticClass``).
+        cls: semantic class id (``worlds.semantics.SemanticClass``).
         rgba: default colour when the geom gives none.
-        bits: contype = conaffinity of its collision geom (``sim.semantics``).
+        bits: contype = conaffinity of its collision geom (``worlds.semantics``).
     """
 
     name: str

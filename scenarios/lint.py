@@ -334,7 +334,7 @@ class _RoutesLint:
             )
 
     def open_route(self, attrs: dict) -> None:
-        from sim.errors import SimError
+        from worlds.errors import SimError
         from worlds import towns
 
         line = self.parser.CurrentLineNumber

@@ -25,7 +25,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from sim.errors import SimError
+from worlds.errors import SimError
 from worlds.roadmap import Lane, RoadMap
 
 HOP_RESOLUTION = 1.0  # [m] spacing of dense route points, as CARLA's planner

@@ -29,7 +29,7 @@ from pathlib import Path
 
 import numpy as np
 
-from sim.errors import SimError
+from worlds.errors import SimError
 from sim.fileio import atomic_write
 from worlds import towns
 

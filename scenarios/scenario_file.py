@@ -41,7 +41,7 @@ from pathlib import Path
 import numpy as np
 
 from scenarios.json_lines import LineScanner, field_name
-from sim.errors import SimError
+from worlds.errors import SimError
 from sim.fileio import atomic_write
 
 DATA_DIR = Path(__file__).resolve().parent / "data" / "scenarios"

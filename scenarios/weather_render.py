@@ -32,7 +32,7 @@ from dm_control import mjcf
 
 from scenarios.weather import Weather
 from scenarios.weather_look import Look, derive_look, tone_lut
-from sim.semantics import GROUP_STATIC_VISUAL, SemanticClass
+from worlds.semantics import GROUP_STATIC_VISUAL, SemanticClass
 from sim.sensors.rain import RainOverlay
 
 WET_MATERIAL = "wx_wet_road"

@@ -23,7 +23,7 @@ import numpy as np
 from scenarios.weather import PRESETS, Weather, load
 from scenarios.weather_render import WeatherState, apply_to_mjcf, apply_to_model
 from sim.car import Car, CarHandle
-from sim.semantics import SemanticClass
+from worlds.semantics import SemanticClass
 from sim.sensors import SensorSuite, mount_sensors
 from sim.suites import paper_cameras
 from sim.types import Pose2D

@@ -30,7 +30,7 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
-from sim.semantics import SemanticClass
+from worlds.semantics import SemanticClass
 
 CHANNELS = ("road", "lanes", "route", "vehicles", "walkers", "lights", "stops")
 HISTORY = (0, 5, 10, 15)  # control steps back (20 Hz) of the actor layers

@@ -8,7 +8,7 @@ steering input rate limit and speed-dependent steering curve as CARLA's (UE4) ve
 throttle and brake in [0, 1], a hand brake on the rear wheels and a reverse gear. Brake
 damping rises steeply as the car comes to rest, so a braked car holds on slopes.
 
-Geom conventions (``sim.semantics``): every geom carries class 10 (VEHICLE) in ``user``;
+Geom conventions (``worlds.semantics``): every geom carries class 10 (VEHICLE) in ``user``;
 chassis collision boxes are in group 3 with contype = conaffinity = GROUND_BIT |
 OBSTACLE_BIT, wheel collision spheres in group 4 with GROUND_BIT only, visual shell
 geoms in group 2 without contacts.
@@ -23,7 +23,7 @@ import numpy as np
 from dm_control import mjcf
 
 from sim import car_constants as cc
-from sim import semantics
+from worlds import semantics
 from sim.testing_worlds import flat_world
 from sim.types import Control, Pose2D, VehicleState
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from sim.errors import TimestepError
+from worlds.errors import TimestepError
 
 
 @dataclass(frozen=True)

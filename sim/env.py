@@ -62,8 +62,8 @@ from pettingzoo import ParallelEnv
 
 from sim import spaces as sp
 from sim import suites
-from sim.errors import PhysicsDivergedError
-from sim.semantics import SemanticClass
+from worlds.errors import PhysicsDivergedError
+from worlds.semantics import SemanticClass
 from sim.sensors import SensorSpec
 from sim.types import Control
 from sim.world import World

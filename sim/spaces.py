@@ -11,7 +11,7 @@ from collections.abc import Sequence
 import numpy as np
 from gymnasium import spaces
 
-from sim.semantics import NUM_CLASSES
+from worlds.semantics import NUM_CLASSES
 from sim.sensors import SensorSpec
 from sim.types import Control, VehicleState
 

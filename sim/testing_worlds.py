@@ -6,7 +6,7 @@ from collections.abc import Sequence
 
 from dm_control import mjcf
 
-from sim import semantics
+from worlds import semantics
 from sim.config import SimConfig
 
 _GROUND = int(semantics.SemanticClass.GROUND)

@@ -27,7 +27,7 @@ import numpy as np  # noqa: E402
 
 from sim import suites  # noqa: E402
 from sim.lane_follower import LaneFollower  # noqa: E402
-from sim.semantics import RENDER_GEOMGROUP, colorize  # noqa: E402
+from worlds.semantics import RENDER_GEOMGROUP, colorize  # noqa: E402
 
 log = logging.getLogger(__name__)
 

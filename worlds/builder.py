@@ -25,7 +25,7 @@ from pathlib import Path
 import numpy as np
 from dm_control import mjcf
 
-from sim import semantics as S
+from worlds import semantics as S
 from worlds.meshmerge import MergedMesh, merge
 from worlds.roadmap import RoadMap
 from worlds.scenery import Prim, Scenery, TownStyle

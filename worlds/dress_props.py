@@ -12,7 +12,7 @@ from functools import cached_property
 
 import numpy as np
 
-from sim.semantics import SemanticClass as C
+from worlds.semantics import SemanticClass as C
 from worlds import dress_geom as g
 from worlds import dress_raster as R
 from worlds.roadmap import RoadMap, StopSign, TrafficLight

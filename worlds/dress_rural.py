@@ -10,7 +10,7 @@ import math
 
 import numpy as np
 
-from sim.semantics import SemanticClass as C
+from worlds.semantics import SemanticClass as C
 from worlds import dress_raster as R
 from worlds.scenery import MeshPart, Prim
 

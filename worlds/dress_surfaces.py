@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from sim.semantics import SemanticClass as C
+from worlds.semantics import SemanticClass as C
 from worlds import dress_geom as g
 from worlds.roadmap import Lane, RoadMap
 from worlds.scenery import MeshPart

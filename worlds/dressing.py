@@ -20,7 +20,7 @@ import dataclasses
 
 import numpy as np
 
-from sim.semantics import SemanticClass as C
+from worlds.semantics import SemanticClass as C
 from worlds import dress_geom as g
 from worlds import dress_raster as R
 from worlds.dress_blocks import block_rows, find_blocks, paving

@@ -349,7 +349,7 @@ class Surface:
     them to label ground hits and to tell road from sidewalk.
 
     Attributes:
-        cls: semantic class id (``sim.semantics.SemanticClass``).
+        cls: semantic class id (``worlds.semantics.SemanticClass``).
         polygon: ``(K, 3)`` outline [m] with per-vertex height.
         shape: how to triangulate it. "ribbon": K = 2M, the first M points are the
             left edge in order and the last M the right edge in reverse order, so

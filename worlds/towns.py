@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
-from sim.errors import WorldNotFoundError
+from worlds.errors import WorldNotFoundError
 from worlds import net_towns, net_towns_city, net_towns_highway
 from worlds.network import NetworkSpec, build_roadmap
 from worlds.roadmap import RoadMap

@@ -23,7 +23,7 @@ from __future__ import annotations
 import numpy as np
 
 from leaderboard.criteria.base import Infraction, InfractionType, collision_message
-from sim.semantics import SemanticClass as C
+from worlds.semantics import SemanticClass as C
 
 MIN_AREA_OF_COLLISION = 3.0  # [m] closer than this to a counted one: ignored
 MAX_AREA_OF_COLLISION = 5.0  # [m] farther than this: forgotten

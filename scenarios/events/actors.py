@@ -18,7 +18,7 @@ from __future__ import annotations
 import mujoco
 import numpy as np
 
-from sim import semantics
+from worlds import semantics
 
 HIDDEN_BELOW = -10.0  # [m] a body this far below the road is out of play
 _VEHICLE = int(semantics.SemanticClass.VEHICLE)

@@ -30,7 +30,7 @@ import numpy as np
 from scenarios.events.triggers import RouteDistanceTrigger
 from scenarios.planner import DenseRoute
 from scenarios.scenario_file import EventConfig
-from sim.errors import SimError
+from worlds.errors import SimError
 from worlds.roadmap import RoadMap
 
 log = logging.getLogger(__name__)

@@ -11,7 +11,7 @@ import math
 
 import numpy as np
 
-from sim import semantics
+from worlds import semantics
 
 CAR_SIZE = (4.5, 1.9, 1.5)  # length, width, height [m]
 WALKER_RADIUS = 0.25  # [m]

@@ -20,7 +20,7 @@ import mujoco
 import numpy as np
 from dm_control import mjcf
 
-from sim.semantics import SemanticClass as C
+from worlds.semantics import SemanticClass as C
 from sim.sensors import SensorSpec, SensorSuite, mount_sensors
 from sim.sensors.lidar import Lidar
 

@@ -16,7 +16,7 @@ import ctypes
 import mujoco
 import numpy as np
 
-from sim.semantics import GROUP_STATIC_VISUAL, RENDER_GEOMGROUP, SemanticClass
+from worlds.semantics import GROUP_STATIC_VISUAL, RENDER_GEOMGROUP, SemanticClass
 from sim.sensors.depth import SKY_DEPTH, clip_planes, linearize_depth
 
 # Byte offsets in mjvGeom (mujoco/mjvisualize.h, MuJoCo 4.0): 10 ints, then floats.

@@ -1,7 +1,7 @@
 """Ground labels from the road map: which class (road, sidewalk, ...) lies at (x, y).
 
 LiDAR rays see the flat ground plane, not the visual-only road and sidewalk meshes
-drawn on it (see ``sim.semantics``: those are in group 1). ``GroundLabeler`` rasterises
+drawn on it (see ``worlds.semantics``: those are in group 1). ``GroundLabeler`` rasterises
 the road map's ``Surface`` polygons once onto a grid, so a ground hit gets the class of
 the surface under it in one table lookup.
 """
@@ -14,7 +14,7 @@ from collections.abc import Sequence
 import cv2
 import numpy as np
 
-from sim.semantics import SemanticClass
+from worlds.semantics import SemanticClass
 from worlds.roadmap import RoadMap, Surface
 
 _SHIFT = 4  # cv2.fillPoly sub-pixel bits: vertices at 1/16 of a cell

@@ -20,7 +20,7 @@ from concurrent.futures import ThreadPoolExecutor
 import mujoco
 import numpy as np
 
-from sim.semantics import LIDAR_GEOMGROUP
+from worlds.semantics import LIDAR_GEOMGROUP
 from sim.sensors.ground import GroundLabeler
 from sim.sensors.noise import add_gaussian
 from sim.sensors.raygrid import RayGrid, ray_eligible

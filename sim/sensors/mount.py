@@ -20,7 +20,7 @@ from collections.abc import Sequence
 import mujoco
 import numpy as np
 
-from sim.errors import InvalidSensorConfigError
+from worlds.errors import InvalidSensorConfigError
 from sim.sensors.specs import IMU, SPEEDOMETER, SensorSpec
 
 # Camera axes (x right, y up, z backwards) in the sensor frame (x fwd, y left, z up).

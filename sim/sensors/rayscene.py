@@ -14,7 +14,7 @@ import mujoco
 import numpy as np
 from lxml import etree
 
-from sim.semantics import GROUP_STATIC_VISUAL, GROUP_VEHICLE_VISUAL
+from worlds.semantics import GROUP_STATIC_VISUAL, GROUP_VEHICLE_VISUAL
 
 _RENDER_ONLY = {str(GROUP_STATIC_VISUAL), str(GROUP_VEHICLE_VISUAL)}
 

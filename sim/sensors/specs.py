@@ -20,7 +20,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
 
-from sim.errors import InvalidSensorConfigError
+from worlds.errors import InvalidSensorConfigError
 
 CAMERA_RGB = "sensor.camera.rgb"
 CAMERA_DEPTH = "sensor.camera.depth"

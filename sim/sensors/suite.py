@@ -8,7 +8,7 @@ from collections.abc import Sequence
 import mujoco
 import numpy as np
 
-from sim.errors import InvalidSensorConfigError
+from worlds.errors import InvalidSensorConfigError
 from sim.sensors.camera import Camera
 from sim.sensors.ground import GroundLabeler
 from sim.sensors.lidar import DEFAULT_THREADS, Lidar

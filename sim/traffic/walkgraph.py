@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from sim import semantics
+from worlds import semantics
 from worlds.roadmap import RoadMap
 
 SIDEWALK_MARGIN = 0.45  # [m] offsets keep this far inside the sidewalk edges

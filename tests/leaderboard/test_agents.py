@@ -19,7 +19,7 @@ from leaderboard.agents import (
     validate_sensors,
 )
 from scenarios import planner, suites
-from sim.errors import InvalidSensorConfigError
+from worlds.errors import InvalidSensorConfigError
 from sim.sensors.specs import SensorSpec
 
 RGB = "sensor.camera.rgb"

@@ -15,7 +15,7 @@ from leaderboard.criteria.route_completion import route_completion
 from leaderboard.criteria.timeout import route_timeout, route_timeout_seconds
 from leaderboard.results import route_status
 from leaderboard.scoring import INFRACTION_KEYS, score_route
-from sim.semantics import SemanticClass as C
+from worlds.semantics import SemanticClass as C
 
 NAMES = fixture_names()
 _CACHE: dict = {}

@@ -8,7 +8,7 @@ from lb_episodes import build_log, load_fixture
 
 from leaderboard import video
 from leaderboard.record import Contact, EpisodeHeader, EpisodeLog
-from sim.errors import EpisodeFinishedError
+from worlds.errors import EpisodeFinishedError
 from sim.types import Control
 
 

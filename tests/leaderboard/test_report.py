@@ -20,7 +20,7 @@ from leaderboard.record import Contact, EpisodeHeader, EpisodeLog
 from leaderboard.results import Results, RouteRecord, RouteStatus
 from leaderboard.scoring import KEY_OF
 from scenarios import planner
-from sim.semantics import SemanticClass
+from worlds.semantics import SemanticClass
 from worlds import catalog
 
 needs_h264 = pytest.mark.skipif(

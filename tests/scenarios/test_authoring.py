@@ -12,8 +12,8 @@ import pytest
 from scenarios.authoring import ScenarioFileError, load_scenario
 from scenarios.authoring_meta import Placement
 from scenarios.authoring_place import resolve
-from sim.semantics import GROUP_DYNAMIC, GROUP_STATIC_COLLISION, GROUP_STATIC_VISUAL
-from sim.semantics import SemanticClass as C
+from worlds.semantics import GROUP_DYNAMIC, GROUP_STATIC_COLLISION, GROUP_STATIC_VISUAL
+from worlds.semantics import SemanticClass as C
 from sim.sensors import SensorSpec
 from sim.types import Control, Pose2D
 from sim.world import World

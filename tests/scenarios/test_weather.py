@@ -17,7 +17,7 @@ from scenarios.weather_render import (
     find_road_geoms,
     puddle_boxes,
 )
-from sim.semantics import SemanticClass as C
+from worlds.semantics import SemanticClass as C
 from sim.sensors.rain import RainOverlay
 from sim.world import compile_model, load_town_mjcf
 from worlds import catalog

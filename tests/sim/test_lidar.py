@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from sensor_worlds import build, set_pose
 
-from sim.semantics import SemanticClass as C
+from worlds.semantics import SemanticClass as C
 from sim.sensors import GroundLabeler, SensorSpec, SensorSuite
 from sim.sensors.lidar import Lidar, ray_directions
 from worlds.roadmap import Surface

@@ -15,7 +15,7 @@ import pytest
 
 from sim import suites
 from sim.lane_follower import LaneFollower
-from sim.semantics import SemanticClass as C
+from worlds.semantics import SemanticClass as C
 from sim.sensors.lidar import Lidar
 from sim.traffic import TrafficConfig
 from sim.world import World

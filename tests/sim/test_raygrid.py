@@ -12,8 +12,8 @@ import mujoco
 import numpy as np
 import pytest
 
-from sim.semantics import LIDAR_GEOMGROUP
-from sim.semantics import SemanticClass as C
+from worlds.semantics import LIDAR_GEOMGROUP
+from worlds.semantics import SemanticClass as C
 from sim.sensors import GroundLabeler, primitives
 from sim.sensors.lidar import Lidar, channel_elevations, ground_classes
 from sim.sensors.raygrid import RayGrid, ray_eligible

@@ -9,8 +9,8 @@ import numpy as np
 import pytest
 from sensor_worlds import build, project, set_pose
 
-from sim.errors import InvalidSensorConfigError
-from sim.semantics import SemanticClass as C
+from worlds.errors import InvalidSensorConfigError
+from worlds.semantics import SemanticClass as C
 from sim.sensors import (
     SensorSpec,
     SensorSuite,

@@ -4,7 +4,7 @@ import mujoco
 import numpy as np
 import pytest
 
-from sim import semantics
+from worlds import semantics
 from sim.traffic import TrafficConfig, vehicle_count
 from sim.traffic.geometry import box_corners, boxes_overlap, overlapping_pairs
 from sim.traffic.manager import VEH_EVERY

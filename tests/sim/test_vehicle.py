@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from sim import car_constants as cc
-from sim import semantics
+from worlds import semantics
 from sim.car import Car, CarHandle, flat_world
 from sim.types import Control, Pose2D
 

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from sim.config import SimConfig
-from sim.errors import TimestepError, WorldNotFoundError
+from worlds.errors import TimestepError, WorldNotFoundError
 from sim.types import Control
 from sim.world import World
 from worlds import catalog

@@ -12,9 +12,9 @@ import mujoco
 import numpy as np
 import pytest
 
-from sim import semantics as S
-from sim.errors import WorldNotFoundError
-from sim.semantics import SemanticClass as C
+from worlds import semantics as S
+from worlds.errors import WorldNotFoundError
+from worlds.semantics import SemanticClass as C
 from worlds import builder, catalog, dressing, towns
 from worlds.roadmap import (
     Crosswalk,
@@ -596,7 +596,7 @@ def test_triangulate_concave_polygon_keeps_its_area():
 
 
 def test_gable_roof_ridge_and_triangles():
-    from sim.semantics import SemanticClass as SC
+    from worlds.semantics import SemanticClass as SC
     from worlds.dress_rural import gable_roofs
     from worlds.scenery import Prim
 

@@ -9,7 +9,7 @@ import math
 import numpy as np
 import pytest
 
-from sim.errors import WorldNotFoundError
+from worlds.errors import WorldNotFoundError
 from worlds import net_geom as G
 from worlds import towns
 from worlds.roadmap import RoadMap

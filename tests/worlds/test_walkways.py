@@ -7,7 +7,7 @@ import functools
 import numpy as np
 import pytest
 
-from sim.semantics import SemanticClass
+from worlds.semantics import SemanticClass
 from sim.sensors import GroundLabeler
 from worlds import net_walkways as NW
 from worlds import towns
