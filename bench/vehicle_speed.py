@@ -15,9 +15,9 @@ import time
 import mujoco
 import numpy as np
 
-from worlds import semantics
 from sim.car import Car, CarHandle, flat_world
 from sim.types import Control, Pose2D
+from worlds import semantics
 
 
 def build(dt: float, boxes: int, seed: int = 0):

@@ -48,6 +48,7 @@ from pathlib import Path
 import numpy as np
 
 from leaderboard import agents as ag
+from worlds.errors import MjtownError
 
 SETUP_TIMEOUT = 300.0  # [s] to start the child, build an agent, give it its plan
 CLOSE_TIMEOUT = 5.0  # [s] for destroy() and a polite exit
@@ -68,11 +69,11 @@ def aliases(dst: int, src: int) -> bool:
 _PKG_ROOT = str(Path(__file__).resolve().parents[1])
 
 
-class AgentError(Exception):
+class AgentError(MjtownError):
     """The agent failed at run time (raised, timed out, died or bad control)."""
 
 
-class AgentSetupError(Exception):
+class AgentSetupError(MjtownError):
     """The agent failed while being built (``__init__``/``setup``/``sensors``)."""
 
 

@@ -44,10 +44,10 @@ from leaderboard.autoagents.autonomous_agent import (
     Track,
     downsample_route,
 )
-from worlds.errors import InvalidSensorConfigError, SimError
 from sim.sensors import specs as S
 from sim.sensors.specs import SensorSpec
 from sim.types import Control
+from worlds.errors import InvalidSensorConfigError, SimError
 
 __all__ = [
     "BUILTIN_AGENTS",

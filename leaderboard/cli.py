@@ -35,13 +35,14 @@ import sys
 from pathlib import Path
 
 from leaderboard.jobs import PROTOCOLS, SCORINGS, RunConfig
+from worlds.errors import MjtownError
 
 log = logging.getLogger("leaderboard")
 
 EXIT_OK, EXIT_FAIL, EXIT_USAGE = 0, 1, 2
 
 
-class UsageError(ValueError):
+class UsageError(MjtownError, ValueError):
     """Bad command-line input; printed as one line, exit code 2."""
 
 

@@ -23,13 +23,14 @@ from collections.abc import Callable, Sequence
 from multiprocessing.connection import Connection, wait
 
 from leaderboard.jobs import Job, RunConfig
+from worlds.errors import MjtownError
 
 log = logging.getLogger(__name__)
 
 BACKENDS = ("process", "ray")
 
 
-class BackendError(RuntimeError):
+class BackendError(MjtownError, RuntimeError):
     """A parallel backend that cannot be used here."""
 
 

@@ -38,17 +38,19 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from scenarios.planner import RoutePlanningError, plan_route
+
 from leaderboard import agents as ag
 from leaderboard import resume
 from leaderboard.jobs import Job, RunConfig, load_suite, plan_jobs
 from leaderboard.results import Results
 from scenarios import lint, scenario_file, suites
-from scenarios.planner import RoutePlanningError, plan_route
+from worlds.errors import MjtownError
 
 _TRACK_RANK = {ag.Track.SENSORS: 0, ag.Track.RGBD: 1, ag.Track.PRIVILEGED: 2}
 
 
-class PreflightError(ValueError):
+class PreflightError(MjtownError, ValueError):
     """Input refused before the first route: one line naming file, field and fix."""
 
 

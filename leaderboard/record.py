@@ -36,10 +36,10 @@ from pathlib import Path
 from typing import Any, NamedTuple
 
 import numpy as np
-
 from scenarios.planner import DenseRoute
-from worlds.errors import EpisodeFinishedError
+
 from sim.fileio import atomic_write
+from worlds.errors import EpisodeFinishedError
 
 RECORD_FORMAT = 1
 

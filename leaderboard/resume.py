@@ -28,6 +28,7 @@ from typing import Any
 
 from leaderboard.jobs import RunConfig
 from leaderboard.results import Results
+from worlds.errors import MjtownError
 
 INPUTS_FORMAT = 1
 # The run options that change what a route does (paths are compared by content).
@@ -51,7 +52,7 @@ _LABELS = {
 }
 
 
-class ResumeError(ValueError):
+class ResumeError(MjtownError, ValueError):
     """A checkpoint that cannot be continued or must not be replaced (one line)."""
 
 

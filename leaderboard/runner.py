@@ -55,9 +55,9 @@ from scenarios import planner, scenario_file, suites
 from scenarios import weather as wx
 from scenarios.events.runner import ScenarioEvents
 from sim import car_constants as cc
-from worlds.errors import PhysicsDivergedError
 from sim.sensors.specs import CAMERA_RGB, CAMERA_SEG, SensorSpec
 from sim.types import Control, Pose2D
+from worlds.errors import MjtownError, PhysicsDivergedError
 
 log = logging.getLogger(__name__)
 
@@ -72,7 +72,7 @@ REC_PREFIX = "_rec_"  # ids of the recorder's own cameras (never shown to the ag
 REC_EVERY = 2  # the recorder renders every 2nd control step (10 fps)
 
 
-class SimulationCrash(Exception):
+class SimulationCrash(MjtownError):
     """The simulator failed (world or scenario build, or a step); the run stops."""
 
 

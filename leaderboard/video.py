@@ -31,8 +31,8 @@ import cv2
 import numpy as np
 
 from leaderboard import topdown
-from worlds import semantics
 from sim.fileio import atomic_write
+from worlds import semantics
 
 log = logging.getLogger(__name__)
 

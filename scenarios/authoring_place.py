@@ -9,13 +9,14 @@ import numpy as np
 
 from scenarios.authoring_meta import Placement
 from scenarios.lint import Problem
+from worlds.errors import MjtownError
 from worlds.roadmap import RoadMap
 
 MAX_NEAREST = 10.0  # [m] a "nearest" point farther than this from any lane fails
 ROUTES_DIR = Path(__file__).resolve().parent / "data" / "routes"
 
 
-class PlacementError(ValueError):
+class PlacementError(MjtownError, ValueError):
     """A placement that does not land on the road map; carries a ``Problem``."""
 
     def __init__(self, problem: Problem) -> None:

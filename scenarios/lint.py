@@ -31,6 +31,8 @@ from pathlib import Path
 
 import numpy as np
 
+from worlds.errors import MjtownError
+
 OFF_ROAD_TOLERANCE = 3.0  # [m] beyond the nearest lane's edge
 MIN_ROUTE_LENGTH = 1.0  # [m] planned; a shorter route would score without driving
 
@@ -59,7 +61,7 @@ class Problem:
         )
 
 
-class UnreadableFileError(OSError):
+class UnreadableFileError(MjtownError, OSError):
     """A file that does not exist or cannot be read (exit status 2)."""
 
 
@@ -334,8 +336,8 @@ class _RoutesLint:
             )
 
     def open_route(self, attrs: dict) -> None:
-        from worlds.errors import SimError
         from worlds import towns
+        from worlds.errors import SimError
 
         line = self.parser.CurrentLineNumber
         self.cur = {"id": None, "town": None, "points": [], "line": line}

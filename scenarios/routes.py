@@ -29,9 +29,9 @@ from pathlib import Path
 
 import numpy as np
 
-from worlds.errors import SimError
 from sim.fileio import atomic_write
 from worlds import towns
+from worlds.errors import SimError
 
 # CARLA's carla.WeatherParameters fields as the leaderboard route parser reads them.
 WEATHER_FIELDS: tuple[str, ...] = (

@@ -41,8 +41,8 @@ from pathlib import Path
 import numpy as np
 
 from scenarios.json_lines import LineScanner, field_name
-from worlds.errors import SimError
 from sim.fileio import atomic_write
+from worlds.errors import SimError
 
 DATA_DIR = Path(__file__).resolve().parent / "data" / "scenarios"
 SIDES: tuple[str, ...] = ("left", "right", "front")

@@ -30,6 +30,8 @@ import math
 from collections.abc import Mapping
 from dataclasses import dataclass
 
+from worlds.errors import MjtownError
+
 # CARLA's attribute names, in carla.WeatherParameters' constructor order.
 FIELDS = (
     "cloudiness",
@@ -59,7 +61,7 @@ _PERCENT = ("cloudiness", "precipitation", "precipitation_deposits", "fog_densit
             "wetness")  # fmt: skip
 
 
-class WeatherError(ValueError):
+class WeatherError(MjtownError, ValueError):
     """A malformed weather: unknown preset, unknown key or out-of-range value."""
 
 

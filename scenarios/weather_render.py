@@ -32,8 +32,8 @@ from dm_control import mjcf
 
 from scenarios.weather import Weather
 from scenarios.weather_look import Look, derive_look, tone_lut
-from worlds.semantics import GROUP_STATIC_VISUAL, SemanticClass
 from sim.sensors.rain import RainOverlay
+from worlds.semantics import GROUP_STATIC_VISUAL, SemanticClass
 
 WET_MATERIAL = "wx_wet_road"
 PUDDLE_MATERIAL = "wx_puddle"

@@ -23,12 +23,12 @@ import numpy as np
 from scenarios.weather import PRESETS, Weather, load
 from scenarios.weather_render import WeatherState, apply_to_mjcf, apply_to_model
 from sim.car import Car, CarHandle
-from worlds.semantics import SemanticClass
 from sim.sensors import SensorSuite, mount_sensors
 from sim.suites import paper_cameras
 from sim.types import Pose2D
 from sim.world import compile_model, load_town_mjcf
 from worlds import catalog
+from worlds.semantics import SemanticClass
 
 FAR = 80.0  # [m] distance beyond which a building counts as far
 

@@ -23,9 +23,9 @@ import numpy as np
 from dm_control import mjcf
 
 from sim import car_constants as cc
-from worlds import semantics
 from sim.testing_worlds import flat_world
 from sim.types import Control, Pose2D, VehicleState
+from worlds import semantics
 
 __all__ = ["Car", "CarHandle", "SURFACE_CLASSES", "flat_world", "yaw_quat"]
 

@@ -62,11 +62,11 @@ from pettingzoo import ParallelEnv
 
 from sim import spaces as sp
 from sim import suites
-from worlds.errors import PhysicsDivergedError
-from worlds.semantics import SemanticClass
 from sim.sensors import SensorSpec
 from sim.types import Control
 from sim.world import World
+from worlds.errors import PhysicsDivergedError
+from worlds.semantics import SemanticClass
 
 # Classes whose contact with an ego counts as a collision for the reward.
 COLLISION_CLASSES = np.array(

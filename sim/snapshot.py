@@ -26,8 +26,8 @@ import mujoco  # noqa: E402
 import numpy as np  # noqa: E402
 
 from sim import suites  # noqa: E402
-from worlds.semantics import colorize  # noqa: E402
 from sim.types import Control  # noqa: E402
+from worlds.semantics import colorize  # noqa: E402
 
 log = logging.getLogger(__name__)
 

@@ -11,9 +11,9 @@ from collections.abc import Sequence
 import numpy as np
 from gymnasium import spaces
 
-from worlds.semantics import NUM_CLASSES
 from sim.sensors import SensorSpec
 from sim.types import Control, VehicleState
+from worlds.semantics import NUM_CLASSES
 
 # ego "state": x, y, z [m], yaw [rad], speed [m/s], vx, vy [m/s], yaw rate [rad/s],
 # steering angle [rad].

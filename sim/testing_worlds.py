@@ -6,8 +6,8 @@ from collections.abc import Sequence
 
 from dm_control import mjcf
 
-from worlds import semantics
 from sim.config import SimConfig
+from worlds import semantics
 
 _GROUND = int(semantics.SemanticClass.GROUND)
 _BUILDING = int(semantics.SemanticClass.BUILDING)

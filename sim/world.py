@@ -33,11 +33,11 @@ from dm_control import mjcf
 
 from sim.car import Car, CarHandle
 from sim.config import SimConfig
-from worlds.errors import EpisodeFinishedError, PhysicsDivergedError, SimError
 from sim.sensors import GroundLabeler, SensorSpec, SensorSuite, mount_sensors
 from sim.sensors.rayscene import RayScene
 from sim.types import Control, Pose2D, VehicleState
 from worlds import catalog
+from worlds.errors import EpisodeFinishedError, PhysicsDivergedError, SimError
 from worlds.roadmap import RoadMap
 
 log = logging.getLogger(__name__)

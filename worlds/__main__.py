@@ -24,8 +24,8 @@ from worlds import gl
 gl.default_egl()  # an entry point: before the builder imports dm_control
 gl.exit_if_no_egl("worlds")
 
-from worlds.errors import SimError  # noqa: E402
 from worlds import catalog, towns  # noqa: E402
+from worlds.errors import SimError  # noqa: E402
 
 
 def _names(args: list[str]) -> list[str]:

@@ -20,11 +20,11 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
-from worlds.semantics import SemanticClass as C
 from worlds import dress_geom as g
 from worlds import dress_raster as R
 from worlds.dress_windows import GLASS, facade_windows
 from worlds.scenery import MeshPart, Prim, TownStyle, yaw_quat
+from worlds.semantics import SemanticClass as C
 
 FREE = R.ROAD | R.SIDEWALK | R.ELEVATED | R.WATER | R.FIELD
 BLOCKED = FREE | R.PROP | R.BUILDING

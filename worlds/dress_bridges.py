@@ -10,11 +10,11 @@ from __future__ import annotations
 
 import numpy as np
 
-from worlds.semantics import SemanticClass as C
 from worlds import dress_geom as g
 from worlds import dress_raster as R
 from worlds.roadmap import RoadMap
 from worlds.scenery import Prim
+from worlds.semantics import SemanticClass as C
 
 CONCRETE = (0.58, 0.56, 0.52, 1.0)
 DECK_T = 0.5  # [m] deck thickness

@@ -11,11 +11,11 @@ import math
 
 import numpy as np
 
-from worlds.semantics import SemanticClass as C
 from worlds import dress_geom as g
 from worlds import dress_raster as R
 from worlds.dress_props import Frontage
 from worlds.scenery import Prim, TownStyle, yaw_quat
+from worlds.semantics import SemanticClass as C
 
 URBAN = (
     (0.72, 0.66, 0.56, 1.0),

@@ -12,11 +12,11 @@ from functools import cached_property
 
 import numpy as np
 
-from worlds.semantics import SemanticClass as C
 from worlds import dress_geom as g
 from worlds import dress_raster as R
 from worlds.roadmap import RoadMap, StopSign, TrafficLight
 from worlds.scenery import Prim, yaw_quat
+from worlds.semantics import SemanticClass as C
 
 POLE_GREY = (0.4, 0.4, 0.42, 1.0)
 TRUNK = (0.36, 0.26, 0.18, 1.0)

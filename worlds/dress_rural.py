@@ -10,9 +10,9 @@ import math
 
 import numpy as np
 
-from worlds.semantics import SemanticClass as C
 from worlds import dress_raster as R
 from worlds.scenery import MeshPart, Prim
+from worlds.semantics import SemanticClass as C
 
 ROOF = (0.38, 0.3, 0.28, 1.0)
 HAY = (0.8, 0.68, 0.38, 1.0)

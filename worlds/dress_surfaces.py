@@ -10,10 +10,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from worlds.semantics import SemanticClass as C
 from worlds import dress_geom as g
 from worlds.roadmap import Lane, RoadMap
 from worlds.scenery import MeshPart
+from worlds.semantics import SemanticClass as C
 
 ROAD_Z = 0.02  # [m] road and junction surfaces above their polygon
 MARK_Z = 0.03  # [m] markings above the lane centre line

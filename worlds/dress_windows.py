@@ -120,8 +120,8 @@ def house_windows(prims: list, house_height: float = 9.0) -> list:
     Buildings up to ``house_height`` [m] get house windows from the ground floor
     up; taller ones a shop front and punched windows above.
     """
-    from worlds.semantics import SemanticClass as C
     from worlds.scenery import MeshPart
+    from worlds.semantics import SemanticClass as C
 
     parts = []
     for p in prims:

@@ -20,7 +20,6 @@ import dataclasses
 
 import numpy as np
 
-from worlds.semantics import SemanticClass as C
 from worlds import dress_geom as g
 from worlds import dress_raster as R
 from worlds.dress_blocks import block_rows, find_blocks, paving
@@ -39,6 +38,7 @@ from worlds.dress_surfaces import lane_markings, stop_and_crosswalks, surface_me
 from worlds.dress_windows import house_windows
 from worlds.roadmap import RoadMap
 from worlds.scenery import Scenery, TownStyle
+from worlds.semantics import SemanticClass as C
 
 # Collision-primitive budgets (the whole town stays under ~1,500 geoms).
 MAX_BUILDINGS = 420

@@ -9,8 +9,8 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
-from worlds.errors import WorldNotFoundError
 from worlds import net_towns, net_towns_city, net_towns_highway
+from worlds.errors import WorldNotFoundError
 from worlds.network import NetworkSpec, build_roadmap
 from worlds.roadmap import RoadMap
 from worlds.scenery import TownStyle

@@ -44,8 +44,8 @@ from leaderboard.rl.route_env import (
 )
 from leaderboard.rl.task import RewardConfig, RouteTask
 from leaderboard.runner import contact_positions
-from worlds.errors import PhysicsDivergedError
 from sim.types import Control, Pose2D
+from worlds.errors import PhysicsDivergedError
 
 
 class MultiRouteEnv(ParallelEnv):

@@ -59,8 +59,8 @@ from sim import spaces as sp
 from sim import suites as sensor_suites
 from sim.bev import BevConfig
 from sim.env import gl_fork_guard
-from worlds.errors import PhysicsDivergedError
 from sim.types import Control, Pose2D
+from worlds.errors import PhysicsDivergedError
 
 DIVERGED = "Physics diverged"
 

@@ -41,6 +41,7 @@ import numpy as np
 from leaderboard.agents import AutonomousAgent, Track
 from sim.sensors import specs as S
 from sim.types import Control
+from worlds.errors import MjtownError
 
 # The paper's camera (REFERENCE.md §1.7) and TF21's LiDAR (§2.3), CARLA dicts.
 CAMERA = {"x": 1.3, "y": 0.0, "z": 2.3, "width": 400, "height": 300, "fov": 100}
@@ -53,7 +54,7 @@ NAV = [
 _TRACK_OF_INPUT = {"depth": Track.RGBD}
 
 
-class AgentConfigError(ValueError):
+class AgentConfigError(MjtownError, ValueError):
     """A bad ``--agent-config`` for a learned agent."""
 
 

@@ -44,6 +44,7 @@ from policy.data import layout
 from policy.expert.expert import ExpertAgent, ExpertConfig
 from sim.sensors import specs as S
 from sim.sensors.specs import SensorSpec
+from worlds.errors import MjtownError
 
 log = logging.getLogger(__name__)
 
@@ -52,7 +53,7 @@ NEAR_PLANNER = (4.0, 50.0)
 FAR_PLANNER = (7.5, 25.0)
 
 
-class FrameBudgetReached(RuntimeError):
+class FrameBudgetReached(MjtownError, RuntimeError):
     """Raised by ``run_step`` once ``max_frames`` frames exist: ends the route."""
 
 

@@ -21,8 +21,8 @@ import numpy as np
 
 from policy.expert.expert import ExpertAgent, ExpertConfig
 from sim import car_constants as cc
-from worlds.semantics import SemanticClass
 from sim.types import Pose2D
+from worlds.semantics import SemanticClass
 
 _DRIVABLE = {
     int(SemanticClass.ROAD),

@@ -26,12 +26,13 @@ from pathlib import Path
 from typing import Any
 
 from sim.fileio import atomic_write
+from worlds.errors import MjtownError
 
 DONE = "done.json"
 LOG = "jobs.log"
 
 
-class JobError(RuntimeError):
+class JobError(MjtownError, RuntimeError):
     """A job cannot run or its finished output does not match its config."""
 
 

@@ -17,11 +17,12 @@ from policy.study import stages
 from policy.study.jobs import Job, JobRunner
 from policy.study.presets import StudyPreset
 from sim.fileio import atomic_write
+from worlds.errors import MjtownError
 
 PRESET_FILE = "study_preset.json"
 
 
-class StudyError(ValueError):
+class StudyError(MjtownError, ValueError):
     """A study folder that cannot be continued with this preset."""
 
 

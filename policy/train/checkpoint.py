@@ -30,12 +30,13 @@ from typing import Any
 import torch
 
 from sim.fileio import atomic_write
+from worlds.errors import MjtownError
 
 FORMAT = 1
 _FIX = "to fix, pass a best_model.pth / recent_model.pth written by `policy train`"
 
 
-class CheckpointError(ValueError):
+class CheckpointError(MjtownError, ValueError):
     """A file that is not a loadable policy checkpoint."""
 
 

@@ -20,9 +20,9 @@ import mujoco
 import numpy as np
 from dm_control import mjcf
 
-from worlds.semantics import SemanticClass as C
 from sim.sensors import SensorSpec, SensorSuite, mount_sensors
 from sim.sensors.lidar import Lidar
+from worlds.semantics import SemanticClass as C
 
 
 def town(specs, seed: int = 0):

@@ -16,8 +16,8 @@ import ctypes
 import mujoco
 import numpy as np
 
-from worlds.semantics import GROUP_STATIC_VISUAL, RENDER_GEOMGROUP, SemanticClass
 from sim.sensors.depth import SKY_DEPTH, clip_planes, linearize_depth
+from worlds.semantics import GROUP_STATIC_VISUAL, RENDER_GEOMGROUP, SemanticClass
 
 # Byte offsets in mjvGeom (mujoco/mjvisualize.h, MuJoCo 4.0): 10 ints, then floats.
 _OFF_OBJTYPE, _OFF_OBJID, _OFF_SEGID, _OFF_POS = 8, 12, 36, 52

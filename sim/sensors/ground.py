@@ -14,8 +14,8 @@ from collections.abc import Sequence
 import cv2
 import numpy as np
 
-from worlds.semantics import SemanticClass
 from worlds.roadmap import RoadMap, Surface
+from worlds.semantics import SemanticClass
 
 _SHIFT = 4  # cv2.fillPoly sub-pixel bits: vertices at 1/16 of a cell
 MAX_CELLS = 64_000_000  # grid cells (uint8, i.e. 64 MB) before the grid coarsens

@@ -20,12 +20,12 @@ from concurrent.futures import ThreadPoolExecutor
 import mujoco
 import numpy as np
 
-from worlds.semantics import LIDAR_GEOMGROUP
 from sim.sensors.ground import GroundLabeler
 from sim.sensors.noise import add_gaussian
 from sim.sensors.raygrid import RayGrid, ray_eligible
 from sim.sensors.rayscene import RayScene
 from sim.sensors.specs import SensorSpec
+from worlds.semantics import LIDAR_GEOMGROUP
 
 DEFAULT_THREADS = 1  # one env per core; mj_multiRay releases the GIL if you want 2
 METHODS = ("grid", "multiray")

@@ -20,8 +20,8 @@ from collections.abc import Sequence
 import mujoco
 import numpy as np
 
-from worlds.errors import InvalidSensorConfigError
 from sim.sensors.specs import IMU, SPEEDOMETER, SensorSpec
+from worlds.errors import InvalidSensorConfigError
 
 # Camera axes (x right, y up, z backwards) in the sensor frame (x fwd, y left, z up).
 _CAM_IN_SENSOR = np.array([[0.0, 0.0, -1.0], [-1.0, 0.0, 0.0], [0.0, 1.0, 0.0]])

@@ -8,7 +8,6 @@ from collections.abc import Sequence
 import mujoco
 import numpy as np
 
-from worlds.errors import InvalidSensorConfigError
 from sim.sensors.camera import Camera
 from sim.sensors.ground import GroundLabeler
 from sim.sensors.lidar import DEFAULT_THREADS, Lidar
@@ -31,6 +30,7 @@ from sim.sensors.specs import (
     SPEEDOMETER,
     SensorSpec,
 )
+from worlds.errors import InvalidSensorConfigError
 from worlds.roadmap import GeoReference
 
 _EPS = 1e-6  # [s] slack on refresh times (reads at float multiples of the step)

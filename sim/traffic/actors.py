@@ -15,13 +15,13 @@ from dataclasses import dataclass
 import numpy as np
 from dm_control import mjcf
 
-from worlds import semantics
 from sim.traffic.config import (
     VEHICLE_TYPES,
     TrafficConfig,
     pedestrian_count,
     vehicle_count,
 )
+from worlds import semantics
 from worlds.roadmap import RoadMap
 
 log = logging.getLogger(__name__)

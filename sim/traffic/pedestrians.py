@@ -40,7 +40,6 @@ import numpy as np
 from dm_control import mjcf
 
 from sim import car_constants as cc
-from worlds import semantics
 from sim.traffic.walkgraph import (
     SEG_CUM,
     SEG_DIR,
@@ -59,6 +58,7 @@ from sim.traffic.walkgraph import (
     WALK_S_WAIT,
     WalkGraph,
 )
+from worlds import semantics
 from worlds.roadmap import RoadMap
 
 __all__ = ["Pedestrians", "WalkGraph", "add_pedestrian_bodies"]

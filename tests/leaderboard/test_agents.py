@@ -19,8 +19,8 @@ from leaderboard.agents import (
     validate_sensors,
 )
 from scenarios import planner, suites
-from worlds.errors import InvalidSensorConfigError
 from sim.sensors.specs import SensorSpec
+from worlds.errors import InvalidSensorConfigError
 
 RGB = "sensor.camera.rgb"
 

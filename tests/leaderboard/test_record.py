@@ -8,8 +8,8 @@ from lb_episodes import build_log, load_fixture
 
 from leaderboard import video
 from leaderboard.record import Contact, EpisodeHeader, EpisodeLog
-from worlds.errors import EpisodeFinishedError
 from sim.types import Control
+from worlds.errors import EpisodeFinishedError
 
 
 def small_log(wall=0.001, n=1500) -> EpisodeLog:

@@ -20,8 +20,8 @@ from leaderboard.record import Contact, EpisodeHeader, EpisodeLog
 from leaderboard.results import Results, RouteRecord, RouteStatus
 from leaderboard.scoring import KEY_OF
 from scenarios import planner
-from worlds.semantics import SemanticClass
 from worlds import catalog
+from worlds.semantics import SemanticClass
 
 needs_h264 = pytest.mark.skipif(
     video.h264_encoder() is None, reason="no ffmpeg with an H.264 encoder"

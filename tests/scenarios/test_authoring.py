@@ -8,15 +8,15 @@ from pathlib import Path
 import mujoco
 import numpy as np
 import pytest
-
-from scenarios.authoring import ScenarioFileError, load_scenario
 from scenarios.authoring_meta import Placement
 from scenarios.authoring_place import resolve
-from worlds.semantics import GROUP_DYNAMIC, GROUP_STATIC_COLLISION, GROUP_STATIC_VISUAL
-from worlds.semantics import SemanticClass as C
+
+from scenarios.authoring import ScenarioFileError, load_scenario
 from sim.sensors import SensorSpec
 from sim.types import Control, Pose2D
 from sim.world import World
+from worlds.semantics import GROUP_DYNAMIC, GROUP_STATIC_COLLISION, GROUP_STATIC_VISUAL
+from worlds.semantics import SemanticClass as C
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "scenarios" / "examples"
 ROADWORKS = EXAMPLES / "roadworks.xml"
@@ -328,6 +328,7 @@ def test_lidar_rays_hit_the_truck_and_the_barrier_with_their_classes(scenarios):
 
 def test_pose_and_route_placements():
     from scenarios.planner import plan_route, road_map_for
+
     from scenarios.routes import read_routes
 
     rm = road_map_for("Tiny")

@@ -6,9 +6,6 @@ import cv2
 import mujoco
 import numpy as np
 import pytest
-
-from scenarios import weather as wx
-from scenarios.weather import PRESETS, Weather, WeatherError, load
 from scenarios.weather_look import derive_look, tone_lut
 from scenarios.weather_render import (
     PUDDLE_PREFIX,
@@ -17,10 +14,13 @@ from scenarios.weather_render import (
     find_road_geoms,
     puddle_boxes,
 )
-from worlds.semantics import SemanticClass as C
+
+from scenarios import weather as wx
+from scenarios.weather import PRESETS, Weather, WeatherError, load
 from sim.sensors.rain import RainOverlay
 from sim.world import compile_model, load_town_mjcf
 from worlds import catalog
+from worlds.semantics import SemanticClass as C
 
 # CARLA 0.9.10 LibCarla WeatherParameters.cpp: cloudiness, precipitation,
 # precipitation_deposits, wind_intensity, sun_azimuth_angle, sun_altitude_angle.

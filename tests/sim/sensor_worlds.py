@@ -12,8 +12,8 @@ import mujoco
 import numpy as np
 from dm_control import mjcf
 
-from worlds.semantics import SemanticClass as C
 from sim.sensors import mount_sensors
+from worlds.semantics import SemanticClass as C
 
 WALL_X = 11.3  # [m] world x of the wall's front face: 10 m ahead of a camera at x=1.3
 

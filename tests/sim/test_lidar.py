@@ -6,10 +6,10 @@ import numpy as np
 import pytest
 from sensor_worlds import build, set_pose
 
-from worlds.semantics import SemanticClass as C
 from sim.sensors import GroundLabeler, SensorSpec, SensorSuite
 from sim.sensors.lidar import Lidar, ray_directions
 from worlds.roadmap import Surface
+from worlds.semantics import SemanticClass as C
 
 LIDAR = "sensor.lidar.ray_cast"
 

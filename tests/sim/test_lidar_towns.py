@@ -15,10 +15,10 @@ import pytest
 
 from sim import suites
 from sim.lane_follower import LaneFollower
-from worlds.semantics import SemanticClass as C
 from sim.sensors.lidar import Lidar
 from sim.traffic import TrafficConfig
 from sim.world import World
+from worlds.semantics import SemanticClass as C
 
 
 def _lidars(world: World) -> list[Lidar]:

@@ -12,7 +12,6 @@ import numpy as np
 import pytest
 from dm_control import mjcf
 
-from worlds import semantics
 from sim.car import Car, CarHandle
 from sim.sensors import GroundLabeler
 from sim.testing_worlds import flat_world
@@ -29,7 +28,7 @@ from sim.traffic.pedestrians import (
 from sim.traffic.signals import SignalController
 from sim.traffic.walkgraph import POSE_TOL
 from sim.types import Pose2D, VehicleState
-from worlds import towns
+from worlds import semantics, towns
 
 DT = 0.05
 SIDEWALK = semantics.SemanticClass.SIDEWALK

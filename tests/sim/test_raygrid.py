@@ -12,13 +12,13 @@ import mujoco
 import numpy as np
 import pytest
 
-from worlds.semantics import LIDAR_GEOMGROUP
-from worlds.semantics import SemanticClass as C
 from sim.sensors import GroundLabeler, primitives
 from sim.sensors.lidar import Lidar, channel_elevations, ground_classes
 from sim.sensors.raygrid import RayGrid, ray_eligible
 from sim.sensors.specs import SensorSpec
 from worlds.roadmap import Surface
+from worlds.semantics import LIDAR_GEOMGROUP
+from worlds.semantics import SemanticClass as C
 
 G = mujoco.mjtGeom
 TYPES = {

@@ -9,8 +9,6 @@ import numpy as np
 import pytest
 from sensor_worlds import build, project, set_pose
 
-from worlds.errors import InvalidSensorConfigError
-from worlds.semantics import SemanticClass as C
 from sim.sensors import (
     SensorSpec,
     SensorSuite,
@@ -20,7 +18,9 @@ from sim.sensors import (
     mount_sensors,
     sensor_rotation,
 )
+from worlds.errors import InvalidSensorConfigError
 from worlds.roadmap import GeoReference
+from worlds.semantics import SemanticClass as C
 
 RGB = "sensor.camera.rgb"
 DEPTH = "sensor.camera.depth"

@@ -4,7 +4,6 @@ import mujoco
 import numpy as np
 import pytest
 
-from worlds import semantics
 from sim.traffic import TrafficConfig, vehicle_count
 from sim.traffic.geometry import box_corners, boxes_overlap, overlapping_pairs
 from sim.traffic.manager import VEH_EVERY
@@ -12,7 +11,7 @@ from sim.traffic.signals import RED
 from sim.traffic.spawning import _removable, _visible
 from sim.types import Control
 from sim.world import World
-from worlds import catalog
+from worlds import catalog, semantics
 
 DT = 0.05
 

@@ -9,9 +9,9 @@ import numpy as np
 import pytest
 
 from sim import car_constants as cc
-from worlds import semantics
 from sim.car import Car, CarHandle, flat_world
 from sim.types import Control, Pose2D
+from worlds import semantics
 
 SUBSTEPS_PER_CONTROL_S = 0.05  # 20 Hz control
 DTS = (0.01, 0.005)

@@ -5,10 +5,10 @@ import numpy as np
 import pytest
 
 from sim.config import SimConfig
-from worlds.errors import TimestepError, WorldNotFoundError
 from sim.types import Control
 from sim.world import World
 from worlds import catalog
+from worlds.errors import TimestepError, WorldNotFoundError
 from worlds.towns import TOWN_NAMES
 
 

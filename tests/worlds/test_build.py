@@ -12,10 +12,9 @@ import mujoco
 import numpy as np
 import pytest
 
+from worlds import builder, catalog, dressing, towns
 from worlds import semantics as S
 from worlds.errors import WorldNotFoundError
-from worlds.semantics import SemanticClass as C
-from worlds import builder, catalog, dressing, towns
 from worlds.roadmap import (
     Crosswalk,
     Junction,
@@ -28,6 +27,7 @@ from worlds.roadmap import (
     TrafficLight,
 )
 from worlds.scenery import TownStyle
+from worlds.semantics import SemanticClass as C
 
 GEOM_BUDGET = 1800  # physics cost follows the geom count
 
@@ -596,9 +596,9 @@ def test_triangulate_concave_polygon_keeps_its_area():
 
 
 def test_gable_roof_ridge_and_triangles():
-    from worlds.semantics import SemanticClass as SC
     from worlds.dress_rural import gable_roofs
     from worlds.scenery import Prim
+    from worlds.semantics import SemanticClass as SC
 
     house = Prim("box", (5.0, 2.0, 3.0), (6.0, 4.0, 3.0), int(SC.BUILDING))
     tall = Prim("box", (50.0, 2.0, 10.0), (6.0, 4.0, 10.0), int(SC.BUILDING))

@@ -9,9 +9,9 @@ import math
 import numpy as np
 import pytest
 
-from worlds.errors import WorldNotFoundError
 from worlds import net_geom as G
 from worlds import towns
+from worlds.errors import WorldNotFoundError
 from worlds.roadmap import RoadMap
 
 NAMES = towns.TOWN_NAMES

@@ -7,11 +7,11 @@ import functools
 import numpy as np
 import pytest
 
-from worlds.semantics import SemanticClass
 from sim.sensors import GroundLabeler
 from worlds import net_walkways as NW
 from worlds import towns
 from worlds.roadmap import RoadMap
+from worlds.semantics import SemanticClass
 
 CITY = ("Tiny", "Town01", "Town03", "Town05", "Town10")
 SOME = ("Tiny", "Town04", "Town05", "Town07")
