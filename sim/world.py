@@ -31,6 +31,7 @@ import mujoco
 import numpy as np
 from dm_control import mjcf
 
+from sim.actors import ActorsState, ActorTable
 from sim.car import Car, CarHandle
 from sim.config import SimConfig
 from sim.sensors import GroundLabeler, SensorSpec, SensorSuite, mount_sensors
@@ -116,7 +117,7 @@ class World:
         n_egos: number of ego cars, named ``ego_0`` ... ``ego_{n-1}``.
         traffic: NPC vehicles, pedestrians and signals (``sim.traffic``); None for
             an empty town with no signal cycling.
-        weather: a CARLA weather preset name or ``scenarios.weather.Weather``;
+        weather: a ``sim.weather.Weather`` (CARLA's presets: ``scenarios.weather``);
             None is ClearNoon without puddles (the town as built).
         mjcf_hooks: callables ``hook(root, road_map)`` run on the PyMJCF model
             before it compiles (scenario props, authored MJCF fragments, ...).
@@ -161,9 +162,9 @@ class World:
             hook(root, self.road_map)
         self.weather = None
         if weather is not None:
-            from scenarios import weather as wx
+            from sim.weather import render as wx
 
-            self.weather = wx.load(weather) if isinstance(weather, str) else weather
+            self.weather = weather
             wx.apply_to_mjcf(self.weather, root, self.road_map, seed=world_seed)
         self.mjcf_root = root
         self.model = compile_model(root)
@@ -194,7 +195,11 @@ class World:
         self._suites: list[SensorSuite] = []
         self._seed = 0
         self._done = False
+        self._tick = 0  # control steps and resets since construction
+        self._actor_table: ActorTable | None = None
+        self._actors: tuple[int, ActorsState] | None = None
         self.reset(seed=0)
+        self._actor_table = ActorTable(self)
 
     # ------------------------------------------------------------------ episode
     def _spawn_pose(self, spawn: int | Pose2D) -> Pose2D:
@@ -262,6 +267,9 @@ class World:
                 for i, ego in enumerate(self.egos)
             ]
         self._done = False
+        self._tick += 1
+        if self._actor_table is not None:
+            self._actor_table.reset()
         return self.observe()
 
     def _weather_kwargs(self) -> dict:
@@ -316,7 +324,29 @@ class World:
                 npc_actions,
             )
         mujoco.mj_step(self.model, self.data, nstep=self.config.substeps)
+        self._tick += 1
+        table = self._actor_table
+        if table is not None and table.n_mocap:
+            table.track()
         self._check_divergence()
+
+    @property
+    def actor_table(self) -> ActorTable:
+        """The per-actor static data of this world (ids, classes, geom -> row)."""
+        return self._actor_table
+
+    def actors(self) -> ActorsState:
+        """Every actor of the town now (``sim.actors``), built once per control step.
+
+        Later calls in the same control step return the same object; a pose set by
+        hand between two steps (``set_pose``, ``park``) shows from the next step.
+        """
+        hit = self._actors
+        if hit is not None and hit[0] == self._tick:
+            return hit[1]
+        snap = self._actor_table.build(self)
+        self._actors = (self._tick, snap)
+        return snap
 
     def _check_divergence(self) -> None:
         key = self._warn_key

@@ -1,0 +1,590 @@
+"""One read-only snapshot of everything in a town that an agent must not hit.
+
+``World.actors()`` returns an ``ActorsState``: one row per actor — the egos, the
+NPC vehicles and pedestrians of ``sim.traffic``, the scenario events' own bodies
+(mocap cars and walkers, parked cars) and the actors and props of authored MJCF
+scenarios — with its stable id, CARLA semantic class, owner, footprint (an oriented
+box in the ground plane covering the actor's collision geoms), velocity, and the
+traffic-light states. It is built at most once per control step; every array is
+read-only.
+
+Rows never change order within a world: row ``i`` is the same actor in every
+snapshot of that world (``ids`` is the same tuple object), so a consumer may keep
+row indices. Actors out of play (NPCs parked under the town, an event's walker
+hidden until its trigger) stay listed with ``active == False``.
+
+Actors are found in the compiled model, so nothing here imports ``scenarios``:
+
+- egos and traffic from the ``World``;
+- every other body in the world body with collision geoms (the town's own static
+  geometry lives in the world body itself and is not listed): a mocap body is a
+  moving actor, any other body a static prop;
+- an authored scenario's static fragment (a body named ``"<scenario>/"``) gives one
+  prop per top-level collision geom and per top-level child body;
+- ids and owners come from a declaration made at MJCF time (``declare``), else
+  from the names the event props (``ev<k>_<event>_<role>``) and the authored
+  loader (``<scenario>_<actor>`` with a fragment ``"<scenario>_<actor>/"``) use.
+
+Frames: world x east, y north, z up; yaw counter-clockwise from +x [rad].
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import enum
+import json
+import math
+import re
+
+import mujoco
+import numpy as np
+
+from worlds import semantics
+
+HIDDEN_BELOW = -10.0  # [m] an actor whose origin is this far down is out of play
+TEXT_PREFIX = "mjtown_actor:"  # <custom><text name=...> of a declared actor
+_VEHICLE = int(semantics.SemanticClass.VEHICLE)
+_PEDESTRIAN = int(semantics.SemanticClass.PEDESTRIAN)
+_EVENT_NAME = re.compile(r"^ev(\d+)_([a-z0-9]+)_(.+)$")
+_TOL = 1e-9  # [m] footprint offsets below this are exactly zero
+
+
+class Owner(enum.IntEnum):
+    """Who moves (or placed) an actor."""
+
+    EGO = 0
+    TRAFFIC = 1
+    EVENT = 2
+    AUTHORED = 3
+
+
+@dataclasses.dataclass(frozen=True)
+class Signals:
+    """Traffic-light states at the snapshot (empty arrays in a town without traffic).
+
+    Attributes:
+        light_ids: ``(L,)`` int64 ids of ``road_map.traffic_lights``.
+        state: ``(L,)`` int8 ``sim.traffic.signals.LightState`` (0 red, 1 yellow,
+            2 green) per light.
+        lane_state: ``(n_lanes,)`` int8 state of the light controlling each lane
+            (green where no light does; empty without traffic).
+        walk_open: ``(J,)`` bool per junction: pedestrians may cross.
+    """
+
+    light_ids: np.ndarray
+    state: np.ndarray
+    lane_state: np.ndarray
+    walk_open: np.ndarray
+
+
+@dataclasses.dataclass(frozen=True)
+class ActorsState:
+    """Every actor of a world at one control step (numpy arrays, read-only).
+
+    Attributes:
+        ids: ``N`` stable ids, e.g. ``"ego/0"``, ``"traffic/vehicle/12"``,
+            ``"traffic/walker/3"``, ``"event/Scenario3/walker"``,
+            ``"authored/<scenario>/<name>"``.
+        semantic: ``(N,)`` int16 CARLA semantic class (4 pedestrian, 10 vehicle, ...).
+        owner: ``(N,)`` int8 ``Owner``.
+        pos: ``(N, 3)`` float64 [m] footprint centre in the world frame; z is the
+            actor's origin height (road level for vehicles and walkers) or, for a
+            static prop, the bottom of its collision geoms.
+        yaw: ``(N,)`` float64 [rad] heading of the footprint box.
+        vel: ``(N, 3)`` float64 [m/s] world-frame velocity.
+        half_extent: ``(N, 2)`` float64 [m] half length (along yaw), half width.
+        moving: ``(N,)`` bool: can move (a vehicle stopped at a light is moving).
+        active: ``(N,)`` bool: in play (False: parked below the town or hidden).
+        row: ``(N,)`` int64 row of each actor in the world's full snapshot.
+        signals: the traffic-light states.
+        time: simulation time of the snapshot [s].
+    """
+
+    ids: tuple[str, ...]
+    semantic: np.ndarray
+    owner: np.ndarray
+    pos: np.ndarray
+    yaw: np.ndarray
+    vel: np.ndarray
+    half_extent: np.ndarray
+    moving: np.ndarray
+    active: np.ndarray
+    row: np.ndarray
+    signals: Signals
+    time: float
+
+    def __len__(self) -> int:
+        return len(self.ids)
+
+    def where(self, mask) -> ActorsState:
+        """The subset of rows selected by a ``(N,)`` bool mask or an index array."""
+        idx = np.asarray(mask)
+        if idx.dtype == bool:
+            idx = np.flatnonzero(idx)
+        arrays = {
+            f: _frozen(getattr(self, f)[idx])
+            for f in (
+                "semantic",
+                "owner",
+                "pos",
+                "yaw",
+                "vel",
+                "half_extent",
+                "moving",
+                "active",
+                "row",
+            )
+        }
+        ids = tuple(self.ids[int(i)] for i in idx)
+        return ActorsState(ids=ids, signals=self.signals, time=self.time, **arrays)
+
+    def index(self, actor_id: str) -> int:
+        """Row of ``actor_id`` in this snapshot.
+
+        Raises:
+            KeyError: no such actor.
+        """
+        try:
+            return self.ids.index(actor_id)
+        except ValueError:
+            raise KeyError(f"no actor {actor_id!r} in the snapshot") from None
+
+    def corners(self) -> np.ndarray:
+        """Footprint corners in the world frame.
+
+        Returns:
+            ``(N, 4, 2)`` [m]: front-left, front-right, rear-right, rear-left.
+        """
+        c, s = np.cos(self.yaw), np.sin(self.yaw)
+        hl, hw = self.half_extent[:, 0], self.half_extent[:, 1]
+        sx = np.array([1.0, 1.0, -1.0, -1.0])
+        sy = np.array([1.0, -1.0, -1.0, 1.0])
+        lx = hl[:, None] * sx  # (N, 4)
+        ly = hw[:, None] * sy
+        x = self.pos[:, 0:1] + c[:, None] * lx - s[:, None] * ly
+        y = self.pos[:, 1:2] + s[:, None] * lx + c[:, None] * ly
+        return np.stack([x, y], axis=-1)
+
+
+def _frozen(a: np.ndarray) -> np.ndarray:
+    a.flags.writeable = False
+    return a
+
+
+def declare(root, body: str, actor_id: str, owner: Owner | int) -> None:
+    """Name an actor in a PyMJCF model before it compiles (for ``World.actors``).
+
+    Args:
+        root: the world's ``mjcf.RootElement``.
+        body: name of the actor's body in the world body (a mocap body for a
+            moving actor; for an authored static fragment, the name of its
+            attachment frame, and the id is then a prefix of its props' ids).
+        actor_id: the stable id, e.g. ``"event/Scenario3/walker"``.
+        owner: ``Owner.EVENT`` or ``Owner.AUTHORED`` (or another ``Owner``).
+    """
+    data = json.dumps({"id": str(actor_id), "owner": int(owner)})
+    root.custom.add("text", name=f"{TEXT_PREFIX}{body}", data=data)
+
+
+def _declarations(model: mujoco.MjModel) -> dict[str, tuple[str, int]]:
+    out = {}
+    raw = bytes(model.text_data)
+    for i in range(model.ntext):
+        name = mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_TEXT, i) or ""
+        if not name.startswith(TEXT_PREFIX):
+            continue
+        a, n = int(model.text_adr[i]), int(model.text_size[i])
+        d = json.loads(raw[a : a + n].rstrip(b"\0").decode("utf-8"))
+        out[name[len(TEXT_PREFIX) :]] = (str(d["id"]), int(d["owner"]))
+    return out
+
+
+def _yaw_of_xmat(xmat: np.ndarray) -> np.ndarray:
+    """Heading [rad] of ``(..., 9)`` row-major rotation matrices."""
+    return np.arctan2(xmat[..., 3], xmat[..., 0])
+
+
+def _yaw_of_quat(q: np.ndarray) -> np.ndarray:
+    """Heading [rad] of ``(K, 4)`` (w, x, y, z) quaternions."""
+    w, x, y, z = q[:, 0], q[:, 1], q[:, 2], q[:, 3]
+    return np.arctan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))
+
+
+def footprint(
+    model: mujoco.MjModel,
+    data: mujoco.MjData,
+    geoms: np.ndarray,
+    origin: np.ndarray,
+    rot: np.ndarray,
+) -> tuple[np.ndarray, np.ndarray, float]:
+    """Box over geoms in the x-y plane of an anchor frame (its tilt ignored).
+
+    Uses each geom's local bounding box (``model.geom_aabb``) at the poses in
+    ``data`` (after ``mj_forward``), expressed in the anchor's frame, so a body
+    pitched on a slope gets the footprint it has on the flat.
+
+    Args:
+        model: the compiled world.
+        data: its state, after ``mj_forward``.
+        geoms: ``(G,)`` geom ids.
+        origin: ``(3,)`` anchor origin [m].
+        rot: ``(9,)`` or ``(3, 3)`` anchor rotation (body to world).
+
+    Returns:
+        ``(offset (2,), half (2,), z_min)``: the box centre in the anchor frame
+        [m], its half length and width [m], and the lowest corner height [m].
+    """
+    aabb = model.geom_aabb[geoms]  # (G, 6): centre, half sizes (geom frame)
+    signs = np.array(np.meshgrid([-1, 1], [-1, 1], [-1, 1])).reshape(3, 8).T
+    local = aabb[:, None, :3] + aabb[:, None, 3:] * signs[None]  # (G, 8, 3)
+    grot = data.geom_xmat[geoms].reshape(-1, 3, 3)
+    world = np.einsum("gij,gkj->gki", grot, local) + data.geom_xpos[geoms][:, None]
+    pts = world.reshape(-1, 3)
+    r = np.asarray(rot, dtype=float).reshape(3, 3)
+    body = (pts - np.asarray(origin, dtype=float)) @ r  # rows: R^T (p - o)
+    lo, hi = body[:, :2].min(axis=0), body[:, :2].max(axis=0)
+    off = 0.5 * (lo + hi)
+    off[np.abs(off) < _TOL] = 0.0
+    return off, 0.5 * (hi - lo), float(pts[:, 2].min())
+
+
+def collision_geoms(
+    model: mujoco.MjModel, bodies: np.ndarray, bits: np.ndarray | None = None
+) -> np.ndarray:
+    """Ids of the geoms of ``bodies`` that collide with something.
+
+    Args:
+        model: the compiled world.
+        bodies: body ids.
+        bits: ``(ngeom,)`` contype | conaffinity of every geom as built (None: the
+            model's now; traffic culling clears the bits of far actors).
+    """
+    g = np.flatnonzero(np.isin(model.geom_bodyid, bodies))
+    if bits is None:
+        bits = model.geom_contype | model.geom_conaffinity
+    return g[bits[g] != 0]
+
+
+def _class_of(model: mujoco.MjModel, geoms: np.ndarray) -> int:
+    """The most frequent semantic class of the geoms (first on ties)."""
+    if not model.nuser_geom or not len(geoms):
+        return int(semantics.SemanticClass.UNLABELED)
+    cls = np.round(model.geom_user[geoms, 0]).astype(np.int64)
+    vals, first, counts = np.unique(cls, return_index=True, return_counts=True)
+    best = np.lexsort((first, -counts))[0]
+    return int(vals[best])
+
+
+def _body_name(model: mujoco.MjModel, b: int) -> str:
+    return mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_BODY, int(b)) or f"body{b}"
+
+
+def _subtree(model: mujoco.MjModel, b: int) -> np.ndarray:
+    """Ids of body ``b`` and all its descendants."""
+    inside = np.zeros(model.nbody, dtype=bool)
+    inside[b] = True
+    for k in range(b + 1, model.nbody):  # parents come before children
+        inside[k] = inside[model.body_parentid[k]]
+    return np.flatnonzero(inside)
+
+
+@dataclasses.dataclass
+class _Row:
+    id: str
+    owner: int
+    semantic: int
+    geoms: np.ndarray
+    body: int = -1  # anchor body (-1: a single-geom static prop)
+    moving: bool = True
+
+
+class ActorTable:
+    """The actors of one compiled world: per-actor static data and the per-step gather.
+
+    Built once per world (``World`` does it after its first reset); ``build`` then
+    makes an ``ActorsState`` by gathering poses and velocities with fancy indexing.
+
+    Args:
+        world: the ``sim.world.World`` (model and data after ``mj_forward``).
+
+    Attributes:
+        ids: ``N`` actor ids in row order: egos, traffic vehicles, traffic
+            pedestrians, scenario mocap actors, static props.
+        semantic, owner, half_extent, moving: per row, as in ``ActorsState``.
+        geom_row: ``(ngeom,)`` int64 row of the actor each geom belongs to (-1:
+            the town or a visual-only geom).
+        mocap_rows: ``(M,)`` mocap ids of the scenario mocap actors.
+    """
+
+    def __init__(self, world) -> None:
+        model, data = world.model, world.data
+        self.model, self.data = model, data
+        tr = world.traffic
+        bits = model.geom_contype | model.geom_conaffinity
+        if tr is not None and len(tr.cull.geoms):  # culled actors: bits as built
+            bits[tr.cull.geoms] = tr.cull.geom_bits[0] | tr.cull.geom_bits[1]
+        rows: list[_Row] = []
+        for i, ego in enumerate(world.egos):
+            g = collision_geoms(model, ego.body_ids, bits)
+            rows.append(
+                _Row(f"ego/{i}", Owner.EGO, _class_of(model, g), g, ego.root_body_id)
+            )
+        taken = {int(ego.root_body_id) for ego in world.egos}
+        self.n_egos = len(rows)
+        self.n_vehicles = self.n_walkers = 0
+        if tr is not None:
+            for kind, names in (
+                ("vehicle", tr.vehicle_names),
+                ("walker", tr.pedestrian_names),
+            ):
+                for i, nm in enumerate(names):
+                    b = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, nm)
+                    g = collision_geoms(model, np.array([b]), bits)
+                    rows.append(
+                        _Row(
+                            f"traffic/{kind}/{i}",
+                            Owner.TRAFFIC,
+                            _class_of(model, g),
+                            g,
+                            b,
+                        )
+                    )
+                    taken.add(int(b))
+            self.n_vehicles = len(tr.vehicle_names)
+            self.n_walkers = (
+                len(tr.pedestrian_names) if tr.pedestrians is not None else 0
+            )
+            if tr.pedestrians is None:  # bodies without a module: parked, static
+                del rows[self.n_egos + self.n_vehicles :]
+        mocap, static = self._scenario_rows(model, taken)
+        self.n_mocap = len(mocap)
+        rows += mocap + static
+        self._rows = rows
+        n = len(rows)
+        self.ids = _unique([r.id for r in rows])
+        self.semantic = _frozen(np.array([r.semantic for r in rows], dtype=np.int16))
+        self.owner = _frozen(np.array([r.owner for r in rows], dtype=np.int8))
+        self.moving = _frozen(np.array([r.moving for r in rows], dtype=bool))
+        self.geom_row = np.full(model.ngeom, -1, dtype=np.int64)
+        for k, r in enumerate(rows):
+            self.geom_row[r.geoms] = k
+        self.geom_row.flags.writeable = False
+        self.row = _frozen(np.arange(n, dtype=np.int64))
+        off = np.zeros((n, 2))
+        half = np.zeros((n, 2))
+        spos = np.zeros((n, 3))
+        syaw = np.zeros(n)
+        for k, r in enumerate(rows):
+            if not len(r.geoms):
+                continue
+            if r.body >= 0:
+                origin, rot = data.xpos[r.body], data.xmat[r.body]
+            else:
+                origin, rot = data.geom_xpos[r.geoms[0]], data.geom_xmat[r.geoms[0]]
+            yaw = float(_yaw_of_xmat(rot))
+            o, h, zmin = footprint(model, data, r.geoms, origin, rot)
+            off[k], half[k] = o, h
+            c, s = math.cos(yaw), math.sin(yaw)
+            spos[k] = (
+                origin[0] + c * o[0] - s * o[1],
+                origin[1] + s * o[0] + c * o[1],
+                zmin,
+            )
+            syaw[k] = yaw
+        if self.n_vehicles:  # the layout's sizes, exactly
+            v = tr.vehicles
+            a = self.n_egos
+            half[a : a + self.n_vehicles, 0] = 0.5 * np.asarray(v.length, dtype=float)
+            half[a : a + self.n_vehicles, 1] = 0.5 * np.asarray(v.width, dtype=float)
+        self.half_extent = _frozen(half)
+        s0 = self.n_egos + self.n_vehicles + self.n_walkers + self.n_mocap
+        self._static_pos, self._static_yaw = spos[s0:], syaw[s0:]
+        self._n = n
+        self._s0 = s0
+        dyn = np.flatnonzero(np.any(off[:s0] != 0.0, axis=1))
+        self._off_rows, self._off = dyn, off[dyn]
+        m0 = self.n_egos + self.n_vehicles + self.n_walkers
+        self.mocap_rows = np.array(
+            [int(model.body_mocapid[r.body]) for r in rows[m0:s0]], dtype=np.int64
+        )
+        self._m0 = m0
+        self._prev = self._last = None
+        self._light_ids = np.zeros(0, dtype=np.int64)
+        if tr is not None:
+            self._light_ids = np.array(
+                [t.id for t in world.road_map.traffic_lights], dtype=np.int64
+            )
+        self._no_signals = Signals(
+            _frozen(np.zeros(0, dtype=np.int64)),
+            _frozen(np.zeros(0, dtype=np.int8)),
+            _frozen(np.zeros(0, dtype=np.int8)),
+            _frozen(np.zeros(0, dtype=bool)),
+        )
+        self.track()
+
+    # ------------------------------------------------------------ discovery
+    @staticmethod
+    def _scenario_rows(model: mujoco.MjModel, taken: set[int]):
+        """Rows of the bodies scenarios added: (mocap rows, static rows)."""
+        decl = _declarations(model)
+        roots = [
+            b
+            for b in range(1, model.nbody)
+            if model.body_parentid[b] == 0 and b not in taken
+        ]
+        names = {b: _body_name(model, b) for b in roots}
+        frames = {b: n[:-1] for b, n in names.items() if n.endswith("/")}
+        mocap, static = [], []
+        for b in roots:
+            name = names[b]
+            tree = _subtree(model, b)
+            if b in frames and model.body_mocapid[b] < 0:
+                static += _fragment_props(model, b, decl.get(frames[b]), frames[b])
+                continue
+            g = collision_geoms(model, tree)
+            if not len(g):
+                continue
+            aid, owner = decl.get(name) or _fallback_id(model, b, name, frames.values())
+            is_mocap = model.body_mocapid[b] >= 0
+            row = _Row(aid, owner, _class_of(model, g), g, b, bool(is_mocap))
+            (mocap if is_mocap else static).append(row)
+        return mocap, static
+
+    # ------------------------------------------------------------ per step
+    def track(self) -> None:
+        """Record the scenario mocap positions (call at the end of every step)."""
+        if not len(self.mocap_rows):
+            return
+        now = self.data.mocap_pos[self.mocap_rows]
+        self._prev = now if self._last is None else self._last
+        self._last = now
+
+    def reset(self) -> None:
+        """Forget the previous positions (a new episode: velocities start at 0)."""
+        self._prev = self._last = None
+        self.track()
+
+    def build(self, world) -> ActorsState:
+        """The snapshot now (see ``ActorsState``)."""
+        n, e = self._n, self.n_egos
+        pos = np.empty((n, 3))
+        yaw = np.empty(n)
+        vel = np.zeros((n, 3))
+        active = np.ones(n, dtype=bool)
+        for i in range(e):
+            st = world.ego_state(i)
+            pos[i] = st.position
+            yaw[i] = st.yaw
+            vel[i] = st.velocity
+        tr = world.traffic
+        a = e
+        if self.n_vehicles:
+            v, b = tr.vehicles, a + self.n_vehicles
+            pos[a:b] = v.pos
+            y = v.yaw
+            yaw[a:b] = y
+            vel[a:b, 0] = v.speed * np.cos(y)
+            vel[a:b, 1] = v.speed * np.sin(y)
+            active[a:b] = v.active
+            a = b
+        if self.n_walkers:
+            p, b = tr.pedestrians, a + self.n_walkers
+            pos[a:b] = p.pos
+            yaw[a:b] = p.yaw
+            vel[a:b, :2] = p.vel
+            active[a:b] = p.active
+            a = b
+        if self.n_mocap:
+            b = a + self.n_mocap
+            d = self.data
+            now = d.mocap_pos[self.mocap_rows]
+            pos[a:b] = now
+            yaw[a:b] = _yaw_of_quat(d.mocap_quat[self.mocap_rows])
+            up = now[:, 2] > HIDDEN_BELOW
+            active[a:b] = up
+            prev, last = self._prev, self._last
+            dt = world.config.control_dt
+            if prev is not None and dt > 0.0:
+                ok = (prev[:, 2] > HIDDEN_BELOW) & (last[:, 2] > HIDDEN_BELOW) & up
+                vel[a:b] = np.where(ok[:, None], (last - prev) / dt, 0.0)
+        pos[self._s0 :] = self._static_pos
+        yaw[self._s0 :] = self._static_yaw
+        r = self._off_rows
+        if len(r):
+            c, s = np.cos(yaw[r]), np.sin(yaw[r])
+            ox, oy = self._off[:, 0], self._off[:, 1]
+            pos[r, 0] += c * ox - s * oy
+            pos[r, 1] += s * ox + c * oy
+        return ActorsState(
+            ids=self.ids,
+            semantic=self.semantic,
+            owner=self.owner,
+            pos=_frozen(pos),
+            yaw=_frozen(yaw),
+            vel=_frozen(vel),
+            half_extent=self.half_extent,
+            moving=self.moving,
+            active=_frozen(active),
+            row=self.row,
+            signals=self._signals(tr),
+            time=float(world.time),
+        )
+
+    def _signals(self, tr) -> Signals:
+        if tr is None:
+            return self._no_signals
+        sig = tr.signals
+        return Signals(
+            self._light_ids,
+            _frozen(np.array(sig.states, dtype=np.int8)),
+            _frozen(np.array(sig.lane_state, dtype=np.int8)),
+            _frozen(np.array(sig.walk_open, dtype=bool)),
+        )
+
+
+def _unique(ids: list[str]) -> tuple[str, ...]:
+    """The ids, with ``#k`` appended to repeats (in row order)."""
+    seen: dict[str, int] = {}
+    out = []
+    for i in ids:
+        k = seen.get(i, 0)
+        seen[i] = k + 1
+        out.append(i if k == 0 else f"{i}#{k}")
+    return tuple(out)
+
+
+def _fallback_id(model, b: int, name: str, scenarios) -> tuple[str, int]:
+    """Id and owner of an undeclared body, from the names events and the loader use."""
+    m = _EVENT_NAME.match(name)
+    if m:
+        event = m.group(2)
+        event = event[:1].upper() + event[1:]
+        return f"event/{event}/{m.group(3)}", Owner.EVENT
+    for scn in sorted(scenarios, key=len, reverse=True):
+        if name.startswith(f"{scn}_"):
+            return f"authored/{scn}/{name[len(scn) + 1 :]}", Owner.AUTHORED
+    return f"authored/{name}", Owner.AUTHORED
+
+
+def _fragment_props(model, frame: int, declared, scenario: str) -> list[_Row]:
+    """One static prop per top-level collision geom and child body of a fragment."""
+    base = declared[0] if declared else f"authored/{scenario}"
+    owner = declared[1] if declared else Owner.AUTHORED
+    prefix = f"{scenario}/"
+    out = []
+    for g in np.flatnonzero(model.geom_bodyid == frame):
+        if not (model.geom_contype[g] | model.geom_conaffinity[g]):
+            continue
+        nm = mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_GEOM, int(g)) or f"geom{g}"
+        nm = nm.removeprefix(prefix).removesuffix("_col")
+        gg = np.array([g])
+        out.append(_Row(f"{base}/{nm}", owner, _class_of(model, gg), gg, -1, False))
+    for c in np.flatnonzero(model.body_parentid == frame):
+        if c == frame:
+            continue
+        g = collision_geoms(model, _subtree(model, int(c)))
+        if not len(g):
+            continue
+        nm = _body_name(model, int(c)).removeprefix(prefix)
+        out.append(_Row(f"{base}/{nm}", owner, _class_of(model, g), g, int(c), False))
+    return out
