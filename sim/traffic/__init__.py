@@ -1,6 +1,8 @@
 """Traffic: traffic lights, NPC vehicles and pedestrians.
 
-The API contract is /work/notes/traffic_api.md.
+``add_actors`` adds the NPC vehicle and pedestrian mocap bodies to a town's MJCF;
+``Traffic`` steps the signals (``signals``), the vehicles (``vehicles``) and the
+pedestrians (``pedestrians``) together before the physics substeps.
 
 Example::
 

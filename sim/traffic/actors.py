@@ -1,15 +1,16 @@
-"""MJCF mocap bodies of the NPC vehicles (and, through ``pedestrians``, pedestrians).
+"""MJCF mocap bodies of the NPC vehicles and pedestrians.
 
 Each vehicle is a mocap body ``npc_{i}`` with two or three box geoms (body, cabin or
 cargo, and for cars and vans a dark glass band), class 10 (VEHICLE), group 0
 (rendered and LiDAR-visible), contype = conaffinity = ``OBSTACLE_BIT``: the ego's
 chassis collides with it; mocap bodies never touch the static world or each other.
-Bodies start parked at z = -50.
+Each pedestrian is a mocap body ``ped_{i}`` (a capsule torso and a sphere head,
+class 4 PEDESTRIAN, the same group and bits; origin at the feet). Bodies start
+parked at ``PARK_Z``.
 """
 
 from __future__ import annotations
 
-import logging
 from dataclasses import dataclass
 
 import numpy as np
@@ -24,10 +25,9 @@ from sim.traffic.config import (
 from worlds import semantics
 from worlds.roadmap import RoadMap
 
-log = logging.getLogger(__name__)
-
 PARK_Z = -50.0  # height of inactive actors [m]
 _VEHICLE = int(semantics.SemanticClass.VEHICLE)
+_PED = int(semantics.SemanticClass.PEDESTRIAN)
 _BITS = semantics.OBSTACLE_BIT
 
 # Paint colours (RGBA) of NPC vehicles.
@@ -56,8 +56,8 @@ class ActorLayout:
         kind: per vehicle: 0 car, 1 van, 2 truck, 3 motorbike, 4 bicycle.
         dims: per vehicle (length, width, height) [m].
         colour: per vehicle paint RGBA.
-        pedestrian_names: mocap body names ``ped_{i}`` (empty without the
-            pedestrian module or walkways).
+        pedestrian_names: mocap body names ``ped_{i}`` (empty without
+            walkways).
     """
 
     vehicle_names: tuple[str, ...]
@@ -130,6 +130,80 @@ def _vehicle_geoms(body, kind: int, length: float, width: float, height: float, 
         )
 
 
+BODY_RADIUS = 0.25  # [m] pedestrian capsule radius
+BODY_HEIGHT = 1.45  # [m] capsule top above the feet
+HEAD_RADIUS = 0.12  # [m]
+# Pedestrian clothing and skin colours (RGBA).
+CLOTHES = (
+    (0.15, 0.2, 0.45, 1.0),
+    (0.55, 0.1, 0.1, 1.0),
+    (0.2, 0.2, 0.22, 1.0),
+    (0.8, 0.75, 0.6, 1.0),
+    (0.2, 0.45, 0.25, 1.0),
+    (0.85, 0.55, 0.1, 1.0),
+    (0.45, 0.3, 0.55, 1.0),
+    (0.9, 0.9, 0.9, 1.0),
+    (0.35, 0.22, 0.12, 1.0),
+    (0.3, 0.55, 0.75, 1.0),
+)
+SKIN = ((0.96, 0.8, 0.69, 1.0), (0.82, 0.62, 0.48, 1.0), (0.55, 0.38, 0.26, 1.0))
+
+
+def add_pedestrian_bodies(
+    root: mjcf.RootElement, n: int, rng: np.random.Generator
+) -> tuple[str, ...]:
+    """Add ``n`` pedestrian mocap bodies to a PyMJCF root (before compiling).
+
+    Args:
+        root: the world's root.
+        n: number of pedestrians (>= 0).
+        rng: picks the clothing and skin colours.
+
+    Returns:
+        The body names ``("ped_0", ..., f"ped_{n-1}")``; bodies start parked at
+        z = ``PARK_Z`` with their origin at the feet.
+
+    Raises:
+        ValueError: a negative ``n``.
+    """
+    if n < 0:
+        raise ValueError(f"expected n >= 0 pedestrians: got {n!r}")
+    cloth = rng.integers(0, len(CLOTHES), size=n)
+    skin = rng.integers(0, len(SKIN), size=n)
+    names = []
+    common = dict(
+        group=semantics.GROUP_DYNAMIC,
+        contype=_BITS,
+        conaffinity=_BITS,
+        user=[_PED],
+    )
+    for i in range(n):
+        body = root.worldbody.add(
+            "body", name=f"ped_{i}", mocap="true", pos=[0.0, 0.0, PARK_Z]
+        )
+        r = BODY_RADIUS
+        body.add(
+            "geom",
+            name=f"ped_{i}_torso",  # named: PyMJCF names unnamed ones quadratically
+            type="capsule",
+            fromto=[0.0, 0.0, r, 0.0, 0.0, BODY_HEIGHT - r],
+            size=[r],
+            rgba=CLOTHES[int(cloth[i])],
+            **common,
+        )
+        body.add(
+            "geom",
+            name=f"ped_{i}_head",
+            type="sphere",
+            pos=[0.0, 0.0, BODY_HEIGHT + HEAD_RADIUS * 0.9],
+            size=[HEAD_RADIUS],
+            rgba=SKIN[int(skin[i])],
+            **common,
+        )
+        names.append(f"ped_{i}")
+    return tuple(names)
+
+
 def add_actors(
     root: mjcf.RootElement, road_map: RoadMap, config: TrafficConfig
 ) -> ActorLayout:
@@ -165,14 +239,7 @@ def add_actors(
     peds: tuple[str, ...] = ()
     n_ped = pedestrian_count(road_map, config)
     if n_ped:
-        try:
-            from sim.traffic.pedestrians import add_pedestrian_bodies
-        except ImportError:
-            log.warning("sim.traffic.pedestrians is missing: adding 0 pedestrians")
-        else:
-            peds = tuple(
-                add_pedestrian_bodies(
-                    root, n_ped, np.random.default_rng([config.layout_seed, 2])
-                )
-            )
+        peds = add_pedestrian_bodies(
+            root, n_ped, np.random.default_rng([config.layout_seed, 2])
+        )
     return ActorLayout(tuple(names), tuple(kinds), tuple(dims), tuple(cols), peds)

@@ -2,19 +2,16 @@
 
 from __future__ import annotations
 
-import logging
-
 import mujoco
 import numpy as np
 
 from sim.traffic.actors import ActorLayout
 from sim.traffic.config import TrafficConfig
 from sim.traffic.culling import CollisionCull
+from sim.traffic.pedestrians import Pedestrians
 from sim.traffic.signals import SignalController
 from sim.traffic.vehicles import Vehicles
 from worlds.roadmap import RoadMap
-
-log = logging.getLogger(__name__)
 
 PED_EVERY = 4  # pedestrians are stepped every this many control steps
 VEH_EVERY = 3  # vehicles too (between, drawn further along their paths)
@@ -37,8 +34,8 @@ class Traffic:
     Attributes:
         signals: the ``SignalController``.
         vehicles: the ``Vehicles`` (arrays ``pos``, ``yaw``, ``speed``, ...).
-        pedestrians: ``sim.traffic.pedestrians.Pedestrians`` or None (no module or
-            no pedestrian bodies).
+        pedestrians: ``sim.traffic.pedestrians.Pedestrians`` or None (no
+            pedestrian bodies).
         vehicle_names, pedestrian_names: mocap body names.
     """
 
@@ -58,14 +55,9 @@ class Traffic:
         self.vehicles = Vehicles(model, data, road_map, layout, config)
         self.pedestrians = None
         if layout.pedestrian_names:
-            try:
-                from sim.traffic.pedestrians import Pedestrians
-            except ImportError:
-                log.warning("sim.traffic.pedestrians.Pedestrians missing: parked")
-            else:
-                self.pedestrians = Pedestrians(
-                    model, data, road_map, layout.pedestrian_names, config
-                )
+            self.pedestrians = Pedestrians(
+                model, data, road_map, layout.pedestrian_names, config
+            )
         self.vehicle_names = tuple(layout.vehicle_names)
         self.pedestrian_names = tuple(layout.pedestrian_names)
         self._ped_rows = np.zeros(0, dtype=np.int64)

@@ -15,15 +15,15 @@ from dm_control import mjcf
 from sim.car import Car, CarHandle
 from sim.sensors import GroundLabeler
 from sim.testing_worlds import flat_world
-from sim.traffic.pedestrians import (
+from sim.traffic.actors import PARK_Z, add_pedestrian_bodies
+from sim.traffic.pedestrians import Pedestrians
+from sim.traffic.pedestrians.behaviour import blocked, gap_ok
+from sim.traffic.pedestrians.neighbours import Obstacles, pairs
+from sim.traffic.pedestrians.params import (
     GAP_MARGIN,
     GAP_TIME,
-    PARK_Z,
     RADIUS,
     STOP_DISTANCE,
-    Pedestrians,
-    _Obstacles,
-    add_pedestrian_bodies,
 )
 from sim.traffic.signals import SignalController
 from sim.traffic.walkgraph import POSE_TOL
@@ -458,7 +458,7 @@ def test_tabulated_poses_match_the_walkway_geometry():
     ref, d = g.pose(w, s, p.lateral)
     err = np.linalg.norm(p.pos - ref, axis=1)
     assert err.max() <= POSE_TOL + 1e-9, err.max()
-    np.testing.assert_allclose(p._dir, d, atol=1e-12)
+    np.testing.assert_allclose(p.direction, d, atol=1e-12)
     np.testing.assert_allclose(p.yaw, np.arctan2(d[:, 1], d[:, 0]), atol=1e-12)
     print(f"tabulated pose error: max {err.max() * 1e3:.3f} mm over {n} places")
 
@@ -499,9 +499,9 @@ def test_stop_decisions_match_all_pairs():
         p.step(k * DT, DT, None, cars, [], None)
         cars.pos[:, :2] += vel * DT
         cars.yaw += 0.1 * DT
-        got = p._blocked_pairs(_Obstacles(cars, [], {}))
+        got = blocked(p, Obstacles(cars, [], {}))
         got = np.zeros(p.n, dtype=bool) if got is None else got
-        want = _blocked_all_pairs(p.pos, p._dir, cars)
+        want = _blocked_all_pairs(p.pos, p.direction, cars)
         np.testing.assert_array_equal(got, want)
         hits += int(want.sum())
         stepped += 1
@@ -546,9 +546,9 @@ def test_gap_acceptance_matches_all_vehicles():
         pos = np.c_[at + rng.uniform(-40.0, 40.0, (120, 2)), np.zeros(120)]
         pos[:, 2] = g.cw_z[rng.choice(cross, 120)]
         cars = _cars(pos, rng.uniform(-np.pi, np.pi, 120), rng.uniform(0, 12, 120))
-        ob = _Obstacles(cars, [], {})
-        p._pairs(ob, True)
-        got = p._gap_ok(cross, ob)
+        ob = Obstacles(cars, [], {})
+        pairs(p, ob, True)
+        got = gap_ok(p, cross, ob)
         want = _gap_ok_all(g, cross, cars)
         np.testing.assert_array_equal(got, want)
         clear += int(want.sum())
@@ -612,7 +612,7 @@ def test_through_traffic_on_a_flat_world():
         prev = ped.on_crosswalk.copy()
     assert worst <= KERB_TOL and closed == 0
     np.testing.assert_allclose(
-        data.mocap_pos[tr.pedestrians._mocap], tr.pedestrians.pos
+        data.mocap_pos[tr.pedestrians.writer.mocap], tr.pedestrians.pos
     )
 
 
