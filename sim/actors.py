@@ -92,6 +92,8 @@ class ActorsState:
             static prop, the bottom of its collision geoms.
         yaw: ``(N,)`` float64 [rad] heading of the footprint box.
         vel: ``(N, 3)`` float64 [m/s] world-frame velocity.
+        speed: ``(N,)`` float64 [m/s] signed speed along ``yaw`` (an NPC's lane
+            speed, an ego's forward speed; a walker's ``|vel|``).
         half_extent: ``(N, 2)`` float64 [m] half length (along yaw), half width.
         moving: ``(N,)`` bool: can move (a vehicle stopped at a light is moving).
         active: ``(N,)`` bool: in play (False: parked below the town or hidden).
@@ -106,6 +108,7 @@ class ActorsState:
     pos: np.ndarray
     yaw: np.ndarray
     vel: np.ndarray
+    speed: np.ndarray
     half_extent: np.ndarray
     moving: np.ndarray
     active: np.ndarray
@@ -129,6 +132,7 @@ class ActorsState:
                 "pos",
                 "yaw",
                 "vel",
+                "speed",
                 "half_extent",
                 "moving",
                 "active",
@@ -409,6 +413,7 @@ class ActorTable:
         )
         self._m0 = m0
         self._prev = self._last = None
+        self._sig = None
         self._light_ids = np.zeros(0, dtype=np.int64)
         if tr is not None:
             self._light_ids = np.array(
@@ -470,28 +475,33 @@ class ActorTable:
         pos = np.empty((n, 3))
         yaw = np.empty(n)
         vel = np.zeros((n, 3))
+        speed = np.zeros(n)
         active = np.ones(n, dtype=bool)
         for i in range(e):
             st = world.ego_state(i)
             pos[i] = st.position
             yaw[i] = st.yaw
             vel[i] = st.velocity
+            speed[i] = st.speed
         tr = world.traffic
         a = e
         if self.n_vehicles:
             v, b = tr.vehicles, a + self.n_vehicles
             pos[a:b] = v.pos
-            y = v.yaw
+            y, sp = v.yaw, v.speed
             yaw[a:b] = y
-            vel[a:b, 0] = v.speed * np.cos(y)
-            vel[a:b, 1] = v.speed * np.sin(y)
+            speed[a:b] = sp
+            vel[a:b, 0] = sp * np.cos(y)
+            vel[a:b, 1] = sp * np.sin(y)
             active[a:b] = v.active
             a = b
         if self.n_walkers:
             p, b = tr.pedestrians, a + self.n_walkers
             pos[a:b] = p.pos
             yaw[a:b] = p.yaw
-            vel[a:b, :2] = p.vel
+            pv = p.vel
+            vel[a:b, :2] = pv
+            speed[a:b] = np.hypot(pv[:, 0], pv[:, 1])
             active[a:b] = p.active
             a = b
         if self.n_mocap:
@@ -499,14 +509,17 @@ class ActorTable:
             d = self.data
             now = d.mocap_pos[self.mocap_rows]
             pos[a:b] = now
-            yaw[a:b] = _yaw_of_quat(d.mocap_quat[self.mocap_rows])
+            my = _yaw_of_quat(d.mocap_quat[self.mocap_rows])
+            yaw[a:b] = my
             up = now[:, 2] > HIDDEN_BELOW
             active[a:b] = up
             prev, last = self._prev, self._last
             dt = world.config.control_dt
             if prev is not None and dt > 0.0:
                 ok = (prev[:, 2] > HIDDEN_BELOW) & (last[:, 2] > HIDDEN_BELOW) & up
-                vel[a:b] = np.where(ok[:, None], (last - prev) / dt, 0.0)
+                mv = np.where(ok[:, None], (last - prev) / dt, 0.0)
+                vel[a:b] = mv
+                speed[a:b] = mv[:, 0] * np.cos(my) + mv[:, 1] * np.sin(my)
         pos[self._s0 :] = self._static_pos
         yaw[self._s0 :] = self._static_yaw
         r = self._off_rows
@@ -522,6 +535,7 @@ class ActorTable:
             pos=_frozen(pos),
             yaw=_frozen(yaw),
             vel=_frozen(vel),
+            speed=_frozen(speed),
             half_extent=self.half_extent,
             moving=self.moving,
             active=_frozen(active),
@@ -531,15 +545,26 @@ class ActorTable:
         )
 
     def _signals(self, tr) -> Signals:
+        """Read-only copies of the signal arrays, remade only when they change.
+
+        The controller replaces its arrays when the states change and never writes
+        into them, so the same three objects mean the same states.
+        """
         if tr is None:
             return self._no_signals
         sig = tr.signals
-        return Signals(
+        src = (sig.states, sig.lane_state, sig.walk_open)
+        hit = self._sig
+        if hit is not None and all(a is b for a, b in zip(hit[0], src, strict=True)):
+            return hit[1]
+        out = Signals(
             self._light_ids,
             _frozen(np.array(sig.states, dtype=np.int8)),
             _frozen(np.array(sig.lane_state, dtype=np.int8)),
             _frozen(np.array(sig.walk_open, dtype=bool)),
         )
+        self._sig = (src, out)
+        return out
 
 
 def _unique(ids: list[str]) -> tuple[str, ...]:
