@@ -1,6 +1,6 @@
 """TransFuser's PID controller (a moving-window integral), as the paper's code uses.
 
-``PIDController`` is TF21's ``PIDController`` (REFERENCE.md §1.8, §2.1): the error
+``PIDController`` is TF21's ``PIDController``: the error
 window is a deque of length ``n`` pre-filled with zeros; each step appends the
 error, the integral is the mean of the whole window (zeros included until it
 fills) and the derivative is the last error minus the previous one::
@@ -39,7 +39,7 @@ class PIDGains:
             )
 
 
-# REFERENCE.md §1.8 / §2.4: the expert's and x13's gains.
+# TF's published gains of the expert and of the x13 model's controller.
 TURN_GAINS = PIDGains(1.25, 0.75, 0.3, 40)
 SPEED_GAINS = PIDGains(5.0, 0.5, 1.0, 40)
 

@@ -44,6 +44,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from policy.expert.hazards import geometry as G
 from sim import car_constants as cc
 
 IDLE, PASSING = 0, 1
@@ -165,7 +166,9 @@ class Overtaker:
                 plan["side"] = side
                 if self._clear(agent, plan, s_ego, cand):
                     self._start(agent, plan, side)
-                    return agent._vehicle_hazard(x, y, yaw, s1, s_ego, ignore=cand)
+                    return agent.vehicle_rule.hazard(
+                        agent, x, y, yaw, s1, s_ego, ignore=cand
+                    )
         return veh
 
     def _blocks(self, agent, i: int) -> int:
@@ -302,16 +305,14 @@ class Overtaker:
         pts = self._shifted(agent, plan)
         r = agent.route
         sel = (r.s_cum >= s_ego) & (r.s_cum <= plan["s_end"] + 5.0)
-        walkers = agent._walkers()
+        walkers = agent.walker_rule.walkers(agent.world)
         if walkers is not None and sel.any():
-            from policy.expert import hazards as H
-
             pos, vel, _, act = walkers
             k = np.flatnonzero(act)
             if len(k):
                 samples = np.stack([pos[k, :2], pos[k, :2] + 2.0 * vel[k]], axis=1)
                 half = 0.5 * cc.WIDTH + 0.8
-                if H.in_corridor(samples, pts[sel], half).any():
+                if G.in_corridor(samples, pts[sel], half).any():
                     return False
         return True
 
@@ -335,18 +336,18 @@ class Overtaker:
         i = self.blocker
         if s_ego - 0.5 * cc.LENGTH > plan["s_end"]:
             self._restore(agent)
-            return agent._vehicle_hazard(x, y, yaw, s1, s_ego)
+            return agent.vehicle_rule.hazard(agent, x, y, yaw, s1, s_ego)
         if s_ego < plan["s_b"]:
             self._follow(agent, plan, i)
         ign = i if s_ego < plan["s_b"] else -1  # then passed: it is behind
-        hz = agent._vehicle_hazard(x, y, yaw, s1, s_ego, ignore=ign)
+        hz = agent.vehicle_rule.hazard(agent, x, y, yaw, s1, s_ego, ignore=ign)
         front = s_ego + 0.5 * cc.LENGTH
         if front < plan["s_rear"] - 1.0:
             if hz >= 0 or not self._clear(agent, plan, s_ego, i):
                 self.aborts += 1
                 self._restore(agent)
                 self._t_ok = t + self.config.cooldown
-                return agent._vehicle_hazard(x, y, yaw, s1, s_ego)
+                return agent.vehicle_rule.hazard(agent, x, y, yaw, s1, s_ego)
         return hz
 
     def _follow(self, agent, plan, i) -> None:

@@ -1,6 +1,6 @@
 """TransFuser's ``RoutePlanner``: the next route target for a position, vectorised.
 
-TF21 (``team_code/planner.py``, REFERENCE.md §2.4) keeps the route in a deque and
+TF21 (``team_code/planner.py``) keeps the route in a deque and
 each step pops the points within ``min_distance`` of the ego (the farthest such
 point among those whose preceding route length stays within ``max_distance``),
 then returns ``route[1]``. Here the route is an array with a head index instead

@@ -19,7 +19,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from policy.expert.expert import ExpertAgent, ExpertConfig
+from policy.expert.config import ExpertConfig
+from policy.expert.expert import ExpertAgent
 from sim import car_constants as cc
 from sim.types import Pose2D
 from worlds.semantics import SemanticClass
@@ -87,7 +88,7 @@ def drive_route(
 
     Args:
         world: a ``sim.world.World``.
-        route: ``scenarios.planner.DenseRoute``.
+        route: ``scenarios.routes.planner.DenseRoute``.
         seed: episode seed (traffic).
         agent: an expert to use (a new one otherwise).
         config: settings of the new expert.

@@ -12,10 +12,10 @@ import pytest
 
 from leaderboard.agents import AutonomousAgent, load_agent
 from policy.expert import ExpertAgent, ExpertConfig
-from policy.expert import hazards as H
+from policy.expert.hazards import geometry as H
 from policy.expert.overtake import OvertakeConfig
 from policy.expert.rollout import drive_route
-from scenarios import planner, suites
+from scenarios.routes import planner, suites
 from sim import car_constants as cc
 from sim.traffic import LightState, TrafficConfig
 from sim.world import World
@@ -384,7 +384,7 @@ def test_flags_and_measurements_keys(world, grp):
 
 
 def test_smooth_lane_changes_spreads_the_jump():
-    from policy.expert.expert import smooth_lane_changes
+    from policy.expert.planner import smooth_lane_changes
 
     x = np.arange(40.0)
     pts = np.stack([x, np.where(x >= 20, 3.5, 0.0)], axis=1)

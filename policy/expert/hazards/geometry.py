@@ -1,7 +1,7 @@
-"""Vectorised hazard checks of the expert (numpy over every NPC and pedestrian).
+"""Vectorised geometry of the expert's hazard rules (numpy over many objects at once).
 
-The rules are TF21's autopilot (REFERENCE.md §2.4), with route-aware refinements
-that the privileged expert can afford (each documented where it applies):
+TransFuser's 2021 autopilot tests, with route-aware refinements that the privileged
+expert can afford (each documented where it applies):
 
 * ``vehicle_cone``: TF's cone. Ahead range ``s1 = max(10, 3 |v|)`` [m]; a vehicle
   is skipped if its heading differs by more than 60 deg unless it is within 15 deg
