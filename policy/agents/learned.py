@@ -2,7 +2,7 @@
 
 ``leaderboard run --agent x13 --agent-config runs/x13/best_model.pth`` loads the
 checkpoint (``policy.train.checkpoint``), asks for the sensors the model reads and
-drives the route as the paper's agents do (REFERENCE.md §1.7-1.8):
+drives the route as the paper's agents do:
 
 * the target point comes from a ``RoutePlanner(4.0, 50.0)`` over the leaderboard's
   downsampled GNSS plan, in the ego frame (x right, y forward) of the GNSS
@@ -11,11 +11,17 @@ drives the route as the paper's agents do (REFERENCE.md §1.7-1.8):
   400 x 300, fov 100, at (1.3, 0, 2.3) m; centre 256 x 256 crop, resized to the
   model's ``image_size``; LiDAR (LF, GF, TF): the collection rig's LiDAR as TF21's
   2-bin histogram;
-* controls: x13 / s13 fuse the PID controller on the predicted waypoints with the
-  MLP agent under a control policy (``one_of`` by default, the paper's Algorithm
-  2; ``both_must``, ``pid_only``, ``mlp_only`` for the ablation), with weights
-  from the checkpoint's MGN loss weights; AIM / LF / GF / TF use TF21's PID with
-  its brake rule; CILRS outputs controls directly.
+* controls: what the model's ``ModelSpec`` (``policy.models.MODELS``) says it
+  outputs. "mlp" + "waypoints" (x13 / s13): the PID controller on the predicted
+  waypoints fused with the MLP agent under a control policy (``one_of`` by
+  default, the paper's Algorithm 2; ``both_must``, ``pid_only``, ``mlp_only`` for
+  the ablation), with weights from the checkpoint's MGN loss weights;
+  "waypoints" (AIM / LF / GF / TF): the PID agent of ``ModelSpec.control``
+  (TF21's, with its brake rule); "controls" (CILRS): the network's controls.
+
+Every registered model has an agent class, ``agent_class(name)`` (``X13Agent``,
+``TFAgent``, ... for the built-in ones: ``f"{name.upper()}Agent"``), that accepts
+only checkpoints of that model.
 
 ``--agent-config`` is a checkpoint path, or a JSON file::
 
@@ -39,11 +45,12 @@ from typing import Any
 import numpy as np
 
 from leaderboard.agents import AutonomousAgent, Track
+from policy.models import MODELS, model_spec
 from sim.sensors import specs as S
 from sim.types import Control
 from worlds.errors import MjtownError
 
-# The paper's camera (REFERENCE.md §1.7) and TF21's LiDAR (§2.3), CARLA dicts.
+# The paper's front camera (CARLA sensor dicts); the LiDAR is the collection rig's.
 CAMERA = {"x": 1.3, "y": 0.0, "z": 2.3, "width": 400, "height": 300, "fov": 100}
 NAV = [
     {"type": S.GNSS, "id": "gps", "x": 0.0, "y": 0.0, "z": 0.0},
@@ -158,12 +165,7 @@ class LearnedAgent(AutonomousAgent):
             self.cw = controller_weights(w)
 
     def _output_kinds(self) -> tuple[str, ...]:
-        name = self.model.name
-        if name in ("x13", "s13"):
-            return ("mlp", "waypoints")
-        if name == "cilrs":
-            return ("controls",)
-        return ("waypoints",)
+        return model_spec(self.model.name).outputs
 
     # ----------------------------------------------------------------- sensors
     def sensors(self) -> list[dict]:
@@ -236,9 +238,15 @@ class LearnedAgent(AutonomousAgent):
         far, self.command = self.planner.run_step(pos)
         target = to_ego(np.asarray(far, dtype=np.float64)[None, :2], pos, theta)[0]
         if self.last_out is None or self.step % self.model_every == 0:
+            from policy.agents.lockstep import current_lane
+
             batch = self._batch(input_data, speed, target)
+            lane = current_lane()  # lockstep: the network runs on the lanes' batch
             with torch.inference_mode():
-                out = self.model(batch)
+                if lane is None:
+                    out = self.model(batch)
+                else:
+                    out = lane.infer(self.model, batch, self.settings["checkpoint"])
             self.last_out = {
                 k: v[0].numpy() for k, v in out.items() if isinstance(v, torch.Tensor)
             }
@@ -271,17 +279,32 @@ class LearnedAgent(AutonomousAgent):
         return Control(steer=float(steer), throttle=float(throttle), brake=float(brake))
 
 
-def _named(model: str, doc: str) -> type[LearnedAgent]:
-    cls = type(f"{model.upper()}Agent", (LearnedAgent,), {"model_name": model})
-    cls.__doc__ = f"The {doc} agent: ``--agent {model} --agent-config CKPT``."
-    cls.__module__ = __name__
+_AGENTS: dict[str, type[LearnedAgent]] = {}
+
+
+def agent_class(model: str) -> type[LearnedAgent]:
+    """The learned agent class of a registered model (made once, then cached).
+
+    ``--agent NAME --agent-config CKPT``: a ``LearnedAgent`` that refuses
+    checkpoints of other models.
+
+    Raises:
+        ValueError: ``model`` is not in ``policy.models.MODELS``.
+    """
+    spec = model_spec(model)
+    cls = _AGENTS.get(model)
+    if cls is None:
+        cls = type(f"{model.upper()}Agent", (LearnedAgent,), {"model_name": model})
+        cls.__doc__ = (
+            f"The {spec.title} agent: ``--agent {model} --agent-config CKPT``."
+        )
+        cls.__module__ = __name__
+        _AGENTS[model] = cls
     return cls
 
 
-X13Agent = _named("x13", "paper's x13 (SDC + multi-agent)")
-S13Agent = _named("s13", "s13 ablation (x13 without SDC)")
-CILRSAgent = _named("cilrs", "CILRS")
-AIMAgent = _named("aim", "AIM")
-LFAgent = _named("lf", "Late Fusion")
-GFAgent = _named("gf", "Geometric Fusion")
-TFAgent = _named("tf", "TransFuser")
+# X13Agent, S13Agent, CILRSAgent, AIMAgent, LFAgent, GFAgent, TFAgent, ...: one per
+# model of the table, importable as ``policy.agents.learned:<NAME>Agent``.
+for _name in MODELS:
+    globals()[agent_class(_name).__name__] = agent_class(_name)
+del _name

@@ -30,6 +30,7 @@ import numpy as np
 
 from policy.expert.controllers import PIDController as _WindowPID
 from policy.expert.controllers import PIDGains
+from policy.models import MODELS, model_spec
 
 VARIANTS = ("x13", "tf21")
 
@@ -89,16 +90,27 @@ X13_CONTROL = WaypointControlConfig()
 """x13/s13's PID agent (brake_speed/brake_ratio exist in its config but are unused)."""
 
 
+def _tf21_models() -> dict[str, float]:
+    """Registered waypoint models that drive with TF21's PID: name -> brake speed."""
+    return {
+        m.name: m.brake_speed
+        for m in MODELS.values()
+        if m.control == "tf21" and "waypoints" in m.outputs
+    }
+
+
 def tf21_control(model: str = "tf") -> WaypointControlConfig:
     """TF21 ``control_pid`` settings of a waypoint baseline.
 
     Args:
-        model: "aim", "lf", "gf" (brake_speed 0.4) or "tf" (brake_speed 0.1).
+        model: a registered waypoint model with ``control="tf21"``: "aim", "lf",
+            "gf" (brake_speed 0.4) or "tf" (brake_speed 0.1), or one of yours
+            (its ``ModelSpec.brake_speed``).
 
     Returns:
         The config with ``variant="tf21"``.
     """
-    speeds = {"aim": 0.4, "lf": 0.4, "gf": 0.4, "tf": 0.1}
+    speeds = _tf21_models()
     if model not in speeds:
         raise ValueError(
             f"tf21_control: expected a waypoint baseline {tuple(speeds)}: got "
@@ -108,8 +120,8 @@ def tf21_control(model: str = "tf") -> WaypointControlConfig:
 
 
 def control_for_model(model: str) -> WaypointControlConfig:
-    """The PID-agent config a model name drives with ("x13"/"s13" or a baseline)."""
-    return X13_CONTROL if model in ("x13", "s13") else tf21_control(model)
+    """The PID-agent config a registered model drives with (``ModelSpec.control``)."""
+    return X13_CONTROL if model_spec(model).control == "x13" else tf21_control(model)
 
 
 def controller_for(model: str) -> WaypointController:

@@ -9,6 +9,7 @@ import pytest
 
 torch = pytest.importorskip("torch")
 
+from policy.models import MODELS  # noqa: E402
 from policy.models.aim import AIM, AIMConfig  # noqa: E402
 from policy.models.cilrs import CILRS, CILRSConfig  # noqa: E402
 from policy.models.geometric_fusion import (  # noqa: E402
@@ -128,6 +129,7 @@ def test_parameter_count_matches_paper(models, name):
     count = n_params(models[name])
     assert abs(count - PAPER[name]) / PAPER[name] < 0.01
     assert count == PAPER[name]  # exact: same modules as TF21
+    assert count == MODELS[name].parameters and MODELS[name].paper_count
 
 
 def test_paper_and_cpu_presets_share_the_architecture(models):

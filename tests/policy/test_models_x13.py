@@ -11,7 +11,6 @@ torch = pytest.importorskip("torch")
 
 from policy.models import (  # noqa: E402
     MODELS,
-    PAPER_PARAMETERS,
     build_model,
     config_preset,
     count_parameters,
@@ -66,7 +65,7 @@ def _batch(seed=0):
 def test_parameter_counts_match_the_paper(x13, s13):
     n = count_parameters(x13)
     assert n == 20_985_934
-    assert abs(n - PAPER_PARAMETERS["x13"]) <= 0.01 * PAPER_PARAMETERS["x13"]
+    assert n == MODELS["x13"].parameters and MODELS["x13"].paper_count
     # s13 = x13 - B1 (6,518,944) - fusion conv input 1280 * 384 (491,520)
     assert count_parameters(s13) == 13_975_470
     assert count_parameters(x13.rgb_encoder) == 10_696_232
