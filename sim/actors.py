@@ -318,6 +318,10 @@ class ActorTable:
         geom_row: ``(ngeom,)`` int64 row of the actor each geom belongs to (-1:
             the town or a visual-only geom).
         mocap_rows: ``(M,)`` mocap ids of the scenario mocap actors.
+        n_egos, n_vehicles, n_walkers, n_mocap: rows of each group.
+        vehicle_rows, walker_rows: slices of the traffic vehicles' and
+            pedestrians' rows (in ``Traffic.vehicle_names`` /
+            ``pedestrian_names`` order).
     """
 
     def __init__(self, world) -> None:
@@ -362,6 +366,9 @@ class ActorTable:
                 del rows[self.n_egos + self.n_vehicles :]
         mocap, static = self._scenario_rows(model, taken)
         self.n_mocap = len(mocap)
+        e, nv = self.n_egos, self.n_vehicles
+        self.vehicle_rows = slice(e, e + nv)
+        self.walker_rows = slice(e + nv, e + nv + self.n_walkers)
         rows += mocap + static
         self._rows = rows
         n = len(rows)

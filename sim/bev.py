@@ -320,22 +320,25 @@ class BevRenderer:
 def world_actors(world) -> tuple[np.ndarray, np.ndarray]:
     """This step's NPC vehicles ``(N, 5)`` and pedestrians ``(M, 3)`` of a World.
 
-    Vehicles: x, y [m], yaw [rad], length, width [m] of the active ones;
-    pedestrians: x, y, yaw. Empty arrays without traffic.
+    Read from ``world.actors()``: vehicles: x, y [m], yaw [rad], length, width
+    [m] of the active traffic vehicles; pedestrians: x, y, yaw of the active
+    traffic pedestrians. Empty arrays without traffic.
     """
-    tr = world.traffic
-    if tr is None:
+    tab = world.actor_table
+    if world.traffic is None or tab is None:
         return np.zeros((0, 5)), np.zeros((0, 3))
-    v = tr.vehicles
-    act = v.active
+    s = world.actors()
+    r = tab.vehicle_rows
+    act = np.flatnonzero(s.active[r]) + r.start
+    half = s.half_extent[act]
     veh = np.column_stack(
-        [v.pos[act, 0], v.pos[act, 1], v.yaw[act], v.length[act], v.width[act]]
+        [s.pos[act, 0], s.pos[act, 1], s.yaw[act], 2.0 * half[:, 0], 2.0 * half[:, 1]]
     )
-    p = tr.pedestrians
-    if p is None or not p.n:
+    r = tab.walker_rows
+    if r.stop == r.start:
         return veh, np.zeros((0, 3))
-    pa = p.active
-    wlk = np.column_stack([p.pos[pa, 0], p.pos[pa, 1], p.yaw[pa]])
+    pa = np.flatnonzero(s.active[r]) + r.start
+    wlk = np.column_stack([s.pos[pa, 0], s.pos[pa, 1], s.yaw[pa]])
     return veh, wlk
 
 

@@ -281,15 +281,24 @@ class DrivingParallelEnv(ParallelEnv):
 
     # -------------------------------------------------------------- observations
     def _npc_vectors(self) -> np.ndarray:
-        v = self.world.traffic.vehicles
+        s, r = self.world.actors(), self.world.actor_table.vehicle_rows
+        v = self.world.traffic.vehicles  # the lane state is the traffic's own
         return np.column_stack(
-            [v.pos[:, 0], v.pos[:, 1], v.yaw, v.speed, v.lane, v.s]
+            [s.pos[r, 0], s.pos[r, 1], s.yaw[r], s.speed[r], v.lane, v.s]
         ).astype(np.float64)
 
     def _ped_vectors(self) -> np.ndarray:
+        s, r = self.world.actors(), self.world.actor_table.walker_rows
         p = self.world.traffic.pedestrians
         return np.column_stack(
-            [p.pos[:, 0], p.pos[:, 1], p.vel[:, 0], p.vel[:, 1], p.yaw, p.on_crosswalk]
+            [
+                s.pos[r, 0],
+                s.pos[r, 1],
+                s.vel[r, 0],
+                s.vel[r, 1],
+                s.yaw[r],
+                p.on_crosswalk,
+            ]
         ).astype(np.float64)
 
     def _observations(self, agents: Sequence[str]) -> dict[str, object]:
