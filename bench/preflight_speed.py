@@ -26,7 +26,7 @@ from worlds import gl  # noqa: E402
 gl.default_egl()
 
 from leaderboard import preflight  # noqa: E402
-from leaderboard.jobs import RunConfig  # noqa: E402
+from leaderboard.types import RunConfig  # noqa: E402
 
 
 def main() -> None:

@@ -34,7 +34,7 @@ import logging
 import sys
 from pathlib import Path
 
-from leaderboard.jobs import PROTOCOLS, SCORINGS, RunConfig
+from leaderboard.types import PROTOCOLS, SCORINGS, RunConfig
 from worlds.errors import MjtownError
 
 log = logging.getLogger("leaderboard")
@@ -118,7 +118,7 @@ def _parser() -> argparse.ArgumentParser:
     sub = ap.add_subparsers(dest="command", required=True)
     _add_run(sub)
     sub.add_parser("list", help="list the route suites")
-    from leaderboard.compare import add_arguments as add_compare
+    from leaderboard.compare_cli import add_arguments as add_compare
 
     add_compare(sub.add_parser("compare", help="paired DS diff of two results files"))
     r = sub.add_parser("report", help="static HTML report of a results file")
@@ -172,7 +172,7 @@ def _config(a) -> RunConfig:
 
 
 def _cmd_run(a) -> int:
-    from leaderboard import evaluate, parallel, summary
+    from leaderboard import backends, evaluate, summary
 
     if a.ray_address is not None:
         if a.backend != "ray":
@@ -183,7 +183,7 @@ def _cmd_run(a) -> int:
         from leaderboard.ray_backend import check_address
 
         check_address(a.ray_address)
-    parallel.check_backend(a.backend)
+    backends.check_backend(a.backend)
     config = _config(a)
     res = evaluate.run(
         config,
@@ -196,7 +196,7 @@ def _cmd_run(a) -> int:
 
 
 def _cmd_list(a) -> int:
-    from scenarios import suites
+    from scenarios.routes import suites
 
     for name in suites.names():
         s = suites.spec(name)
@@ -210,9 +210,9 @@ def _cmd_list(a) -> int:
 
 
 def _cmd_compare(a) -> int:
-    from leaderboard import compare
+    from leaderboard import compare_cli
 
-    return compare.run(a)
+    return compare_cli.run(a)
 
 
 def _cmd_report(a) -> int:

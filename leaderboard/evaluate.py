@@ -21,22 +21,12 @@ from pathlib import Path
 import mujoco
 
 from leaderboard import agents as ag
-from leaderboard import parallel, scoring
-from leaderboard.jobs import RunConfig
-from leaderboard.results import EntryStatus, Results, RouteRecord, RouteStatus
+from leaderboard import backends, scoring
+from leaderboard.results import Results, RouteRecord
+from leaderboard.types import EntryStatus, RouteStatus, RunConfig
 
 log = logging.getLogger(__name__)
 
-_SENSOR_ICONS = {
-    "sensor.camera.rgb": "carla_camera",
-    "sensor.camera.depth": "carla_camera",
-    "sensor.camera.semantic_segmentation": "carla_camera",
-    "sensor.lidar.ray_cast": "carla_lidar",
-    "sensor.lidar.ray_cast_semantic": "carla_lidar",
-    "sensor.other.gnss": "carla_gnss",
-    "sensor.other.imu": "carla_imu",
-    "sensor.speedometer": "carla_speedometer",
-}
 # The run's options as given, kept in the checkpoint for reading (``--resume``
 # compares the ``inputs`` hashes of ``leaderboard.resume`` instead).
 _RUN_KEYS = (
@@ -241,7 +231,7 @@ def run(
         return True
 
     try:
-        parallel.run_jobs(
+        backends.run_jobs(
             config,
             suite,
             todo,
@@ -258,8 +248,3 @@ def run(
     )
     res.save(path)
     return RunOutcome(res, state["fatal"], ran)
-
-
-def sensor_icons(specs) -> list[str]:
-    """CARLA's ``sensors`` list of a suite (icon names, in spec order)."""
-    return [_SENSOR_ICONS.get(s.type, s.type) for s in specs]

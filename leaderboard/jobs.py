@@ -1,4 +1,4 @@
-"""What a leaderboard run executes: its configuration and its list of route jobs.
+"""What a leaderboard run executes: the list of route jobs of a ``RunConfig``.
 
 A run is the suite's routes x conditions x repetitions, in CARLA's order (route
 major): ``index = (route * n_conditions + condition) * repetitions + repetition``.
@@ -10,139 +10,17 @@ on what ran before it.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 
-from scenarios import suites
+from leaderboard.types import Job, RunConfig
 from scenarios import weather as wx
-from scenarios.routes import read_routes
+from scenarios.routes import suites
+from scenarios.routes.route_file import read_routes
 
-PROTOCOLS = ("1W-N", "1W-A", "AW-N", "AW-A")
-SCORINGS = ("paper", "lb1")
 ONE_WEATHER = "ClearNoon"
 ONE_WEATHER_RUNS = 3  # 1W: three runs, seeds S, S+1, S+2
-
-
-@dataclass(frozen=True)
-class RunConfig:
-    """Everything ``leaderboard run`` was asked to do.
-
-    Attributes:
-        routes: suite name (``scenarios.suites``) or a routes ``.xml`` path.
-        scenarios: "none", "all" or a scenario-file path.
-        weather: None (the route file's weather, else ClearNoon), a preset name, or
-            "all" (cycle the 14 presets over the jobs).
-        agent: agent spec (``leaderboard.agents.load_agent``).
-        agent_config: path given to the agent's ``setup`` ("" for none).
-        track: None (the agent's ``track``) or a track name that overrides it.
-        repetitions: runs of every route per condition.
-        seed: base seed.
-        checkpoint: results JSON path.
-        resume: continue the checkpoint instead of starting over.
-        overwrite: a run without ``resume`` may replace an existing checkpoint.
-        record: directory for per-route logs and videos (None: no recording).
-        scoring: "paper" or "lb1".
-        per_km: the infractions-per-km rule (``scoring.PER_KM_RULES``).
-        protocol: None or one of ``PROTOCOLS``.
-        step_budget: wall-clock budget of one ``run_step`` call [s].
-        traffic: spawn the town's background traffic.
-        n_vehicles, n_pedestrians: traffic counts (None: the town default).
-        routes_subset: None or CARLA's "0,3-5" selection of route positions.
-        workers: processes running routes.
-        agent_process: run the agent in its own process (``leaderboard.
-            agent_process``; privileged agents always run in the evaluator's).
-        agent_memory: the agent process's memory limit [MiB] (``RLIMIT_DATA``;
-            0 for none).
-    """
-
-    routes: str = "smoke"
-    scenarios: str = "none"
-    weather: str | None = None
-    agent: str = "dummy"
-    agent_config: str = ""
-    track: str | None = None
-    repetitions: int = 1
-    seed: int = 0
-    checkpoint: str = "results.json"
-    resume: bool = False
-    overwrite: bool = False
-    record: str | None = None
-    scoring: str = "paper"
-    per_km: str = "lb1-0.9.10"
-    protocol: str | None = None
-    step_budget: float = 20.0
-    traffic: bool = True
-    n_vehicles: int | None = None
-    n_pedestrians: int | None = None
-    routes_subset: str | None = None
-    workers: int = 1
-    agent_process: bool = True
-    agent_memory: float = 8192.0
-
-    def __post_init__(self) -> None:
-        if self.repetitions < 1:
-            raise ValueError(
-                f"--repetitions: expected >= 1: got {self.repetitions}; to fix, pass 1+"
-            )
-        if self.scoring not in SCORINGS:
-            raise ValueError(
-                f"--scoring: expected one of {list(SCORINGS)}: got {self.scoring!r}"
-            )
-        from leaderboard.scoring import check_per_km
-
-        check_per_km(self.per_km)
-        if self.protocol is not None and self.protocol not in PROTOCOLS:
-            raise ValueError(
-                f"--protocol: expected one of {list(PROTOCOLS)}: got {self.protocol!r}"
-            )
-        if not self.agent_memory >= 0:
-            raise ValueError(
-                f"--agent-memory: expected >= 0 MiB (0: no limit): got "
-                f"{self.agent_memory!r}"
-            )
-        if not self.step_budget > 0:
-            raise ValueError(
-                f"--agent-budget: expected > 0 s: got {self.step_budget!r}"
-            )
-        if self.weather not in (None, "all"):
-            wx.load(self.weather)  # raises WeatherError naming the presets
-
-    @property
-    def scenario_set(self) -> str:
-        """The scenario set actually used (a protocol fixes it)."""
-        if self.protocol is not None:
-            return "all" if self.protocol.endswith("-A") else "none"
-        return str(self.scenarios)
-
-
-@dataclass(frozen=True)
-class Job:
-    """One route run.
-
-    Attributes:
-        index: position in the run (the results' record index).
-        route_pos: position of the route in the suite.
-        route_id: the route's id in its file.
-        town: the route's town.
-        repetition: repetition number.
-        condition: condition number (protocol run).
-        weather: preset name, or "" for the route file's own weather.
-        seed: episode seed (traffic, sensors, events).
-        base_seed: the condition's seed.
-    """
-
-    index: int
-    route_pos: int
-    route_id: int
-    town: str
-    repetition: int
-    condition: int
-    weather: str
-    seed: int
-    base_seed: int
-    extra: dict = field(default_factory=dict, compare=False)
 
 
 def load_suite(spec: str) -> suites.Suite:

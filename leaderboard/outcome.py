@@ -1,7 +1,7 @@
 """From a driven route to its record: criteria, scoring and the status text.
 
 The runner calls ``judge`` with the frozen ``EpisodeLog`` (or ``failed`` when there
-is nothing to judge); both return a ``runner.RouteResult`` whose ``record`` is the
+is nothing to judge); both return a ``types.RouteResult`` whose ``record`` is the
 ``RouteRecord`` JSON (CARLA 1.0 keys plus mjtown's). The status comes from
 ``status.route_status`` alone; a route that never drove scores RC 0, IP 1.0, DS 0
 (CARLA's statistics manager on a route with no scenario).
@@ -13,18 +13,26 @@ import logging
 
 from leaderboard import criteria, results, scoring
 from leaderboard.status import route_status
+from leaderboard.types import DIVERGED, RouteResult
 
 log = logging.getLogger(__name__)
 
 
-def monitor_update(monitor, ep, row: int):
-    """One ``OnlineMonitor`` step on the row just appended; the stop reason or None."""
-    return monitor.update_values(*ep.motion(row))
+_SENSOR_ICONS = {
+    "sensor.camera.rgb": "carla_camera",
+    "sensor.camera.depth": "carla_camera",
+    "sensor.camera.semantic_segmentation": "carla_camera",
+    "sensor.lidar.ray_cast": "carla_lidar",
+    "sensor.lidar.ray_cast_semantic": "carla_lidar",
+    "sensor.other.gnss": "carla_gnss",
+    "sensor.other.imu": "carla_imu",
+    "sensor.speedometer": "carla_speedometer",
+}
 
 
-def fraction(monitor) -> float:
-    """Route completion so far, 0..1 (0 without a monitor)."""
-    return 0.0 if monitor is None else float(monitor.rc) / 100.0
+def sensor_icons(specs) -> list[str]:
+    """CARLA's ``sensors`` list of a suite (icon names, in spec order)."""
+    return [_SENSOR_ICONS.get(s.type, s.type) for s in specs]
 
 
 def _ids(job, route, config) -> dict:
@@ -59,8 +67,6 @@ def failed(job, route, config, reason: str, message: str, fatal: str):
         message: one line on what happened.
         fatal: "" to go on with the next route, "Rejected" or "Crashed" to stop.
     """
-    from leaderboard.runner import RouteResult
-
     length = scoring.keypoint_length(route.waypoints)
     rec = results.RouteRecord.from_score(
         route.id,
@@ -82,8 +88,6 @@ def judge(
     ``monitor`` is the runner's ``OnlineMonitor`` (reused by ``criteria.judge`` when
     it saw every row, instead of a replay).
     """
-    from leaderboard.runner import RouteResult
-
     j = criteria.judge(ep, road_map, monitor=monitor)
     score = scoring.score_route(ep, list(j.infractions), mode=config.scoring)
     h = ep.state_hash()
@@ -95,7 +99,7 @@ def judge(
         duration_system=float(wall),
         duration_game=float(ep.duration),
         state_hash=h,
-        physics_diverged=failure == "Physics diverged",
+        physics_diverged=failure == DIVERGED,
         extra=_extra(job, message, steps=len(ep)),
         **_ids(job, route, config),
     )

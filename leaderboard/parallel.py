@@ -5,11 +5,8 @@ GL state), each with its own ``RouteRunner`` (and cached ``World``), fed one job
 a time over a pipe. A worker that dies (segfault, OOM kill) costs only the route it
 was running: that route is recorded "Failed - Simulation crashed" and a fresh worker
 takes its place. Every job's seed depends on the job alone (``leaderboard.jobs``),
-so the records equal those of ``--workers 1``.
-
-``--backend ray`` runs the same jobs on Ray actors (``leaderboard.ray_backend``);
-ray is an optional extra (``pip install -e '.[ray]'``): asking for it without ray
-installed is a clear error.
+so the records equal those of ``--workers 1``. ``Processes`` is a
+``leaderboard.backends.Backend``.
 """
 
 from __future__ import annotations
@@ -17,35 +14,13 @@ from __future__ import annotations
 import dataclasses
 import logging
 import multiprocessing as mp
-import traceback
 from collections import deque
 from collections.abc import Callable, Sequence
 from multiprocessing.connection import Connection, wait
 
-from leaderboard.jobs import Job, RunConfig
-from worlds.errors import MjtownError
+from leaderboard.types import Job, RouteResult, RunConfig
 
 log = logging.getLogger(__name__)
-
-BACKENDS = ("process", "ray")
-
-
-class BackendError(MjtownError, RuntimeError):
-    """A parallel backend that cannot be used here."""
-
-
-def check_backend(name: str) -> None:
-    """Raise ``BackendError`` unless ``name`` is usable (ray only when installed)."""
-    if name not in BACKENDS:
-        raise BackendError(f"--backend: expected one of {list(BACKENDS)}: got {name!r}")
-    if name == "ray":
-        try:
-            import ray  # noqa: F401
-        except ImportError as exc:
-            raise BackendError(
-                "--backend ray: expected the 'ray' package: it is not installed; to "
-                "fix, `pip install -e '.[ray]'` or use the default --backend process"
-            ) from exc
 
 
 def _worker(conn: Connection, config: dict) -> None:
@@ -67,20 +42,7 @@ def _worker(conn: Connection, config: dict) -> None:
             if msg is None:
                 break
             job = Job(**msg)
-            try:
-                res = runner.run_job(job)
-            except BaseException as exc:  # a bug in the runner: report, keep going
-                from leaderboard import outcome
-
-                route = runner.suite.routes[job.route_pos]
-                res = outcome.failed(
-                    job,
-                    route,
-                    cfg,
-                    "Simulation crashed",
-                    f"{type(exc).__name__}: {exc}\n{traceback.format_exc()}",
-                    "Crashed",
-                )
+            res = runner.run_job_safe(job)
             conn.send(("result", res))
     finally:
         runner.close()
@@ -107,27 +69,29 @@ class _Slot:
         self.conn.close()
 
 
-def run_parallel(
-    config: RunConfig,
-    jobs: Sequence[Job],
-    workers: int,
-    on_result: Callable[[object], bool],
-    on_progress: Callable[[int, float, dict], None] | None = None,
-    on_crash: Callable[[Job, str], object] | None = None,
-) -> None:
-    """Run ``jobs`` over ``workers`` processes.
+class Processes:
+    """``workers`` spawned processes, each with its own ``RouteRunner``.
 
     Args:
         config: the run's configuration (sent to every worker).
-        jobs: the jobs to run, dispatched in order.
-        workers: number of processes (>= 1).
-        on_result: called with each ``RouteResult`` in the parent; return False to
-            stop dispatching (a Rejected or Crashed entry); jobs already running
-            finish and are reported.
-        on_progress: ``(index, fraction, info)`` from the running routes.
-        on_crash: ``(job, message) -> RouteResult`` for a job whose worker died;
-            its result goes to ``on_result``.
+        workers: number of processes (>= 1; no more than the jobs are started).
     """
+
+    def __init__(self, config: RunConfig, workers: int) -> None:
+        self.config, self.workers = config, int(workers)
+
+    def run(
+        self,
+        jobs: Sequence[Job],
+        on_result: Callable[[RouteResult], bool],
+        on_progress: Callable[[int, float, dict], None] | None = None,
+        on_crash: Callable[[Job, str], RouteResult] | None = None,
+    ) -> None:
+        """Run ``jobs`` (``leaderboard.backends.Backend.run``)."""
+        _run(self.config, jobs, self.workers, on_result, on_progress, on_crash)
+
+
+def _run(config, jobs, workers, on_result, on_progress, on_crash) -> None:
     ctx = mp.get_context("spawn")
     cfg = dataclasses.asdict(config)
     pending = deque(jobs)
@@ -174,63 +138,3 @@ def run_parallel(
         for s in slots:
             if s.proc.is_alive():
                 s.stop()
-
-
-def run_jobs(
-    config: RunConfig,
-    suite,
-    jobs: Sequence[Job],
-    on_result: Callable[[object], bool],
-    on_progress: Callable[[int, float, dict], None] | None = None,
-    backend: str = "process",
-    ray_address: str | None = None,
-) -> None:
-    """Run ``jobs`` on the chosen backend: Ray actors, worker processes, or in-process.
-
-    ``config.workers > 1`` (and more than one job) uses worker processes; one worker
-    runs the jobs here, in order, with one ``RouteRunner``. A job whose worker or
-    actor dies is recorded "Failed - Simulation crashed".
-
-    Args:
-        config: the run's configuration.
-        suite: the loaded suite the jobs index into.
-        jobs: the jobs, in dispatch order.
-        on_result: called with each ``RouteResult``; return False to stop.
-        on_progress: ``(index, fraction, info)`` from the running routes.
-        backend: "process" or "ray".
-        ray_address: the cluster to join (ray only; None starts a local one).
-    """
-    from leaderboard import outcome
-
-    def on_crash(job: Job, message: str):
-        route = suite.routes[job.route_pos]
-        return outcome.failed(job, route, config, "Simulation crashed", message, "")
-
-    if backend == "ray" and jobs:
-        from leaderboard import ray_backend
-
-        ray_backend.run_ray(
-            config,
-            jobs,
-            config.workers,
-            on_result,
-            on_progress,
-            on_crash,
-            address=ray_address,
-        )
-    elif config.workers > 1 and len(jobs) > 1:
-        run_parallel(config, jobs, config.workers, on_result, on_progress, on_crash)
-    else:
-        from leaderboard.runner import RouteRunner
-
-        def progress(job, frac, info):
-            if on_progress is not None:
-                on_progress(job.index, frac, info)
-
-        runner = RouteRunner(config, suite, progress=progress)
-        try:
-            for job in jobs:
-                if not on_result(runner.run_job(job)):
-                    break
-        finally:
-            runner.close()

@@ -1,8 +1,8 @@
 """Everything ``leaderboard run`` was asked to do, checked before its first route.
 
 ``check(config)`` loads the suite, plans the jobs, lints every routes file of the
-suite (``scenarios.lint``: what ``python -m scenarios check`` reports), plans every
-selected route, reads every scenario file the run uses, checks the agent against
+suite (``scenarios.authoring.lint``: what ``python -m scenarios check`` reports),
+plans every selected route, reads every scenario file the run uses, checks the agent against
 its track and its configuration, and applies the checkpoint rules
 (``leaderboard.resume``). Input that would fail every route, or that no route can
 run on, is refused here with one ``PreflightError`` line (exit 2): the file and
@@ -20,8 +20,8 @@ Refused:
   hook refuses (a learned agent without ``--agent-config``);
 * routes: an empty file, or any problem of the linter (non-finite numbers,
   ``<weather>`` out of range, off-road waypoints, unplannable legs, routes shorter
-  than ``scenarios.lint.MIN_ROUTE_LENGTH``), or a route the planner cannot plan
-  whole;
+  than ``scenarios.authoring.lint.MIN_ROUTE_LENGTH``), or a route the planner
+  cannot plan whole;
 * scenario files: any problem (invalid JSON, NaN/Infinity, unknown towns or types,
   non-numeric transforms; for a user's file also triggers off the lanes);
 * the checkpoint: see ``leaderboard.resume``.
@@ -38,13 +38,15 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from scenarios.planner import RoutePlanningError, plan_route
-
 from leaderboard import agents as ag
 from leaderboard import resume
-from leaderboard.jobs import Job, RunConfig, load_suite, plan_jobs
+from leaderboard.jobs import load_suite, plan_jobs
 from leaderboard.results import Results
-from scenarios import lint, scenario_file, suites
+from leaderboard.types import Job, RunConfig
+from scenarios import scenario_file
+from scenarios.authoring import lint
+from scenarios.routes import suites
+from scenarios.routes.planner import RoutePlanningError, plan_route
 from worlds.errors import MjtownError
 
 _TRACK_RANK = {ag.Track.SENSORS: 0, ag.Track.RGBD: 1, ag.Track.PRIVILEGED: 2}

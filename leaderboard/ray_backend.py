@@ -2,11 +2,12 @@
 
 The same job list and the same per-route ``RouteRunner`` as ``--workers N`` with the
 process backend (``leaderboard.parallel``), run by ``N`` Ray actors instead of
-``N`` spawned processes. Each actor holds one ``RouteRunner`` for its whole life,
-so its cached ``World`` is reused between routes of the same town, exactly as in a
-worker process. Results come back as they finish and go to ``on_result`` (which
-merges them into the checkpoint by index: the same order and shape as the other
-backends). An actor that dies (segfault, OOM kill, node loss: any
+``N`` spawned processes (``RayActors`` is a ``leaderboard.backends.Backend``).
+Each actor holds one ``RouteRunner`` for its whole life, so its cached ``World``
+is reused between routes of the same town, exactly as in a worker process.
+Results come back as they finish and go to ``on_result`` (which merges them into
+the checkpoint by index: the same order and shape as the other backends). An
+actor that dies (segfault, OOM kill, node loss: any
 ``ray.exceptions.RayActorError``) costs only the route it was running: that route
 is recorded "Failed - Simulation crashed" through ``on_crash`` and a fresh actor
 takes the slot while jobs remain.
@@ -27,7 +28,6 @@ from __future__ import annotations
 import logging
 import os
 import re
-import traceback
 from collections import deque
 from collections.abc import Callable, Sequence
 
@@ -64,8 +64,8 @@ class _RouteActor:
         gl.default_egl()  # MUJOCO_GL / PYOPENGL_PLATFORM, before mujoco is imported
         if os.path.isdir(cwd):
             os.chdir(cwd)
-        from leaderboard.jobs import RunConfig
         from leaderboard.runner import RouteRunner
+        from leaderboard.types import RunConfig
 
         self._cfg = RunConfig(**config)
         self._sink = sink
@@ -81,23 +81,9 @@ class _RouteActor:
 
     def run(self, job: dict):
         """Run one job (``dataclasses.asdict(Job)``); returns its ``RouteResult``."""
-        from leaderboard.jobs import Job
+        from leaderboard.types import Job
 
-        job_ = Job(**job)
-        try:
-            return self._runner.run_job(job_)
-        except BaseException as exc:  # a bug in the runner: report, keep going
-            from leaderboard import outcome
-
-            route = self._runner.suite.routes[job_.route_pos]
-            return outcome.failed(
-                job_,
-                route,
-                self._cfg,
-                "Simulation crashed",
-                f"{type(exc).__name__}: {exc}\n{traceback.format_exc()}",
-                "Crashed",
-            )
+        return self._runner.run_job_safe(Job(**job))
 
     def close(self) -> None:
         """Release the cached world (renderers, GL contexts)."""
@@ -140,6 +126,34 @@ def _init_ray(ray, workers: int, address: str | None) -> bool:
     return True
 
 
+class RayActors:
+    """``workers`` Ray actors, each with its own ``RouteRunner``.
+
+    A ``leaderboard.backends.Backend``.
+
+    Args:
+        config: the run's ``RunConfig`` (sent to every actor).
+        workers: number of actors (>= 1), one CPU each.
+        address: None (start a local Ray), "auto" or "HOST:PORT" (join a cluster).
+    """
+
+    def __init__(self, config, workers: int, address: str | None = None) -> None:
+        check_address(address)
+        self.config, self.workers, self.address = config, int(workers), address
+
+    def run(self, jobs, on_result, on_progress=None, on_crash=None) -> None:
+        """Run ``jobs`` (``leaderboard.backends.Backend.run``; see ``run_ray``)."""
+        run_ray(
+            self.config,
+            jobs,
+            self.workers,
+            on_result,
+            on_progress,
+            on_crash,
+            address=self.address,
+        )
+
+
 def run_ray(
     config,
     jobs: Sequence,
@@ -149,7 +163,7 @@ def run_ray(
     on_crash: Callable[[object, str], object] | None = None,
     address: str | None = None,
 ) -> None:
-    """Run ``jobs`` on ``workers`` Ray actors (``run_parallel``'s contract + address).
+    """Run ``jobs`` on ``workers`` Ray actors.
 
     Args:
         config: the run's ``RunConfig`` (sent to every actor).

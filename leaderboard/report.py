@@ -156,7 +156,7 @@ def _frame_times(mp4: Path, ep) -> np.ndarray:
     t = video.load_frame_times(mp4)
     if t is not None:
         return t
-    from leaderboard.runner import REC_EVERY  # recordings without frames.json
+    from leaderboard.episode import REC_EVERY  # recordings without frames.json
 
     return np.asarray(ep.t)[REC_EVERY - 1 :: REC_EVERY]
 
@@ -191,7 +191,7 @@ class _Towns:
         self._statics: dict = {}
 
     def road_map(self, town: str):
-        from scenarios import planner
+        from scenarios.routes import planner
 
         if town not in self._maps:
             self._maps[town] = planner.road_map_for(town)

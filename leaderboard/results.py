@@ -29,13 +29,8 @@ from leaderboard.scoring import (
     aggregate,
     check_per_km,
 )
-from leaderboard.status import (  # noqa: F401 (re-exported)
-    ELIGIBLE,
-    EntryStatus,
-    RouteStatus,
-    entry_status,
-    route_status,
-)
+from leaderboard.status import entry_status
+from leaderboard.types import EntryStatus, RouteStatus
 
 RESULTS_FORMAT = 1
 

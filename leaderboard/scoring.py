@@ -48,7 +48,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from leaderboard.criteria import registry
 from leaderboard.criteria.base import Infraction, InfractionType
+from leaderboard.criteria.registry import DEFAULT_IP_ORDER
 
 SCORING_VERSION = 2
 SCORING_MODES = ("paper", "lb1")
@@ -56,27 +58,13 @@ PER_KM_RULES = ("lb1-0.9.10", "lb1-2021", "lb1-final")
 PER_KM_DEFAULT = "lb1-0.9.10"
 MIN_KM = 0.001  # [km] the floor of a route's km in the lb1-0.9.10 / lb1-2021 rules
 
-PENALTIES: Mapping[InfractionType, float] = {
-    InfractionType.COLLISION_PEDESTRIAN: 0.50,
-    InfractionType.COLLISION_VEHICLE: 0.60,
-    InfractionType.COLLISION_STATIC: 0.65,
-    InfractionType.TRAFFIC_LIGHT_INFRACTION: 0.70,
-    InfractionType.STOP_INFRACTION: 0.80,
-}
-
-# CARLA's results keys for each counted type, in the results-file order.
-INFRACTION_KEYS: Mapping[str, InfractionType] = {
-    "collisions_pedestrian": InfractionType.COLLISION_PEDESTRIAN,
-    "collisions_vehicle": InfractionType.COLLISION_VEHICLE,
-    "collisions_layout": InfractionType.COLLISION_STATIC,
-    "red_light": InfractionType.TRAFFIC_LIGHT_INFRACTION,
-    "stop_infraction": InfractionType.STOP_INFRACTION,
-    "outside_route_lanes": InfractionType.OUTSIDE_ROUTE_LANES_INFRACTION,
-    "route_dev": InfractionType.ROUTE_DEVIATION,
-    "route_timeout": InfractionType.ROUTE_TIMEOUT,
-    "vehicle_blocked": InfractionType.VEHICLE_BLOCKED,
-}
-KEY_OF: Mapping[InfractionType, str] = {v: k for k, v in INFRACTION_KEYS.items()}
+# Per-event penalty factors, CARLA's results keys (in the results-file order) and
+# the order of the IP product, as the registered criteria declare them
+# (``leaderboard.criteria.registry``; live views: a registered criterion shows up).
+PENALTIES = registry.PENALTIES
+INFRACTION_KEYS = registry.INFRACTION_KEYS
+KEY_OF = registry.KEY_OF
+_CRITERION_ORDER = registry.IP_ORDER
 
 # The paper's table (Table "Performance Comparison"), plus the LB1 stop reasons.
 PAPER_COLUMNS = (
@@ -173,23 +161,6 @@ class RouteScore:
         return self.rc_distance / 100.0 * self.route_length / 1000.0
 
 
-# CARLA's criteria order (route_scenario's ``_create_test_criteria``: completion,
-# outside lanes, collisions, red lights, stop signs, deviation, blocked): the IP
-# product runs over the events criterion by criterion, each one's events by time.
-_CRITERION_ORDER: Mapping[InfractionType, int] = {
-    InfractionType.ROUTE_COMPLETION: 0,
-    InfractionType.ROUTE_COMPLETED: 0,
-    InfractionType.OUTSIDE_ROUTE_LANES_INFRACTION: 1,
-    InfractionType.COLLISION_STATIC: 2,
-    InfractionType.COLLISION_VEHICLE: 2,
-    InfractionType.COLLISION_PEDESTRIAN: 2,
-    InfractionType.TRAFFIC_LIGHT_INFRACTION: 3,
-    InfractionType.STOP_INFRACTION: 4,
-    InfractionType.ROUTE_DEVIATION: 5,
-    InfractionType.VEHICLE_BLOCKED: 6,
-}
-
-
 def score_infractions(
     infractions: Sequence[Infraction], route_length: float, mode: str = "paper"
 ) -> RouteScore:
@@ -204,7 +175,8 @@ def score_infractions(
         mode: "paper" or "lb1".
     """
     check_mode(mode)
-    ordered = sorted(infractions, key=lambda e: _CRITERION_ORDER.get(e.type, 7))
+    order = _CRITERION_ORDER
+    ordered = sorted(infractions, key=lambda e: order.get(e.type, DEFAULT_IP_ORDER))
     ip = 1.0
     rc_dist = 0.0
     completed = False

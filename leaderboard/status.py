@@ -1,70 +1,17 @@
-"""Route and entry statuses: CARLA leaderboard 1.0's strings and rules, made here only.
+"""Route and entry statuses by CARLA leaderboard 1.0's rules.
 
 ``route_status`` turns a judged route (and a run-time failure, if any) into its
-status as CARLA's statistics manager does; ``entry_status`` gives the run's status
-at the end as CARLA's ``save_global_record`` and evaluator do. ``results`` re-exports
-both enums.
+status as CARLA's statistics manager does (the only place a route status is
+made); ``entry_status`` gives the run's status at the end as CARLA's
+``save_global_record`` and evaluator do. The enums are ``leaderboard.types``'.
 """
 
 from __future__ import annotations
 
-import enum
-from collections.abc import Iterable, Mapping
+from collections.abc import Iterable
 
-
-class RouteStatus(str, enum.Enum):
-    """A route's status, CARLA leaderboard 1.0's strings (plus physics divergence)."""
-
-    STARTED = "Started"
-    COMPLETED = "Completed"
-    FAILED = "Failed"
-    TIMED_OUT = "Failed - Agent timed out"
-    DEVIATED = "Failed - Agent deviated from the route"
-    BLOCKED = "Failed - Agent got blocked"
-    AGENT_CRASHED = "Failed - Agent crashed"
-    AGENT_SETUP = "Failed - Agent couldn't be set up"
-    SENSORS_INVALID = "Failed - Agent's sensors were invalid"
-    SIM_CRASHED = "Failed - Simulation crashed"
-    PHYSICS_DIVERGED = "Failed - Physics diverged"
-    REJECTED = "Rejected"
-    CRASHED = "Crashed"
-
-    @property
-    def is_agent_error(self) -> bool:
-        """CARLA's entry-status test: the status contains "Agent".
-
-        True for a timeout, a deviation or a block as well as for a crash, a
-        set-up failure or invalid sensors.
-        """
-        return "Agent" in self.value
-
-
-class EntryStatus(str, enum.Enum):
-    """The entry's status; eligibility derives from it (``ELIGIBLE``)."""
-
-    STARTED = "Started"
-    FINISHED = "Finished"
-    FINISHED_MISSING_DATA = "Finished with missing data"
-    FINISHED_AGENT_ERRORS = "Finished with agent errors"
-    REJECTED = "Rejected"
-    CRASHED = "Crashed"
-    INVALID = "Invalid"
-
-    @property
-    def eligible(self) -> bool:
-        """CARLA's ``ELIGIBLE_VALUES``."""
-        return ELIGIBLE[self]
-
-
-ELIGIBLE: Mapping[EntryStatus, bool] = {
-    EntryStatus.STARTED: False,
-    EntryStatus.FINISHED: True,
-    EntryStatus.FINISHED_MISSING_DATA: False,
-    EntryStatus.FINISHED_AGENT_ERRORS: True,
-    EntryStatus.REJECTED: False,
-    EntryStatus.CRASHED: False,
-    EntryStatus.INVALID: False,
-}
+from leaderboard.criteria.base import StopReason
+from leaderboard.types import EntryStatus, RouteStatus
 
 
 def route_status(judgement, failure: str = "") -> RouteStatus:
@@ -82,8 +29,6 @@ def route_status(judgement, failure: str = "") -> RouteStatus:
         failure: "" or the text after "Failed - " of a run-time failure
             ("Agent crashed", "Simulation crashed", "Physics diverged").
     """
-    from leaderboard.criteria import StopReason
-
     if judgement is not None and judgement.completed:
         return RouteStatus.COMPLETED
     fired = set(judgement.fired) if judgement is not None else set()

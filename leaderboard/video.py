@@ -1,7 +1,7 @@
 """The ``--record`` video of a route: H.264 mp4 files that browsers play.
 
 ``RouteVideo`` writes ``camera | segmentation | map`` frames side by side, one per
-``runner.REC_EVERY`` control steps, and a ``<stem>.frames.json`` beside the mp4 with
+``episode.REC_EVERY`` control steps, and a ``<stem>.frames.json`` beside the mp4 with
 the simulation time of every frame (the report picks infraction thumbnails and
 seek times from it).
 

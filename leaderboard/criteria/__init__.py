@@ -2,11 +2,13 @@
 
 One criterion per module, with scenario_runner 0.9.10's numbers and messages:
 ``route_completion``, ``in_route`` (deviation), ``blocked``, ``timeout`` (the four that
-end a route), ``collision``, ``red_light``, ``stop_sign``, ``outside_lanes``.
+end a route), ``collision``, ``red_light``, ``stop_sign``, ``outside_lanes``; each is
+a registered ``Criterion`` (``criteria.builtin``, ``criteria.registry``: name,
+infraction kinds with results key and penalty, terminating, ``detect(context)``).
 
 ``judge`` replays the terminating criteria row by row with the same ``OnlineMonitor``
 the runner calls each step (so the two agree by construction), cuts the log at the
-first stop, and runs the other criteria up to that row.
+first stop, and runs every registered criterion's ``detect`` up to that row.
 """
 
 from __future__ import annotations
@@ -16,34 +18,27 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from leaderboard.criteria.base import (
-    COMPLETED_MESSAGE,
-    TIMEOUT_MESSAGE,
-    Infraction,
-    InfractionType,
-    StopReason,
-    blocked_message,
-    completion_message,
-    deviation_message,
-)
+from leaderboard.criteria import builtin  # noqa: F401 - registers the eight
+from leaderboard.criteria.base import Infraction, InfractionType, StopReason
 from leaderboard.criteria.blocked import BlockedTracker
-from leaderboard.criteria.collision import collisions
 from leaderboard.criteria.in_route import InRouteTracker
-from leaderboard.criteria.lanes import lane_index
-from leaderboard.criteria.outside_lanes import outside_route_lanes
-from leaderboard.criteria.red_light import red_lights
+from leaderboard.criteria.registry import Context, Criterion, Kind, criteria, register
 from leaderboard.criteria.route_completion import RouteCompletionTracker
-from leaderboard.criteria.stop_sign import stop_signs
 from leaderboard.criteria.timeout import route_timeout_seconds, timed_out
 
 __all__ = [
+    "Context",
+    "Criterion",
     "Infraction",
     "InfractionType",
     "Judgement",
     "OnlineMonitor",
     "StopReason",
     "detect_all",
+    "Kind",
+    "criteria",
     "judge",
+    "register",
 ]
 
 # When several fire on one step, the first of these is the stop reason (CARLA:
@@ -197,53 +192,14 @@ def judge(log, road_map, route=None, monitor=None) -> Judgement:
             if stop is not None:
                 end = i
                 break
+    ctx = Context(log, road_map, route, index, end, mon)
     ev: list[Infraction] = []
-    ev += collisions(log, end)
-    ev += red_lights(log, road_map, end)
-    # The nearest lane of every judged row, queried once for both criteria.
-    lanes = lane_index(road_map).query(pos[: end + 1]) if end >= 0 else None
-    ev += stop_signs(log, road_map, route, index, end, lanes=lanes)
-    out_ev, flags = outside_route_lanes(log, road_map, route, end, lanes=lanes)
-    ev += out_ev
-    if end >= 0:
-        p, te = pos[end].copy(), float(t[end])
-        stops = (
-            (StopReason.ROUTE_DEVIATION, InfractionType.ROUTE_DEVIATION,
-             deviation_message),
-            (StopReason.BLOCKED, InfractionType.VEHICLE_BLOCKED, blocked_message),
-        )  # fmt: skip
-        for reason, kind, message in stops:
-            if reason in mon.fired:
-                ev.append(Infraction.located(kind, end, te, p, message(p)))
-        if StopReason.TIMEOUT in mon.fired:
-            ev.append(
-                Infraction(
-                    InfractionType.ROUTE_TIMEOUT,
-                    end,
-                    te,
-                    p,
-                    TIMEOUT_MESSAGE,
-                    {"timeout": mon.timeout_s},
-                )
-            )
-        ev.append(
-            Infraction(
-                InfractionType.ROUTE_COMPLETION,
-                end,
-                te,
-                p,
-                completion_message(mon.rc),
-                {"route_completed": mon.rc},
-            )
-        )
-        if mon.completion.completed:
-            ev.append(
-                Infraction(
-                    InfractionType.ROUTE_COMPLETED, end, te, p, COMPLETED_MESSAGE, {}
-                )
-            )
+    for criterion in criteria():
+        ev += criterion.detect(ctx)
+    flags = ctx.outputs.get("outside_flags")
+    if flags is None:
+        flags = np.zeros(n, dtype=bool)
     ev.sort(key=lambda e: e.step)
-    del vel
     return Judgement(
         infractions=tuple(ev),
         rc=float(mon.rc),

@@ -31,7 +31,7 @@ from __future__ import annotations
 import numpy as np
 from pettingzoo import ParallelEnv
 
-from leaderboard.jobs import RunConfig
+from leaderboard.episode import contact_positions
 from leaderboard.rl import observation as ob
 from leaderboard.rl.route_env import (
     DIVERGED,
@@ -43,7 +43,7 @@ from leaderboard.rl.route_env import (
     weather_of,
 )
 from leaderboard.rl.task import RewardConfig, RouteTask
-from leaderboard.runner import contact_positions
+from leaderboard.types import RunConfig
 from sim.types import Control, Pose2D
 from worlds.errors import PhysicsDivergedError
 

@@ -41,20 +41,15 @@ from __future__ import annotations
 import gymnasium as gym
 import numpy as np
 
-from leaderboard.jobs import (
-    ONE_WEATHER,
-    Job,
-    RunConfig,
-    episode_seed,
-    load_suite,
-    parse_subset,
-)
+from leaderboard.episode import EventMarks, actor_names, contact_positions
+from leaderboard.jobs import ONE_WEATHER, episode_seed, load_suite, parse_subset
 from leaderboard.rl import observation as ob
 from leaderboard.rl.task import RewardConfig, RouteTask
-from leaderboard.runner import actor_names, contact_positions
-from scenarios import planner, scenario_file
+from leaderboard.types import Job, RunConfig
+from scenarios import scenario_file
 from scenarios import weather as wx
 from scenarios.events.runner import ScenarioEvents
+from scenarios.routes import planner
 from sim import spaces as sp
 from sim import suites as sensor_suites
 from sim.bev import BevConfig
@@ -276,6 +271,7 @@ class RouteEnv(gym.Env):
         job = self.routes.job(pos, base, self.config.weather)
         _, weather = weather_of(job, route)
         self.events = build_events(job, dense, route.town, self.config.scenario_set)
+        self._marks = EventMarks(self.events)
         world = self._worlds.get(route.town, weather, self.events.mjcf_hooks)
         p0, yaw0 = dense.points[0], float(dense.yaw[0])
         world.reset(
@@ -328,9 +324,7 @@ class RouteEnv(gym.Env):
             cpos[bad] = world.ego_state(0).position
         reward, terms = task.step(world, 0, control, contacts, cpos)
         if self.events.events:
-            from leaderboard.runner import _log_events
-
-            _log_events(task.log, self.events, len(task.log) - 1)
+            self._marks.mark(task.log, len(task.log) - 1)
         terminated = task.done
         truncated = (
             not terminated and self.max_steps is not None

@@ -40,10 +40,10 @@ import numpy as np
 from leaderboard import outcome as judge
 from leaderboard.criteria import OnlineMonitor, StopReason
 from leaderboard.criteria.base import InfractionType
-from leaderboard.jobs import Job, RunConfig
 from leaderboard.record import EpisodeHeader, EpisodeLog
 from leaderboard.rl.online import OnlineInfractions
 from leaderboard.scoring import PENALTIES
+from leaderboard.types import Job, RunConfig
 from sim import car_constants as cc
 
 EVENT_TERMS: Mapping[InfractionType, str] = {
@@ -125,12 +125,12 @@ class RouteTask:
 
     Args:
         job: the leaderboard job (route position, episode seed, weather).
-        route: the ``scenarios.routes.Route``.
+        route: the ``scenarios.routes.route_file.Route``.
         dense: its dense route.
         road_map: the town's road map.
         config: the run's configuration (scoring, scenarios, agent name).
         reward: the reward configuration.
-        actors: per geom, its actor id (``runner.actor_names``).
+        actors: per geom, its actor id (``episode.actor_names``).
         ego_geoms: the ego's geom ids.
         control_dt: control period [s].
     """

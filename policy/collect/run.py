@@ -2,7 +2,7 @@
 
 The run is a leaderboard run of ``CollectorAgent`` (``leaderboard.jobs.plan_jobs``
 for the jobs and their seeds, ``leaderboard.runner.RouteRunner`` or
-``leaderboard.parallel.run_parallel`` for ``--workers``, background traffic on),
+``leaderboard.backends.run_jobs`` for ``--workers``, background traffic on),
 driven here so that it can stop at ``max_frames`` and show frames per second:
 
 1. Jobs: the suite's routes (``routes_subset``) x ``repetitions``. ``weather="clear"``
@@ -45,9 +45,9 @@ import mujoco
 import numpy as np
 
 from leaderboard import scoring
-from leaderboard.jobs import ONE_WEATHER, Job, RunConfig, load_suite, plan_jobs
+from leaderboard.jobs import ONE_WEATHER, load_suite, plan_jobs
 from leaderboard.results import Results, RouteRecord
-from leaderboard.status import RouteStatus
+from leaderboard.types import Job, RouteStatus, RunConfig
 from policy.collect.collector import frames_done
 from policy.collect.writer import read_done, write_done
 from policy.data import layout
@@ -65,7 +65,7 @@ class CollectOptions:
     """What ``policy collect`` was asked to do.
 
     Attributes:
-        suite: suite name (``scenarios.suites``) or a routes ``.xml`` path.
+        suite: suite name (``scenarios.routes.suites``) or a routes ``.xml`` path.
         out: output directory.
         weather: "clear" (ClearNoon), "all" (one of 14 presets per route) or one
             preset name (every route starts in it; e.g. the task-wise drives).
@@ -350,9 +350,9 @@ def collect(opts: CollectOptions) -> CollectSummary:
         return cap is None or state["total"] < cap
 
     try:
-        from leaderboard import parallel
+        from leaderboard import backends
 
-        parallel.run_jobs(
+        backends.run_jobs(
             config, suite, todo, on_result, lambda i, f, info: ui.running(i, info)
         )
     finally:

@@ -181,7 +181,7 @@ def train_jobs(preset: StudyPreset, root: Path, collected: dict[str, Job]) -> li
 def _eval(agent: str, ckpt: str | None, opts: dict[str, Any], runtime: dict):
     def run(folder: Path) -> dict[str, Any]:
         from leaderboard import evaluate
-        from leaderboard.jobs import RunConfig
+        from leaderboard.types import RunConfig
 
         agent_config = ""
         if ckpt is not None:

@@ -16,7 +16,7 @@ from leaderboard.agent_process import (
     runs_in_process,
 )
 from leaderboard.agents import DummyAgent, load_agent
-from leaderboard.jobs import RunConfig
+from leaderboard.types import RunConfig
 from sim.sensors.specs import SensorSpec
 
 CARLA_AGENT = REPO / "tests" / "leaderboard" / "fixtures" / "carla_agent.py"

@@ -5,8 +5,9 @@ import json
 import pytest
 from lb_cli import lb, load, records, run_smoke, write_agent
 
-from leaderboard.jobs import RunConfig, plan_jobs
-from scenarios import suites
+from leaderboard.jobs import plan_jobs
+from leaderboard.types import RunConfig
+from scenarios.routes import suites
 from scenarios.weather import PRESET_NAMES
 
 RECORD_KEYS = {

@@ -14,8 +14,9 @@ import pytest
 from lb_cli import REPO, lb
 
 from leaderboard.compare import Pair, bootstrap_ci, compare_results, keyed
-from leaderboard.results import Results, RouteRecord, RouteStatus
+from leaderboard.results import Results, RouteRecord
 from leaderboard.scoring import INFRACTION_KEYS
+from leaderboard.types import RouteStatus
 
 N_ROUTES = 20
 BASELINE = REPO / "leaderboard" / "baselines" / "smoke_expert.json"

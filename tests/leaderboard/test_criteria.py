@@ -13,8 +13,8 @@ from leaderboard.criteria.in_route import route_deviation
 from leaderboard.criteria.red_light import segments_intersect
 from leaderboard.criteria.route_completion import route_completion
 from leaderboard.criteria.timeout import route_timeout, route_timeout_seconds
-from leaderboard.results import route_status
 from leaderboard.scoring import INFRACTION_KEYS, score_route
+from leaderboard.status import route_status
 from worlds.semantics import SemanticClass as C
 
 NAMES = fixture_names()

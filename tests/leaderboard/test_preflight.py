@@ -14,9 +14,9 @@ import pytest
 from lb_cli import lb
 
 from leaderboard.cli import main
-from leaderboard.jobs import RunConfig
+from leaderboard.types import RunConfig
 from scenarios import scenario_file
-from scenarios.planner import road_map_for
+from scenarios.routes.planner import road_map_for
 from worlds import gl
 
 KEEP = '{"keep": true}\n'

@@ -17,9 +17,10 @@ from lb_cli import env, lb
 
 from leaderboard import criteria, plots, report, topdown, video
 from leaderboard.record import Contact, EpisodeHeader, EpisodeLog
-from leaderboard.results import Results, RouteRecord, RouteStatus
+from leaderboard.results import Results, RouteRecord
 from leaderboard.scoring import KEY_OF
-from scenarios import planner
+from leaderboard.types import RouteStatus
+from scenarios.routes import planner
 from worlds import catalog
 from worlds.semantics import SemanticClass
 

@@ -13,22 +13,15 @@ import pytest
 from lb_episodes import build_log, load_fixture, road_map
 
 from leaderboard.criteria import judge
-from leaderboard.results import (
-    LABELS,
-    EntryStatus,
-    GlobalRecord,
-    Results,
-    RouteRecord,
-    RouteStatus,
-    entry_status,
-    route_status,
-)
+from leaderboard.results import LABELS, GlobalRecord, Results, RouteRecord
 from leaderboard.scoring import (
     INFRACTION_KEYS,
     keypoint_length,
     score_infractions,
     score_route,
 )
+from leaderboard.status import entry_status, route_status
+from leaderboard.types import EntryStatus, RouteStatus
 
 REPO = Path(__file__).resolve().parents[2]
 CARLA_SAMPLE = Path(__file__).parent / "carla" / "sample_result.json"
@@ -196,8 +189,9 @@ def test_entry_status_carla_rule(three):
 
 def test_never_driven_route_record_has_ip_one():
     from leaderboard import outcome
-    from leaderboard.jobs import RunConfig, plan_jobs
-    from scenarios import suites
+    from leaderboard.jobs import plan_jobs
+    from leaderboard.types import RunConfig
+    from scenarios.routes import suites
 
     suite = suites.load("smoke")
     config = RunConfig(routes="smoke", scoring="lb1")

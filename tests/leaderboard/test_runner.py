@@ -5,8 +5,9 @@ import json
 import numpy as np
 from lb_cli import lb, load, records, run_smoke, write_agent
 
-from leaderboard.jobs import RunConfig
-from leaderboard.runner import RouteRunner, actor_names, check_control
+from leaderboard.episode import actor_names, check_control
+from leaderboard.runner import RouteRunner
+from leaderboard.types import RunConfig
 
 FAILING = """
 ROUTES = [0]

@@ -7,8 +7,9 @@ route may leak into the next one's record.
 
 from lb_cli import strip_wall
 
-from leaderboard.jobs import RunConfig, plan_jobs
+from leaderboard.jobs import plan_jobs
 from leaderboard.runner import RouteRunner
+from leaderboard.types import RunConfig
 
 
 def test_a_reused_runner_gives_each_routes_fresh_record():
@@ -18,9 +19,8 @@ def test_a_reused_runner_gives_each_routes_fresh_record():
         jobs = plan_jobs(cfg, runner.suite)
         assert len(jobs) == 3
         reused = [runner.run_job(j) for j in jobs]
-        rm = runner._road_map("Tiny")
-        assert runner._road_map("Tiny") is rm
-        assert list(runner._road_maps) == ["Tiny"]  # loaded once for 3 routes
+        rm = runner.road_map("Tiny")
+        assert runner.road_map("Tiny") is rm  # one road map per town, loaded once
     finally:
         runner.close()
     fresh = []

@@ -15,10 +15,11 @@ from lb_cli import REPO, load, run_smoke
 from lb_episodes import build_log, fixture_names, load_fixture, road_map
 
 from leaderboard.criteria import judge
-from leaderboard.results import GlobalRecord, Results, RouteRecord, RouteStatus
+from leaderboard.results import GlobalRecord, Results, RouteRecord
 from leaderboard.scoring import PER_KM_RULES, score_infractions, score_route
 from leaderboard.status import route_status
-from scenarios.routes import read_routes
+from leaderboard.types import RouteStatus
+from scenarios.routes.route_file import read_routes
 
 REVISION = {"lb1-0.9.10": "0.9.10", "lb1-2021": "2021", "lb1-final": "final"}
 BASELINE = REPO / "leaderboard" / "baselines" / "smoke_expert.json"
