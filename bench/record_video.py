@@ -40,7 +40,7 @@ def _cpu() -> float:
 
 
 def frames(n: int) -> list[np.ndarray]:
-    from scenarios import planner
+    from scenarios.routes import planner
 
     rm = planner.road_map_for("Town05")
     st = topdown.statics_for_town("Town05")
@@ -75,7 +75,7 @@ def bench_writer(imgs, h264: bool) -> None:
 
 def bench_setup() -> None:
     from leaderboard.jobs import load_suite
-    from scenarios import planner
+    from scenarios.routes import planner
 
     rm = planner.road_map_for("Town05")
     st = topdown.statics_for_town("Town05")

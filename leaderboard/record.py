@@ -36,7 +36,7 @@ from pathlib import Path
 from typing import Any, NamedTuple
 
 import numpy as np
-from scenarios.planner import DenseRoute
+from scenarios.routes.planner import DenseRoute
 
 from sim.fileio import atomic_write
 from worlds.errors import EpisodeFinishedError
@@ -189,7 +189,7 @@ class EpisodeLog:
 
     Args:
         header: the episode's identity.
-        route: the dense route driven (``scenarios.planner.DenseRoute``).
+        route: the dense route driven (``scenarios.routes.planner.DenseRoute``).
         keypoints: ``(K, 3)`` sparse route keypoints [m] (CARLA's route_length uses
             their polyline).
         n_lights: number of traffic lights L in the town (columns of ``lights``).

@@ -24,8 +24,8 @@ from collections.abc import Callable
 
 import numpy as np
 
-from scenarios import route_sets, routes, suites
-from scenarios.planner import plan_route, planner_for
+from scenarios.routes import route_file, route_sets, suites
+from scenarios.routes.planner import plan_route, planner_for
 
 Adder = Callable[[argparse.ArgumentParser], None]
 Runner = Callable[[argparse.Namespace], int]
@@ -99,14 +99,14 @@ def _routes(ns: argparse.Namespace) -> int:
             got = route_sets.generate(town, set_name, planner_for(town))
             dt = time.perf_counter() - t0
             if ns.regenerate:
-                routes.write_routes(path, got)
+                route_file.write_routes(path, got)
                 print(f"wrote {fname:20s} {len(got):4d} routes in {dt:5.1f} s")
                 continue
-            same = path.is_file() and path.read_text("utf-8") == routes.dumps(got)
+            same = path.is_file() and path.read_text("utf-8") == route_file.dumps(got)
             bad += not same
             print(f"{fname:20s} {'ok' if same else 'DIFFERS'}")
             continue
-        rs = routes.read_routes(path)
+        rs = route_file.read_routes(path)
         planner = planner_for(town)
         dense = [plan_route(r) for r in rs]
         lens = np.array([d.length for d in dense])
@@ -130,7 +130,7 @@ def _add_check(p: argparse.ArgumentParser) -> None:
     _add_check,
 )
 def _check(ns: argparse.Namespace) -> int:
-    from scenarios import lint
+    from scenarios.authoring import lint
 
     return lint.run(ns.files)
 
@@ -177,7 +177,7 @@ def _add_weather_sheet(p: argparse.ArgumentParser) -> None:
 
 @command("weather-sheet", "contact sheet of the 14 CARLA weathers", _add_weather_sheet)
 def _weather_sheet(ns: argparse.Namespace) -> int:
-    from scenarios import weather_sheet
+    from scenarios.weather import sheet as weather_sheet
 
     return weather_sheet.main(
         ["--town", ns.town, "--spawn", str(ns.spawn), "--out", ns.out,

@@ -26,7 +26,7 @@ import numpy as np
 
 from scenarios import scenario_gen
 from scenarios.events import ScenarioEvents, registry
-from scenarios.planner import DenseRoute, planner_for
+from scenarios.routes.planner import DenseRoute, planner_for
 from sim.types import Control, Pose2D, VehicleState
 
 TOWN = "Tiny"

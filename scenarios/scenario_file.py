@@ -41,6 +41,7 @@ from pathlib import Path
 import numpy as np
 
 from scenarios.json_lines import LineScanner, field_name
+from scenarios.problems import Problem, ScenarioFileError
 from sim.fileio import atomic_write
 from worlds.errors import SimError
 
@@ -50,10 +51,6 @@ TRANSFORM_FIELDS: tuple[str, ...] = ("x", "y", "z", "yaw", "pitch")
 MAX_LANE_OFFSET = 3.0  # [m] a trigger or actor farther than this from every lane fails
 MATCH_DISTANCE = 2.0  # [m] CARLA's TRIGGER_THRESHOLD
 MATCH_YAW = 15.0  # [deg] CARLA uses 10; our lane headings are sampled coarser
-
-
-class ScenarioFileError(SimError, ValueError):
-    """A scenario file that cannot be read; the message lists its problems."""
 
 
 @dataclass(frozen=True)
@@ -117,32 +114,6 @@ class EventConfig:
             if s == side:
                 return ts
         return ()
-
-
-@dataclass(frozen=True)
-class Problem:
-    """One problem found in a scenario file.
-
-    Attributes:
-        file: file name.
-        line: 1-based line.
-        field: JSON path of the offending value, e.g.
-            ``available_scenarios[0].Town05[1].available_event_configurations[0]
-            .transform.x``.
-        message: what is wrong ("expected X: got Y").
-        fix: how to fix it.
-    """
-
-    file: str
-    line: int
-    field: str
-    message: str
-    fix: str
-
-    def __str__(self) -> str:
-        return (
-            f"{self.file}:{self.line}: {self.field}: {self.message}; to fix, {self.fix}"
-        )
 
 
 # -- writing --------------------------------------------------------------------------
@@ -225,7 +196,7 @@ def _event_types() -> list[str]:
 
 @functools.lru_cache(maxsize=16)
 def _road_map(town: str):
-    from scenarios.planner import road_map_for
+    from scenarios.routes.planner import road_map_for
 
     return road_map_for(town)
 
@@ -488,12 +459,16 @@ def parse(
     return p.configs, p.problems
 
 
+_UNREADABLE_FIX = "give an existing scenario file"
+
+
 def _read_text(path: Path) -> str:
     try:
         return path.read_text(encoding="utf-8")
     except (OSError, UnicodeDecodeError) as exc:
         raise ScenarioFileError(
-            f"{path}: cannot read ({exc}); to fix, give an existing scenario file"
+            [Problem(str(path), 0, "file", f"cannot read ({exc})", _UNREADABLE_FIX)],
+            f"{path}: cannot read ({exc}); to fix, {_UNREADABLE_FIX}",
         ) from exc
 
 
@@ -526,7 +501,8 @@ def read(path: str | os.PathLike) -> list[EventConfig]:
     configs, problems = parse(_read_text(path), path.name)
     if problems:
         raise ScenarioFileError(
-            f"{path}: {len(problems)} problem(s):\n" + "\n".join(map(str, problems))
+            problems,
+            f"{path}: {len(problems)} problem(s):\n" + "\n".join(map(str, problems)),
         )
     return configs
 

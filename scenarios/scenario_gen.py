@@ -2,7 +2,7 @@
 
 As CARLA's ``town05_all_scenarios.json`` lists trigger points along the towns' roads,
 these files list, for every town with routes, where each registered event can
-happen on some route of its route sets (``scenarios.route_sets``):
+happen on some route of its route sets (``scenarios.routes.route_sets``):
 
 * junction events (``JUNCTION_TYPES``: ``DoubleGreen``, ``Scenario4``, 7, 8, 9 and
   10): on every incoming lane a route drives into a junction, ``JUNCTION_TRIGGER``
@@ -23,12 +23,13 @@ from __future__ import annotations
 
 import numpy as np
 
-from scenarios import route_sets, scenario_file
+from scenarios import scenario_file
 from scenarios.events import geometry, registry
 from scenarios.events.base import EventNotApplicable
 from scenarios.events.runner import match
-from scenarios.planner import DenseRoute, plan_route, road_map_for
-from scenarios.routes import read_routes
+from scenarios.routes import route_sets
+from scenarios.routes.planner import DenseRoute, plan_route, road_map_for
+from scenarios.routes.route_file import read_routes
 from scenarios.scenario_file import EventConfig, Transform
 from worlds.roadmap import RoadMap
 

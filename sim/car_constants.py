@@ -25,6 +25,7 @@ WHEEL_GEOMS = ("wheel_fl", "wheel_fr", "wheel_rl", "wheel_rr")  # collision (gro
 LENGTH = 4.90
 WIDTH = 2.10
 HEIGHT = 1.50
+HALF_LENGTH = LENGTH / 2  # 2.45 m, centre to either bumper (CARLA's extent.x)
 
 # --- Running gear. -----------------------------------------------------------------
 FRONT_AXLE_X = 1.50  # front axle, ahead of the origin [m]

@@ -105,19 +105,36 @@ def _behind_busiest_npc(world, gap: float = 12.0) -> None:
     mujoco.mj_forward(world.model, world.data)
 
 
+def _weather_arg(text: str):
+    """``--weather k=v,k=v`` (CARLA's parameter names) as a ``sim.weather.Weather``."""
+    from sim.weather import Weather
+
+    pairs = [kv.split("=", 1) for kv in text.split(",") if kv.strip()]
+    if any(len(kv) != 2 for kv in pairs):
+        raise argparse.ArgumentTypeError(
+            f"expected NAME=VALUE pairs separated by commas: got {text!r}; to fix, "
+            "write e.g. cloudiness=90,precipitation=60"
+        )
+    try:
+        return Weather.from_dict({k.strip(): v for k, v in pairs})
+    except ValueError as exc:
+        raise argparse.ArgumentTypeError(str(exc)) from None
+
+
 def snapshot(
     town: str,
     spawn: int,
     out: Path,
     with_overview: bool = False,
     traffic: bool = True,
-    weather: str | None = None,
+    weather=None,
     seconds: float = 3.0,
 ) -> Path:
     """Render the sheet for one spawn point; return its path.
 
     With ``traffic``, the town's default NPC vehicles and pedestrians run for
-    ``seconds`` before the picture, so they are spread out and moving.
+    ``seconds`` before the picture, so they are spread out and moving. ``weather``
+    is a ``sim.weather.Weather`` or None (the town as built).
     """
     from sim.world import World
 
@@ -171,7 +188,12 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--out", type=Path, default=Path("out/snapshots"))
     p.add_argument("--overview", action="store_true", help="also a top-down picture")
     p.add_argument("--no-traffic", action="store_true", help="an empty town")
-    p.add_argument("--weather", default=None, help="a CARLA weather preset name")
+    p.add_argument(
+        "--weather",
+        type=_weather_arg,
+        default=None,
+        help="CARLA weather parameters, e.g. cloudiness=90,precipitation=60",
+    )
     p.add_argument("--seconds", type=float, default=3.0, help="traffic run-in time [s]")
     args = p.parse_args(argv)
     gl.exit_if_no_egl("snapshot")

@@ -10,7 +10,7 @@ def test_benchmark_imports_do_not_pull_torch():
         """
         import sys
         import leaderboard.cli, leaderboard.runner, leaderboard.evaluate
-        import sim, sim.world, sim.env, scenarios, scenarios.planner, worlds
+        import sim, sim.world, sim.env, scenarios, scenarios.routes.planner, worlds
         import policy, policy.cli, policy.expert
         from leaderboard.agents import BUILTIN_AGENTS, load_agent
         load_agent("expert")

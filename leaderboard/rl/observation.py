@@ -41,7 +41,7 @@ class RouteObservation:
 
     Args:
         road_map: the town's road map.
-        route: the dense route (``scenarios.planner.DenseRoute``).
+        route: the dense route (``scenarios.routes.planner.DenseRoute``).
         bev: raster geometry, or None for measurements only.
     """
 

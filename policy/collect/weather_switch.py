@@ -3,7 +3,7 @@
 The paper's data were recorded by TF's autopilot, which switches to a random one of
 the 14 presets every 10 simulator ticks ("the weather is changed dynamically").
 ``WeatherSwitcher`` does that on a running mjtown ``World`` without rebuilding it:
-``scenarios.weather_render.apply_to_model`` (with ``previous``, so the road's dry
+``sim.weather.render.apply_to_model`` (with ``previous``, so the road's dry
 colours come back first) recolours fog, lights, sky and wet roads in the model;
 then every camera's GL context gets the new fog range and colour and the new sky
 texels (``mjr_uploadTexture``: a renderer copies both when it is built), its fog
@@ -66,7 +66,7 @@ class WeatherSwitcher:
 
     def apply(self, weather) -> None:
         """Put ``weather`` on the model, the cameras and the RGB overlays."""
-        from scenarios.weather_render import apply_to_model
+        from sim.weather.render import apply_to_model
 
         w = self.world
         m = w.model

@@ -28,7 +28,7 @@ from typing import ClassVar
 import numpy as np
 
 from scenarios.events.triggers import RouteDistanceTrigger
-from scenarios.planner import DenseRoute
+from scenarios.routes.planner import DenseRoute
 from scenarios.scenario_file import EventConfig
 from worlds.errors import SimError
 from worlds.roadmap import RoadMap

@@ -40,6 +40,7 @@ import numpy as np
 from scenarios.events import geometry
 from scenarios.events.base import EventNotApplicable, ScenarioEvent
 from scenarios.scenario_file import Transform
+from sim import car_constants as car
 
 log = logging.getLogger(__name__)
 
@@ -48,7 +49,6 @@ EGO_MIN_SPEED = 5.0  # [m/s] assumed for timing when the ego is slower
 LEAD = 0.8  # [s] the NPC reaches the crossing this much before the ego
 HOLD_DECEL = 6.0  # [m/s^2] a late NPC is held at its line if it can stop this hard
 LINE_MARGIN = 0.5  # [m] the held NPC's front stops this far before its line
-EGO_HALF_LENGTH = 2.45  # [m]
 STUCK_SPEED = 0.5  # [m/s] an NPC slower than this in the junction at the end: removed
 
 
@@ -160,7 +160,7 @@ class CrossingEvent(ScenarioEvent):
         self._signals(world, t)
         ln = self.road_map.lanes[self.other_lane]
         v_e = max(float(ego.speed), EGO_MIN_SPEED)
-        t_e = max(self.s_ego_cross - self.s_fired - 2.45, 0.0) / v_e
+        t_e = max(self.s_ego_cross - self.s_fired - car.HALF_LENGTH, 0.0) / v_e
         i = self.take_vehicle(world, ego, self.other_lane, ln.length - 20.0)
         self._factor = float(veh.factor[i])
         if self.npc_speed is not None:  # drive at the scenario's speed (IDM v0)
@@ -197,8 +197,8 @@ class CrossingEvent(ScenarioEvent):
 
     def _ego_committed(self) -> bool:
         """The ego's front is in the junction and its rear not past the crossing."""
-        front = self.s_ego + EGO_HALF_LENGTH
-        return front > self.entry.s and self.s_ego - EGO_HALF_LENGTH < self.s_ego_cross
+        front = self.s_ego + car.HALF_LENGTH
+        return front > self.entry.s and self.s_ego - car.HALF_LENGTH < self.s_ego_cross
 
     def _late_hold(self, veh, i: int, lane: int) -> float | None:
         """Braking [m/s^2] that holds a late NPC at its line, or None (IDM drives)."""

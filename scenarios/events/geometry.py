@@ -12,7 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from scenarios.planner import DenseRoute
+from scenarios.routes.planner import DenseRoute
 from worlds.roadmap import RoadMap
 
 CONFLICT_DISTANCE = 2.5  # [m] connectors whose centre lines come this close cross

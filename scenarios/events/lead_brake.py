@@ -16,12 +16,12 @@ import numpy as np
 from scenarios.events import geometry
 from scenarios.events.base import EventNotApplicable, ScenarioEvent
 from scenarios.events.registry import register_event
+from sim import car_constants as car
 
 GAP = (20.0, 30.0)  # [m] bumper to bumper at the trigger
 MIN_SPEED = 6.0  # [m/s]
 BRAKE = -8.0  # [m/s^2]
 HOLD = 2.0  # [s] stopped before DONE
-EGO_HALF_LENGTH = 2.45  # [m]
 
 
 @register_event
@@ -61,7 +61,7 @@ class LeadBrake(ScenarioEvent):
     def _start(self, world, t: float, ego) -> None:
         veh = self._vehicles(world)
         i = self.take_vehicle(world, ego, car=True)
-        s_centre = self.s_fired + EGO_HALF_LENGTH + self.gap + 0.5 * veh.length[i]
+        s_centre = self.s_fired + car.HALF_LENGTH + self.gap + 0.5 * veh.length[i]
         k = geometry.index_at(self.route, s_centre)
         lane, s = geometry.lane_s(self.road_map, self.route, k)
         path = geometry.lanes_after(self.route, self.road_map, k)

@@ -37,6 +37,7 @@ import numpy as np
 from scenarios.events import geometry, props
 from scenarios.events.base import EventNotApplicable, ScenarioEvent
 from scenarios.events.registry import register_event
+from sim import car_constants as car
 
 OBSTACLE_AHEAD = 40.0  # [m] trigger -> obstacle centre along the route (CARLA: 50)
 SOURCE_AHEAD = 65.0  # [m] the overtaker starts at most this far ahead (CARLA: 110)
@@ -48,7 +49,6 @@ CLEAR = 1.5  # [m] margin before and past the obstacle
 BRAKE = 6.0  # [m/s^2] the overtaker's braking for the ego
 STOP_MARGIN = 1.0  # [m] it stops this far from the ego's front
 PAST = 15.0  # [m] behind the ego's centre: DONE
-EGO_HALF_LENGTH = 2.45  # [m]
 EGO_MIN_SPEED = 1.0  # [m/s] for the synchronisation
 HIDDEN_Z = -50.0  # [m] where the overtaker waits before and after
 
@@ -180,7 +180,7 @@ class ManeuverOppositeDirection(ScenarioEvent):
 
     def gap(self, c: float, s_ego: float) -> float:
         """Route gap [m], bumper to bumper, from the ego (at ``s_ego``) to arc ``c``."""
-        return c - 0.5 * props.CAR_SIZE[0] - s_ego - EGO_HALF_LENGTH
+        return c - 0.5 * props.CAR_SIZE[0] - s_ego - car.HALF_LENGTH
 
     # ------------------------------------------------------------------ run
     def add_props(self, root, road_map) -> None:
@@ -223,7 +223,7 @@ class ManeuverOppositeDirection(ScenarioEvent):
 
     def _target_s_ego(self, v_ego: float) -> float:
         """Where the ego should be when the overtaker starts to pull out [m]."""
-        s_enter = self.c_enter - 0.5 * props.CAR_SIZE[0] - EGO_HALF_LENGTH - ENTER_GAP
+        s_enter = self.c_enter - 0.5 * props.CAR_SIZE[0] - car.HALF_LENGTH - ENTER_GAP
         return s_enter - v_ego * (self.c_out - self.c_enter) / SPEED
 
     def _start(self, world, t: float, ego) -> None:

@@ -1,4 +1,4 @@
-"""The event registry: scenario type name -> ``ScenarioEvent`` subclass (STYLE rule 17).
+"""The event registry: scenario type name -> ``ScenarioEvent`` subclass.
 
 Event modules register themselves with ``@register_event``; importing
 ``scenarios.events`` imports them all.

@@ -30,7 +30,7 @@ import numpy as np
 
 from scenarios.events import geometry, registry
 from scenarios.events.base import EventNotApplicable, EventState, ScenarioEvent
-from scenarios.planner import DenseRoute, road_map_for
+from scenarios.routes.planner import DenseRoute, road_map_for
 from scenarios.scenario_file import MATCH_DISTANCE, MATCH_YAW, EventConfig
 
 log = logging.getLogger(__name__)
@@ -86,7 +86,7 @@ class ScenarioEvents:
         """Match scenario-file configurations to a route and build the events.
 
         Args:
-            route: the dense route (``scenarios.planner``).
+            route: the dense route (``scenarios.routes.planner``).
             configs: configurations (other towns' are ignored).
             town: the route's town.
             rng: draws the choice among competing events and each event's

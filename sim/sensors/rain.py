@@ -5,7 +5,7 @@ scene. ``RainOverlay`` draws them as short slanted line segments blended towards
 light grey, ``N ~ intensity`` of them, longer with intensity and tilted with the
 wind, at random places drawn from a ``np.random.Generator`` (so a frame sequence
 is reproducible from a seed). An optional per-channel tone table (``(256, 3)``
-uint8, e.g. ``scenarios.weather_look.tone_lut``) flattens and darkens the image
+uint8, e.g. ``sim.weather.look.tone_lut``) flattens and darkens the image
 for overcast and rain first. Cost at 400x300: about 0.2-0.5 ms.
 """
 
@@ -57,7 +57,7 @@ class RainOverlay:
             if tone.shape != (256, 3) or tone.dtype != np.uint8:
                 raise ValueError(
                     f"expected a (256, 3) uint8 tone table: got {tone.shape} "
-                    f"{tone.dtype}; to fix, use scenarios.weather_look.tone_lut"
+                    f"{tone.dtype}; to fix, use sim.weather.look.tone_lut"
                 )
             self._lut = np.ascontiguousarray(tone.reshape(256, 1, 3))
 

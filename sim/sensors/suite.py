@@ -100,7 +100,7 @@ class SensorSuite:
         cull_distance: camera culling distance for static visual geoms [m].
         ray_scene: a ``RayScene`` (LiDAR-only copy of the model) for LiDAR rays.
         fog: cameras draw the model's fog in RGB (weather; see
-            ``scenarios.weather``); depth and segmentation are unaffected.
+            ``sim.weather``); depth and segmentation are unaffected.
         rgb_filter: ``f(rgb, rng) -> rgb`` applied to every fresh RGB frame before
             its noise (e.g. ``sim.sensors.rain.RainOverlay``), drawing from the RGB
             sensor's noise generator; None for none.

@@ -20,7 +20,7 @@ from pathlib import Path
 import numpy as np
 
 from leaderboard.record import EpisodeHeader, EpisodeLog
-from scenarios.planner import GlobalRoutePlanner
+from scenarios.routes.planner import GlobalRoutePlanner
 from worlds.roadmap import Junction, Lane, RoadMap, StopLine, StopSign, TrafficLight
 
 FIXTURES = Path(__file__).parent / "fixtures"

@@ -18,7 +18,7 @@ from leaderboard.agents import (
     sensor_specs,
     validate_sensors,
 )
-from scenarios import planner, suites
+from scenarios.routes import planner, suites
 from sim.sensors.specs import SensorSpec
 from worlds.errors import InvalidSensorConfigError
 

@@ -124,7 +124,7 @@ class Segfault(AutonomousAgent):
 
 
 def test_a_crashed_worker_costs_only_its_route(tmp_path):
-    from scenarios import suites
+    from scenarios.routes import suites
 
     x1 = float(suites.load("smoke").routes[1].waypoints[0][0])  # route 1's start
     agent = write_agent(tmp_path / "segv.py", f"ROUTE1_X = {x1!r}\n" + SEGFAULT)
@@ -164,7 +164,7 @@ def portable(tmp_path_factory):
     import shutil
 
     from scenarios import scenario_file
-    from scenarios.route_sets import DATA_DIR
+    from scenarios.routes.route_sets import DATA_DIR
 
     a = tmp_path_factory.mktemp("a")
     shutil.copy(DATA_DIR / "smoke.xml", a / "routes.xml")

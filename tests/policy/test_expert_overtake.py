@@ -10,7 +10,7 @@ import pytest
 from policy.expert import ExpertConfig
 from policy.expert.overtake import PASSING
 from policy.expert.rollout import drive_route
-from scenarios import planner
+from scenarios.routes import planner
 from sim import car_constants as cc
 from sim.traffic import TrafficConfig
 from sim.traffic.geometry import box_corners, boxes_overlap

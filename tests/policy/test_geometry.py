@@ -8,7 +8,7 @@ import pytest
 from policy.data import geometry as G
 from policy.data import lidar_bev as L
 from policy.data.preprocess import crop_box, prepare_camera, seg_labels
-from scenarios.planner import RoadOption
+from scenarios.routes.planner import RoadOption
 from worlds.roadmap import GeoReference
 
 

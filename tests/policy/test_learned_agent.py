@@ -19,7 +19,7 @@ from policy import evaluate as ev  # noqa: E402
 from policy.agents.learned import AgentConfigError, read_agent_config  # noqa: E402
 from policy.models import build_model  # noqa: E402
 from policy.train.checkpoint import save_checkpoint  # noqa: E402
-from scenarios.planner import RoadOption  # noqa: E402
+from scenarios.routes.planner import RoadOption  # noqa: E402
 from sim.sensors import specs as S  # noqa: E402
 from worlds.roadmap import GeoReference  # noqa: E402
 

@@ -8,10 +8,10 @@ from pathlib import Path
 import mujoco
 import numpy as np
 import pytest
-from scenarios.authoring_meta import Placement
-from scenarios.authoring_place import resolve
 
-from scenarios.authoring import ScenarioFileError, load_scenario
+from scenarios.authoring.loader import ScenarioFileError, load_scenario
+from scenarios.authoring.meta import Placement
+from scenarios.authoring.place import resolve
 from sim.sensors import SensorSpec
 from sim.types import Control, Pose2D
 from sim.world import World
@@ -327,9 +327,8 @@ def test_lidar_rays_hit_the_truck_and_the_barrier_with_their_classes(scenarios):
 
 
 def test_pose_and_route_placements():
-    from scenarios.planner import plan_route, road_map_for
-
-    from scenarios.routes import read_routes
+    from scenarios.routes.planner import plan_route, road_map_for
+    from scenarios.routes.route_file import read_routes
 
     rm = road_map_for("Tiny")
     (x, y, z, yaw), lid = resolve(Placement(kind="pose", x=1.5, y=-2.0, yaw=30.0), rm)

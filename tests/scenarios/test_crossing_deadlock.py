@@ -10,7 +10,8 @@ import pytest
 
 from scenarios.event_sheet import demo
 from scenarios.events import EventState
-from scenarios.events.crossing import EGO_HALF_LENGTH, LINE_MARGIN
+from scenarios.events.crossing import LINE_MARGIN
+from sim.car_constants import HALF_LENGTH as EGO_HALF_LENGTH
 
 
 @pytest.mark.parametrize("name", ["DoubleGreen", "Scenario7"])

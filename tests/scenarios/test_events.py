@@ -13,8 +13,9 @@ import pytest
 from scenarios.event_sheet import demo, demo_config, demo_route
 from scenarios.events import EventState, ScenarioEvents, geometry, registry
 from scenarios.events.lead_brake import GAP
-from scenarios.planner import planner_for
+from scenarios.routes.planner import planner_for
 from scenarios.scenario_file import EventConfig, Transform
+from sim.car_constants import HALF_LENGTH
 from sim.traffic.signals import LightState
 
 NAMES = registry.names()
@@ -147,7 +148,7 @@ def test_lead_vehicle_brakes_at_8_mps2_ahead_in_the_ego_lane():
     route = demo_route()
     # Placed ahead in the ego's lane, 20-30 m bumper to bumper.
     d = np.hypot(*(r["npc_xy"][k] - r["xy"][k]))
-    gap = d - 2.45 - 2.25
+    gap = d - HALF_LENGTH - 2.25
     assert GAP[0] - 1.0 <= gap <= GAP[1] + 1.0
     kk = geometry.index_at(route, r["s"][k] + d)
     assert r["lane"][k] == route.lanes[kk]

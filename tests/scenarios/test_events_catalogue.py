@@ -18,11 +18,11 @@ from scenarios.events import EventState, geometry
 from scenarios.events import control_loss as cl
 from scenarios.events import maneuver_opposite as mo
 from scenarios.events import other_leading as ol
-from scenarios.planner import planner_for
+from scenarios.routes.planner import planner_for
+from sim.car_constants import HALF_LENGTH as EGO_HALF
 from sim.traffic.signals import LightState
 
 DT = 0.05
-EGO_HALF = 2.45
 
 
 def _first(mask) -> int:
@@ -299,11 +299,12 @@ def test_scenario10_car_crosses_a_junction_without_lights_at_speed():
 
 
 def test_town05_file_places_all_eleven_types_along_town05_long():
-    from scenarios import route_sets, scenario_file
+    from scenarios import scenario_file
     from scenarios.events import registry
     from scenarios.events.runner import match
-    from scenarios.planner import plan_route
-    from scenarios.routes import read_routes
+    from scenarios.routes import route_sets
+    from scenarios.routes.planner import plan_route
+    from scenarios.routes.route_file import read_routes
 
     assert len(registry.names()) == 11
     configs = scenario_file.read(scenario_file.all_file("Town05"))

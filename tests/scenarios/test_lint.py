@@ -9,10 +9,10 @@ from pathlib import Path
 
 import pytest
 
-from scenarios import lint
 from scenarios.__main__ import main
-from scenarios.authoring import ScenarioFileError, load_scenario
-from scenarios.planner import road_map_for
+from scenarios.authoring import lint
+from scenarios.authoring.loader import ScenarioFileError, load_scenario
+from scenarios.routes.planner import road_map_for
 
 ROOT = Path(__file__).resolve().parents[2]
 EXAMPLES = sorted((ROOT / "scenarios" / "examples").glob("*.xml"))
@@ -261,7 +261,7 @@ def test_every_routes_problem_is_collected(tmp_path):
 
 
 # ------------------------------------------------------------------ scenario JSON
-def test_scenario_json_is_checked_or_reported_unavailable(tmp_path):
+def test_scenario_json_is_checked(tmp_path):
     path = _write(tmp_path, "s.json", '{"available_scenarios": [\n')
     problems = lint.check(path)
     assert len(problems) >= 1
@@ -316,7 +316,7 @@ def test_cli_reports_nan_in_scenario_json_without_a_traceback(tmp_path):
 
 
 def lint_names():
-    from scenarios.authoring_classes import names
+    from scenarios.authoring.classes import names
 
     return names()
 

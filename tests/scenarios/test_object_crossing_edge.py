@@ -7,12 +7,13 @@ in the middle of the right lane (the expert, blind to props, drove into it).
 
 import numpy as np
 
-from scenarios import planner, scenario_file, suites
+from scenarios import scenario_file
 from scenarios.events import registry
 from scenarios.events.base import EventNotApplicable
 from scenarios.events.object_crossing import CAR_OFFSET
 from scenarios.events.props import CAR_SIZE
 from scenarios.events.runner import match
+from scenarios.routes import planner, suites
 
 
 def test_the_parked_car_is_clear_of_every_lane_on_a_two_lane_road():

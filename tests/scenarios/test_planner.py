@@ -4,15 +4,15 @@ import cv2
 import numpy as np
 import pytest
 
-from scenarios import route_sets
-from scenarios.planner import (
+from scenarios.routes import route_sets
+from scenarios.routes.planner import (
     GlobalRoutePlanner,
     RoadOption,
     RoutePlanningError,
     plan_route,
     planner_for,
 )
-from scenarios.routes import read_routes
+from scenarios.routes.route_file import read_routes
 from worlds.roadmap import Lane, RoadMap
 
 CHANGE = (RoadOption.CHANGELANELEFT, RoadOption.CHANGELANERIGHT)

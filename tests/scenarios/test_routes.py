@@ -3,11 +3,11 @@
 import numpy as np
 import pytest
 
-from scenarios import route_sets, suites
 from scenarios.__main__ import main
-from scenarios.keypoints import KEYPOINT_SPACING, densify_keypoints
-from scenarios.planner import Piece, plan_route, planner_for
-from scenarios.routes import (
+from scenarios.routes import route_sets, suites
+from scenarios.routes.keypoints import KEYPOINT_SPACING, densify_keypoints
+from scenarios.routes.planner import Piece, plan_route, planner_for
+from scenarios.routes.route_file import (
     Route,
     RouteFileError,
     dumps,

@@ -10,7 +10,7 @@ import pytest
 from scenarios import scenario_file as sf
 from scenarios import scenario_gen
 from scenarios.events import registry
-from scenarios.planner import road_map_for
+from scenarios.routes.planner import road_map_for
 
 FILES = sorted(glob.glob(str(sf.DATA_DIR / "*_all_scenarios.json")))
 

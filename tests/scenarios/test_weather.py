@@ -6,18 +6,18 @@ import cv2
 import mujoco
 import numpy as np
 import pytest
-from scenarios.weather_look import derive_look, tone_lut
-from scenarios.weather_render import (
+
+from scenarios.weather import PRESETS, load
+from sim.sensors.rain import RainOverlay
+from sim.weather import FIELDS, Weather, WeatherError
+from sim.weather.look import derive_look, tone_lut
+from sim.weather.render import (
     PUDDLE_PREFIX,
     apply_to_mjcf,
     apply_to_model,
     find_road_geoms,
     puddle_boxes,
 )
-
-from scenarios import weather as wx
-from scenarios.weather import PRESETS, Weather, WeatherError, load
-from sim.sensors.rain import RainOverlay
 from sim.world import compile_model, load_town_mjcf
 from worlds import catalog
 from worlds.semantics import SemanticClass as C
@@ -66,7 +66,7 @@ def test_load_is_case_insensitive_and_lists_names_on_error():
 def test_dict_round_trip_and_xml_strings():
     for w in PRESETS.values():
         d = w.to_dict()
-        assert list(d) == list(wx.FIELDS)
+        assert list(d) == list(FIELDS)
         assert Weather.from_dict(d) == w
         assert Weather.from_dict({k: str(v) for k, v in d.items()}) == w
     w = Weather.from_dict({"id": "x", "cloudiness": "30", "fog_density": "5.5"})
@@ -200,7 +200,7 @@ def test_apply_to_model_switches_and_restores_road_colours():
 @pytest.fixture(scope="module")
 def frames():
     """RGB / depth / seg of every preset (and a fog weather) from one viewpoint."""
-    from scenarios.weather_sheet import build_view, image_stats
+    from scenarios.weather.sheet import build_view, image_stats
 
     out = {}
     for name, w in [*PRESETS.items(), ("Fog", FOG)]:

@@ -122,11 +122,12 @@ def test_unknown_town_names_the_choices():
 
 @pytest.mark.render
 def test_world_weather_changes_rgb_but_not_segmentation():
+    from scenarios.weather import load
     from sim import suites
 
     frames = {}
     for name in ("ClearNoon", "HardRainNoon"):
-        world = World("Tiny", sensors=suites.paper_cameras(), weather=name)
+        world = World("Tiny", sensors=suites.paper_cameras(), weather=load(name))
         obs = world.reset(seed=0, spawn=8)
         frames[name] = obs.sensors
         world.close()

@@ -19,8 +19,8 @@ import mujoco
 import numpy as np
 from dm_control import mjcf
 
-from scenarios.authoring_check import GeomInfo, Parsed, _elements
-from scenarios.lint import Problem
+from scenarios.authoring.parsed import GeomInfo, Parsed, _elements
+from scenarios.problems import Problem
 from worlds import semantics
 
 _SKIP = {"class", "childclass"}

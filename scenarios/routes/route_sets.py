@@ -29,11 +29,11 @@ from pathlib import Path
 
 import numpy as np
 
-from scenarios.keypoints import densify_keypoints
-from scenarios.planner import DenseRoute, GlobalRoutePlanner, Piece, RoadOption
-from scenarios.routes import Route
+from scenarios.routes.keypoints import densify_keypoints
+from scenarios.routes.planner import DenseRoute, GlobalRoutePlanner, Piece, RoadOption
+from scenarios.routes.route_file import Route
 
-DATA_DIR = Path(__file__).resolve().parent / "data" / "routes"
+DATA_DIR = Path(__file__).resolve().parents[1] / "data" / "routes"
 GENERATOR_SEED = 2024
 
 # The paper's route counts (long, short, tiny); None: no such set for the town.
@@ -268,7 +268,7 @@ def keypoints_for(
 
 
 def _route(rid: int, town: str, planner, xyz, yaw) -> Route:
-    """A routes-file entry: the sparse keypoints densified (``scenarios.keypoints``)."""
+    """A routes-file entry: the sparse keypoints densified (``keypoints``)."""
     return Route(rid, town, *densify_keypoints(planner, xyz, yaw))
 
 

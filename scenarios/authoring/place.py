@@ -7,13 +7,13 @@ from pathlib import Path
 
 import numpy as np
 
-from scenarios.authoring_meta import Placement
-from scenarios.lint import Problem
+from scenarios.authoring.meta import Placement
+from scenarios.problems import Problem
 from worlds.errors import MjtownError
 from worlds.roadmap import RoadMap
 
 MAX_NEAREST = 10.0  # [m] a "nearest" point farther than this from any lane fails
-ROUTES_DIR = Path(__file__).resolve().parent / "data" / "routes"
+ROUTES_DIR = Path(__file__).resolve().parents[1] / "data" / "routes"
 
 
 class PlacementError(MjtownError, ValueError):
@@ -120,8 +120,8 @@ def _frame(
 
 
 def _resolve_route(p: Placement, road_map: RoadMap, file: str, base_dir: Path | None):
-    from scenarios.planner import GlobalRoutePlanner, RoutePlanningError
-    from scenarios.routes import RouteFileError, read_routes
+    from scenarios.routes.planner import GlobalRoutePlanner, RoutePlanningError
+    from scenarios.routes.route_file import RouteFileError, read_routes
 
     cands = [Path(p.route)] if Path(p.route).is_absolute() else []
     if base_dir is not None:

@@ -30,9 +30,9 @@ import mujoco
 import numpy as np
 from dm_control import mjcf
 
-from scenarios.weather import Weather
-from scenarios.weather_look import Look, derive_look, tone_lut
 from sim.sensors.rain import RainOverlay
+from sim.weather import Weather, WeatherError
+from sim.weather.look import Look, derive_look, tone_lut
 from worlds.semantics import GROUP_STATIC_VISUAL, SemanticClass
 
 WET_MATERIAL = "wx_wet_road"
@@ -113,7 +113,15 @@ def apply_to_mjcf(
 
     Returns:
         The number of puddles added.
+
+    Raises:
+        WeatherError: ``weather`` is not a ``Weather``.
     """
+    if not isinstance(weather, Weather):
+        raise WeatherError(
+            f"expected a sim.weather.Weather: got {weather!r}; to fix, pass "
+            "scenarios.weather.load(NAME) for a CARLA preset"
+        )
     look = derive_look(weather)
     ext = float(root.statistic.extent or 1.0)
     vis = root.visual

@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from scenarios.lint import Problem
+from scenarios.problems import Problem
 
 NAME_RE = re.compile(r"^[A-Za-z][A-Za-z0-9_\-]{0,63}$")
 PLACEMENT_KINDS = ("pose", "lane", "nearest", "route")

@@ -1,24 +1,23 @@
-"""CARLA 0.9.10 weather: ``carla.WeatherParameters``, its 14 presets, and their look.
+"""Weather as CARLA 0.9.10 describes it: ``carla.WeatherParameters``' ten numbers.
 
 A ``Weather`` holds CARLA's ten parameters under CARLA's names (the attributes of a
-leaderboard routes file's ``<weather .../>``). ``scenarios.weather_render`` maps them
-onto MuJoCo rendering: fog, sun, sky, ambient light, wet roads and puddles; the RGB
-image-space part (rain streaks, tone) is ``sim.sensors.rain``.
-
-Preset values are LibCarla's ``WeatherParameters.cpp`` of CARLA 0.9.10 (fog, wetness
-and fog fall-off are 0 in every preset there; rain and cloud haze are derived from
-precipitation and cloudiness instead, see ``weather_render.derive_look``).
+leaderboard routes file's ``<weather .../>``). ``sim.weather.look`` derives the render
+numbers from them (a pure function) and ``sim.weather.render`` writes those into the
+MJCF and the ``MjModel``: fog, sun, sky, ambient light, wet roads and puddles; the
+RGB image-space part (rain streaks, tone) is ``sim.sensors.rain``. CARLA's 14 named
+presets are ``scenarios.weather``.
 
 Example::
 
-    from scenarios import weather
+    from scenarios import weather as presets
+    from sim.weather import render
 
-    w = weather.load("hardrainnoon")          # case-insensitive
+    w = presets.load("hardrainnoon")           # a Weather, case-insensitive name
     root = load_town_mjcf(xml_path)
     ...                                        # attach cars, mount sensors
-    weather.apply_to_mjcf(w, root, road_map)   # fog, sky, sun, wet material, puddles
+    render.apply_to_mjcf(w, root, road_map)    # fog, sky, sun, wet material, puddles
     model = compile_model(root)
-    state = weather.apply_to_model(w, model)   # before building renderers
+    state = render.apply_to_model(w, model)    # before building renderers
     suite = SensorSuite(model, data, specs, fog=state.fog,
                         rgb_filter=state.rgb_filter())
 """
@@ -164,62 +163,3 @@ class Weather:
     def is_sunset(self) -> bool:
         """Low sun (altitude below 30 deg)."""
         return self.sun_altitude_angle < 30.0
-
-
-def _wp(c, p, dep, wind, az, alt, fog_d=0.0, fog_dist=0.0, fall=0.0, wet=0.0):
-    # Argument order of WeatherParameters.cpp's table (fog fall-off before wetness).
-    return Weather(c, p, dep, wind, az, alt, fog_d, fog_dist, wet, fall)
-
-
-# CARLA 0.9.10, LibCarla/source/carla/rpc/WeatherParameters.cpp.
-#                cloudiness precip. prec.dep. wind azimuth altitude
-PRESETS: dict[str, Weather] = {
-    "ClearNoon": _wp(15.0, 0.0, 0.0, 0.35, 0.0, 75.0),
-    "CloudyNoon": _wp(80.0, 0.0, 0.0, 0.35, 0.0, 75.0),
-    "WetNoon": _wp(20.0, 0.0, 50.0, 0.35, 0.0, 75.0),
-    "WetCloudyNoon": _wp(80.0, 0.0, 50.0, 0.35, 0.0, 75.0),
-    "MidRainyNoon": _wp(80.0, 30.0, 50.0, 0.40, 0.0, 75.0),
-    "HardRainNoon": _wp(90.0, 60.0, 100.0, 1.00, 0.0, 75.0),
-    "SoftRainNoon": _wp(70.0, 15.0, 50.0, 0.35, 0.0, 75.0),
-    "ClearSunset": _wp(15.0, 0.0, 0.0, 0.35, 0.0, 15.0),
-    "CloudySunset": _wp(80.0, 0.0, 0.0, 0.35, 0.0, 15.0),
-    "WetSunset": _wp(20.0, 0.0, 50.0, 0.35, 0.0, 15.0),
-    "WetCloudySunset": _wp(90.0, 0.0, 50.0, 0.35, 0.0, 15.0),
-    "MidRainSunset": _wp(80.0, 30.0, 50.0, 0.40, 0.0, 15.0),
-    "HardRainSunset": _wp(80.0, 60.0, 100.0, 1.00, 0.0, 15.0),
-    "SoftRainSunset": _wp(90.0, 15.0, 50.0, 0.35, 0.0, 15.0),
-}
-PRESET_NAMES = tuple(PRESETS)  # Noon presets first, then Sunset, as in CARLA
-
-
-def load(name: str) -> Weather:
-    """A preset by name, case-insensitive (``"clearnoon"``, ``"HardRainSunset"``).
-
-    Raises:
-        WeatherError: (a ``ValueError``) unknown name; the message lists the presets.
-    """
-    key = str(name).replace("_", "").replace(" ", "").lower()
-    for n, w in PRESETS.items():
-        if n.lower() == key:
-            return w
-    raise WeatherError(
-        f"expected a weather preset in {list(PRESETS)}: got {name!r}; to fix, use one "
-        "of these names (case-insensitive)"
-    )
-
-
-def preset_name(w: Weather) -> str | None:
-    """The preset equal to ``w``, or None."""
-    for n, p in PRESETS.items():
-        if p == w:
-            return n
-    return None
-
-
-def __getattr__(name: str):  # lazy: the render side imports MuJoCo / PyMJCF
-    if name in ("apply_to_mjcf", "apply_to_model", "WeatherState", "derive_look",
-                "Look", "find_road_geoms"):  # fmt: skip
-        from scenarios import weather_render
-
-        return getattr(weather_render, name)
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

@@ -6,8 +6,8 @@
 
 and exits 0 when every file is clean, 1 when any has a problem, 2 when a file
 cannot be read. The kind of a file comes from its content: ``<routes>`` (CARLA
-leaderboard routes, ``scenarios.routes``), ``<mujoco>`` (an authored MJCF
-scenario, ``scenarios.authoring``), or a ``.json`` file (a scenario JSON, checked
+leaderboard routes, ``scenarios.routes.route_file``), ``<mujoco>`` (an authored MJCF
+scenario, ``scenarios.authoring.loader``), or a ``.json`` file (a scenario JSON, checked
 by ``scenarios.scenario_file.check``).
 
 Routes checks (all collected, not just the first): well-formed XML, missing or
@@ -21,80 +21,23 @@ every NaN or infinite number in an attribute or in the metadata reported.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import os
 import re
 import xml.parsers.expat
 from collections.abc import Iterable, Sequence
-from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
-from worlds.errors import MjtownError
+from scenarios.problems import Problem, UnreadableFileError, read
 
 OFF_ROAD_TOLERANCE = 3.0  # [m] beyond the nearest lane's edge
 MIN_ROUTE_LENGTH = 1.0  # [m] planned; a shorter route would score without driving
 
 
-@dataclass(frozen=True)
-class Problem:
-    """One problem in one file.
-
-    Attributes:
-        file: the file as given.
-        line: 1-based line (0 when the problem is the whole file).
-        field: what is wrong, e.g. "<waypoint> x" or "metadata placement.lane".
-        message: what was expected and what came.
-        fix: how to fix it.
-    """
-
-    file: str
-    line: int
-    field: str
-    message: str
-    fix: str
-
-    def __str__(self) -> str:
-        return (
-            f"{self.file}:{self.line}: {self.field}: {self.message}; to fix, {self.fix}"
-        )
-
-
-class UnreadableFileError(MjtownError, OSError):
-    """A file that does not exist or cannot be read (exit status 2)."""
-
-
-def as_problem(p, file: str) -> Problem:
-    """Adapt another module's problem record (attributes or a string) to ``Problem``.
-
-    The file is always ``file`` (the path as the user gave it).
-    """
-    if isinstance(p, Problem):
-        return p
-    if isinstance(p, str):
-        return Problem(file, 0, "file", p, "see the message")
-    return Problem(
-        file,
-        int(getattr(p, "line", 0) or 0),
-        str(getattr(p, "field", "") or "file"),
-        str(getattr(p, "message", p)),
-        str(getattr(p, "fix", "") or "see the message"),
-    )
-
-
 # ---------------------------------------------------------------- dispatch
-
-
-def read(path: str | os.PathLike) -> bytes:
-    """The bytes of ``path``; raises ``UnreadableFileError``."""
-    try:
-        return Path(path).read_bytes()
-    except OSError as exc:
-        raise UnreadableFileError(
-            f"{path}:0: file: cannot read ({exc.strerror or exc}); to fix, give an "
-            "existing, readable file"
-        ) from exc
 
 
 def root_tag(data: bytes) -> str | None:
@@ -130,7 +73,7 @@ def check(path: str | os.PathLike) -> list[Problem]:
     if tag == "routes":
         return check_routes_bytes(data, name)
     if tag == "mujoco":
-        from scenarios.authoring_check import check_file
+        from scenarios.authoring.check import check_file
 
         # NaN or inf make MuJoCo's compile checks meaningless: those first.
         return non_finite_problems(data, name) or check_file(path)[1]
@@ -244,22 +187,13 @@ def non_finite_problems(data: bytes, name: str) -> list[Problem]:
 
 
 def check_scenario_json(path: str | os.PathLike) -> list[Problem]:
-    """Problems of a scenario JSON file, from ``scenarios.scenario_file.check``."""
-    name = str(path)
-    try:
-        from scenarios.scenario_file import check as check_json
-    except ImportError:
-        return [
-            Problem(
-                name,
-                0,
-                "kind",
-                "scenario JSON checking not available (scenarios.scenario_file.check "
-                "is missing)",
-                "update mjtown, or lint routes XML and MJCF scenarios only",
-            )
-        ]
-    return [as_problem(p, name) for p in check_json(path)]
+    """Problems of a scenario JSON file, from ``scenarios.scenario_file.check``.
+
+    Each problem names the file as given (``path``), like the other checks.
+    """
+    from scenarios.scenario_file import check as check_json
+
+    return [dataclasses.replace(p, file=str(path)) for p in check_json(path)]
 
 
 # ---------------------------------------------------------------- routes
@@ -297,7 +231,7 @@ class _RoutesLint:
         return v
 
     def start(self, tag: str, attrs: dict) -> None:
-        from scenarios.routes import WEATHER_FIELDS
+        from scenarios.routes.route_file import WEATHER_FIELDS
 
         parent = self.stack[-1] if self.stack else None
         self.stack.append(tag)
@@ -494,7 +428,7 @@ def _check_on_map(
     name: str, town: str, routes: Sequence[dict], legs: bool = True
 ) -> Iterable[Problem]:
     """Off-road waypoints (and, with ``legs``, unplannable legs) of one town."""
-    from scenarios.planner import RoutePlanningError, planner_for
+    from scenarios.routes.planner import RoutePlanningError, planner_for
 
     planner = planner_for(town)
     pts = [

@@ -1,6 +1,6 @@
 """What a ``Weather`` looks like in MuJoCo terms: a pure function, no GL, no model.
 
-``derive_look`` turns CARLA's parameters into the numbers ``weather_render`` writes
+``derive_look`` turns CARLA's parameters into the numbers ``sim.weather.render`` writes
 into the MJCF / ``MjModel`` (fog, sun, sky, ambient, wet roads, puddles) and those
 the RGB overlay uses (rain streaks, tone). All colours are linear RGB in [0, 1].
 
@@ -25,7 +25,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from scenarios.weather import Weather
+from sim.weather import Weather
 
 Rgb = tuple[float, float, float]
 

@@ -1,4 +1,4 @@
-"""Named route suites: a registry of routes files and tags (STYLE.md rule 17).
+"""Named route suites: a registry of routes files and tags.
 
 Registered suites:
 
@@ -22,8 +22,8 @@ from collections.abc import Iterable
 from dataclasses import dataclass
 from pathlib import Path
 
-from scenarios import route_sets
-from scenarios.routes import Route, read_routes
+from scenarios.routes import route_sets
+from scenarios.routes.route_file import Route, read_routes
 
 
 @dataclass(frozen=True)

@@ -2,13 +2,13 @@
 
 A scenario file is a ``<mujoco>`` fragment whose geoms name a semantic class
 (``class="cone"``, ``childclass="vehicle"`` on a body, or ``user="19"``; see
-``scenarios.authoring_classes``) and whose ``<custom><text name="mjtown"
+``scenarios.authoring.classes``) and whose ``<custom><text name="mjtown"
 data='{...}'/>`` holds JSON metadata: name, description, town, placement and
 actors. The format is documented in ``scenarios/README.md``.
 
 Example::
 
-    from scenarios.authoring import load_scenario
+    from scenarios.authoring.loader import load_scenario
     from sim.world import World
 
     scn = load_scenario("scenarios/examples/broken_truck.xml")
@@ -36,35 +36,12 @@ from pathlib import Path
 import mujoco
 import numpy as np
 
-from scenarios.authoring_build import attach, yaw_quat
-from scenarios.authoring_check import Parsed, check_file
-from scenarios.authoring_meta import ActorSpec, MetaReader, Placement
-from scenarios.authoring_place import PlacementError, resolve
-from scenarios.lint import Problem
-from worlds.errors import SimError
-
-
-class ScenarioFileError(SimError, ValueError):
-    """A scenario file that cannot be used.
-
-    The message is the first problem as ``FILE:LINE: FIELD: MESSAGE; to fix, FIX``.
-
-    Attributes:
-        file, line, field, fix: of the first problem.
-        problems: every problem found.
-    """
-
-    def __init__(self, problems: list[Problem]) -> None:
-        first = problems[0]
-        more = f" (and {len(problems) - 1} more)" if len(problems) > 1 else ""
-        super().__init__(f"{first}{more}")
-        self.problems = list(problems)
-        self.file, self.line, self.field, self.fix = (
-            first.file,
-            first.line,
-            first.field,
-            first.fix,
-        )
+from scenarios.authoring.build import attach, yaw_quat
+from scenarios.authoring.check import check_file
+from scenarios.authoring.meta import ActorSpec, MetaReader, Placement
+from scenarios.authoring.parsed import Parsed
+from scenarios.authoring.place import PlacementError, resolve
+from scenarios.problems import Problem, ScenarioFileError, UnreadableFileError
 
 
 def _placement_override(p: Placement | dict | None, name: str) -> Placement | None:
@@ -357,8 +334,6 @@ def load_scenario(
         ScenarioFileError: any problem; the message names file, line, field and
             fix, and ``.problems`` lists every problem.
     """
-    from scenarios.lint import UnreadableFileError
-
     try:
         parsed, problems = check_file(path)
     except UnreadableFileError as exc:

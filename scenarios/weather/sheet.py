@@ -2,7 +2,7 @@
 
 Usage::
 
-    python -m scenarios.weather_sheet --town Town05 --spawn 7 --out out/weather
+    python -m scenarios.weather.sheet --town Town05 --spawn 7 --out out/weather
 
 writes ``<out>/weather_<town>_<spawn>.png`` (a labelled 4-column grid of the ego
 front camera's RGB) and prints per-preset brightness, RMS contrast and the far
@@ -20,12 +20,13 @@ import cv2
 import mujoco
 import numpy as np
 
-from scenarios.weather import PRESETS, Weather, load
-from scenarios.weather_render import WeatherState, apply_to_mjcf, apply_to_model
+from scenarios.weather import PRESETS, load
 from sim.car import Car, CarHandle
 from sim.sensors import SensorSuite, mount_sensors
 from sim.suites import paper_cameras
 from sim.types import Pose2D
+from sim.weather import Weather
+from sim.weather.render import WeatherState, apply_to_mjcf, apply_to_model
 from sim.world import compile_model, load_town_mjcf
 from worlds import catalog
 from worlds.semantics import SemanticClass

@@ -1,8 +1,8 @@
 """Global route planner: A* on the lane graph, dense 1 m routes with RoadOptions.
 
 The equivalent of CARLA's ``GlobalRoutePlanner`` (``hop_resolution=1.0``) and the
-leaderboard's ``interpolate_trajectory`` / ``downsample_route``
-(REFERENCE.md §3.2), on a ``worlds.roadmap.RoadMap``.
+leaderboard's ``interpolate_trajectory`` / ``downsample_route``, on a
+``worlds.roadmap.RoadMap``.
 
 Graph: nodes are *stations* (a lane and an arc length on it). Edges follow a lane
 to its next station (cost = distance), continue from a lane's end to each successor
@@ -579,7 +579,7 @@ def road_map_for(town: str) -> RoadMap:
 
 
 def plan_route(route) -> DenseRoute:
-    """Densify a ``scenarios.routes.Route`` on its town (keypoints and yaw hints).
+    """Densify a ``route_file.Route`` on its town (keypoints and yaw hints).
 
     Raises:
         RoutePlanningError: as ``GlobalRoutePlanner.plan``, prefixed with the route.

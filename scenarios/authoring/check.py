@@ -1,25 +1,26 @@
 """Read and check an authored MJCF scenario file, collecting every problem.
 
 ``check_file(path)`` parses the XML (keeping line numbers), checks the structure,
-the semantic class of every geom, the metadata (``authoring_meta``) and the actor
-bodies, builds the PyMJCF fragments (``authoring_build``, which reports bad
-attributes per element) and compiles them alone with MuJoCo, mapping compile errors
-back to file lines. ``load_scenario`` and the linter share it.
+the semantic class of every geom, the metadata (``scenarios.authoring.meta``) and
+the actor bodies, builds the PyMJCF fragments (``scenarios.authoring.build``, which
+reports bad attributes per element) and compiles them alone with MuJoCo, mapping
+compile errors back to file lines. ``load_scenario`` and the linter share it.
 """
 
 from __future__ import annotations
 
 import os
 import re
-from dataclasses import dataclass, field
 from pathlib import Path
 from xml.sax.saxutils import unescape
 
 from lxml import etree
 
-from scenarios.authoring_classes import CLASSES, ClassInfo, by_id, names
-from scenarios.authoring_meta import Meta, MetaReader
-from scenarios.lint import Problem
+from scenarios.authoring.build import compile_check
+from scenarios.authoring.classes import CLASSES, ClassInfo, by_id, names
+from scenarios.authoring.meta import Meta, MetaReader
+from scenarios.authoring.parsed import GeomInfo, Parsed, _elements
+from scenarios.problems import Problem, read
 
 META_NAME = "mjtown"
 PRIMITIVES = ("box", "sphere", "capsule", "cylinder", "ellipsoid")
@@ -29,44 +30,6 @@ _BODY_CHILDREN = {"body", "geom", "site", "inertial"}
 _SET_BY_CLASS = ("group", "contype", "conaffinity")
 _POSE_ATTRS = ("pos", "quat", "euler", "axisangle", "xyaxes", "zaxis")
 _NAME_RE = re.compile(r"^[A-Za-z0-9_\-.]+$")
-
-
-@dataclass(eq=False)
-class GeomInfo:
-    """One geom of the file with its resolved class.
-
-    Attributes:
-        el: the lxml element.
-        info: its semantic class.
-        visual_only: ``contype="0" conaffinity="0"`` given: no collision twin.
-        actor: body name of the actor it belongs to ("" for static geometry).
-    """
-
-    el: etree._Element
-    info: ClassInfo
-    visual_only: bool = False
-    actor: str = ""
-
-
-@dataclass(eq=False)
-class Parsed:
-    """A scenario file that passed the checks, ready to build.
-
-    Attributes:
-        path: the file.
-        meta: its metadata.
-        worldbody: the ``<worldbody>`` element.
-        assets: ``<asset>`` children (materials, builtin textures).
-        geoms: every geom with its class, in file order.
-        actor_bodies: top-level ``<body>`` elements scripted by actors, by name.
-    """
-
-    path: Path
-    meta: Meta
-    worldbody: etree._Element
-    assets: list = field(default_factory=list)
-    geoms: list[GeomInfo] = field(default_factory=list)
-    actor_bodies: dict[str, etree._Element] = field(default_factory=dict)
 
 
 class _Checker:
@@ -346,11 +309,6 @@ class _Checker:
         return out
 
 
-def _elements(parent):
-    """Child elements, without comments and processing instructions."""
-    return [c for c in parent if isinstance(c.tag, str)]
-
-
 def check_text(
     text: str, name: str, path: Path | None = None
 ) -> tuple[Parsed | None, list[Problem]]:
@@ -392,8 +350,6 @@ def check_text(
     if ck.problems or meta is None or wb is None:
         return None, ck.problems
     parsed = Parsed(Path(path or name), meta, wb, assets, geoms, actor_bodies)
-    from scenarios.authoring_build import compile_check
-
     problems = compile_check(parsed)
     if not problems and meta.town:
         problems = _placement_problems(parsed)
@@ -402,8 +358,8 @@ def check_text(
 
 def _placement_problems(parsed: Parsed) -> list[Problem]:
     """Resolve the placement on its town's road map (the file names the town)."""
-    from scenarios.authoring_place import PlacementError, resolve
-    from scenarios.planner import road_map_for
+    from scenarios.authoring.place import PlacementError, resolve
+    from scenarios.routes.planner import road_map_for
 
     try:
         resolve(
@@ -429,8 +385,6 @@ def check_file(path: str | os.PathLike) -> tuple[Parsed | None, list[Problem]]:
     Raises:
         UnreadableFileError: the file cannot be read.
     """
-    from scenarios.lint import read
-
     data = read(path)
     try:
         text = data.decode("utf-8")

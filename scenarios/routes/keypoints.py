@@ -21,13 +21,13 @@ import math
 
 import numpy as np
 
-from scenarios.planner import (
+from scenarios.routes.planner import (
     DenseRoute,
     GlobalRoutePlanner,
     RoadOption,
     RoutePlanningError,
 )
-from scenarios.routes import Route, dumps, parse_routes
+from scenarios.routes.route_file import Route, dumps, parse_routes
 
 KEYPOINT_SPACING = 45.0  # [m] the longest leg after densification
 CHORD_TOLERANCE = 0.012  # the chords may fall short of the dense length by this
