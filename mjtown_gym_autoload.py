@@ -19,7 +19,7 @@ TARGET = "gymnasium.envs.registration"
 
 def register_all(registration) -> None:
     """Register every mjtown env id on a ``gymnasium.envs.registration`` module."""
-    from worlds import TOWN_NAMES
+    from worlds.towns import TOWN_NAMES
 
     ids = {
         f"mjtown/{t}-v0": ("sim.gym_env:DrivingEnv", {"town": t}) for t in TOWN_NAMES

@@ -123,7 +123,7 @@ def register_envs() -> None:
     """Register ``mjtown/<Town>-v0`` for every town (idempotent)."""
     from gymnasium.envs.registration import register, registry
 
-    from worlds import TOWN_NAMES
+    from worlds.towns import TOWN_NAMES
 
     for town in TOWN_NAMES:
         env_id = f"mjtown/{town}-v0"

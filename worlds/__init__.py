@@ -1,15 +1,6 @@
-"""mjtown worlds: procedurally generated MJCF towns modelled on CARLA's."""
+"""mjtown worlds: procedurally generated MJCF towns modelled on CARLA's.
 
-# The towns, in catalogue order (``worlds.towns`` generates them). Kept here, free of
-# imports, so that ``sim`` can register its environments without import cycles.
-TOWN_NAMES: tuple[str, ...] = (
-    "Town01",
-    "Town02",
-    "Town03",
-    "Town04",
-    "Town05",
-    "Town06",
-    "Town07",
-    "Town10",
-    "Tiny",
-)
+The ground layer of mjtown: it imports nothing of the other packages. The towns
+are declared in ``worlds.towns``; the semantic classes and the project's error
+root live here too (``worlds.semantics``, ``worlds.errors``).
+"""

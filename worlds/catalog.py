@@ -23,7 +23,8 @@ import tempfile
 import time
 from pathlib import Path
 
-from worlds import builder, dressing, towns
+from worlds import builder, towns
+from worlds.dressing.dress import dress, with_lamp_names
 from worlds.roadmap import RoadMap
 
 ENV_DIR = "MJTOWN_WORLDS_DIR"
@@ -79,8 +80,8 @@ def build(name: str, seed: int, out_dir: Path) -> tuple[Path, builder.BuildStats
     """
     town = canonical(name)
     rm, style = towns.generate(town, int(seed))
-    rm = dressing.with_lamp_names(rm)
-    scenery = dressing.dress(rm, style, int(seed))
+    rm = with_lamp_names(rm)
+    scenery = dress(rm, style, int(seed))
     root, stats = builder.build_model(scenery, rm, style)
     xml = builder.write_world(
         Path(out_dir), root, rm, stats, version=version(), seed=int(seed)

@@ -1,119 +1,198 @@
-"""The towns: CARLA-like road networks and their dressing styles.
+"""The towns: one table of CARLA-like road networks and their dressing styles.
 
-``generate(name, seed)`` is the public entry point: it builds the town's road graph
-(``worlds.network``), jittered by the seed, into a ``RoadMap`` and returns it with the
-town's ``TownStyle``.
+``TOWNS`` maps each town name to its ``Town``: the function that builds its road
+graph (``worlds.network``) and its ``TownStyle`` (how ``worlds.dressing`` dresses
+it). It is the one place a town is declared; ``register_town`` adds one.
+``generate(name, seed)`` is the public entry point: it builds the town's road graph,
+jittered by the seed, into a ``RoadMap`` and returns it with the town's style.
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable
+from dataclasses import dataclass, replace
 
-from worlds import net_towns, net_towns_city, net_towns_highway
 from worlds.errors import WorldNotFoundError
-from worlds.network import NetworkSpec, build_roadmap
+from worlds.network import city_towns, highway_towns, small_towns
+from worlds.network.build import build_roadmap
+from worlds.network.spec import NetworkSpec
 from worlds.roadmap import RoadMap
 from worlds.scenery import TownStyle
 
 GENERATOR_VERSION = "2"
 
-from worlds import TOWN_NAMES  # noqa: E402 - the catalogue order lives there
 
-_SPECS: dict[str, Callable[[], NetworkSpec]] = {
-    "Town01": net_towns.town01,
-    "Town02": net_towns.town02,
-    "Town03": net_towns_city.town03,
-    "Town04": net_towns_highway.town04,
-    "Town05": net_towns_city.town05,
-    "Town06": net_towns_highway.town06,
-    "Town07": net_towns.town07,
-    "Town10": net_towns_city.town10,
-    "Tiny": net_towns.tiny,
-}
+@dataclass(frozen=True)
+class Town:
+    """One town of the catalogue.
 
-_STYLES: dict[str, TownStyle] = {
-    "Town01": TownStyle(
-        building_density=0.6,
-        building_height=(6.5, 14.0),
-        building_depth=(10.0, 18.0),
-        frontage=0.75,
-        row_width=(8.0, 18.0),
-        windows=True,
-        regular_trees=True,
+    Attributes:
+        name: canonical name, e.g. ``"Town05"`` (lookups are case-insensitive); the
+            world is cached under ``<name lower>/``.
+        network: builds the town's road graph; called without arguments, it must
+            return the same spec every time (the seed's jitter is applied later).
+        style: how the town is dressed (buildings, trees, lamps, sidewalk width,
+            ground class).
+    """
+
+    name: str
+    network: Callable[[], NetworkSpec]
+    style: TownStyle
+
+
+TOWNS: dict[str, Town] = {}
+
+
+def register_town(town: Town) -> Town:
+    """Add a town to ``TOWNS`` (after the built-in ones).
+
+    Args:
+        town: the town; its name must not match a known one, ignoring case.
+
+    Returns:
+        ``town``, so a module can keep it.
+
+    Raises:
+        ValueError: the name is empty or already taken.
+    """
+    taken = [t for t in TOWNS if t.lower() == town.name.lower()]
+    if not town.name or taken:
+        raise ValueError(
+            f"town name: expected a new name, got {town.name!r} (taken: {taken}); "
+            "to fix, pick another name"
+        )
+    TOWNS[town.name] = town
+    return town
+
+
+for _town in (
+    Town(
+        "Town01",
+        small_towns.town01,
+        TownStyle(
+            building_density=0.6,
+            building_height=(6.5, 14.0),
+            building_depth=(10.0, 18.0),
+            frontage=0.75,
+            row_width=(8.0, 18.0),
+            windows=True,
+            regular_trees=True,
+        ),
     ),
-    "Town02": TownStyle(
-        building_density=0.7,
-        building_height=(6.5, 13.0),
-        building_depth=(10.0, 16.0),
-        frontage=0.8,
-        row_width=(8.0, 16.0),
-        windows=True,
-        regular_trees=True,
+    Town(
+        "Town02",
+        small_towns.town02,
+        TownStyle(
+            building_density=0.7,
+            building_height=(6.5, 13.0),
+            building_depth=(10.0, 16.0),
+            frontage=0.8,
+            row_width=(8.0, 16.0),
+            windows=True,
+            regular_trees=True,
+        ),
     ),
-    "Town03": TownStyle(
-        building_density=0.85,
-        building_height=(8.0, 30.0),
-        building_depth=(12.0, 22.0),
-        setback=0.5,
-        tree_spacing=16.0,
-        lamp_spacing=32.0,
-        frontage=0.95,
-        row_width=(10.0, 24.0),
-        paved_blocks=True,
-        windows=True,
-        regular_trees=True,
+    Town(
+        "Town03",
+        city_towns.town03,
+        TownStyle(
+            building_density=0.85,
+            building_height=(8.0, 30.0),
+            building_depth=(12.0, 22.0),
+            setback=0.5,
+            tree_spacing=16.0,
+            lamp_spacing=32.0,
+            frontage=0.95,
+            row_width=(10.0, 24.0),
+            paved_blocks=True,
+            windows=True,
+            regular_trees=True,
+        ),
     ),
-    "Town04": TownStyle(
-        building_density=0.4, building_height=(5.0, 12.0), tree_spacing=30.0
+    Town(
+        "Town04",
+        highway_towns.town04,
+        TownStyle(
+            building_density=0.4,
+            building_height=(5.0, 12.0),
+            tree_spacing=30.0,
+        ),
     ),
-    "Town05": TownStyle(
-        building_density=0.75,
-        building_height=(7.0, 17.0),
-        building_depth=(12.0, 20.0),
-        setback=0.5,
-        tree_spacing=20.0,
-        frontage=0.85,
-        row_width=(10.0, 22.0),
-        paved_blocks=True,
-        windows=True,
-        regular_trees=True,
+    Town(
+        "Town05",
+        city_towns.town05,
+        TownStyle(
+            building_density=0.75,
+            building_height=(7.0, 17.0),
+            building_depth=(12.0, 20.0),
+            setback=0.5,
+            tree_spacing=20.0,
+            frontage=0.85,
+            row_width=(10.0, 22.0),
+            paved_blocks=True,
+            windows=True,
+            regular_trees=True,
+        ),
     ),
-    "Town06": TownStyle(
-        building_density=0.2,
-        building_height=(5.0, 10.0),
-        tree_spacing=35.0,
-        lamp_spacing=50.0,
+    Town(
+        "Town06",
+        highway_towns.town06,
+        TownStyle(
+            building_density=0.2,
+            building_height=(5.0, 10.0),
+            tree_spacing=35.0,
+            lamp_spacing=50.0,
+        ),
     ),
-    "Town07": TownStyle(
-        building_density=0.2,
-        building_height=(4.0, 9.0),
-        building_depth=(8.0, 14.0),
-        setback=4.0,
-        tree_spacing=15.0,
-        lamp_spacing=0.0,
-        fences=True,
-        rural=True,
-        sidewalk_width=1.5,
-        ground_class=22,
+    Town(
+        "Town07",
+        small_towns.town07,
+        TownStyle(
+            building_density=0.2,
+            building_height=(4.0, 9.0),
+            building_depth=(8.0, 14.0),
+            setback=4.0,
+            tree_spacing=15.0,
+            lamp_spacing=0.0,
+            fences=True,
+            rural=True,
+            sidewalk_width=1.5,
+            ground_class=22,
+        ),
     ),
-    "Town10": TownStyle(
-        building_density=0.95,
-        building_height=(12.0, 60.0),
-        building_depth=(14.0, 24.0),
-        setback=0.5,
-        tree_spacing=12.5,
-        lamp_spacing=25.0,
-        downtown=True,
-        sidewalk_width=4.0,
-        ground_class=14,
-        frontage=1.0,
-        row_width=(12.0, 26.0),
-        paved_blocks=True,
-        windows=True,
-        regular_trees=True,
+    Town(
+        "Town10",
+        city_towns.town10,
+        TownStyle(
+            building_density=0.95,
+            building_height=(12.0, 60.0),
+            building_depth=(14.0, 24.0),
+            setback=0.5,
+            tree_spacing=12.5,
+            lamp_spacing=25.0,
+            downtown=True,
+            sidewalk_width=4.0,
+            ground_class=14,
+            frontage=1.0,
+            row_width=(12.0, 26.0),
+            paved_blocks=True,
+            windows=True,
+            regular_trees=True,
+        ),
     ),
-    "Tiny": TownStyle(building_density=0.5, building_height=(6.0, 12.0)),
-}
+    Town(
+        "Tiny",
+        small_towns.tiny,
+        TownStyle(
+            building_density=0.5,
+            building_height=(6.0, 12.0),
+        ),
+    ),
+):
+    register_town(_town)
+
+# The built-in towns, in catalogue order (the Gymnasium ids ``mjtown/<name>-v0``).
+TOWN_NAMES: tuple[str, ...] = tuple(TOWNS)
 
 
 def canonical_name(name: str) -> str:
@@ -122,11 +201,11 @@ def canonical_name(name: str) -> str:
     Raises:
         WorldNotFoundError: if the name is not a known town.
     """
-    for t in TOWN_NAMES:
-        if t.lower() == str(name).lower() and t in _SPECS:
+    for t in TOWNS:
+        if t.lower() == str(name).lower():
             return t
     raise WorldNotFoundError(
-        f"town: expected one of {', '.join(t for t in TOWN_NAMES if t in _SPECS)}, "
+        f"town: expected one of {', '.join(TOWNS)}, "
         f"got {name!r}; to fix, pass one of those names"
     )
 
@@ -147,11 +226,8 @@ def generate(name: str, seed: int = 0) -> tuple[RoadMap, TownStyle]:
     Raises:
         WorldNotFoundError: for an unknown town name.
     """
-    town = canonical_name(name)
-    net = _SPECS[town]()
-    style = _STYLES[town]
-    if net.sidewalk_width != style.sidewalk_width:
-        from dataclasses import replace
-
-        net = replace(net, sidewalk_width=style.sidewalk_width)
-    return build_roadmap(net, town, int(seed)), style
+    town = TOWNS[canonical_name(name)]
+    net = town.network()
+    if net.sidewalk_width != town.style.sidewalk_width:
+        net = replace(net, sidewalk_width=town.style.sidewalk_width)
+    return build_roadmap(net, town.name, int(seed)), town.style

@@ -12,7 +12,8 @@ import mujoco
 import numpy as np
 import pytest
 
-from worlds import builder, catalog, dressing, towns
+from worlds import builder, catalog, towns
+from worlds.dressing import dress as dressing
 from worlds import semantics as S
 from worlds.errors import WorldNotFoundError
 from worlds.roadmap import (
@@ -519,7 +520,7 @@ def test_tiny_render_shows_road_under_a_camera_above_the_road(town_builds):
 # ------------------------------------------------------------------- perimeter blocks
 def _ring_raster(inner: float = 40.0, walk: float = 3.0, road: float = 7.0):
     """A raster of one square block (half size ``inner``) ringed by sidewalk + road."""
-    from worlds import dress_raster as R
+    from worlds.dressing import raster as R
 
     def layer(h: float) -> np.ndarray:
         r = R.Raster((-100.0, -100.0, 100.0, 100.0), 0.5)
@@ -534,7 +535,7 @@ def _ring_raster(inner: float = 40.0, walk: float = 3.0, road: float = 7.0):
 
 
 def test_find_blocks_outlines_the_enclosed_block():
-    from worlds import dress_blocks as B
+    from worlds.dressing import blocks as B
 
     ras = _ring_raster()
     blocks = B.find_blocks(ras)
@@ -548,8 +549,8 @@ def test_find_blocks_outlines_the_enclosed_block():
 
 
 def test_block_rows_line_the_perimeter_without_touching_the_sidewalk():
-    from worlds import dress_blocks as B
-    from worlds import dress_raster as R
+    from worlds.dressing import blocks as B
+    from worlds.dressing import raster as R
 
     ras = _ring_raster()
     blocks = B.find_blocks(ras)
@@ -583,7 +584,7 @@ def test_block_rows_line_the_perimeter_without_touching_the_sidewalk():
 
 
 def test_triangulate_concave_polygon_keeps_its_area():
-    from worlds import dress_blocks as B
+    from worlds.dressing import blocks as B
 
     ell = np.array([[0, 0], [30, 0], [30, 10], [10, 10], [10, 30], [0, 30]], float)
     t = B.triangulate(ell)
@@ -596,7 +597,7 @@ def test_triangulate_concave_polygon_keeps_its_area():
 
 
 def test_gable_roof_ridge_and_triangles():
-    from worlds.dress_rural import gable_roofs
+    from worlds.dressing.rural import gable_roofs
     from worlds.scenery import Prim
     from worlds.semantics import SemanticClass as SC
 
@@ -611,7 +612,7 @@ def test_gable_roof_ridge_and_triangles():
 @pytest.mark.parametrize("town", ["Town10", "Town05"])
 def test_city_buildings_stay_off_roads_and_sidewalks(town):
     """Every building footprint (visual and collision) misses road and sidewalk."""
-    from worlds import dress_raster as R
+    from worlds.dressing import raster as R
 
     rm, style = towns.generate(town)
     rm = dressing.with_lamp_names(rm)

@@ -1,4 +1,4 @@
-"""Tests of the procedural road networks (worlds.towns / worlds.network)."""
+"""Tests of the procedural road networks (worlds.towns / worlds.network.build)."""
 
 from __future__ import annotations
 
@@ -9,7 +9,7 @@ import math
 import numpy as np
 import pytest
 
-from worlds import net_geom as G
+from worlds.network import geom as G
 from worlds import towns
 from worlds.errors import WorldNotFoundError
 from worlds.roadmap import RoadMap

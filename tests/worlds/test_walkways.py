@@ -1,4 +1,4 @@
-"""Tests of the pedestrian walkway graph (worlds.net_walkways, RoadMap.walkways)."""
+"""Tests of the pedestrian walkway graph (worlds.network.walkways, RoadMap.walkways)."""
 
 from __future__ import annotations
 
@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from sim.sensors import GroundLabeler
-from worlds import net_walkways as NW
+from worlds.network import walkways as NW
 from worlds import towns
 from worlds.roadmap import RoadMap
 from worlds.semantics import SemanticClass
