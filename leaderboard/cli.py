@@ -196,7 +196,7 @@ def _cmd_run(a) -> int:
 
 
 def _cmd_list(a) -> int:
-    from scenarios.routes.route_file import suites
+    from scenarios.routes import suites
 
     for name in suites.names():
         s = suites.spec(name)

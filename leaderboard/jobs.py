@@ -16,8 +16,8 @@ import numpy as np
 
 from leaderboard.types import Job, RunConfig
 from scenarios import weather as wx
-from scenarios.routes.route_file import suites
-from scenarios.routes.route_file.route_file import read_routes
+from scenarios.routes import suites
+from scenarios.routes.route_file import read_routes
 
 ONE_WEATHER = "ClearNoon"
 ONE_WEATHER_RUNS = 3  # 1W: three runs, seeds S, S+1, S+2

@@ -1,7 +1,7 @@
 """Everything ``leaderboard run`` was asked to do, checked before its first route.
 
 ``check(config)`` loads the suite, plans the jobs, lints every routes file of the
-suite (``scenarios.authoring.loader.lint``: what ``python -m scenarios check`` reports),
+suite (``scenarios.authoring.lint``: what ``python -m scenarios check`` reports),
 plans every selected route, reads every scenario file the run uses, checks the agent against
 its track and its configuration, and applies the checkpoint rules
 (``leaderboard.resume``). Input that would fail every route, or that no route can
@@ -20,7 +20,7 @@ Refused:
   hook refuses (a learned agent without ``--agent-config``);
 * routes: an empty file, or any problem of the linter (non-finite numbers,
   ``<weather>`` out of range, off-road waypoints, unplannable legs, routes shorter
-  than ``scenarios.authoring.loader.lint.MIN_ROUTE_LENGTH``), or a route the planner
+  than ``scenarios.authoring.lint.MIN_ROUTE_LENGTH``), or a route the planner
   cannot plan whole;
 * scenario files: any problem (invalid JSON, NaN/Infinity, unknown towns or types,
   non-numeric transforms; for a user's file also triggers off the lanes);
@@ -44,9 +44,9 @@ from leaderboard.jobs import load_suite, plan_jobs
 from leaderboard.results import Results
 from leaderboard.types import Job, RunConfig
 from scenarios import scenario_file
-from scenarios.authoring.loader import lint
-from scenarios.routes.route_file import suites
-from scenarios.routes.route_file.planner import RoutePlanningError, plan_route
+from scenarios.authoring import lint
+from scenarios.routes import suites
+from scenarios.routes.planner import RoutePlanningError, plan_route
 from worlds.errors import MjtownError
 
 _TRACK_RANK = {ag.Track.SENSORS: 0, ag.Track.RGBD: 1, ag.Track.PRIVILEGED: 2}

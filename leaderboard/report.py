@@ -191,7 +191,7 @@ class _Towns:
         self._statics: dict = {}
 
     def road_map(self, town: str):
-        from scenarios.routes.route_file import planner
+        from scenarios.routes import planner
 
         if town not in self._maps:
             self._maps[town] = planner.road_map_for(town)

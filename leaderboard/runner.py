@@ -59,7 +59,7 @@ from leaderboard.types import (
 from scenarios import scenario_file
 from scenarios import weather as wx
 from scenarios.events.runner import ScenarioEvents
-from scenarios.routes.route_file import planner, suites
+from scenarios.routes import planner, suites
 from sim import car_constants as cc
 from sim.traffic import TrafficConfig
 from sim.types import Pose2D
@@ -91,7 +91,7 @@ class RouteRunner:
 
     Args:
         config: the run's configuration.
-        suite: the loaded suite (``scenarios.routes.route_file.suites.load(config.routes)``).
+        suite: the loaded suite (``scenarios.routes.suites.load(config.routes)``).
         progress: optional ``callback(job, fraction, info)`` called about once a
             simulated second (fraction of the route completed, 0..1).
     """

@@ -49,7 +49,7 @@ from leaderboard.types import Job, RunConfig
 from scenarios import scenario_file
 from scenarios import weather as wx
 from scenarios.events.runner import ScenarioEvents
-from scenarios.routes.route_file import planner
+from scenarios.routes import planner
 from sim import spaces as sp
 from sim import suites as sensor_suites
 from sim.bev import BevConfig

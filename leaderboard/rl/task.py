@@ -125,7 +125,7 @@ class RouteTask:
 
     Args:
         job: the leaderboard job (route position, episode seed, weather).
-        route: the ``scenarios.routes.route_file.route_file.Route``.
+        route: the ``scenarios.routes.route_file.Route``.
         dense: its dense route.
         road_map: the town's road map.
         config: the run's configuration (scoring, scenarios, agent name).

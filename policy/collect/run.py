@@ -65,7 +65,7 @@ class CollectOptions:
     """What ``policy collect`` was asked to do.
 
     Attributes:
-        suite: suite name (``scenarios.routes.route_file.suites``) or a routes ``.xml`` path.
+        suite: suite name (``scenarios.routes.suites``) or a routes ``.xml`` path.
         out: output directory.
         weather: "clear" (ClearNoon), "all" (one of 14 presets per route) or one
             preset name (every route starts in it; e.g. the task-wise drives).

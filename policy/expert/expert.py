@@ -156,7 +156,7 @@ class ExpertAgent(AutonomousAgent):
         self._far_ready = True
 
     def set_route(self, route) -> None:
-        """The dense route (``scenarios.routes.route_file.planner.DenseRoute``). See base class."""
+        """The dense route (``scenarios.routes.planner.DenseRoute``). See base class."""
         super().set_route(route)
         self._pts = smooth_lane_changes(
             route.points[:, :2], route.options, self.config.lane_change_length

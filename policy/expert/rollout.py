@@ -88,7 +88,7 @@ def drive_route(
 
     Args:
         world: a ``sim.world.World``.
-        route: ``scenarios.routes.route_file.planner.DenseRoute``.
+        route: ``scenarios.routes.planner.DenseRoute``.
         seed: episode seed (traffic).
         agent: an expert to use (a new one otherwise).
         config: settings of the new expert.

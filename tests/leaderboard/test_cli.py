@@ -7,7 +7,7 @@ from lb_cli import lb, load, records, run_smoke, write_agent
 
 from leaderboard.jobs import plan_jobs
 from leaderboard.types import RunConfig
-from scenarios.routes.route_file import suites
+from scenarios.routes import suites
 from scenarios.weather import PRESET_NAMES
 
 RECORD_KEYS = {

@@ -16,7 +16,7 @@ from lb_cli import lb
 from leaderboard.cli import main
 from leaderboard.types import RunConfig
 from scenarios import scenario_file
-from scenarios.routes.route_file.planner import road_map_for
+from scenarios.routes.planner import road_map_for
 from worlds import gl
 
 KEEP = '{"keep": true}\n'

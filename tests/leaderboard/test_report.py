@@ -20,7 +20,7 @@ from leaderboard.record import Contact, EpisodeHeader, EpisodeLog
 from leaderboard.results import Results, RouteRecord
 from leaderboard.scoring import KEY_OF
 from leaderboard.types import RouteStatus
-from scenarios.routes.route_file import planner
+from scenarios.routes import planner
 from worlds import catalog
 from worlds.semantics import SemanticClass
 

@@ -191,7 +191,7 @@ def test_never_driven_route_record_has_ip_one():
     from leaderboard import outcome
     from leaderboard.jobs import plan_jobs
     from leaderboard.types import RunConfig
-    from scenarios.routes.route_file import suites
+    from scenarios.routes import suites
 
     suite = suites.load("smoke")
     config = RunConfig(routes="smoke", scoring="lb1")

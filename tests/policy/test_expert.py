@@ -15,7 +15,7 @@ from policy.expert import ExpertAgent, ExpertConfig
 from policy.expert.hazards import geometry as H
 from policy.expert.overtake import OvertakeConfig
 from policy.expert.rollout import drive_route
-from scenarios.routes.route_file import planner, suites
+from scenarios.routes import planner, suites
 from sim import car_constants as cc
 from sim.traffic import LightState, TrafficConfig
 from sim.world import World

@@ -19,7 +19,7 @@ from leaderboard.results import GlobalRecord, Results, RouteRecord
 from leaderboard.scoring import PER_KM_RULES, score_infractions, score_route
 from leaderboard.status import route_status
 from leaderboard.types import RouteStatus
-from scenarios.routes.route_file.route_file import read_routes
+from scenarios.routes.route_file import read_routes
 
 REVISION = {"lb1-0.9.10": "0.9.10", "lb1-2021": "2021", "lb1-final": "final"}
 BASELINE = REPO / "leaderboard" / "baselines" / "smoke_expert.json"
