@@ -200,6 +200,12 @@ class World:
         self._actors: tuple[int, ActorsState] | None = None
         self.reset(seed=0)
         self._actor_table = ActorTable(self)
+        if self.traffic is not None:  # walkers step around the static props
+            snap = self.actors()
+            still = snap.where(~snap.moving)
+            self.traffic.set_static_obstacles(
+                still.pos, still.yaw, still.half_extent
+            )
 
     # ------------------------------------------------------------------ episode
     def _spawn_pose(self, spawn: int | Pose2D) -> Pose2D:

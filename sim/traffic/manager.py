@@ -110,6 +110,24 @@ class Traffic:
             self.pedestrians.reset(r_ped)
         self.cull.update(self.data.mocap_pos, _states(egos))
 
+    def set_static_obstacles(self, pos, yaw, half_extent) -> int:
+        """The static props (oriented boxes) in the town, for the pedestrians.
+
+        Walkers step around props on the sidewalks, or wait where there is no way
+        around (``sim.traffic.pedestrians.props``).
+
+        Args:
+            pos: ``(K, 3)`` footprint centres [m] (z: the bottom of the prop).
+            yaw: ``(K,)`` box headings [rad].
+            half_extent: ``(K, 2)`` half length (along yaw) and half width [m].
+
+        Returns:
+            The number of sidewalk blocks they make (0: no prop on a sidewalk).
+        """
+        if self.pedestrians is None:
+            return 0
+        return self.pedestrians.set_props(pos, yaw, half_extent)
+
     def step(self, t: float, dt: float, egos=(), actions=None) -> None:
         """Advance signals, vehicles and pedestrians by one control step.
 

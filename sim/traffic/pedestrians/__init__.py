@@ -6,6 +6,7 @@ The package, one idea a module:
 * ``behaviour``: the rules (stop for vehicles, queue, gap acceptance, next walkway);
 * ``neighbours``: this step's obstacles and the cached interaction pairs;
 * ``poses``: walkway pose of each walker and the mocap writes;
+* ``props``: static props on the sidewalks as walkway blocks (step around, wait);
 * ``params``: the numbers.
 
 The MJCF bodies are added with ``sim.traffic.actors.add_pedestrian_bodies``.

@@ -70,6 +70,8 @@ def pose(peds, rows, dt=None, init=False, w=None, s=None, wt=None) -> None:
     off = seg[:, SEG_DRR] * f
     off += seg[:, SEG_RR0]
     off *= peds.lateral[rows]
+    if peds.props is not None:  # around static props on the sidewalk
+        peds.props.deviate(w, s, off)
     full = isinstance(rows, slice)
     pos = peds.pos
     for c in range(3):

@@ -13,7 +13,9 @@ of them:
 3. walking: ``s += speed x dt`` along the walkway, at the end a seeded random
    successor (``behaviour.choose``); the pose is the walkway point plus a
    per-person lateral offset (``poses``);
-4. overrides: ``actions["ped_i"] = (vx, vy)`` drives a pedestrian off the graph for
+4. props: around a static prop on the sidewalk (``set_props``) a walker steps
+   sideways, or waits where there is no way around (``props``);
+5. overrides: ``actions["ped_i"] = (vx, vy)`` drives a pedestrian off the graph for
    that step (world-frame velocity, clipped to ``MAX_ACTION_SPEED``); without an
    action it walks back to the nearest walkway point and resumes its script. The
    same off-graph mode carries jaywalkers (``allow_jaywalk``, off by default).
@@ -49,6 +51,7 @@ from sim.traffic.pedestrians.params import (
     TURN_RATE,
 )
 from sim.traffic.pedestrians.poses import MocapWriter, pose, wrap
+from sim.traffic.pedestrians.props import PropBlocks
 from sim.traffic.walkgraph import (
     WALK_GATE_LO,
     WALK_LENGTH,
@@ -84,6 +87,8 @@ class Pedestrians:
         direction: ``(M, 2)`` unit walking direction.
         candidates: the cached interaction pairs (``neighbours.Candidates``) or
             None (recomputed on the next step).
+        props: the ``props.PropBlocks`` of the static props walkers step around
+            (``set_props``), or None.
         radius: footprint radius for other actors [m].
 
     Raises:
@@ -113,6 +118,7 @@ class Pedestrians:
         self.allow_jaywalk = float(allow_jaywalk)
         self.graph = WalkGraph(road_map) if road_map.walkways else None
         self.on_place = None  # callable(i) after place(i) (Traffic's collision cull)
+        self.props: PropBlocks | None = None  # static props on the sidewalks
         self.pos = np.zeros((m, 3))
         self.pos[:, 2] = PARK_Z
         self.vel = np.zeros((m, 2))
@@ -212,6 +218,27 @@ class Pedestrians:
         self.vel[i] = 0.0
         self.writer.write(self)
 
+    def set_props(self, pos, yaw, half_extent) -> int:
+        """Static props (oriented boxes) the walkers step around (``props``).
+
+        Replaces the previous set; an empty set (or props off the sidewalks)
+        leaves the walkers as they are without props.
+
+        Args:
+            pos: ``(K, 3)`` footprint centres [m] (z: the bottom of the prop).
+            yaw: ``(K,)`` box headings [rad].
+            half_extent: ``(K, 2)`` half length (along yaw) and half width [m].
+
+        Returns:
+            The number of walkway blocks the props make.
+        """
+        self.props = None
+        if self.graph is None or len(pos) == 0:
+            return 0
+        blocks = PropBlocks(self.graph, pos, yaw, half_extent)
+        self.props = blocks if blocks.n else None
+        return blocks.n
+
     # ------------------------------------------------------------------ step
     def step(self, t: float, dt: float, signals, vehicles, egos, actions=None) -> None:
         """Move every pedestrian by one control step and write the mocap poses.
@@ -310,6 +337,9 @@ class Pedestrians:
                 np.copyto(ds, np.maximum(hv, 0.0, out=hv), where=hold)
                 self.waiting[rows] = hold
                 s_new = s + ds
+        if self.props is not None:  # no way around a prop: wait before it
+            nominal = self.lateral[rows] * g.room.take(w)
+            s_new, _ = self.props.hold(w, s, s_new, nominal)
         s = s_new
         jay = None
         if np.count_nonzero(s > wt[:, WALK_LENGTH]):
