@@ -10,14 +10,19 @@ of CarHandle.apply / state / contacts.
 from __future__ import annotations
 
 import argparse
+import sys
 import time
+from pathlib import Path
 
 import mujoco
 import numpy as np
 
-from sim.car import Car, CarHandle, flat_world
-from sim.types import Control, Pose2D
-from worlds import semantics
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))  # tests._support
+
+from sim.car import Car, CarHandle  # noqa: E402
+from sim.types import Control, Pose2D  # noqa: E402
+from tests._support.flat_world import flat_world  # noqa: E402
+from worlds import semantics  # noqa: E402
 
 
 def build(dt: float, boxes: int, seed: int = 0):

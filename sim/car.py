@@ -23,11 +23,10 @@ import numpy as np
 from dm_control import mjcf
 
 from sim import car_constants as cc
-from sim.testing_worlds import flat_world
 from sim.types import Control, Pose2D, VehicleState
 from worlds import semantics
 
-__all__ = ["Car", "CarHandle", "SURFACE_CLASSES", "flat_world", "yaw_quat"]
+__all__ = ["Car", "CarHandle", "SURFACE_CLASSES", "yaw_quat"]
 
 _VEHICLE = int(semantics.SemanticClass.VEHICLE)
 _CHASSIS_BITS = semantics.GROUND_BIT | semantics.OBSTACLE_BIT

@@ -1,10 +1,11 @@
 """Scenery + RoadMap -> a PyMJCF model -> world files. All PyMJCF calls of a town.
 
-Follows ``RENDERING.md`` section 9: static visuals merged into one mesh per
-(class, colour bin, 100 m tile) in group 1 with contype 0; collision primitives
-in group 3 with the obstacle bit (plus the ground bit for decks); signal lamps as
-their own named geoms; a coarse-grid ground plane; MSAA off; coarse tessellation;
-explicit ``<statistic>`` so znear is 0.1 m and zfar covers the town.
+Laid out to render fast on a CPU (worlds/README.md, "Model conventions"): static
+visuals merged into one mesh per (class, colour bin, 100 m tile) in group 1 with
+contype 0; collision primitives in group 3 with the obstacle bit (plus the ground
+bit for decks); signal lamps as their own named geoms; a coarse-grid ground plane;
+MSAA off; coarse tessellation; explicit ``<statistic>`` so znear is 0.1 m and zfar
+covers the town.
 
 Files written by ``write_world`` (byte-identical for the same inputs)::
 
@@ -232,7 +233,11 @@ def write_world(
     (out_dir / "assets").mkdir(parents=True, exist_ok=True)
     stem = rm.town.lower()
     files: dict[str, bytes] = {
-        f"{stem}.xml": root.to_xml_string(precision=8).encode("utf-8"),
+        # PyMJCF names the root default class "/", which its own parser refuses:
+        # "town" keeps the file loadable with dm_control.mjcf.from_path.
+        f"{stem}.xml": root.to_xml_string(precision=8)
+        .replace('class="/"', 'class="town"')
+        .encode("utf-8"),
         f"{stem}.roadmap.json": rm.dumps().encode("utf-8"),
     }
     for name, data in sorted(root.get_assets().items()):

@@ -26,7 +26,7 @@ import numpy as np
 
 
 class SemanticClass(enum.IntEnum):
-    """The 23 CARLA 0.9.10 semantic tags used by the paper (its Table of classes)."""
+    """The 23 semantic tags of CARLA 0.9.10, with their CARLA ids (0-22)."""
 
     UNLABELED = 0
     BUILDING = 1

@@ -7,7 +7,6 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from lb_cli import REPO, lb, load, records, strip_wall, write_agent
 
 from leaderboard.agent_process import (
     AgentError,
@@ -18,6 +17,7 @@ from leaderboard.agent_process import (
 from leaderboard.agents import DummyAgent, load_agent
 from leaderboard.types import RunConfig
 from sim.sensors.specs import SensorSpec
+from tests._support.lb_cli import REPO, lb, load, records, strip_wall, write_agent
 
 CARLA_AGENT = REPO / "tests" / "leaderboard" / "fixtures" / "carla_agent.py"
 
@@ -285,7 +285,7 @@ def test_the_user_stops_the_run_and_the_agent_process_goes_with_it(tmp_path, how
     import subprocess
     import time
 
-    from lb_cli import cmd, env
+    from tests._support.lb_cli import cmd, env
 
     agent = write_agent(tmp_path / "slow.py", SLOW)
     pid_file = tmp_path / "agent.pid"

@@ -6,7 +6,6 @@ import sys
 
 import numpy as np
 import pytest
-from lb_cli import load, run_smoke, write_agent
 
 from leaderboard import agents as ag
 from leaderboard.agents import (
@@ -20,6 +19,7 @@ from leaderboard.agents import (
 )
 from scenarios.routes import planner, suites
 from sim.sensors.specs import SensorSpec
+from tests._support.lb_cli import load, run_smoke, write_agent
 from worlds.errors import InvalidSensorConfigError
 
 RGB = "sensor.camera.rgb"

@@ -7,11 +7,11 @@ import subprocess
 import sys
 
 import pytest
-from lb_cli import REPO, cmd, load
 
 from leaderboard import agents as ag
 from leaderboard.autoagents import autonomous_agent
 from leaderboard.autoagents.autonomous_agent import Track
+from tests._support.lb_cli import REPO, cmd, load
 
 CARLA_AGENT = REPO / "tests" / "leaderboard" / "fixtures" / "carla_agent.py"
 

@@ -3,12 +3,12 @@
 import json
 
 import pytest
-from lb_cli import lb, load, records, run_smoke, write_agent
 
 from leaderboard.jobs import plan_jobs
 from leaderboard.types import RunConfig
 from scenarios.routes import suites
 from scenarios.weather import PRESET_NAMES
+from tests._support.lb_cli import lb, load, records, run_smoke, write_agent
 
 RECORD_KEYS = {
     "route_id",
@@ -214,8 +214,8 @@ def test_run_renders_from_a_shell_without_mujoco_gl(tmp_path):
     """No MUJOCO_GL / PYOPENGL_PLATFORM: egl by default, no dm_control log noise."""
     import subprocess
 
-    from lb_cli import REPO, cmd
-    from lb_cli import env as lb_env
+    from tests._support.lb_cli import REPO, cmd
+    from tests._support.lb_cli import env as lb_env
 
     cfg = tmp_path / "camera.json"
     cam = {"type": "sensor.camera.rgb", "id": "rgb", "x": 1.3, "z": 2.3,

@@ -11,12 +11,12 @@ import xml.etree.ElementTree as ET
 
 import numpy as np
 import pytest
-from lb_cli import REPO, lb
 
 from leaderboard.compare import Pair, bootstrap_ci, compare_results, keyed
 from leaderboard.results import Results, RouteRecord
 from leaderboard.scoring import INFRACTION_KEYS
 from leaderboard.types import RouteStatus
+from tests._support.lb_cli import REPO, lb
 
 N_ROUTES = 20
 BASELINE = REPO / "leaderboard" / "baselines" / "smoke_expert.json"

@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from lb_episodes import build_log, fixture_names, load_fixture, road_map
 
 from leaderboard.criteria import InfractionType, OnlineMonitor, StopReason, judge
 from leaderboard.criteria.blocked import agent_blocked
@@ -15,6 +14,7 @@ from leaderboard.criteria.route_completion import route_completion
 from leaderboard.criteria.timeout import route_timeout, route_timeout_seconds
 from leaderboard.scoring import INFRACTION_KEYS, score_route
 from leaderboard.status import route_status
+from tests._support.lb_episodes import build_log, fixture_names, load_fixture, road_map
 from worlds.semantics import SemanticClass as C
 
 NAMES = fixture_names()

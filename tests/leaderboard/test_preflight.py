@@ -11,12 +11,12 @@ import os
 import re
 
 import pytest
-from lb_cli import lb
 
 from leaderboard.cli import main
 from leaderboard.types import RunConfig
 from scenarios import scenario_file
 from scenarios.routes.planner import road_map_for
+from tests._support.lb_cli import lb
 from worlds import gl
 
 KEEP = '{"keep": true}\n'

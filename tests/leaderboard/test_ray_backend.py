@@ -6,7 +6,16 @@ import subprocess
 import sys
 
 import pytest
-from lb_cli import REPO, env, load, records, run_smoke, strip_wall, write_agent
+
+from tests._support.lb_cli import (
+    REPO,
+    env,
+    load,
+    records,
+    run_smoke,
+    strip_wall,
+    write_agent,
+)
 
 # The runs below start a local Ray (~8 s each on 2 cores); skipped without ray.
 NO_RAY = importlib.util.find_spec("ray") is None

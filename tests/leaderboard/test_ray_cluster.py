@@ -23,7 +23,8 @@ import time
 from pathlib import Path
 
 import pytest
-from lb_cli import env, load, run_smoke, strip_wall
+
+from tests._support.lb_cli import env, load, run_smoke, strip_wall
 
 NO_RAY = importlib.util.find_spec("ray") is None
 pytestmark = pytest.mark.skipif(NO_RAY, reason="ray is an optional extra")

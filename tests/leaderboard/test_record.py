@@ -4,11 +4,11 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from lb_episodes import build_log, load_fixture
 
 from leaderboard import video
 from leaderboard.record import Contact, EpisodeHeader, EpisodeLog
 from sim.types import Control
+from tests._support.lb_episodes import build_log, load_fixture
 from worlds.errors import EpisodeFinishedError
 
 

@@ -13,7 +13,6 @@ import cv2
 import mujoco
 import numpy as np
 import pytest
-from lb_cli import env, lb
 
 from leaderboard import criteria, plots, report, topdown, video
 from leaderboard.record import Contact, EpisodeHeader, EpisodeLog
@@ -21,6 +20,7 @@ from leaderboard.results import Results, RouteRecord
 from leaderboard.scoring import KEY_OF
 from leaderboard.types import RouteStatus
 from scenarios.routes import planner
+from tests._support.lb_cli import env, lb
 from worlds import catalog
 from worlds.semantics import SemanticClass
 

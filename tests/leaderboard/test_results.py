@@ -10,7 +10,6 @@ from dataclasses import replace
 from pathlib import Path
 
 import pytest
-from lb_episodes import build_log, load_fixture, road_map
 
 from leaderboard.criteria import judge
 from leaderboard.results import LABELS, GlobalRecord, Results, RouteRecord
@@ -22,6 +21,7 @@ from leaderboard.scoring import (
 )
 from leaderboard.status import entry_status, route_status
 from leaderboard.types import EntryStatus, RouteStatus
+from tests._support.lb_episodes import build_log, load_fixture, road_map
 
 REPO = Path(__file__).resolve().parents[2]
 CARLA_SAMPLE = Path(__file__).parent / "carla" / "sample_result.json"

@@ -9,7 +9,8 @@ import subprocess
 import time
 
 import pytest
-from lb_cli import (
+
+from tests._support.lb_cli import (
     REPO,
     cmd,
     env,

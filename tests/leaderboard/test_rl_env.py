@@ -4,7 +4,6 @@ import json
 import subprocess
 import sys
 
-import lb_cli
 import numpy as np
 import pytest
 
@@ -12,6 +11,7 @@ from leaderboard import criteria
 from leaderboard.criteria.base import InfractionType
 from leaderboard.rl.route_env import RouteEnv
 from leaderboard.rl.task import RewardConfig
+from tests._support import lb_cli
 
 EVENTS = ("red_light", "collision_static", "collision_vehicle", "stop_sign")
 
@@ -138,7 +138,7 @@ def test_final_score_equals_leaderboard_run(tmp_path):
     ctrl = tmp_path / "controls.json"
     ctrl.write_text(json.dumps(controls))
     out = tmp_path / "results.json"
-    agent = str(lb_cli.REPO / "tests/leaderboard/rl_replay_agent.py") + ":ReplayAgent"
+    agent = str(lb_cli.REPO / "tests/leaderboard/fixtures/rl_replay_agent.py") + ":ReplayAgent"
     p = lb_cli.lb(
         "run", "--routes", "town05_tiny", "--routes-subset", "10", "--seed", "0",
         "--agent", agent, "--agent-config", str(ctrl), "--agent-in-process",

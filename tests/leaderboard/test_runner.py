@@ -3,11 +3,11 @@
 import json
 
 import numpy as np
-from lb_cli import lb, load, records, run_smoke, write_agent
 
 from leaderboard.episode import actor_names, check_control
 from leaderboard.runner import RouteRunner
 from leaderboard.types import RunConfig
+from tests._support.lb_cli import lb, load, records, run_smoke, write_agent
 
 FAILING = """
 ROUTES = [0]

@@ -5,11 +5,10 @@ lane index and light geometry are cached per road map object): nothing of one
 route may leak into the next one's record.
 """
 
-from lb_cli import strip_wall
-
 from leaderboard.jobs import plan_jobs
 from leaderboard.runner import RouteRunner
 from leaderboard.types import RunConfig
+from tests._support.lb_cli import strip_wall
 
 
 def test_a_reused_runner_gives_each_routes_fresh_record():

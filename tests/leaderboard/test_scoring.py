@@ -9,7 +9,6 @@ import math
 
 import numpy as np
 import pytest
-from lb_episodes import build_log, fixture_names, load_fixture, road_map
 
 from leaderboard.criteria import judge
 from leaderboard.criteria.base import Infraction, InfractionType
@@ -27,6 +26,7 @@ from leaderboard.scoring import (
     score_route,
     scoring_tag,
 )
+from tests._support.lb_episodes import build_log, fixture_names, load_fixture, road_map
 
 T = InfractionType
 

@@ -4,10 +4,10 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from sensor_worlds import build, set_pose
 
 from sim.sensors import GroundLabeler, SensorSpec, SensorSuite
 from sim.sensors.lidar import Lidar, ray_directions
+from tests._support.sensor_worlds import build, set_pose
 from worlds.roadmap import Surface
 from worlds.semantics import SemanticClass as C
 

@@ -14,7 +14,6 @@ from dm_control import mjcf
 
 from sim.car import Car, CarHandle
 from sim.sensors import GroundLabeler
-from sim.testing_worlds import flat_world
 from sim.traffic.actors import PARK_Z, add_pedestrian_bodies
 from sim.traffic.pedestrians import Pedestrians
 from sim.traffic.pedestrians.behaviour import blocked, gap_ok
@@ -28,6 +27,7 @@ from sim.traffic.pedestrians.params import (
 from sim.traffic.signals import SignalController
 from sim.traffic.walkgraph import POSE_TOL
 from sim.types import Pose2D, VehicleState
+from tests._support.flat_world import flat_world
 from worlds import semantics, towns
 
 DT = 0.05

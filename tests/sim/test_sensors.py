@@ -7,7 +7,6 @@ import math
 import mujoco
 import numpy as np
 import pytest
-from sensor_worlds import build, project, set_pose
 
 from sim.sensors import (
     SensorSpec,
@@ -18,6 +17,7 @@ from sim.sensors import (
     mount_sensors,
     sensor_rotation,
 )
+from tests._support.sensor_worlds import build, project, set_pose
 from worlds.errors import InvalidSensorConfigError
 from worlds.roadmap import GeoReference
 from worlds.semantics import SemanticClass as C

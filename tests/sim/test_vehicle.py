@@ -9,8 +9,9 @@ import numpy as np
 import pytest
 
 from sim import car_constants as cc
-from sim.car import Car, CarHandle, flat_world
+from sim.car import Car, CarHandle
 from sim.types import Control, Pose2D
+from tests._support.flat_world import flat_world
 from worlds import semantics
 
 SUBSTEPS_PER_CONTROL_S = 0.05  # 20 Hz control

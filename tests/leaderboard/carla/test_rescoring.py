@@ -9,10 +9,7 @@ off-lane driving and deviations) are scored by both and compared with ``==``.
 
 from __future__ import annotations
 
-import carla_stats as cs
 import pytest
-from lb_cli import REPO, load, run_smoke
-from lb_episodes import build_log, fixture_names, load_fixture, road_map
 
 from leaderboard.criteria import judge
 from leaderboard.results import GlobalRecord, Results, RouteRecord
@@ -20,6 +17,9 @@ from leaderboard.scoring import PER_KM_RULES, score_infractions, score_route
 from leaderboard.status import route_status
 from leaderboard.types import RouteStatus
 from scenarios.routes.route_file import read_routes
+from tests._support import carla_stats as cs
+from tests._support.lb_cli import REPO, load, run_smoke
+from tests._support.lb_episodes import build_log, fixture_names, load_fixture, road_map
 
 REVISION = {"lb1-0.9.10": "0.9.10", "lb1-2021": "2021", "lb1-final": "final"}
 BASELINE = REPO / "leaderboard" / "baselines" / "smoke_expert.json"

@@ -26,8 +26,8 @@ def flat_world(
 ) -> mjcf.RootElement:
     """Build a flat world: a ground plane and optional static boxes.
 
-    Visual settings follow RENDERING.md section 9 (statistic extent 100, znear 0.1 m,
-    zfar 300 m, offscreen 800x600).
+    Visual settings are those of the towns (statistic extent 100, so znear 0.1 m and
+    zfar 300 m; offscreen 800x600).
 
     Args:
         size: side of the square ground plane [m].

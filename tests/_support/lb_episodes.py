@@ -23,7 +23,7 @@ from leaderboard.record import EpisodeHeader, EpisodeLog
 from scenarios.routes.planner import GlobalRoutePlanner
 from worlds.roadmap import Junction, Lane, RoadMap, StopLine, StopSign, TrafficLight
 
-FIXTURES = Path(__file__).parent / "fixtures"
+FIXTURES = Path(__file__).resolve().parents[1] / "leaderboard" / "fixtures"
 W = 3.5
 
 

@@ -1,0 +1,1 @@
+"""The mjtown test suite (a package, so ``from tests._support import ...`` works)."""

@@ -1,6 +1,0 @@
-"""The CARLA re-scoring tests use the leaderboard tests' helpers (one level up)."""
-
-import sys
-from pathlib import Path
-
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
