@@ -147,3 +147,11 @@ def test_every_builtin_count_is_pinned():
         "cilrs": ("controls",),
     }
     assert np.isclose(MODELS["tf"].brake_speed, 0.1)
+
+
+def test_every_registered_model_is_a_builtin_agent():
+    """``--agent NAME`` of every model in the table is its learned agent class."""
+    from leaderboard.agents import load_agent
+
+    for name in MODELS:
+        assert load_agent(name) is agent_class(name), name
