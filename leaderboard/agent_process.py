@@ -424,7 +424,7 @@ class AgentProcess:
 def _absolute_spec(spec: str) -> str:
     """``spec`` with a file path made absolute (the child has another cwd)."""
     spec = str(spec)
-    if spec in ag.BUILTIN_AGENTS:
+    if spec in ag.builtin_agents():
         return spec
     path, sep, cls = spec.rpartition(":")
     if not sep:

@@ -18,8 +18,9 @@ Tracks (``TRACKS``):
   traffic, signals; read-only use) and ``set_route(dense_route)``. Results are marked
   ``track = "privileged"`` and are not comparable with sensor-only entries.
 
-Agents are named by ``load_agent(spec)``: a built-in (``BUILTIN_AGENTS``: "expert",
-"dummy", "constant"), ``"path/to/file.py:Class"`` (or ``"path/to/file.py"`` with a
+Agents are named by ``load_agent(spec)``: a built-in (``builtin_agents()``: the
+``mjtown.agents`` entry points of the installed packages, e.g. "expert", "dummy",
+"constant"), ``"path/to/file.py:Class"`` (or ``"path/to/file.py"`` with a
 CARLA-style module-level ``get_entry_point()``), or ``"package.module:Class"``.
 Before importing, ``load_agent`` makes ``import carla`` work for agent files
 (``use_carla_shim``) when no real CARLA is installed.
@@ -27,7 +28,9 @@ Before importing, ``load_agent`` makes ``import carla`` work for agent files
 
 from __future__ import annotations
 
+import functools
 import importlib
+import importlib.metadata
 import importlib.util
 import inspect
 import json
@@ -50,7 +53,7 @@ from sim.types import Control
 from worlds.errors import InvalidSensorConfigError, SimError
 
 __all__ = [
-    "BUILTIN_AGENTS",
+    "AGENT_GROUP",
     "CARLA_SHIM_DIR",
     "DOWNSAMPLE_DISTANCE",
     "MAX_CAMERA_PIXELS",
@@ -63,6 +66,7 @@ __all__ = [
     "DummyAgent",
     "GpsPoint",
     "Track",
+    "builtin_agents",
     "carla_reading",
     "construct_agent",
     "downsample_route",
@@ -97,21 +101,26 @@ MAX_CAMERA_PIXELS = 4 * 1920 * 1080
 # Where the ``carla`` stand-in lives (a plain directory put on sys.path).
 CARLA_SHIM_DIR = Path(__file__).resolve().parent / "compat"
 
-BUILTIN_AGENTS: Mapping[str, str] = {
-    "expert": "policy.expert:ExpertAgent",
-    "dummy": "leaderboard.agents:DummyAgent",
-    "constant": "leaderboard.agents:ConstantAgent",
-    # Learned agents (need the policy extra; --agent-config names the checkpoint).
-    "x13": "policy.agents.learned:X13Agent",
-    "s13": "policy.agents.learned:S13Agent",
-    "cilrs": "policy.agents.learned:CILRSAgent",
-    "aim": "policy.agents.learned:AIMAgent",
-    "lf": "policy.agents.learned:LFAgent",
-    "gf": "policy.agents.learned:GFAgent",
-    "tf": "policy.agents.learned:TFAgent",
-    # A PPO policy of `policy rl-train` (rl extra; --agent-config RUN/final.zip).
-    "rl": "policy.rl.agent:RLAgent",
-}
+AGENT_GROUP = "mjtown.agents"  # the entry-point group of the built-in agents
+
+
+@functools.lru_cache(maxsize=1)
+def builtin_agents() -> Mapping[str, str]:
+    """Name -> ``"module:Class"`` of every agent registered as a built-in.
+
+    Built-ins are the entry points of group ``AGENT_GROUP`` of the installed
+    distributions (mjtown's own in its ``pyproject.toml``, under
+    ``[project.entry-points."mjtown.agents"]``), read once per process. Every
+    metadata copy on ``sys.path`` is read (a stale ``*.egg-info`` in a checkout
+    does not hide the installed entry points); when two register one name, the
+    first found on ``sys.path`` wins.
+    """
+    out: dict[str, str] = {}
+    for dist in importlib.metadata.distributions():
+        for ep in dist.entry_points:
+            if ep.group == AGENT_GROUP:
+                out.setdefault(ep.name, ep.value)
+    return dict(sorted(out.items()))
 
 
 class AgentLoadError(SimError, ValueError):
@@ -350,7 +359,8 @@ def load_agent(spec: str) -> type[AutonomousAgent]:
     """
     spec = str(spec)
     use_carla_shim()
-    target = BUILTIN_AGENTS.get(spec, spec)
+    builtins = builtin_agents()
+    target = builtins.get(spec, spec)
     path_part, sep, cls_name = target.rpartition(":")
     if not sep:
         path_part, cls_name = target, ""
@@ -366,9 +376,10 @@ def load_agent(spec: str) -> type[AutonomousAgent]:
         if not sep:
             raise _fail(
                 spec,
-                f"a built-in in {sorted(BUILTIN_AGENTS)}, 'file.py:Class' or "
+                f"a built-in in {sorted(builtins)}, 'file.py:Class' or "
                 f"'module:Class': got {spec!r}",
-                "pass one of those forms",
+                "pass one of those forms (no built-ins listed: reinstall the "
+                "package, `pip install -e .`, to register them)",
             )
         try:
             module = importlib.import_module(path_part)

@@ -2,8 +2,8 @@
 
 ``check(config)`` loads the suite, plans the jobs, lints every routes file of the
 suite (``scenarios.authoring.lint``: what ``python -m scenarios check`` reports),
-plans every selected route, reads every scenario file the run uses, checks the agent against
-its track and its configuration, and applies the checkpoint rules
+plans every selected route, reads every scenario file the run uses, checks the
+agent against its track and its configuration, and applies the checkpoint rules
 (``leaderboard.resume``). Input that would fail every route, or that no route can
 run on, is refused here with one ``PreflightError`` line (exit 2): the file and
 line where known, the field and the fix; no route runs and no results file is

@@ -506,7 +506,8 @@ def _overview(res) -> str:
             f"<td>{g.infractions.get(k, 0.0):.3f}</td>" for k in INFRACTION_KEYS
         )
         head = "".join(
-            f"<th>{_esc(topdown.MARK_STYLE[k][0])}</th>" for k in INFRACTION_KEYS
+            f"<th>{_esc(topdown.MARK_STYLE.get(k, (k,))[0])}</th>"
+            for k in INFRACTION_KEYS
         )
         per_km = (
             f"<table><tr><th>per km</th>{head}</tr><tr><td>all routes</td>{cells}"

@@ -12,7 +12,8 @@ def test_benchmark_imports_do_not_pull_torch():
         import leaderboard.cli, leaderboard.runner, leaderboard.evaluate
         import sim, sim.world, sim.env, scenarios, scenarios.routes.planner, worlds
         import policy, policy.cli, policy.expert
-        from leaderboard.agents import BUILTIN_AGENTS, load_agent
+        from leaderboard.agents import builtin_agents, load_agent
+        assert "expert" in builtin_agents()
         load_agent("expert")
         heavy = sorted(m for m in ("torch", "efficientnet_pytorch") if m in sys.modules)
         print(",".join(heavy) or "none")
