@@ -100,6 +100,10 @@ class ActorsState:
         row: ``(N,)`` int64 row of each actor in the world's full snapshot.
         signals: the traffic-light states.
         time: simulation time of the snapshot [s].
+
+    ``World`` builds it without the dataclass ``__init__`` (about 20 us less per
+    step) and fills the traffic vehicles' ``vel`` (their ``speed`` along ``yaw``)
+    on its first read; the values are the same either way.
     """
 
     ids: tuple[str, ...]
@@ -115,6 +119,33 @@ class ActorsState:
     row: np.ndarray
     signals: Signals
     time: float
+
+    @classmethod
+    def _make(cls, vel_rows: slice | None = None, **fields) -> ActorsState:
+        """An instance from ``fields`` without ``__init__``.
+
+        Args:
+            vel_rows: the rows of ``fields["vel"]`` still to fill from ``speed``
+                and ``yaw`` (on the first read of ``vel``).
+            **fields: every field.
+        """
+        obj = object.__new__(cls)
+        if vel_rows is not None and vel_rows.stop > vel_rows.start:
+            fields["_vel_fill"] = (fields.pop("vel"), vel_rows)
+        obj.__dict__.update(fields)
+        return obj
+
+    def __getattr__(self, name: str):
+        """Fill ``vel`` on its first read (called only for missing attributes)."""
+        d = self.__dict__
+        if name != "vel" or "_vel_fill" not in d:
+            raise AttributeError(name)
+        vel, r = d.pop("_vel_fill")
+        y, sp = self.yaw[r], self.speed[r]
+        vel[r, 0] = sp * np.cos(y)
+        vel[r, 1] = sp * np.sin(y)
+        d["vel"] = _frozen(vel)
+        return vel
 
     def __len__(self) -> int:
         return len(self.ids)
@@ -140,7 +171,9 @@ class ActorsState:
             )
         }
         ids = tuple(self.ids[int(i)] for i in idx)
-        return ActorsState(ids=ids, signals=self.signals, time=self.time, **arrays)
+        return ActorsState._make(
+            ids=ids, signals=self.signals, time=self.time, **arrays
+        )
 
     def index(self, actor_id: str) -> int:
         """Row of ``actor_id`` in this snapshot.
@@ -421,6 +454,7 @@ class ActorTable:
         self._m0 = m0
         self._prev = self._last = None
         self._sig = None
+        self._all_active = np.ones(n, dtype=bool)
         self._light_ids = np.zeros(0, dtype=np.int64)
         if tr is not None:
             self._light_ids = np.array(
@@ -479,11 +513,12 @@ class ActorTable:
     def build(self, world) -> ActorsState:
         """The snapshot now (see ``ActorsState``)."""
         n, e = self._n, self.n_egos
-        pos = np.empty((n, 3))
-        yaw = np.empty(n)
+        # pos, yaw and speed share one buffer, made read-only at once at the end.
+        buf = np.empty(5 * n)
+        pos, yaw, speed = buf[: 3 * n].reshape(n, 3), buf[3 * n : 4 * n], buf[4 * n :]
+        speed[:] = 0.0
         vel = np.zeros((n, 3))
-        speed = np.zeros(n)
-        active = np.ones(n, dtype=bool)
+        active = self._all_active.copy()
         for i in range(e):
             st = world.ego_state(i)
             pos[i] = st.position
@@ -495,11 +530,8 @@ class ActorTable:
         if self.n_vehicles:
             v, b = tr.vehicles, a + self.n_vehicles
             pos[a:b] = v.pos
-            y, sp = v.yaw, v.speed
-            yaw[a:b] = y
-            speed[a:b] = sp
-            vel[a:b, 0] = sp * np.cos(y)
-            vel[a:b, 1] = sp * np.sin(y)
+            yaw[a:b] = v.yaw
+            speed[a:b] = v.speed  # vel: filled on first read (ActorsState)
             active[a:b] = v.active
             a = b
         if self.n_walkers:
@@ -535,14 +567,17 @@ class ActorTable:
             ox, oy = self._off[:, 0], self._off[:, 1]
             pos[r, 0] += c * ox - s * oy
             pos[r, 1] += s * ox + c * oy
-        return ActorsState(
+        buf.flags.writeable = False  # views taken from here on are read-only
+        pos, yaw, speed = buf[: 3 * n].reshape(n, 3), buf[3 * n : 4 * n], buf[4 * n :]
+        return ActorsState._make(
+            vel_rows=self.vehicle_rows,
             ids=self.ids,
             semantic=self.semantic,
             owner=self.owner,
-            pos=_frozen(pos),
-            yaw=_frozen(yaw),
-            vel=_frozen(vel),
-            speed=_frozen(speed),
+            pos=pos,
+            yaw=yaw,
+            vel=vel if self.n_vehicles else _frozen(vel),
+            speed=speed,
             half_extent=self.half_extent,
             moving=self.moving,
             active=_frozen(active),
@@ -562,8 +597,10 @@ class ActorTable:
         sig = tr.signals
         src = (sig.states, sig.lane_state, sig.walk_open)
         hit = self._sig
-        if hit is not None and all(a is b for a, b in zip(hit[0], src, strict=True)):
-            return hit[1]
+        if hit is not None:
+            h = hit[0]
+            if h[0] is src[0] and h[1] is src[1] and h[2] is src[2]:
+                return hit[1]
         out = Signals(
             self._light_ids,
             _frozen(np.array(sig.states, dtype=np.int8)),
