@@ -66,16 +66,25 @@ def _box_distance(xy: np.ndarray, c, yaw: float, half) -> np.ndarray:
 
 
 def _run(p, c, yaw, half, seconds):
-    """Step ``seconds``; the closest any walker came to the box and the walkers'
-    arc lengths on ``WALKWAY`` each step (nan once off it)."""
+    """Step ``seconds``; the closest any walker came to the box, the walkers'
+    arc lengths on ``WALKWAY`` each step (nan once off it) and the largest turn
+    [rad] of a walker on it from the walkway's heading."""
     closest = np.inf
-    track = []
+    track, turned = [], 0.0
+    head = float(
+        np.arctan2(
+            p.graph.dir[p.graph.start[WALKWAY], 1],
+            p.graph.dir[p.graph.start[WALKWAY], 0],
+        )
+    )
     for k in range(int(round(seconds / DT))):
         p.step(k * DT, DT, None, None, [])
         on = p.walkway == WALKWAY
         closest = min(closest, float(_box_distance(p.pos[:, :2], c, yaw, half).min()))
         track.append(np.where(on, p.s, np.nan))
-    return closest, np.array(track)
+        dy = (p.yaw[on] - head + np.pi) % (2.0 * np.pi) - np.pi
+        turned = max(turned, float(np.abs(dy).max(initial=0.0)))
+    return closest, np.array(track), turned
 
 
 def test_walkers_step_around_a_prop_and_keep_walking():
@@ -87,23 +96,25 @@ def test_walkers_step_around_a_prop_and_keep_walking():
     c, yaw, half = _prop_on(p, 40.0, 0.6, 0.3, (0.3, 0.3))
     start = _walkers_behind(p, 40.0, rng)
     assert p.set_props(c[None], np.array([yaw]), half[None]) == 2  # both directions
-    closest, track = _run(p, c, yaw, half, 40.0)
+    closest, track, turned = _run(p, c, yaw, half, 40.0)
     past = ~np.isnan(track[0]) & (
         np.isnan(track[-1]) | (np.nan_to_num(track[-1]) > 40.0 + 1.0)
     )
     progress = np.nanmax(track, axis=0) - start
     print(
         f"around a prop: closest {closest:.3f} m (clearance {CLEARANCE} m), "
-        f"{past.sum()}/{p.n} past it, progress min {progress.min():.1f} m"
+        f"{past.sum()}/{p.n} past it, progress min {progress.min():.1f} m, "
+        f"turned up to {turned:.2f} rad"
     )
     assert closest >= CLEARANCE - 0.02 and closest >= RADIUS
     assert past.all()  # nobody stuck behind it
+    assert 0.2 < turned < 0.8  # they face the side step, never across the walkway
     # the same walkers without the prop: some walk through the box
     q = _peds(30)
     _walkers_behind(q, 40.0, np.random.default_rng(1))
     assert q.set_props(np.zeros((0, 3)), np.zeros(0), np.zeros((0, 2))) == 0
-    without, _ = _run(q, c, yaw, half, 40.0)
-    assert without == 0.0, without
+    without, _, straight = _run(q, c, yaw, half, 40.0)
+    assert without == 0.0 and straight < 0.02, (without, straight)
 
 
 def test_walkers_wait_before_a_prop_across_the_sidewalk():
@@ -115,8 +126,8 @@ def test_walkers_wait_before_a_prop_across_the_sidewalk():
     _walkers_behind(p, 40.0, rng)
     assert p.set_props(c[None], np.array([yaw]), half[None]) == 2
     sa = float(p.props.sa[p.props.w == WALKWAY][0])
-    assert p.props.side[p.props.w == WALKWAY][0] == 0  # no way around
-    closest, track = _run(p, c, yaw, half, 30.0)
+    assert not p.props.passable[p.props.w == WALKWAY][0]  # no way around
+    closest, track, _ = _run(p, c, yaw, half, 30.0)
     print(f"wait: closest {closest:.3f} m, front walker at {np.nanmax(track):.2f} m")
     assert closest >= CLEARANCE - 0.02
     assert np.nanmax(track) <= sa + 1e-6  # nobody past the stop point

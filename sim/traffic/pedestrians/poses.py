@@ -70,8 +70,9 @@ def pose(peds, rows, dt=None, init=False, w=None, s=None, wt=None) -> None:
     off = seg[:, SEG_DRR] * f
     off += seg[:, SEG_RR0]
     off *= peds.lateral[rows]
+    hd = seg[:, SEG_HEADING]
     if peds.props is not None:  # around static props on the sidewalk
-        peds.props.deviate(w, s, off)
+        peds.props.deviate(w, s, off, hd)
     full = isinstance(rows, slice)
     pos = peds.pos
     for c in range(3):
@@ -84,7 +85,6 @@ def pose(peds, rows, dt=None, init=False, w=None, s=None, wt=None) -> None:
             x += r
         if not full:
             pos[rows, c] = x
-    hd = seg[:, SEG_HEADING]
     if init:
         peds.yaw[rows] = hd
     elif dt is not None:

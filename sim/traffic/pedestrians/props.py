@@ -46,8 +46,8 @@ class PropBlocks:
         w, sa, sb, la, lb: ``(B,)`` per block: the walkway, the arc length
             interval [m] and the offset interval [m] (right of the line) of the
             grown box.
-        side: ``(B,)`` offset a walker inside ``[la, lb]`` moves to: -1 towards
-            ``la``, +1 towards ``lb`` decided per walker, 0: no way around (wait).
+        passable: ``(B,)`` a walker inside ``[la, lb]`` can step around on at least
+            one side (False: no way around, walkers wait).
         blocked: ``(W,)`` walkways with at least one block.
         n: number of blocks B.
     """
@@ -109,7 +109,7 @@ class PropBlocks:
         rm = g.room[self.w]
         left_ok = la >= -rm
         right_ok = lb <= rm
-        self.side = np.where(left_ok | right_ok, 1, 0).astype(np.int8)
+        self.passable = left_ok | right_ok
         self._left_ok, self._right_ok = left_ok, right_ok
         self.n = len(self.w)
         self.blocked = np.zeros(g.n, dtype=bool)
@@ -129,13 +129,15 @@ class PropBlocks:
         kk, bb = np.nonzero(on)
         return k[kk], bb
 
-    def deviate(self, w: np.ndarray, s: np.ndarray, off: np.ndarray) -> np.ndarray:
+    def deviate(self, w: np.ndarray, s: np.ndarray, off: np.ndarray, heading=None):
         """Offsets [m] of walkers around the blocks.
 
         Args:
             w: ``(K,)`` walkway ids.
             s: ``(K,)`` arc lengths along them [m].
             off: ``(K,)`` nominal offsets [m] right of the line (changed in place).
+            heading: optional ``(K,)`` walkway headings [rad], turned in place by
+                the slope of the sideways step (walkers face where they go).
 
         Returns:
             ``off``.
@@ -149,7 +151,7 @@ class PropBlocks:
         go_left = (o - la < lb - o) & self._left_ok[b]
         go_left |= ~self._right_ok[b]
         target = np.where(go_left, la, lb)
-        inside &= self.side[b] != 0
+        inside &= self.passable[b]
         sv = s[rows]
         f = np.minimum(sv - (self.sa[b] - RAMP), (self.sb[b] + RAMP) - sv) / RAMP
         f = np.clip(f, 0.0, 1.0)
@@ -159,6 +161,15 @@ class PropBlocks:
         order = np.argsort(np.abs(shift))
         big[rows[order]] = shift[order]
         off += big
+        if heading is not None:
+            # d shift / ds on the ramps: +-(target - o) / RAMP; right is clockwise
+            ramp_in = sv < self.sa[b]
+            ramp_out = sv > self.sb[b]
+            slope = np.where(ramp_in, 1.0, np.where(ramp_out, -1.0, 0.0))
+            slope *= np.where(inside & (f > 0.0), (target - o) / RAMP, 0.0)
+            turn = np.zeros(len(off))
+            turn[rows[order]] = -np.arctan(slope[order])
+            heading += turn
         return off
 
     def hold(self, w: np.ndarray, s: np.ndarray, s_new: np.ndarray, off: np.ndarray):
@@ -180,7 +191,7 @@ class PropBlocks:
             return s_new, held
         stop = self.sa[b]
         o = off[rows]
-        wait = (self.side[b] == 0) & (o > self.la[b]) & (o < self.lb[b])
+        wait = ~self.passable[b] & (o > self.la[b]) & (o < self.lb[b])
         wait &= s[rows] <= stop + 1e-9
         wait &= s_new[rows] > stop
         if np.count_nonzero(wait):
