@@ -295,32 +295,33 @@ def old_lane_obstacles(veh, first, last, gap: np.ndarray) -> None:
     gap[ch] = g
 
 
-def offsets(veh, pos: np.ndarray, yaw: np.ndarray, tau: float = 0.0) -> None:
+def offsets(veh, pos: np.ndarray, yaw: np.ndarray, taus: np.ndarray) -> np.ndarray:
     """Shift the drawn poses of changing vehicles onto their lateral path.
 
     Args:
         veh: the ``Vehicles``.
-        pos: ``(N, 3)`` centre-line positions [m], shifted in place.
-        yaw: ``(N,)`` centre-line headings [rad], turned in place.
-        tau: time since the last vehicle step [s] (``draw_ahead``).
+        pos: ``(R, N, 3)`` centre-line positions [m], shifted in place.
+        yaw: ``(R, N)`` centre-line headings [rad], turned in place.
+        taus: ``(R,)`` time of each row since the last vehicle step [s]
+            (``draw_ahead``; 0 for the step's own poses).
+
+    Returns:
+        ``(R, C)`` lateral offsets [m] of the ``C`` changing vehicles
+        (``changing``), left positive.
     """
     st = veh.lc
-    if not st.n_changing:
-        veh._offset_drawn = False
-        return
     ch = st.idx
-    u = _progress(veh, ch, tau)
+    u = _progress(veh, ch, taus[:, None])
     uu = u * u
     q = uu * u * (10.0 - 15.0 * u + 6.0 * uu)
     dq = 30.0 * uu * (1.0 - u) * (1.0 - u)
     off = st.d0[ch] * (1.0 - q)
     slope = -st.d0[ch] * dq / st.length[ch]
-    h = yaw[ch]
-    pos[ch, 0] -= off * np.sin(h)
-    pos[ch, 1] += off * np.cos(h)
-    yaw[ch] = h + np.arctan(slope)
-    veh.lane_offset[ch] = off
-    veh._offset_drawn = True
+    h = yaw[:, ch]
+    pos[:, ch, 0] -= off * np.sin(h)
+    pos[:, ch, 1] += off * np.cos(h)
+    yaw[:, ch] = h + np.arctan(slope)
+    return off
 
 
 def step(veh, t: float, gap_cur, v_cur, egos) -> None:

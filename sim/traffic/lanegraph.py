@@ -292,8 +292,8 @@ class LaneGraph:
         Returns:
             ``S + (3,)`` positions [m] (``s`` is clipped to the lane).
         """
-        u = np.maximum(s, 0.0) * self.inv_step[lane]
-        k = np.minimum(u.astype(np.int64), self.last[lane])
+        u = np.maximum(s, 0.0) * self.inv_step.take(lane)
+        k = np.minimum(u.astype(np.int64), self.last.take(lane))
         w = np.minimum(u - k, 1.0)
-        j = self.start[lane] + k
-        return self.pts[j] + w[..., None] * self._dp[j]
+        j = self.start.take(lane) + k
+        return self.pts.take(j, axis=0) + w[..., None] * self._dp.take(j, axis=0)

@@ -4,6 +4,15 @@ The heading (and pitch) is the chord between the path points ``0.3 L`` ahead and
 behind, as a car's body spans its axles; during a lane change the pose is shifted
 onto the lateral path (``lane_change.offsets``). Functions of the ``Vehicles``
 (``veh``), split out of ``sim.traffic.vehicles``.
+
+Between vehicle steps the traffic manager draws the vehicles ``speed * tau``
+further along their paths (``draw_ahead``) at the same ``tau`` values every
+period. A vehicle step therefore draws its own poses and those of the previous
+period's ``tau`` values in one batch (one centre-line look-up, one set of
+trigonometric calls, one lateral-offset evaluation); ``draw_ahead`` then only
+copies a prepared pose to the mocap bodies. The batch is exactly what drawing
+each pose on its own gives (the same element-wise operations); it is dropped
+when the lane state changes between steps (``place``, ``park``).
 """
 
 from __future__ import annotations
@@ -14,6 +23,27 @@ from sim.traffic import lane_change
 from sim.traffic.actors import PARK_Z
 
 _PARKED = np.array([0.0, 0.0, PARK_Z])
+
+
+class _Drawn:
+    """Poses prepared for ``draw_ahead`` at given ``tau`` values.
+
+    Attributes:
+        rows: ``{tau: (pos, yaw, pitch, quat, off)}``: ``(N, 3)``, ``(N,)``,
+            ``(N,)``, ``(N, 4)`` and the lateral offsets of the changing vehicles
+            (None when none changes).
+        state: the bytes of the arc lengths and speeds they were drawn from.
+        gen: ``veh._pose_gen`` when drawn.
+    """
+
+    __slots__ = ("rows", "state", "gen")
+
+    def __init__(self, rows: dict, state: bytes, gen: int):
+        self.rows, self.state, self.gen = rows, state, gen
+
+
+def _state(veh) -> bytes:
+    return veh.s.tobytes() + veh.speed.tobytes()
 
 
 def draw_ahead(veh, tau: float) -> None:
@@ -30,82 +60,127 @@ def draw_ahead(veh, tau: float) -> None:
     """
     if veh.n == 0:
         return
-    g, n = veh.graph, veh.n
-    s = veh.s + veh.speed * tau
+    veh._taus_seen.append(tau)
+    got = veh._drawn
+    row = None
+    if got is not None and got.gen == veh._pose_gen and got.state == _state(veh):
+        row = got.rows.get(tau)
+    if row is None:
+        ln, ss = _ahead_points(veh, np.array([tau]))
+        xyz = veh.graph.xyz(ln, ss)
+        row = _rows(veh, xyz, np.array([tau]))[0]
+    _apply(veh, row)
+
+
+def _ahead_points(veh, taus: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Lanes and arc lengths ``(T, 3, N)`` of the centre, ahead and behind points.
+
+    For each ``tau`` [s] of ``taus`` ``(T,)``: at ``s + speed * tau``, on this
+    lane or the next (``draw_ahead``).
+    """
+    n, t = veh.n, len(taus)
+    s = veh.s + veh.speed * taus[:, None]  # (T, N)
     lane, nxt, length = veh.lane, veh.path[:, 1], veh._lane_len
     dw = veh._dw
-    ln3, s3 = veh._ln3, veh._s3
     sa, sb = s + dw, s - dw
     over, ahead, behind, past = s > length, sa > length, sb < 0.0, sb > length
-    ln3[:n] = np.where(over, nxt, lane)
-    ln3[n : 2 * n] = np.where(ahead, nxt, lane)
-    ln3[2 * n :] = np.where(behind, veh.prev, np.where(past, nxt, lane))
-    s3[:n] = s - over * length
-    s3[n : 2 * n] = sa - ahead * length
-    s3[2 * n :] = sb + behind * veh._prev_len - past * length
-    draw(veh, g.xyz(ln3, s3), tau)
+    ln = np.empty((t, 3, n), dtype=np.int64)
+    ss = np.empty((t, 3, n))
+    ln[:, 0] = np.where(over, nxt, lane)
+    ln[:, 1] = np.where(ahead, nxt, lane)
+    ln[:, 2] = np.where(behind, veh.prev, np.where(past, nxt, lane))
+    ss[:, 0] = s - over * length
+    ss[:, 1] = sa - ahead * length
+    ss[:, 2] = sb + behind * veh._prev_len - past * length
+    return ln, ss
 
 
-def draw(veh, xyz: np.ndarray, tau: float = 0.0) -> None:
-    """Poses from ``(3N, 3)`` centre, ahead and behind points.
+def _rows(veh, xyz: np.ndarray, taus: np.ndarray) -> list[tuple]:
+    """Poses from ``(R, 3, N, 3)`` centre, ahead and behind points.
 
-    Sets ``pos``, ``yaw``, ``pitch`` and the mocap bodies' poses; vehicles in
+    Row ``r`` is drawn ``taus[r]`` [s] after the last vehicle step; vehicles in
     a lane change are shifted onto their lateral path (``lane_change``).
+
+    Returns:
+        ``R`` tuples ``(pos, yaw, pitch, quat, off)`` (``_Drawn.rows``).
     """
-    n = veh.n
-    d = xyz[n : 2 * n] - xyz[2 * n :]
-    yaw = np.arctan2(d[:, 1], d[:, 0])
-    pos = xyz[:n]
-    if veh.lc.n_changing or veh._offset_drawn:
-        lane_change.offsets(veh, pos, yaw, tau)
-    veh.yaw = yaw
+    d = xyz[:, 1] - xyz[:, 2]  # (R, N, 3)
+    yaw = np.arctan2(d[..., 1], d[..., 0])
+    pos = xyz[:, 0]
+    off = None
+    if veh.lc.n_changing:
+        off = lane_change.offsets(veh, pos, yaw, taus)
     if veh._n_parked:
-        pos[~veh.active] = _PARKED
-    veh.pos = pos
-    quat = veh._quat
-    if np.count_nonzero(d[:, 2]):
-        veh.pitch = np.arctan2(d[:, 2], np.hypot(d[:, 0], d[:, 1]))
-        h = np.empty((2, n))
-        h[0], h[1] = 0.5 * veh.yaw, -0.5 * veh.pitch
-        c, sn = np.cos(h), np.sin(h)
-        cy, cp, sy, sp = c[0], c[1], sn[0], sn[1]
-        veh._pitched = True
-        quat[:, 0] = cy * cp
-        quat[:, 1] = -sy * sp
-        quat[:, 2] = cy * sp
-        quat[:, 3] = sy * cp
-    else:  # level: a rotation about z only
-        veh.pitch = veh._zeros.copy()
-        h = 0.5 * veh.yaw
-        quat[:, 0] = np.cos(h)
-        if veh._pitched:
-            quat[:, 1:3] = 0.0
-            veh._pitched = False
-        quat[:, 3] = np.sin(h)
+        pos[:, ~veh.active] = _PARKED
+    level = ~d[..., 2].any(1)  # (R,) no pitch anywhere: a rotation about z only
+    pitch = np.arctan2(d[..., 2], np.hypot(d[..., 0], d[..., 1]))
+    h = np.empty((2,) + yaw.shape)
+    h[0], h[1] = 0.5 * yaw, -0.5 * pitch
+    c, sn = np.cos(h), np.sin(h)
+    cy, cp, sy, sp = c[0], c[1], sn[0], sn[1]
+    quat = np.empty(yaw.shape + (4,))
+    quat[..., 0] = cy * cp
+    quat[..., 1] = -sy * sp
+    quat[..., 2] = cy * sp
+    quat[..., 3] = sy * cp
+    if level.any():
+        pitch[level] = 0.0
+        quat[level, :, 1:3] = 0.0
+    return [
+        (pos[r], yaw[r], pitch[r], quat[r], None if off is None else off[r])
+        for r in range(len(taus))
+    ]
+
+
+def _apply(veh, row: tuple) -> None:
+    """Make ``row`` (``_rows``) the drawn pose: arrays and mocap bodies."""
+    pos, yaw, pitch, quat, off = row
+    if off is not None:
+        veh.lane_offset[veh.lc.idx] = off
+    veh._offset_drawn = off is not None
+    veh.pos, veh.yaw, veh.pitch = pos, yaw, pitch
     veh.data.mocap_pos[veh._rows] = pos
     veh.data.mocap_quat[veh._rows] = quat
 
 
-def write(veh) -> None:
+def write(veh, predict: bool = False) -> None:
     """Poses from the lane positions to the mocap bodies.
 
     The heading (and pitch) is the chord between the path points ``0.3 L``
     ahead and behind, as a car's body spans its axles: entering a curve the
-    rear still follows the lane behind.
+    rear still follows the lane behind. The poses ``draw_ahead`` will need
+    (at the ``tau`` values of the last period) are drawn in the same batch.
+
+    Args:
+        veh: the ``Vehicles``.
+        predict: a vehicle step: the ``tau`` values ``draw_ahead`` was called
+            with since the last one become those prepared from now on.
     """
     if veh.n == 0:
         return
+    if predict and veh._taus_seen:
+        veh._taus = tuple(veh._taus_seen)
+        veh._taus_seen = []
     g, s, lane, n = veh.graph, veh.s, veh.lane, veh.n
+    taus = np.array((0.0,) + veh._taus)
     dw = veh._dw
     sf, sr = s + dw, s - dw
     ahead = sf > veh._lane_len
     behind = sr < 0.0
-    ln3 = veh._ln3
-    ln3[:n] = lane
-    ln3[n : 2 * n] = np.where(ahead, veh.path[:, 1], lane)
-    ln3[2 * n :] = np.where(behind, veh.prev, lane)
-    s3 = veh._s3
-    s3[:n] = s
-    s3[n : 2 * n] = sf - ahead * veh._lane_len
-    s3[2 * n :] = sr + behind * veh._prev_len
-    draw(veh, g.xyz(ln3, s3))
+    ln = np.empty((len(taus), 3, n), dtype=np.int64)
+    ss = np.empty((len(taus), 3, n))
+    ln[0, 0] = lane
+    ln[0, 1] = np.where(ahead, veh.path[:, 1], lane)
+    ln[0, 2] = np.where(behind, veh.prev, lane)
+    ss[0, 0] = s
+    ss[0, 1] = sf - ahead * veh._lane_len
+    ss[0, 2] = sr + behind * veh._prev_len
+    if len(taus) > 1:
+        ln[1:], ss[1:] = _ahead_points(veh, taus[1:])
+    rows = _rows(veh, g.xyz(ln, ss), taus)
+    _apply(veh, rows[0])
+    veh._drawn = None
+    if len(rows) > 1:
+        veh._drawn = _Drawn(
+            dict(zip(veh._taus, rows[1:], strict=True)), _state(veh), veh._pose_gen
+        )

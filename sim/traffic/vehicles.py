@@ -183,6 +183,12 @@ class Vehicles:
         self.blinker = np.zeros(n, dtype=np.int8)
         self.lane_offset = np.zeros(n)
         self._offset_drawn = False
+        # Poses prepared for draw_ahead (sim.traffic.poses): the tau values of the
+        # last period, those seen in this one, and the lane-state generation.
+        self._drawn = None
+        self._taus: tuple[float, ...] = ()
+        self._taus_seen: list[float] = []
+        self._pose_gen = 0
         self.rng = np.random.default_rng(0)
         self.respawn_slot = -1
         self.route_slot = -1
@@ -213,12 +219,8 @@ class Vehicles:
         self._obs = None
         self._lead_j = np.zeros(n, dtype=np.int64)
         self._n_parked = n
-        self._pitched = False
         self._v0_far = self._v0_near = np.ones(n)
         self._zeros = np.zeros(n)
-        self._ln3 = np.zeros(3 * n, dtype=np.int64)
-        self._s3 = np.zeros(3 * n)
-        self._quat = np.zeros((n, 4))
         self._gaps = np.zeros((3, n))
         self._dv = np.zeros((3, n))
 
@@ -273,6 +275,7 @@ class Vehicles:
     def _place(self, i: int, lane: int, s: float, speed=0.0, ahead=()) -> None:
         """Put vehicle ``i`` at ``(lane, s)`` with a fresh random path."""
         g = self.graph
+        self._pose_gen += 1
         self.active[i] = True
         self._n_parked = self.n - int(np.count_nonzero(self.active))
         self.lane[i], self.s[i], self.speed[i] = lane, s, speed
@@ -335,6 +338,7 @@ class Vehicles:
 
     def park(self, i: int) -> None:
         """Deactivate vehicle ``i`` (parked out of sight at z = -50)."""
+        self._pose_gen += 1
         self.active[i] = False
         self._n_parked = self.n - int(np.count_nonzero(self.active))
         self.speed[i] = 0.0
@@ -535,7 +539,7 @@ class Vehicles:
         )
         routing.update(self, t + dt, egos, dt)
         spawning.maybe_respawn(self, t + dt, egos)
-        self._write_poses()
+        self._write_poses(predict=True)
 
     @property
     def _v0(self) -> np.ndarray:
@@ -587,5 +591,5 @@ class Vehicles:
         """
         poses.draw_ahead(self, tau)
 
-    def _write_poses(self) -> None:
-        poses.write(self)
+    def _write_poses(self, predict: bool = False) -> None:
+        poses.write(self, predict)
