@@ -3,10 +3,12 @@
 Static geometry becomes one fragment, attached at the placement frame: each geom
 is a visual (group 1, no contacts) plus a collision twin ``NAME_col`` (group 3,
 ``OBSTACLE_BIT``, plus ``GROUND_BIT`` for drivable classes), both with the
-geom's class in ``user``. Each actor body becomes a mocap body ``SCENARIO_BODY``
-in the world body, with its geoms (group 0: rendered, LiDAR-visible and
-colliding, as NPC pedestrians) in an attached fragment. Elements are added one
-attribute at a time so that every bad attribute is reported with its line.
+geom's class in ``user``. A geom's own ``rgba`` or ``material`` is its colour; the
+class colour only fills in when it gives neither. Each actor body becomes a mocap
+body ``SCENARIO_BODY`` in the world body, with its geoms (group 0: rendered,
+LiDAR-visible and colliding, as NPC pedestrians) in an attached fragment. Elements
+are added one attribute at a time so that every bad attribute is reported with its
+line.
 """
 
 from __future__ import annotations
@@ -115,7 +117,8 @@ class _Builder:
         attrs.pop("user", None)
         for k in ("group", "contype", "conaffinity"):
             attrs.pop(k, None)
-        attrs.setdefault("rgba", list(g.info.rgba))
+        if "rgba" not in attrs and "material" not in attrs:
+            attrs["rgba"] = list(g.info.rgba)  # the class colour, unless authored
         cls = [g.info.cls]
         if actor:
             bits = semantics.OBSTACLE_BIT
@@ -151,7 +154,8 @@ class _Builder:
             "conaffinity": g.info.bits,
         }
         col.pop("material", None)
-        col["rgba"] = _opaque(attrs["rgba"])  # alpha 0 would hide it from rays
+        # Alpha 0 would hide it from rays; a material's colour stays on the visual.
+        col["rgba"] = _opaque(attrs.get("rgba", g.info.rgba))
         self.add(dst, "geom", f"{name}_col", line, col)
 
 

@@ -68,7 +68,8 @@ class AuthoredScenario:
         placement: where it lands (the file's, or the override).
         actors: the scripted bodies, in file order.
         pose: ``(x, y, z, yaw)`` [m, rad] of the placement frame in the last
-            world it was hooked into or set up in (None before).
+            world it was hooked into or set up in (None before); ``z`` is the road
+            surface, so authored z = 0 stands on the road.
         lane: lane id the frame origin lies on (-1 for a pose placement).
     """
 

@@ -9,6 +9,7 @@ import numpy as np
 
 from scenarios.authoring.meta import Placement
 from scenarios.problems import Problem
+from worlds.dressing.surfaces import ROAD_Z
 from worlds.errors import MjtownError
 from worlds.roadmap import RoadMap
 
@@ -67,7 +68,8 @@ def resolve(
 
     Returns:
         ``((x, y, z, yaw), lane_id)``: metres and radians; the lane the frame
-        origin was placed on (-1 for a pose).
+        origin was placed on (-1 for a pose). ``z`` is the road surface, ``ROAD_Z``
+        above the lane's centre line (a pose's explicit ``z`` is kept as given).
 
     Raises:
         PlacementError: the placement does not land on this road map.
@@ -77,7 +79,7 @@ def resolve(
         z = p.z
         if z is None:
             z = (
-                float(road_map.lanes[lane_id].position_at(s)[2])
+                float(road_map.lanes[lane_id].position_at(s)[2]) + ROAD_Z
                 if lane_id >= 0 and abs(r) < MAX_NEAREST
                 else 0.0
             )
@@ -116,7 +118,7 @@ def _frame(
 ) -> tuple[float, float, float, float]:
     x = float(xyz[0]) - math.sin(heading) * p.offset
     y = float(xyz[1]) + math.cos(heading) * p.offset
-    return (x, y, float(xyz[2]), heading + math.radians(p.yaw))
+    return (x, y, float(xyz[2]) + ROAD_Z, heading + math.radians(p.yaw))
 
 
 def _resolve_route(p: Placement, road_map: RoadMap, file: str, base_dir: Path | None):

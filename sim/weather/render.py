@@ -33,13 +33,13 @@ from dm_control import mjcf
 from sim.sensors.rain import RainOverlay
 from sim.weather import Weather, WeatherError
 from sim.weather.look import Look, derive_look, tone_lut
+from worlds.dressing.surfaces import ROAD_Z
 from worlds.semantics import GROUP_STATIC_VISUAL, SemanticClass
 
 WET_MATERIAL = "wx_wet_road"
 PUDDLE_MATERIAL = "wx_puddle"
 PUDDLE_PREFIX = "wx_puddle_"
 PUDDLE_RGBA = (0.10, 0.11, 0.13, 0.55)
-ROAD_TOP = 0.02  # [m] road surface above the lane centre line (worlds.builder)
 PUDDLE_LIFT = 0.008  # [m] puddle centre above the road surface
 ROAD_CLASSES = (int(SemanticClass.ROAD), int(SemanticClass.ROAD_LINE))
 # Share of ``Look.road_darken`` each wet class gets.
@@ -196,7 +196,7 @@ def _add_puddles(root: mjcf.RootElement, road_map, look: Look, seed: int) -> int
             "geom",
             name=f"{PUDDLE_PREFIX}{i}",
             type="box",
-            pos=[float(x), float(y), float(z) + ROAD_TOP + PUDDLE_LIFT],
+            pos=[float(x), float(y), float(z) + ROAD_Z + PUDDLE_LIFT],
             quat=[float(np.cos(yaw / 2)), 0.0, 0.0, float(np.sin(yaw / 2))],
             size=[float(ln / 2), float(min(0.45 * ln / 2, half_w)), 0.002],
             rgba=list(PUDDLE_RGBA),

@@ -9,12 +9,14 @@ import mujoco
 import numpy as np
 import pytest
 
-from scenarios.authoring.loader import ScenarioFileError, load_scenario
+from scenarios.authoring.loader import load_scenario
 from scenarios.authoring.meta import Placement
 from scenarios.authoring.place import resolve
+from scenarios.problems import ScenarioFileError
 from sim.sensors import SensorSpec
 from sim.types import Control, Pose2D
 from sim.world import World
+from worlds.dressing.surfaces import ROAD_Z
 from worlds.semantics import GROUP_DYNAMIC, GROUP_STATIC_COLLISION, GROUP_STATIC_VISUAL
 from worlds.semantics import SemanticClass as C
 
@@ -95,7 +97,7 @@ def test_lane_relative_placements_land_on_their_lanes(scenarios, world):
         lane = rm.lanes[lane_id]
         assert scn.lane == lane_id
         x, y, z, yaw = scn.pose
-        assert np.allclose((x, y, z), lane.position_at(s), atol=1e-6)
+        assert np.allclose((x, y, z - ROAD_Z), lane.position_at(s), atol=1e-6)
         assert yaw == pytest.approx(lane.heading_at(s), abs=1e-9)
     # Lane id, s and a 1 m offset to the left; a yaw of 90 deg on top.
     lane = rm.lanes[rw.lane]
@@ -332,7 +334,7 @@ def test_pose_and_route_placements():
 
     rm = road_map_for("Tiny")
     (x, y, z, yaw), lid = resolve(Placement(kind="pose", x=1.5, y=-2.0, yaw=30.0), rm)
-    assert (x, y, z, lid) == (1.5, -2.0, 0.0, -1)
+    assert (x, y, z, lid) == (1.5, -2.0, ROAD_Z, -1)  # on the road surface
     assert yaw == pytest.approx(math.radians(30.0))
     p = Placement(kind="route", route="smoke.xml", route_id=0, s=12.0, offset=-0.5)
     (x, y, z, yaw), lid = resolve(p, rm)

@@ -11,7 +11,8 @@ import pytest
 
 from scenarios.__main__ import main
 from scenarios.authoring import lint
-from scenarios.authoring.loader import ScenarioFileError, load_scenario
+from scenarios.authoring.loader import load_scenario
+from scenarios.problems import ScenarioFileError
 from scenarios.routes.planner import road_map_for
 
 ROOT = Path(__file__).resolve().parents[2]
