@@ -112,6 +112,7 @@ class PropBlocks:
         self.passable = left_ok | right_ok
         self._left_ok, self._right_ok = left_ok, right_ok
         self.n = len(self.w)
+        self._room = g.room
         self.blocked = np.zeros(g.n, dtype=bool)
         self.blocked[self.w] = True
 
@@ -120,7 +121,7 @@ class PropBlocks:
 
         Near: within ``reach`` [m] of the block's arc length interval.
         """
-        k = np.flatnonzero(self.blocked[w])
+        k = self.blocked.take(w).nonzero()[0]
         if not len(k):
             return k, k
         on = w[k][:, None] == self.w[None]
@@ -172,15 +173,15 @@ class PropBlocks:
             heading += turn
         return off
 
-    def hold(self, w: np.ndarray, s: np.ndarray, s_new: np.ndarray, off: np.ndarray):
+    def hold(self, w: np.ndarray, s: np.ndarray, s_new: np.ndarray, lateral):
         """Hold walkers at ``sa`` before blocks with no way around.
 
         Args:
             w: ``(K,)`` walkway ids.
             s: ``(K,)`` arc lengths before the step [m].
             s_new: ``(K,)`` arc lengths after it [m] (changed in place).
-            off: ``(K,)`` nominal offsets [m]: only walkers inside a block's
-                offset interval wait.
+            lateral: ``(K,)`` the walkers' offsets as fractions of the walkway's
+                room: only walkers inside a block's offset interval wait.
 
         Returns:
             ``s_new`` and a ``(K,)`` mask of the held walkers.
@@ -190,7 +191,7 @@ class PropBlocks:
         if not len(rows):
             return s_new, held
         stop = self.sa[b]
-        o = off[rows]
+        o = lateral[rows] * self._room.take(w[rows])
         wait = ~self.passable[b] & (o > self.la[b]) & (o < self.lb[b])
         wait &= s[rows] <= stop + 1e-9
         wait &= s_new[rows] > stop

@@ -338,8 +338,7 @@ class Pedestrians:
                 self.waiting[rows] = hold
                 s_new = s + ds
         if self.props is not None:  # no way around a prop: wait before it
-            nominal = self.lateral[rows] * g.room.take(w)
-            s_new, _ = self.props.hold(w, s, s_new, nominal)
+            s_new, _ = self.props.hold(w, s, s_new, self.lateral[rows])
         s = s_new
         jay = None
         if np.count_nonzero(s > wt[:, WALK_LENGTH]):
