@@ -3,8 +3,8 @@
 - `ConvBNRelu`, `ConvBlock`: the paper code's U-Net decoder blocks
   (E2E:x13/model.py), Kaiming-normal (relu) initialised like there.
 - `RGBNormalize`: ImageNet normalisation of a 0..255 RGB tensor inside the model.
-- `one_hot_ignore`, `bce_dice_loss`: the segmentation target and loss
-  (REFERENCE §1.4).
+- `one_hot_ignore`, `bce_dice_loss`: the segmentation target and loss (BCE +
+  Dice over all pixels and classes).
 """
 
 from __future__ import annotations

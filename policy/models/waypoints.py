@@ -212,8 +212,8 @@ class WaypointBaseline(nn.Module):
         """Predict waypoints.
 
         Args:
-            batch: dict with this model's ``INPUTS`` (see policy_api: rgb (B,3,H,W)
-                0..255, lidar (B,2,256,256), speed (B,1) m/s, target_point (B,2) m).
+            batch: dict with this model's ``INPUTS``: rgb (B,3,H,W) 0..255, lidar
+                (B,2,256,256), speed (B,1) m/s, target_point (B,2) m.
             with_losses: also put ``losses(outputs, batch)`` under "losses" (needs
                 batch["waypoints"]).
 

@@ -1,6 +1,6 @@
 """x13: the paper's model (RGB + depth -> segmentation, SDC, waypoints, MLP controls).
 
-Architecture (paper §III, E2E:x13/model.py; REFERENCE §1.2):
+Architecture (paper §III, E2E:x13/model.py):
 
 - RGB encoder EfficientNet-B3 (taps f0..f8), U-Net decoder to 23 sigmoid classes.
 - tls head GAP(f8) -> Linear(1536, 2) -> ReLU = [red_light, stop_sign];
@@ -381,7 +381,7 @@ class X13(nn.Module):
         }
 
     def mgn_shared_params(self) -> dict[str, nn.Parameter]:
-        """Task -> shared weight for MGN gradient norms (REFERENCE §1.5).
+        """Task -> shared weight for MGN gradient norms (the paper's MGN, §III).
 
         seg/redl/stops -> the RGB encoder's last 1x1 conv weight (paper params[335]);
         wp/str/thr/brk -> the fusion 1x1 conv weight (params[679]; s13: [380]).
