@@ -2,7 +2,7 @@
 
 Commands::
 
-    leaderboard run --routes town05_long [--scenarios none|all|FILE]
+    leaderboard run --routes town05_long [--scenarios none|all|FILE.json|FILE.xml|DIR]
         [--weather NAME|all] [--agent expert|SPEC] [--agent-config FILE]
         [--track sensors|rgbd|privileged] [--repetitions N] [--seed S]
         [--checkpoint results.json] [--resume | --overwrite] [--workers N]
@@ -52,7 +52,11 @@ def _add_run(sub) -> None:
         "--routes", default="town05_long", help="suite name (see `list`) or FILE.xml"
     )
     p.add_argument("--routes-subset", default=None, help="route positions, e.g. 0,3-5")
-    p.add_argument("--scenarios", default="none", help="none | all | FILE.json")
+    p.add_argument(
+        "--scenarios",
+        default="none",
+        help="none | all | FILE.json | authored FILE.xml | DIR of .xml",
+    )
     p.add_argument("--weather", default=None, help="preset name or 'all' (cycle)")
     p.add_argument("--agent", default="expert", help="expert|dummy|constant|SPEC")
     p.add_argument("--agent-config", default="", help="file given to agent.setup")
@@ -139,9 +143,10 @@ def _config(a) -> RunConfig:
             f"--agent-config: expected an existing file: got {a.agent_config!r}; to "
             "fix, check the path"
         )
-    if a.scenarios not in ("none", "all") and not Path(a.scenarios).is_file():
+    p = Path(a.scenarios)
+    if a.scenarios not in ("none", "all") and not (p.is_file() or p.is_dir()):
         raise UsageError(
-            f"--scenarios: expected none, all or an existing file: got "
+            f"--scenarios: expected none, all, an existing file or a directory: got "
             f"{a.scenarios!r}; to fix, check the path"
         )
     return RunConfig(

@@ -182,6 +182,8 @@ class Episode:
         recorder: None or a ``RouteVideo`` fed every ``REC_EVERY`` steps.
         progress: None or ``callback(fraction, info)`` about once a simulated
             second (fraction of the route completed, 0..1).
+        authored: None or the route's authored scenarios
+            (``scenario_sets.Authored``), stepped before each advance.
     """
 
     def __init__(
@@ -197,6 +199,7 @@ class Episode:
         step_budget: float,
         recorder=None,
         progress: Callable[[float, dict], None] | None = None,
+        authored=None,
     ) -> None:
         self.world, self.obs, self.agent, self.specs = world, obs, agent, specs
         self.events, self.ep, self.monitor = events, ep, monitor
@@ -213,6 +216,7 @@ class Episode:
         self._has_events = bool(events.events)
         self._marks = EventMarks(events) if self._has_events else None
         self._last_report = -1.0
+        self._authored = authored if authored else None
 
     def tick(self) -> StopReason | None:
         """One control step; the monitor's stop reason, or None to go on.
@@ -238,6 +242,9 @@ class Episode:
         actions = events.step(world) if has_events else None
         if has_events:  # an event may perturb the ego (Scenario1's noise)
             control = events.change_control(control)
+        authored = self._authored
+        if authored is not None:  # triggers on the ego's pose, actors to time t
+            authored.step(world, self.obs.time, self.obs.ego)
         world.advance([control], actions or None)
         self.frame += 1
         obs = self.obs = world.observe()
@@ -266,6 +273,8 @@ class Episode:
         )
         if has_events:
             self._marks.mark(ep, row)
+        if authored is not None:
+            authored.mark(ep, row)
         if self.recorder is not None and self.frame % REC_EVERY == 0:
             self.recorder.add(obs, world)
         stop = self.monitor.update_values(*ep.motion(row))

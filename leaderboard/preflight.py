@@ -22,6 +22,9 @@ Refused:
   ``<weather>`` out of range, off-road waypoints, unplannable legs, routes shorter
   than ``scenarios.authoring.lint.MIN_ROUTE_LENGTH``), or a route the planner
   cannot plan whole;
+* authored MJCF scenarios (``--scenarios FILE.xml`` or a directory of them): any
+  problem of ``python -m scenarios check``, a town that none of the run's routes is
+  in, or a placement that does not resolve in the routes' town;
 * scenario files: any problem (invalid JSON, NaN/Infinity, unknown towns or types,
   non-numeric transforms; for a user's file also triggers off the lanes);
 * the checkpoint: see ``leaderboard.resume``.
@@ -42,11 +45,12 @@ from leaderboard import agents as ag
 from leaderboard import resume
 from leaderboard.jobs import load_suite, plan_jobs
 from leaderboard.results import Results
+from leaderboard.scenario_sets import ScenarioSet, ScenarioSetError
 from leaderboard.types import Job, RunConfig
 from scenarios import scenario_file
 from scenarios.authoring import lint
 from scenarios.routes import suites
-from scenarios.routes.planner import RoutePlanningError, plan_route
+from scenarios.routes.planner import RoutePlanningError, plan_route, planner_for
 from worlds.errors import MjtownError
 
 _TRACK_RANK = {ag.Track.SENSORS: 0, ag.Track.RGBD: 1, ag.Track.PRIVILEGED: 2}
@@ -101,6 +105,7 @@ def check(config: RunConfig) -> Plan:
     check_routes(suite, positions)
     scen = scenario_paths(config, suite, positions)
     check_scenarios(config, scen)
+    check_authored(config, [suite.routes[i].town for i in positions])
     inputs = resume.inputs_block(config, suite.files, scen)
     try:
         ckpt = resume.check_checkpoint(config, inputs, len(jobs))
@@ -246,19 +251,47 @@ def check_routes(suite: suites.Suite, positions: list[int]) -> None:
 def scenario_paths(
     config: RunConfig, suite: suites.Suite, positions: list[int]
 ) -> list[Path]:
-    """The scenario files the run reads (none, each town's generated file, or FILE)."""
+    """The scenario files the run reads.
+
+    None, each town's generated file, the JSON FILE, or the authored MJCF scenario
+    files (one ``.xml`` or a directory's).
+    """
     spec = config.scenario_set
     if spec == "none":
         return []
     if spec != "all":
-        return [Path(spec)]
+        sset = _scenario_set(spec)
+        return list(sset.authored) if sset.authored else [Path(spec)]
     towns = sorted({suite.routes[i].town for i in positions})
     return [p for p in map(scenario_file.all_file, towns) if p.is_file()]
 
 
+def _scenario_set(spec: str) -> ScenarioSet:
+    try:
+        return ScenarioSet.parse(spec)
+    except ScenarioSetError as exc:
+        raise PreflightError(str(exc)) from None
+
+
+def check_authored(config: RunConfig, towns: list[str]) -> None:
+    """Authored scenarios: each loads, fits a town of the run and is placeable."""
+    sset = _scenario_set(config.scenario_set)
+    if not sset.authored:
+        return
+    try:
+        sset.check(towns, lambda town: planner_for(town).road_map)
+    except ScenarioSetError as exc:
+        raise PreflightError(str(exc)) from None
+
+
 def check_scenarios(config: RunConfig, paths: list[Path]) -> None:
-    """Read every scenario file; a user's file is also checked against the lanes."""
+    """Read every scenario file; a user's file is also checked against the lanes.
+
+    Authored MJCF scenarios are checked by ``check_authored`` instead.
+    """
     own = config.scenario_set not in ("none", "all")
+    if own and _scenario_set(config.scenario_set).authored:
+        return
     for path in paths:
         try:
             text = path.read_text(encoding="utf-8")

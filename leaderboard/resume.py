@@ -26,8 +26,8 @@ from collections.abc import Iterable, Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
-from leaderboard.jobs import RunConfig
 from leaderboard.results import Results
+from leaderboard.types import RunConfig
 from worlds.errors import MjtownError
 
 INPUTS_FORMAT = 1

@@ -47,6 +47,7 @@ from leaderboard.criteria import OnlineMonitor
 from leaderboard.episode import Drive, Episode, actor_names, recorder_specs
 from leaderboard.jobs import load_suite
 from leaderboard.record import EpisodeHeader, EpisodeLog
+from leaderboard.scenario_sets import ScenarioSet
 from leaderboard.types import (
     AGENT_SETUP,
     DIVERGED,
@@ -189,9 +190,11 @@ class RouteRunner:
             ) from exc
         agent, specs, track = self._build_agent()
         try:
-            events = self._build_events(job, route, dense)
+            events, authored = self._build_events(job, route, dense)
             weather_name, weather = self._weather(job, route)
-            world, obs = self._reset_world(job, route, dense, specs, events, weather)
+            world, obs = self._reset_world(
+                job, route, dense, specs, events, authored, weather
+            )
             ep = self._episode_log(
                 job, route, dense, road_map, world, weather_name, track
             )
@@ -216,12 +219,13 @@ class RouteRunner:
 
             episode = Episode(
                 world, obs, agent, specs, events, ep, monitor, self._actors,
-                self.config.step_budget, recorder, progress,
+                self.config.step_budget, recorder, progress, authored,
             )  # fmt: skip
             drive = episode.drive()
             return self._finish(
-                job, route, ep, road_map, monitor, events, drive, specs, track, t_wall
-            )
+                job, route, ep, road_map, monitor, events, authored, drive, specs,
+                track, t_wall,
+            )  # fmt: skip
         finally:
             with contextlib.suppress(Exception):
                 agent.destroy()
@@ -251,14 +255,18 @@ class RouteRunner:
             raise
         return agent, specs, str(track)
 
-    def _build_events(self, job: Job, route, dense) -> ScenarioEvents:
-        """The route's scenario events, seeded from the job (``NotDriven`` if not)."""
-        scen = self.config.scenario_set
+    def _build_events(self, job: Job, route, dense):
+        """The route's scenario events (seeded from the job) and authored scenarios.
+
+        Returns ``(ScenarioEvents, Authored)``; ``NotDriven`` if they cannot be built.
+        """
+        sset = ScenarioSet.parse(self.config.scenario_set)
         r_events = np.random.default_rng(job.seed).spawn(1)[0]
         try:
-            configs = scenario_file.resolve(scen, route.town)
-            mode = "normal" if scen == "none" else "adversarial"
-            return ScenarioEvents.build(dense, configs, route.town, r_events, mode)
+            configs = scenario_file.resolve(sset.events, route.town)
+            mode = "normal" if sset.events == "none" else "adversarial"
+            events = ScenarioEvents.build(dense, configs, route.town, r_events, mode)
+            return events, sset.attached(route.town)
         except Exception as exc:
             raise NotDriven(
                 SIM_CRASHED, f"scenario build failed: {exc}", "Crashed"
@@ -270,7 +278,7 @@ class RouteRunner:
         w = wx.Weather.from_dict(route.weather)
         return wx.preset_name(w) or "route", w
 
-    def _reset_world(self, job: Job, route, dense, specs, events, weather):
+    def _reset_world(self, job: Job, route, dense, specs, events, authored, weather):
         """The route's world (built or reused), reset at the route's start."""
         cfg = self.config
         world_specs = list(specs) + (recorder_specs() if cfg.record else [])
@@ -279,7 +287,7 @@ class RouteRunner:
             if cfg.traffic
             else None
         )
-        hooks = events.mjcf_hooks
+        hooks = list(events.mjcf_hooks) + authored.mjcf_hooks
         key = (route.town, weather, tuple(world_specs), traffic)
 
         def build():
@@ -302,6 +310,7 @@ class RouteRunner:
                 spawn=Pose2D(float(p0[0]), float(p0[1]), yaw0, float(p0[2])),
             )
             events.setup(world)
+            authored.setup(world)
         except Exception as exc:
             self.close_world()
             log.error("world build failed: %s", traceback.format_exc())
@@ -366,15 +375,15 @@ class RouteRunner:
             raise NotDriven(AGENT_SETUP, f"set_global_plan: {exc}") from exc
 
     def _finish(
-        self, job, route, ep, road_map, monitor, events, drive: Drive, specs, track,
-        t_wall: float,
+        self, job, route, ep, road_map, monitor, events, authored, drive: Drive,
+        specs, track, t_wall: float,
     ) -> RouteResult:  # fmt: skip
         """Freeze the log, release what must not be reused, judge the route."""
         cfg = self.config
         if drive.failure == SIM_CRASHED:
             self.close_world()
         ep.freeze()
-        if drive.failure == DIVERGED or events.mjcf_hooks:
+        if drive.failure == DIVERGED or events.mjcf_hooks or authored:
             self.close_world()  # never reuse a world whose physics blew up
         if cfg.record:
             ep.save(Path(cfg.record) / f"route_{job.index:03d}_{route.id}.npz")
@@ -394,7 +403,11 @@ class RouteRunner:
             result.fatal = "Crashed"
         result.extra.update(sensors=outcome.sensor_icons(specs), track=track)
         if events.events:  # the scenario events that fired, in order
-            result.record["scenario_events"] = [name for _, name in ep.events]
+            result.record["scenario_events"] = [
+                name for _, name in ep.events if "/" not in name
+            ]
+        if authored:  # the authored scenarios attached, and their fired triggers
+            result.record["authored_scenarios"] = authored.describe(ep)
         return result
 
 

@@ -1,0 +1,78 @@
+"""`leaderboard run --scenarios` with authored MJCF scenarios: attached and recorded.
+
+And refused when no route of the run is in their town.
+"""
+
+from __future__ import annotations
+
+from tests._support.lb_cli import lb, records
+
+# A walker on a timer, 12 m to the side of Tiny's lane 0 (off every smoke route):
+# it starts walking at t = 1.0 s whatever the ego does.
+WALKER = """<mujoco model="tinywalk">
+  <custom><text name="mjtown" data='{
+    "name": "tinywalk", "description": "A walker on a timer, off the road.",
+    "town": "Tiny",
+    "placement": {"lane": 0, "s": 20.0},
+    "actors": [{"body": "w", "path": [[0, -14], [0, -12]], "speed": 1.0,
+                "trigger": {"time": 1.0}}]
+  }'/></custom>
+  <worldbody>
+    <body name="w" childclass="pedestrian">
+      <geom type="capsule" size="0.2 0.5" pos="0 0 1"/>
+    </body>
+  </worldbody>
+</mujoco>
+"""
+
+
+def test_an_authored_scenario_is_attached_and_its_trigger_recorded(tmp_path):
+    scen = tmp_path / "scen"
+    scen.mkdir()
+    (scen / "tinywalk.xml").write_text(WALKER)
+    ckpt = tmp_path / "r.json"
+    p = lb(
+        "run", "--routes", "smoke", "--routes-subset", "0", "--agent", "expert",
+        "--scenarios", str(scen), "--checkpoint", str(ckpt), "-q",
+    )  # fmt: skip
+    assert p.returncode == 0, p.stderr
+    (rec,) = records(ckpt)
+    assert rec["status"] == "Completed"
+    assert rec["authored_scenarios"] == [
+        {
+            "name": "tinywalk",
+            "file": str(scen / "tinywalk.xml"),
+            "town": "Tiny",
+            "actors": ["w"],
+            # Row 20 is the step from t = 1.00 s (20 control steps of 0.05 s).
+            "triggers": [{"actor": "w", "step": 20, "t": 1.0}],
+        }
+    ]
+    assert "scenario_events" not in rec  # no scenario events were built
+    assert sum(map(len, rec["infractions"].values())) == 0
+
+
+def test_an_authored_scenario_of_another_town_is_refused_before_any_route(tmp_path):
+    ckpt = tmp_path / "r.json"
+    p = lb(
+        "run", "--routes", "smoke", "--scenarios",
+        "scenarios/examples/broken_truck.xml", "--checkpoint", str(ckpt),
+    )  # fmt: skip
+    assert p.returncode == 2
+    line = p.stderr.strip().splitlines()[-1]
+    assert line.startswith(
+        "leaderboard: error: scenarios/examples/broken_truck.xml:19: metadata "
+        "town: the scenario is written for Town05: the run's routes are in Tiny; "
+        "to fix, run it on routes in Town05"
+    ), line
+    assert not ckpt.exists()
+
+
+def test_an_empty_scenario_directory_is_refused(tmp_path):
+    p = lb(
+        "run", "--routes", "smoke", "--scenarios", str(tmp_path),
+        "--checkpoint", str(tmp_path / "r.json"),
+    )  # fmt: skip
+    assert p.returncode == 2
+    line = p.stderr.strip().splitlines()[-1]
+    assert "expected authored MJCF scenario .xml files in the directory" in line
