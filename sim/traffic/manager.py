@@ -111,10 +111,12 @@ class Traffic:
         self.cull.update(self.data.mocap_pos, _states(egos))
 
     def set_static_obstacles(self, pos, yaw, half_extent) -> int:
-        """The static props (oriented boxes) in the town, for the pedestrians.
+        """The static props (oriented boxes) in the town.
 
         Walkers step around props on the sidewalks, or wait where there is no way
-        around (``sim.traffic.pedestrians.props``).
+        around (``sim.traffic.pedestrians.props``); NPC vehicles stop behind a
+        prop in their lane or pass it by a free neighbour lane
+        (``Vehicles.set_static_obstacles``).
 
         Args:
             pos: ``(K, 3)`` footprint centres [m] (z: the bottom of the prop).
@@ -124,6 +126,9 @@ class Traffic:
         Returns:
             The number of sidewalk blocks they make (0: no prop on a sidewalk).
         """
+        half = np.asarray(half_extent, dtype=np.float64).reshape(-1, 2)
+        length, width = 2.0 * half[:, 0], 2.0 * half[:, 1]
+        self.vehicles.set_static_obstacles(pos, yaw, length, width)
         if self.pedestrians is None:
             return 0
         return self.pedestrians.set_props(pos, yaw, half_extent)
