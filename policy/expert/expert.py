@@ -12,8 +12,11 @@ Per step (20 Hz):
    0.75)`` (gains 5 / 0.5 / 1, n 40). Braking for a hazard: throttle 0, steer x 0.5,
    brake 1.
 4. Hazards, one rule each (``policy.expert.hazards``), each with its flag:
-   vehicles, pedestrians, red or yellow lights, stop signs; plus the junction
-   yield, the creep fallback and overtaking (``policy.expert.overtake``).
+   obstacles (vehicles, props, cyclists: anything but pedestrians), pedestrians,
+   red or yellow lights, stop signs; plus the junction yield, the creep fallback
+   and overtaking (``policy.expert.overtake``). Obstacles and pedestrians come
+   from the world's ``actors()`` snapshot: every actor of the town, of any owner
+   (traffic, scenario events, authored scenarios, other egos).
 
 Additions to TF's 2021 expert (each switchable in ``ExpertConfig``, documented in
 its rule's module): the route corridor instead of TF's cone for vehicles, a
@@ -41,8 +44,9 @@ from policy.expert.controllers import PIDController
 from policy.expert.hazards.creep import CreepRule
 from policy.expert.hazards.junction import JunctionYieldRule
 from policy.expert.hazards.lights import LightRule
+from policy.expert.hazards.obstacles import ObstacleRule
+from policy.expert.hazards.scene import Scene, SceneReader
 from policy.expert.hazards.stop_signs import StopSignRule
-from policy.expert.hazards.vehicles import VehicleRule
 from policy.expert.hazards.walkers import WalkerRule
 from policy.expert.overtake import Overtaker
 from policy.expert.planner import RoutePlanner, smooth_lane_changes
@@ -86,8 +90,11 @@ class ExpertAgent(AutonomousAgent):
     ``is_stop_sign_present``, ``should_brake``, ``should_slow``, ``creeping``; the
     targets ``near_point`` (2,), ``target_point`` (2,) (the far node, TF's
     ``x_command/y_command``), ``command`` (its RoadOption), ``target_speed``,
-    ``angle_near`` / ``angle_far`` [deg], ``hazard_vehicle`` / ``hazard_walker``
-    (index or -1) and ``measurements()`` as a dict.
+    ``angle_near`` / ``angle_far`` [deg], ``hazard_vehicle`` (the obstacle braked
+    for: any non-pedestrian actor) / ``hazard_walker`` (rows of the world's
+    ``actors()`` snapshot, or -1), ``hazard_ids`` (their actor ids, "" for none)
+    and ``measurements()`` as a dict. ``is_vehicle_present`` is set for any
+    obstacle (TF's name).
 
     Args:
         config_path: unused ("" or a path); ``config`` sets the tunables.
@@ -100,7 +107,6 @@ class ExpertAgent(AutonomousAgent):
     def __init__(self, config_path: str = "", config: ExpertConfig | None = None):
         self.config = config or ExpertConfig()
         self._dense_plan = None
-        self.walker_rule = WalkerRule(self.config)  # its model cache outlives routes
         super().__init__(config_path)
 
     # ------------------------------------------------------------------ lifecycle
@@ -116,7 +122,10 @@ class ExpertAgent(AutonomousAgent):
         self._idx = 0
         self._far_ready = False
         self._last_t: float | None = None
-        self.vehicle_rule = VehicleRule(cfg)
+        self.vehicle_rule = ObstacleRule(cfg)
+        self.walker_rule = WalkerRule(cfg)
+        self._scenes = SceneReader()
+        self.scene: Scene | None = None
         self.light_rule = LightRule(cfg)
         self.sign_rule = StopSignRule(cfg)
         self.yield_rule = JunctionYieldRule(cfg)
@@ -134,6 +143,7 @@ class ExpertAgent(AutonomousAgent):
         self.creeping = False
         self.hazard_vehicle = -1
         self.hazard_walker = -1
+        self.hazard_ids = ("", "")
         self.near_point = np.zeros(2)
         self.target_point = np.zeros(2)
         self.command = 4
@@ -245,6 +255,7 @@ class ExpertAgent(AutonomousAgent):
 
         vc = cfg.vehicles
         s1 = max(vc.min_range, vc.speed_gain * abs(speed))
+        self.scene = scene = self._scenes.read(self.world)
         veh = self.vehicle_rule.hazard(self, x, y, yaw, s1, s_ego)
         veh = self.overtake.step(self, x, y, yaw, speed, s_ego, s1, veh, t, dt)
         ped = self.walker_rule.hazard(self, x, y, yaw, s1, s_ego, float(st.position[2]))
@@ -253,7 +264,7 @@ class ExpertAgent(AutonomousAgent):
         if veh < 0 and yv >= 0:
             light_cap = y_cap if light_cap is None else min(light_cap, y_cap or 99.0)
             if y_brake:
-                veh = yv
+                veh = scene.vehicle_row(yv)
         sign, sign_cap = self.sign_rule.hazard(self, x, y, yaw, speed, s_ego)
         caps = [c for c in (light_cap, sign_cap) if c is not None]
         stop_cap = min(caps) if caps else None
@@ -273,6 +284,7 @@ class ExpertAgent(AutonomousAgent):
         self.is_pedestrian_present = ped >= 0
         self.is_stop_sign_present = sign
         self.hazard_vehicle, self.hazard_walker = max(veh, -1), ped
+        self.hazard_ids = (scene.actor_id(max(veh, -1)), scene.actor_id(ped))
         self.should_brake, self.should_slow = brake, slow
         if brake:
             target = 0.0

@@ -1,11 +1,14 @@
-"""The expert passes a lane-blocking vehicle by the neighbour or the opposite lane.
+"""The expert passes a lane-blocking obstacle by the neighbour or the opposite lane.
 
-A vehicle counts as blocking when it is the expert's vehicle hazard, slower than
-``blocker_speed`` (or, as a slow leader, than ``slow_speed``: then only a
+The obstacle is any actor of the world's snapshot the expert brakes for (an NPC
+vehicle, a scenario event's car, an authored prop or broken-down van; indices are
+snapshot rows). It counts as blocking when it is the expert's obstacle hazard,
+slower than ``blocker_speed`` (or, as a slow leader, than ``slow_speed``: then only a
 same-direction lane is tried, after ``slow_wait`` s following it), not waiting at
 a junction (its front more than ``junction_clear`` before a lane end into a
-junction, not on a connector) and not queueing (no other vehicle within
-``queue_gap`` ahead of it). Once the ego has stood (slower than 1 m/s) behind the
+junction, not on a connector; for an obstacle that is not an NPC vehicle, by
+the route's lanes and junction entries) and not queueing (no other vehicle
+within ``queue_gap`` ahead of it). Once the ego has stood (slower than 1 m/s) behind the
 same blocker for ``wait`` s, the expert tries, in order, the same-direction lane
 to its left, the one to its right, and the opposite lane (left of the leftmost
 lane, where a lane of the other direction lies there), taking the first that is
@@ -21,7 +24,8 @@ clear:
 * clear (same direction): no vehicle in the target lane from ``rear_min`` (or
   ``rear_time`` s at its speed, found along the lane graph) behind the ego to
   ``ahead_clear`` beyond the return, except vehicles ahead faster than the
-  expert's cruise speed; no pedestrian on the shifted path;
+  expert's cruise speed; no other obstacle (props, event cars) reaching the
+  target lane over that window; no pedestrian on the shifted path;
 * clear long enough (opposite lane, as CARLA 2.0's reference drivers): no
   vehicle in the lane over the manoeuvre, and every oncoming vehicle (found
   along the lane graph, around bends and out of junctions) reaches the return
@@ -45,6 +49,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from policy.expert.hazards import geometry as G
+from policy.expert.hazards.scene import box_distance
 from sim import car_constants as cc
 
 IDLE, PASSING = 0, 1
@@ -101,7 +106,7 @@ class Overtaker:
 
     Attributes:
         phase: ``IDLE`` or ``PASSING``.
-        blocker: vehicle index being waited for or passed, -1 if none.
+        blocker: snapshot row of the obstacle waited for or passed, -1 if none.
         side: "left", "right" or "opposite" while passing, else "".
         passes: manoeuvres started on this route; aborts: of them abandoned.
     """
@@ -146,7 +151,7 @@ class Overtaker:
             return self._passing(agent, x, y, yaw, s_ego, s1, t)
         cand = veh
         if cand < 0 and self.blocker >= 0:  # following: the hazard comes and goes
-            s_blk = _route_s(agent, agent.world.traffic.vehicles, self.blocker)
+            s_blk = _route_s(agent, self.blocker)
             if s_blk is not None and 0.0 < s_blk - s_ego < s1 + 10.0:
                 cand = self.blocker
         kind = 0 if cand < 0 or t < self._t_ok else self._blocks(agent, cand)
@@ -155,7 +160,7 @@ class Overtaker:
             return veh
         if cand != self.blocker:
             self._wait, self.blocker = 0.0, cand
-        v_blk = float(agent.world.traffic.vehicles.speed[cand])
+        v_blk = agent.scene.speed(cand, agent.world.traffic)
         if speed < (1.0 if kind == 1 else v_blk + 1.5):
             self._wait += dt
         if self._wait < (cfg.wait if kind == 1 else cfg.slow_wait):
@@ -172,33 +177,68 @@ class Overtaker:
         return veh
 
     def _blocks(self, agent, i: int) -> int:
-        """1: vehicle ``i`` blocks (stopped), 2: a slow leader, 0: neither.
+        """1: obstacle ``i`` (a snapshot row) blocks, 2: a slow leader, 0: neither.
 
-        Either way off junctions and not in a queue.
+        Either way off junctions and not in a queue: an NPC vehicle by its lane
+        (not on a connector, not within ``junction_clear`` of a lane end into a
+        junction, no other NPC within ``queue_gap`` ahead on its lane); any other
+        obstacle by the route (not on a junction lane of the route, no junction
+        entry of the route within ``junction_clear`` of its front, no other
+        obstacle in the corridor within ``queue_gap`` of its front).
         """
-        cfg = self.config
+        cfg, scene = self.config, agent.scene
+        k = int(scene.traffic_k[i])
+        if k < 0:
+            return self._blocks_other(agent, i)
         v = agent.world.traffic.vehicles
         g = v.graph
-        if not v.active[i] or float(v.speed[i]) >= cfg.slow_speed:
+        if not v.active[k] or float(v.speed[k]) >= cfg.slow_speed:
             return 0
-        lane = int(v.lane[i])
+        lane = int(v.lane[k])
         if g.is_conn[lane]:
             return False
-        to_end = float(g.length[lane] - v.s[i] - 0.5 * v.length[i])
+        to_end = float(g.length[lane] - v.s[k] - 0.5 * v.length[k])
         if g.enters_junction[lane] and to_end < cfg.junction_clear:
             return False
-        ahead = v.active & (v.lane == lane) & (v.s > v.s[i])
-        gap = v.s[ahead] - 0.5 * v.length[ahead] - (v.s[i] + 0.5 * v.length[i])
+        ahead = v.active & (v.lane == lane) & (v.s > v.s[k])
+        gap = v.s[ahead] - 0.5 * v.length[ahead] - (v.s[k] + 0.5 * v.length[k])
         if (gap < cfg.queue_gap).any():
             return 0
-        return 1 if float(v.speed[i]) < cfg.blocker_speed else 2
+        return 1 if float(v.speed[k]) < cfg.blocker_speed else 2
+
+    def _blocks_other(self, agent, i: int) -> int:
+        """``_blocks`` for an obstacle that is not an NPC vehicle (props, events)."""
+        cfg, scene = self.config, agent.scene
+        snap, rm, r = scene.snap, agent.world.road_map, agent.route
+        spd = scene.speed(i)
+        if not snap.active[i] or spd >= cfg.slow_speed:
+            return 0
+        s_blk = _route_s(agent, i)
+        if s_blk is None:
+            return 0
+        j = min(int(np.searchsorted(r.s_cum, s_blk)), len(r.lanes) - 1)
+        if rm.lanes[int(r.lanes[j])].junction_id >= 0:
+            return 0
+        front = s_blk + float(snap.half_extent[i, 0])
+        ent = agent._events.entry_s
+        if ((ent >= s_blk) & (ent < front + cfg.junction_clear)).any():
+            return 0
+        others = scene.obstacles[scene.obstacles != i]
+        path = agent.corridor_path(front, front + cfg.queue_gap)
+        if len(others) and len(path):
+            half = 0.5 * cc.WIDTH + 0.5
+            d = box_distance(
+                path, snap.pos[others], snap.yaw[others], snap.half_extent[others]
+            )
+            if (d <= half).any():
+                return 0
+        return 1 if spd < cfg.blocker_speed else 2
 
     # ------------------------------------------------------------------ plan
     def _plan(self, agent, side, s_ego, i):
         """The shifted span for ``side``, or None where no such lane is there."""
         cfg, rm, r = self.config, agent.world.road_map, agent.route
-        v = agent.world.traffic.vehicles
-        g = v.graph
+        g = agent.world.traffic.vehicles.graph
         idx = agent._idx
         lane = int(r.lanes[idx])
         if rm.lanes[lane].junction_id >= 0:
@@ -214,10 +254,10 @@ class Overtaker:
         w = 0.5 * float(g.width[lane] + g.width[other])
         if side == "right":
             w = -w
-        s_blk = _route_s(agent, v, i)
+        s_blk = _route_s(agent, i)
         if s_blk is None:
             return None
-        half = 0.5 * float(v.length[i])
+        half = float(agent.scene.snap.half_extent[i, 0])
         s_a = s_ego
         s_b = s_blk + half + cfg.past
         s_end = s_b + cfg.ramp
@@ -263,12 +303,17 @@ class Overtaker:
         return base + f[:, None] * nrm
 
     def _clear(self, agent, plan, s_ego, i) -> bool:
-        """No vehicle in the target lane's window and no walker on the path.
+        """No obstacle in the target lane's window and no walker on the path.
 
-        Positions are taken in the frame of the unshifted route point nearest the
-        ego (x along the route, y to its left).
+        NPC vehicles as described in the module docstring (the lane graph for
+        those coming); any other obstacle (props, event cars; not the blocker
+        ``i``, a snapshot row) whose footprint reaches the target lane's band
+        over the window. Positions are taken in the frame of the unshifted route
+        point nearest the ego (x along the route, y to its left).
         """
-        cfg = self.config
+        cfg, scene = self.config, agent.scene
+        snap = scene.snap
+        k_blk = int(scene.traffic_k[i])
         v = agent.world.traffic.vehicles
         base = self._base if self._base is not None else agent._pts
         x, y = float(base[agent._idx, 0]), float(base[agent._idx, 1])
@@ -279,7 +324,8 @@ class Overtaker:
         lat = -dx * s + dy * c
         w = plan["w"]
         in_lane = v.active & (np.abs(lat - w) < 0.5 * abs(w) + 0.6)
-        in_lane[i] = False
+        if k_blk >= 0:
+            in_lane[k_blk] = False
         head = np.cos(v.yaw - yaw)
         span = plan["s_end"] - s_ego
         if plan["side"] == "opposite":
@@ -288,7 +334,8 @@ class Overtaker:
                 return False  # something in the lane over the manoeuvre
             # Oncoming along the lane graph (around bends and out of junctions).
             reach = _upstream(v, *plan["ref"], 200.0)
-            reach[i] = np.inf
+            if k_blk >= 0:
+                reach[k_blk] = np.inf
             if (reach < v.speed * (t_man + cfg.oncoming_time) + 5.0).any():
                 return False
         else:
@@ -298,22 +345,37 @@ class Overtaker:
             if ahead.any():
                 return False
             dist = _upstream(v, *plan["ref"], 150.0) - cc.LENGTH
-            dist[i] = np.inf
+            if k_blk >= 0:
+                dist[k_blk] = np.inf
             if ((dist < cfg.rear_min) | (dist < v.speed * cfg.rear_time)).any():
+                return False
+        # Other obstacles (not NPC vehicles) reaching the target lane's band.
+        o = scene.obstacles[~scene.is_traffic[scene.obstacles]]
+        o = o[o != i]
+        if len(o):
+            odx, ody = snap.pos[o, 0] - x, snap.pos[o, 1] - y
+            o_along = odx * c + ody * s
+            o_lat = -odx * s + ody * c
+            rel = snap.yaw[o] - yaw
+            he = snap.half_extent[o]
+            e_lat = np.abs(np.sin(rel)) * he[:, 0] + np.abs(np.cos(rel)) * he[:, 1]
+            e_lon = np.abs(np.cos(rel)) * he[:, 0] + np.abs(np.sin(rel)) * he[:, 1]
+            band = np.abs(o_lat - w) - e_lat < 0.5 * abs(w) + 0.6
+            lo = -cfg.rear_min if plan["side"] == "opposite" else -cc.LENGTH
+            hi = span if plan["side"] == "opposite" else span + cfg.ahead_clear
+            if (band & (o_along + e_lon > lo) & (o_along - e_lon < hi)).any():
                 return False
         # Walkers on the shifted path.
         pts = self._shifted(agent, plan)
         r = agent.route
         sel = (r.s_cum >= s_ego) & (r.s_cum <= plan["s_end"] + 5.0)
-        walkers = agent.walker_rule.walkers(agent.world)
-        if walkers is not None and sel.any():
-            pos, vel, _, act = walkers
-            k = np.flatnonzero(act)
-            if len(k):
-                samples = np.stack([pos[k, :2], pos[k, :2] + 2.0 * vel[k]], axis=1)
-                half = 0.5 * cc.WIDTH + 0.8
-                if G.in_corridor(samples, pts[sel], half).any():
-                    return False
+        k = scene.walkers
+        if len(k) and sel.any():
+            pos, vel = snap.pos[k], snap.vel[k, :2]
+            samples = np.stack([pos[:, :2], pos[:, :2] + 2.0 * vel], axis=1)
+            half = 0.5 * cc.WIDTH + 0.8
+            if G.in_corridor(samples, pts[sel], half).any():
+                return False
         return True
 
     def _start(self, agent, plan, side) -> None:
@@ -353,13 +415,15 @@ class Overtaker:
     def _follow(self, agent, plan, i) -> None:
         """A moving blocker: hold the offset until ``past`` beyond its front."""
         cfg, r, rm = self.config, agent.route, agent.world.road_map
-        v = agent.world.traffic.vehicles
-        if i < 0 or not v.active[i] or float(v.speed[i]) < 0.1:
+        scene = agent.scene
+        if i < 0 or not scene.snap.active[i]:
             return
-        s_blk = _route_s(agent, v, i)
+        if scene.speed(i, agent.world.traffic) < 0.1:
+            return
+        s_blk = _route_s(agent, i)
         if s_blk is None:
             return
-        half = 0.5 * float(v.length[i])
+        half = float(scene.snap.half_extent[i, 0])
         s_b = s_blk + half + cfg.past
         if s_b < plan["s_b"] + 0.5:
             return
@@ -371,8 +435,8 @@ class Overtaker:
         set_points(agent, self._shifted(agent, plan))
 
 
-def _route_s(agent, v, i: int):
-    """Route arc length [m] of vehicle ``i``, or None off this stretch.
+def _route_s(agent, i: int):
+    """Route arc length [m] of snapshot row ``i``, or None off this stretch.
 
     The nearest unshifted route point from 30 behind the ego to 120 ahead, if
     within 5 m of the vehicle.
@@ -382,7 +446,8 @@ def _route_s(agent, v, i: int):
     pts = (base if base is not None else agent._pts)[lo : agent._idx + 120]
     if not len(pts):
         return None
-    d2 = (pts[:, 0] - v.pos[i, 0]) ** 2 + (pts[:, 1] - v.pos[i, 1]) ** 2
+    p = agent.scene.snap.pos[i]
+    d2 = (pts[:, 0] - p[0]) ** 2 + (pts[:, 1] - p[1]) ** 2
     k = int(np.argmin(d2))
     if d2[k] > 25.0:
         return None

@@ -182,7 +182,7 @@ def test_stops_for_a_pedestrian_standing_on_the_path(world, grp):
     a = np.array(rows)
     gap = (65.0 - 0.3) - (a[:, 0] + HALF_L)
     assert res.collisions == () and gap.min() > 2.0
-    assert abs(a[-1, 1]) < 0.1 and a[-1, 2] == 0
+    assert abs(a[-1, 1]) < 0.1 and a[-1, 2] == world.actors().index("traffic/walker/0")
     assert np.hypot(*(world.traffic.pedestrians.pos[0, :2] - spot[:2])) < 0.01
 
 

@@ -1,11 +1,12 @@
 """Creep (never deadlock): move on slowly after a long block by a stopped vehicle.
 
 Stopped longer than ``after`` s for a vehicle hazard only (no walker, light or
-sign), that vehicle itself stopped and not held by a light, the expert ignores
-vehicle hazards and creeps at ``speed`` while a box of ``box`` m ahead of its
-front bumper is clear of vehicles and pedestrians (full brake otherwise);
-creeping ends when the normal rules see no vehicle, the blocking vehicle moves,
-or after ``max`` s.
+sign), that obstacle itself stopped and (an NPC vehicle) not held by a light,
+the expert ignores obstacle hazards and creeps at ``speed`` while a box of
+``box`` m ahead of its front bumper is clear of every actor of the snapshot
+(obstacles by their footprint, pedestrians by at least ``walkers.radius``; full
+brake otherwise); creeping ends when the normal rules see no obstacle, the
+blocking one moves, or after ``max`` s.
 """
 
 from __future__ import annotations
@@ -33,6 +34,7 @@ class CreepRule:
     def __init__(self, config: ExpertConfig) -> None:
         self.config = config.creep
         self.stop_speed = config.approach.stop_speed
+        self.walker_radius = config.walkers.radius
         self.reset()
 
     def reset(self) -> None:
@@ -42,11 +44,11 @@ class CreepRule:
         self._t0 = -1.0
 
     def step(self, agent, veh, ped, light, sign, speed, dt, t) -> int:
-        """Update the stuck timer and creep state; return the vehicle hazard.
+        """Update the stuck timer and creep state; return the obstacle hazard.
 
         Args:
-            agent: the ``ExpertAgent`` (world).
-            veh: the vehicle hazard (-1: none).
+            agent: the ``ExpertAgent`` (world, its ``scene`` this step).
+            veh: the obstacle hazard, a snapshot row (-1: none).
             ped: the walker hazard (-1: none).
             light: a light stops the ego.
             sign: a stop sign stops the ego.
@@ -55,24 +57,24 @@ class CreepRule:
             t: time [s].
 
         Returns:
-            The vehicle hazard to brake for (-1 while creeping).
+            The obstacle hazard to brake for (-1 while creeping).
         """
-        cfg, v = self.config, None
-        tr = agent.world.traffic
-        if tr is not None:
-            v = tr.vehicles
+        cfg, scene, tr = self.config, agent.scene, agent.world.traffic
         if self.active:
-            moving = veh >= 0 and float(v.speed[veh]) > 0.5
+            moving = veh >= 0 and scene.speed(veh, tr) > 0.5
             if veh < 0 or moving or t - self._t0 > cfg.max:
                 self.active = False
                 self._stuck = 0.0
                 return veh
-            return -1  # creeping: vehicle hazards are ignored (the box protects)
+            return -1  # creeping: obstacle hazards are ignored (the box protects)
         blocked = veh >= 0 and not (ped >= 0 or light or sign)
         if blocked and speed < self.stop_speed:
-            lane = int(v.lane[veh])
-            held = tr.signals.lane_state[lane] != LightState.GREEN
-            if float(v.speed[veh]) < self.stop_speed and not held:
+            k = int(scene.traffic_k[veh])
+            held = False
+            if k >= 0 and tr is not None:
+                lane = int(tr.vehicles.lane[k])
+                held = scene.snap.signals.lane_state[lane] != LightState.GREEN
+            if scene.speed(veh, tr) < self.stop_speed and not held:
                 self._stuck += dt
             else:
                 self._stuck = 0.0
@@ -85,42 +87,32 @@ class CreepRule:
         return veh
 
     def blocked(self, agent, x, y, yaw) -> bool:
-        """Any vehicle or pedestrian in the box ahead of the front bumper.
+        """Any actor of the snapshot in the box ahead of the front bumper.
 
         Args:
-            agent: the ``ExpertAgent`` (world).
+            agent: the ``ExpertAgent`` (its ``scene`` this step).
             x: ego position east [m].
             y: ego position north [m].
             yaw: ego heading [rad].
         """
-        tr = agent.world.traffic
-        cfg = self.config
+        scene, cfg = agent.scene, self.config
         c, s = math.cos(yaw), math.sin(yaw)
         half_l = 0.5 * cfg.box
         off = 0.5 * cc.LENGTH + half_l
         centre = np.array([x + off * c, y + off * s])
         half_w = 0.5 * cc.WIDTH + cfg.box_margin
-        v = tr.vehicles
-        if (
-            v.n
-            and G.boxes_overlap(
-                centre, yaw, half_l, half_w, v.pos, v.yaw, 0.5 * v.length, 0.5 * v.width
-            )[v.active].any()
+        snap = scene.snap
+        for rows, floor in (
+            (scene.obstacles, 0.0),
+            (scene.walkers, self.walker_radius),
         ):
-            return True
-        p = tr.pedestrians
-        if p is not None and p.n:
-            r = p.radius
-            box = G.boxes_overlap(
-                centre,
-                yaw,
-                half_l,
-                half_w,
-                p.pos,
-                p.yaw,
-                np.full(p.n, r),
-                np.full(p.n, r),
-            )
-            if (box & p.active).any():
+            if not len(rows):
+                continue
+            he = np.maximum(snap.half_extent[rows], floor)
+            hit = G.boxes_overlap(
+                centre, yaw, half_l, half_w, snap.pos[rows], snap.yaw[rows],
+                he[:, 0], he[:, 1],
+            )  # fmt: skip
+            if hit.any():
                 return True
         return False
