@@ -112,6 +112,23 @@ def contact_positions(data: mujoco.MjData, ego_geoms: np.ndarray, others: np.nda
     return out
 
 
+def snapshot_ids(world, geoms: np.ndarray, actors: list[str]) -> list[str]:
+    """The actor-snapshot id (``sim.actors``) of the body each geom belongs to.
+
+    Args:
+        world: the ``World`` (its ``actor_table``).
+        geoms: ``(K,)`` geom ids.
+        actors: ``(K,)`` their ``actor_names`` ids, used for geoms that belong to
+            no listed actor (the town's own geometry).
+    """
+    table = getattr(world, "actor_table", None)
+    if table is None:
+        return list(actors)
+    rows = table.geom_row[np.asarray(geoms, dtype=np.int64)]
+    ids = table.ids
+    return [ids[r] if r >= 0 else a for r, a in zip(rows.tolist(), actors, strict=True)]
+
+
 def recorder_specs() -> list[SensorSpec]:
     """The recorder's own RGB and segmentation cameras (320 x 240, 10 fps)."""
     return [
@@ -252,9 +269,10 @@ class Episode:
         signals = self._signals
         lights = signals.states if signals is not None else self._lights_off
         contacts = obs.contacts
-        actors = cpos = None
+        actors = cpos = others = None
         if len(contacts):
             actors = [self.actors[int(g)] for g in contacts[:, 0]]
+            others = snapshot_ids(world, contacts[:, 0], actors)
             cpos = contact_positions(world.data, self._ego_geoms, contacts[:, 0])
             bad = ~np.isfinite(cpos).all(axis=1)
             cpos[bad] = st.position
@@ -270,6 +288,7 @@ class Episode:
             wall,
             actors=actors,
             contact_pos=cpos,
+            others=others,
         )
         if has_events:
             self._marks.mark(ep, row)

@@ -105,6 +105,36 @@ def judge(
     )
     if failure:
         log.warning("route %s (%d): %s: %s", route.id, job.index, failure, message)
-    return RouteResult(
-        job.index, rec.to_json(), state_hash=h, steps=len(ep), message=message
-    )
+    d = rec.to_json()
+    hits = collisions(j.infractions)
+    if hits:  # who was hit (additive: CARLA's messages are unchanged)
+        d["collisions"] = hits
+    return RouteResult(job.index, d, state_hash=h, steps=len(ep), message=message)
+
+
+def collisions(infractions) -> list[dict]:
+    """The other party of every counted collision, for the results record.
+
+    Each is ``{"step", "t", "type", "other", "owner", "class"}``: the log row, the
+    simulated time [s], the infraction type, the other party's actor-snapshot id
+    (``"traffic/vehicle/3"``, ``"authored/broken_truck/truck"``; ``"static:<geom>"``
+    for the town's own geometry), its owner (the id's first part: "ego",
+    "traffic", "event", "authored", or "town") and its semantic class id.
+    """
+    out = []
+    for ev in infractions:
+        other = ev.data.get("other") if isinstance(ev.data, dict) else None
+        if other is None:
+            continue
+        owner = "town" if other.startswith("static:") else other.split("/", 1)[0]
+        out.append(
+            {
+                "step": int(ev.step),
+                "t": float(ev.t),
+                "type": ev.type.value,
+                "other": other,
+                "owner": owner,
+                "class": int(ev.data.get("class", -1)),
+            }
+        )
+    return out

@@ -19,7 +19,10 @@ Columns (T rows, one per 20 Hz control step):
 
 Contacts are a ragged table (C rows): ``contact_step``, ``contact_geom``,
 ``contact_class`` (``worlds.semantics.SemanticClass``), ``contact_actor`` (a stable id:
-``"npc_3"``, ``"ped_7"`` or ``"static:<geom id>"``) and ``contact_pos`` (C, 3) [m].
+``"npc_3"``, ``"ped_7"`` or ``"static:<geom id>"``), ``contact_other`` (the other
+party's id in the world's actor snapshot, ``sim.actors``: ``"traffic/vehicle/3"``,
+``"authored/broken_truck/truck"``, ...; the ``contact_actor`` id for the town's own
+geometry) and ``contact_pos`` (C, 3) [m].
 Events are ``(step, name)`` pairs (scenario events triggered, for the report).
 """
 
@@ -36,8 +39,8 @@ from pathlib import Path
 from typing import Any, NamedTuple
 
 import numpy as np
-from scenarios.routes.planner import DenseRoute
 
+from scenarios.routes.planner import DenseRoute
 from sim.fileio import atomic_write
 from worlds.errors import EpisodeFinishedError
 
@@ -220,6 +223,7 @@ class EpisodeLog:
         self._c_geom: list[int] = []
         self._c_class: list[int] = []
         self._c_actor: list[str] = []
+        self._c_other: list[str] = []
         self._c_pos: list[tuple[float, float, float]] = []
         self._ev_step: list[int] = []
         self._ev_name: list[str] = []
@@ -246,6 +250,7 @@ class EpisodeLog:
         *,
         actors: Sequence[str] | None = None,
         contact_pos: np.ndarray | None = None,
+        others: Sequence[str] | None = None,
     ) -> int:
         """Append one control step; returns its row index.
 
@@ -265,6 +270,8 @@ class EpisodeLog:
                 ``"static:<geom id>"``.
             contact_pos: with a ``(K, 2)`` array, ``(K, 3)`` contact positions [m];
                 default the ego position.
+            others: with a ``(K, 2)`` array, the ``(K,)`` snapshot ids of the other
+                parties; default the actor ids.
 
         Raises:
             EpisodeFinishedError: the log is frozen.
@@ -288,11 +295,11 @@ class EpisodeLog:
         if self.n_lights:
             c["lights"][i] = lights
         if contacts is not None and len(contacts):
-            self._add_contacts(i, contacts, actors, contact_pos, pos)
+            self._add_contacts(i, contacts, actors, contact_pos, pos, others)
         self._n = i + 1
         return i
 
-    def _add_contacts(self, i, contacts, actors, contact_pos, pos) -> None:
+    def _add_contacts(self, i, contacts, actors, contact_pos, pos, others) -> None:
         self._contacts_cache = None
         if isinstance(contacts, np.ndarray):
             arr = np.asarray(contacts, dtype=np.int64).reshape(-1, 2)
@@ -305,11 +312,14 @@ class EpisodeLog:
             rows = zip(arr[:, 0], arr[:, 1], actors, cp, strict=True)
         else:
             rows = contacts
-        for g, cls, actor, p in rows:
+        if others is None:
+            others = [None] * len(contacts)
+        for (g, cls, actor, p), other in zip(rows, others, strict=True):
             self._c_step.append(i)
             self._c_geom.append(int(g))
             self._c_class.append(int(cls))
             self._c_actor.append(str(actor))
+            self._c_other.append(str(actor if other is None else other))
             self._c_pos.append(tuple(float(v) for v in np.asarray(p).reshape(3)))
 
     def add_event(self, step: int, name: str) -> None:
@@ -393,6 +403,7 @@ class EpisodeLog:
                 "contact_geom": np.asarray(self._c_geom, dtype=np.int64),
                 "contact_class": np.asarray(self._c_class, dtype=np.int64),
                 "contact_actor": np.asarray(self._c_actor, dtype=np.str_).reshape(n),
+                "contact_other": np.asarray(self._c_other, dtype=np.str_).reshape(n),
                 "contact_pos": np.asarray(self._c_pos, dtype=np.float64).reshape(n, 3),
             }
         return self._contacts_cache
@@ -416,6 +427,11 @@ class EpisodeLog:
     def contact_actor(self) -> np.ndarray:
         """``(C,)`` str stable actor id of the other object."""
         return self._contacts()["contact_actor"]
+
+    @property
+    def contact_other(self) -> np.ndarray:
+        """``(C,)`` snapshot id of the other party of each contact (str)."""
+        return self._contacts()["contact_other"]
 
     @property
     def contact_pos(self) -> np.ndarray:
@@ -560,6 +576,8 @@ class EpisodeLog:
         log._c_geom = a["contact_geom"].tolist()
         log._c_class = a["contact_class"].tolist()
         log._c_actor = [str(x) for x in a["contact_actor"].tolist()]
+        other = a["contact_other"] if "contact_other" in a else a["contact_actor"]
+        log._c_other = [str(x) for x in other.tolist()]
         log._c_pos = [tuple(p) for p in a["contact_pos"].reshape(-1, 3).tolist()]
         for s, name in meta.get("events", []):
             log.add_event(s, name)

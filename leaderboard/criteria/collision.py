@@ -15,7 +15,9 @@ collision; distances in 2D):
 4. a contact while the ego is within 3 m of a remembered point is ignored.
 
 As CARLA's static world (actor id 0), ``"static:*"`` actors never become the last id,
-so static contacts are debounced by distance only.
+so static contacts are debounced by distance only. Each event's data names the
+other party by its id in the world's actor snapshot (``"other"``, the log's
+``contact_other``: e.g. ``"authored/broken_truck/truck"``), beside CARLA's ``id``.
 """
 
 from __future__ import annotations
@@ -80,6 +82,7 @@ def collisions(log, end: int | None = None) -> list[Infraction]:
         return []
     last = len(log) - 1 if end is None else min(end, len(log) - 1)
     cls_all, actors, pos, t = log.contact_class, log.contact_actor, log.pos, log.t
+    others = log.contact_other
     order = np.argsort(steps, kind="stable")
     registered: list[np.ndarray] = []
     last_id: str | None = None
@@ -133,6 +136,7 @@ def collisions(log, end: int | None = None) -> list[Infraction]:
                         "z": float(ego3[2]),
                         "time": collision_time,
                         "class": int(cls_all[c]),
+                        "other": str(others[c]),
                     },
                 )
             )

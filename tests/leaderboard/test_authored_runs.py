@@ -5,6 +5,8 @@ And refused when no route of the run is in their town.
 
 from __future__ import annotations
 
+import pytest
+
 from tests._support.lb_cli import lb, records
 
 # A walker on a timer, 12 m to the side of Tiny's lane 0 (off every smoke route):
@@ -50,6 +52,49 @@ def test_an_authored_scenario_is_attached_and_its_trigger_recorded(tmp_path):
     ]
     assert "scenario_events" not in rec  # no scenario events were built
     assert sum(map(len, rec["infractions"].values())) == 0
+
+
+# A van parked across smoke route 0's first straight, 16.6 m ahead of its start.
+VAN = """<mujoco model="tinybox">
+  <custom><text name="mjtown" data='{
+    "name": "tinybox", "description": "A parked van across the lane.",
+    "town": "Tiny",
+    "placement": {"lane": "nearest", "x": 5.0, "y": 2.2, "s": 0.0}
+  }'/></custom>
+  <worldbody>
+    <body name="van" childclass="vehicle">
+      <geom type="box" size="2.4 1.0 1.0" pos="0 0 1.0"/>
+    </body>
+  </worldbody>
+</mujoco>
+"""
+
+
+def test_a_collision_names_the_authored_prop_it_hit(tmp_path):
+    (tmp_path / "van.xml").write_text(VAN)
+    ckpt = tmp_path / "r.json"
+    p = lb(
+        "run", "--routes", "smoke", "--routes-subset", "0", "--agent", "constant",
+        "--scenarios", str(tmp_path / "van.xml"), "--checkpoint", str(ckpt), "-q",
+    )  # fmt: skip
+    assert p.returncode == 0, p.stderr
+    (rec,) = records(ckpt)
+    (hit,) = rec["collisions"]
+    assert hit["t"] == pytest.approx(4.5, abs=0.06)
+    del hit["t"]
+    assert hit == {
+        "step": 89,
+        "type": "COLLISION_VEHICLE",
+        "other": "authored/tinybox/van",
+        "owner": "authored",
+        "class": 10,
+    }
+    # CARLA's message is unchanged: the van is static geometry to it.
+    (msg,) = rec["infractions"]["collisions_vehicle"]
+    assert msg.startswith(
+        "Agent collided against object with type=vehicle and id=static:"
+    )
+    assert rec["scores"]["score_penalty"] == 0.6
 
 
 def test_an_authored_scenario_of_another_town_is_refused_before_any_route(tmp_path):
