@@ -4,9 +4,10 @@ Gymnasium 1.x dropped its ``gymnasium.envs`` entry-point plugins, so mjtown ship
 ``mjtown-gymnasium.pth``: at interpreter start it runs ``install()``, which only
 puts a one-shot finder on ``sys.meta_path`` (nothing is imported). When
 ``gymnasium.envs.registration`` is first imported, the finder lets it load, then
-registers ``mjtown/<Town>-v0`` (``sim.gym_env``) and ``mjtown/Route-v0`` /
-``mjtown/MultiRoute-v0`` (``leaderboard.rl``) by entry-point strings, so the
-simulator itself is imported only by ``gymnasium.make``.
+registers ``mjtown/<Town>-v0`` (``sim.gym_env``) and ``mjtown/Route-v0``
+(``leaderboard.rl.route_env``) by entry-point strings, so the simulator itself is
+imported only by ``gymnasium.make`` (registering reads the town names from
+``worlds.towns``, which imports no simulator and no gymnasium).
 """
 
 from __future__ import annotations

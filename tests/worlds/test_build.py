@@ -13,8 +13,8 @@ import numpy as np
 import pytest
 
 from worlds import builder, catalog, towns
-from worlds.dressing import dress as dressing
 from worlds import semantics as S
+from worlds.dressing import dress as dressing
 from worlds.errors import WorldNotFoundError
 from worlds.roadmap import (
     Crosswalk,

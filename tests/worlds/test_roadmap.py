@@ -9,9 +9,9 @@ import math
 import numpy as np
 import pytest
 
-from worlds.network import geom as G
 from worlds import towns
 from worlds.errors import WorldNotFoundError
+from worlds.network import geom as G
 from worlds.roadmap import RoadMap
 
 NAMES = towns.TOWN_NAMES
@@ -191,7 +191,7 @@ def test_signals_and_stop_lines(name):
     for tl in rm.traffic_lights:
         assert tl.lamps == (f"tl{tl.id}_red", f"tl{tl.id}_yellow", f"tl{tl.id}_green")
         assert rm.junctions[tl.junction_id].signalized
-        for lid, sid in zip(tl.lanes, tl.stop_lines):
+        for lid, sid in zip(tl.lanes, tl.stop_lines, strict=True):
             assert rm.stop_lines[sid].lane_id == lid
             lit[lid] = lit.get(lid, 0) + 1
         ln = rm.lanes[tl.lanes[0]]
@@ -302,12 +302,12 @@ def test_surfaces(name):
             assert len(s.polygon) % 2 == 0 and len(s.polygon) >= 4
         if s.cls == 8:
             assert s.height == pytest.approx(0.15)
-    for r, rib in zip(rm.roads, road_ribbons):
+    for r, rib in zip(rm.roads, road_ribbons, strict=True):
         zl = max(rm.lanes[i].centerline[:, 2].max() for i in r.lanes)
         assert rib.polygon[:, 2].max() == pytest.approx(zl, abs=0.05)
         assert r.elevated == (zl > 0.5)
     assert any(s.cls == 8 for s in rm.surfaces)
-    for r, rib in zip(rm.roads, road_ribbons):
+    for r, rib in zip(rm.roads, road_ribbons, strict=True):
         if r.kind == "highway":  # no sidewalk vertex beside a highway ribbon
             walk = [s for s in rm.surfaces if s.cls == 8]
             edge = rib.polygon[[0, len(rib.polygon) // 2], :2]
@@ -374,7 +374,7 @@ def test_town05_long_routes():
         assert len(roads) == len(set(roads))
         assert abs(length - target) <= 0.15 * target
         # Consecutive lanes are linked.
-        for a, b in zip(path, path[1:]):
+        for a, b in zip(path[:-1], path[1:], strict=True):
             assert b in rm.lanes[a].successors
 
 

@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 
 from sim.sensors import GroundLabeler
-from worlds.network import walkways as NW
 from worlds import towns
+from worlds.network import walkways as NW
 from worlds.roadmap import RoadMap
 from worlds.semantics import SemanticClass
 

@@ -134,8 +134,9 @@ def build_roadmap(
         za, zb = nodes[rs.a].z, nodes[rs.b].z
         if rg.length - rg.trim_a - rg.trim_b < 4.0:
             raise ValueError(
-                f"road {rs.a}->{rs.b}: expected >= 4 m between its junction areas, got "
-                f"{rg.length - rg.trim_a - rg.trim_b:.1f} m; to fix, move the nodes apart"
+                f"road {rs.a}->{rs.b}: expected >= 4 m between its junction areas, "
+                f"got {rg.length - rg.trim_a - rg.trim_b:.1f} m; to fix, move the "
+                "nodes apart"
             )
         rg.z_ref = G.elevation_profile(
             rg.s, za, zb, rs.deck, rs.grade, rg.trim_a + 5.0, rg.trim_b + 5.0
@@ -161,11 +162,11 @@ def build_roadmap(
         z = rg.z_at(ss)
         fo, bo = lane_offsets(rs)
         fids, bids = [], []
-        for k, off in enumerate(fo):
+        for off in fo:
             c = np.column_stack([p + nrm * off, z])
             fids.append(len(lanes))
             lanes.append(_lane(len(lanes), ri, c, rs))
-        for k, off in enumerate(bo):
+        for off in bo:
             c = np.column_stack([p + nrm * off, z])[::-1].copy()
             bids.append(len(lanes))
             lanes.append(_lane(len(lanes), ri, c, rs))

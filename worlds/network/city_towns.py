@@ -9,8 +9,9 @@ from worlds.network.spec import HIGHWAY_SPEED, NetworkSpec, NodeSpec, RoadSpec
 
 
 def town10() -> NetworkSpec:
-    """Town10: downtown, a dense grid of two-lane-each-way avenues, ~350 x 300 m,
-    traffic lights at every junction.
+    """Town10: downtown, a dense grid of two-lane-each-way avenues, ~350 x 300 m.
+
+    Traffic lights at every junction.
     """
     xs = (-175.0, -90.0, 0.0, 90.0, 175.0)
     ys = (-150.0, -50.0, 50.0, 150.0)
@@ -27,8 +28,10 @@ def town10() -> NetworkSpec:
 
 
 def town05() -> NetworkSpec:
-    """Town05: a 5 x 5 block grid (~500 x 520 m) with two-lane avenues, lights at the
-    crossings, and an elevated highway (deck 7 m) crossing it north-south.
+    """Town05: a 5 x 5 block grid (~500 x 520 m) with two-lane avenues.
+
+    Lights at the crossings, and an elevated highway (deck 7 m) crossing the grid
+    north-south.
     """
     xs = (-250.0, -150.0, -50.0, 50.0, 150.0, 250.0)
     ys = (-260.0, -140.0, -45.0, 45.0, 140.0, 260.0)
@@ -68,8 +71,10 @@ def town05() -> NetworkSpec:
 
 
 def town03() -> NetworkSpec:
-    """Town03: dense urban grid ~470 x 470 m with two-lane main roads, a central
-    roundabout and an elevated road passing over three streets (an underpass).
+    """Town03: dense urban grid ~470 x 470 m with two-lane main roads.
+
+    A central roundabout and an elevated road passing over three streets (an
+    underpass).
     """
     c = (-235.0, -120.0, 0.0, 120.0, 235.0)
     main = {1, 2, 3}

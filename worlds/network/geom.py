@@ -177,7 +177,10 @@ def min_radius(p: np.ndarray) -> float:
 
 
 def convex_hull(p: np.ndarray) -> np.ndarray:
-    """Counter-clockwise convex hull ``(K, 2)`` of points ``(N, 2)`` (monotone chain)."""
+    """Counter-clockwise convex hull ``(K, 2)`` of points ``(N, 2)``.
+
+    Andrew's monotone chain.
+    """
     pts = sorted({(round(float(x), 4), round(float(y), 4)) for x, y in p[:, :2]})
     if len(pts) < 3:
         return np.asarray(pts, dtype=np.float64)
@@ -231,6 +234,15 @@ def elevation_profile(
 
     Args:
         s: ``(N,)`` arc lengths [m], equally spaced from 0 to L.
+        z0: height at the start (s = 0) [m].
+        z1: height at the end (s = L) [m].
+        deck: height of an elevated middle part [m] (no deck if below the ends).
+        grade: steepest slope of the ramps (rise / run).
+        flat0: flat length at the start [m].
+        flat1: flat length at the end [m].
+
+    Returns:
+        ``(N,)`` heights [m], exactly ``z0`` and ``z1`` at the two ends.
     """
     length = float(s[-1])
     up0 = z0 + grade * np.maximum(0.0, s - flat0)

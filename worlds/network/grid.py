@@ -31,13 +31,16 @@ def grid(
     node drops the roads into it (add its replacement roads yourself).
 
     Args:
-        xs, ys: column x and row y coordinates [m], increasing.
+        xs: column x coordinates [m], increasing.
+        ys: row y coordinates [m], increasing.
         lanes: lanes per direction of row ``("h", j)`` or column ``("v", i)`` roads.
         control: junction control of node (i, j).
         skip: grid points without a node.
         corner_radius: radius of the corner bends [m].
         jitter: seeded node displacement [m] (perimeter nodes move half as much).
-        width, speed, kind: lane width [m], speed limit [m/s], road kind.
+        width: lane width [m].
+        speed: speed limit [m/s].
+        kind: road kind (``RoadSpec.kind``).
 
     Returns:
         ``(nodes, roads)``.

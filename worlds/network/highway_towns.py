@@ -57,8 +57,10 @@ def _merge(name, x, y):
 
 
 def town06() -> NetworkSpec:
-    """Town06: a 1.5 km four-lane-each-way highway (two carriageways joined by
-    turnaround loops at both ends), with exits and entries to small side streets.
+    """Town06: a 1.5 km four-lane-each-way highway.
+
+    Two carriageways joined by turnaround loops at both ends, with exits and
+    entries to small side streets.
     """
     n = 4
     off = n * HW_W  # ramp reference beside the rightmost lane
@@ -110,9 +112,11 @@ def town06() -> NetworkSpec:
 
 
 def town04() -> NetworkSpec:
-    """Town04: a divided three-lane-each-way highway loop (~620 x 500 m) around a
-    small town grid; the inner carriageway has at-grade ramps, the outer one
-    elevated flyover ramps (deck 7 m) that cross the highway into the town.
+    """Town04: a divided three-lane-each-way highway loop (~620 x 500 m).
+
+    The loop runs around a small town grid; the inner carriageway has at-grade
+    ramps, the outer one elevated flyover ramps (deck 7 m) that cross the highway
+    into the town.
     """
     n = 3
     off = n * HW_W

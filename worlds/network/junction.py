@@ -45,8 +45,8 @@ def node_arms(spec, roads) -> dict[str, list[Arm]]:
     for ri, rg in enumerate(roads):
         if rg.spec.a == rg.spec.b:
             raise ValueError(
-                f"road {ri}: expected two different end nodes, got {rg.spec.a!r} twice; "
-                "to fix, split the loop with a second node"
+                f"road {ri}: expected two different end nodes, got {rg.spec.a!r} "
+                "twice; to fix, split the loop with a second node"
             )
         arms[rg.spec.a].append(Arm(ri, "a"))
         arms[rg.spec.b].append(Arm(ri, "b"))

@@ -8,7 +8,7 @@ from worlds.network.spec import RURAL_SPEED, AreaSpec, NetworkSpec, NodeSpec, Ro
 
 
 def tiny() -> NetworkSpec:
-    """Tiny: a signalised cross junction and two stop-controlled T junctions, ~150 x 100 m."""
+    """Tiny: a signalised cross and two stop-controlled T junctions, ~150 x 100 m."""
     nodes = (
         NodeSpec("J1", -45.0, 0.0, control="signal", jitter=1.0),
         NodeSpec("J2", 55.0, 0.0, control="stop", jitter=1.0),
@@ -27,8 +27,9 @@ def tiny() -> NetworkSpec:
 
 
 def town01() -> NetworkSpec:
-    """Town01: a small two-lane town of T junctions with traffic lights, ~400 x 330 m,
-    crossed by a river (three bridges).
+    """Town01: a small two-lane town of T junctions with lights, ~400 x 330 m.
+
+    A river crosses it (three bridges).
     """
     p = {
         "S1": (-90, -165),
@@ -108,8 +109,9 @@ def town02() -> NetworkSpec:
 
 
 def town07() -> NetworkSpec:
-    """Town07: rural, ~450 x 450 m: narrow curvy roads (3.0 m lanes), stop signs and
-    one signalised village crossing, fields and a pond.
+    """Town07: rural, ~450 x 450 m, narrow curvy roads (3.0 m lanes).
+
+    Stop signs and one signalised village crossing, fields and a pond.
     """
     ctl = {"V1": "signal", "V3": "stop_minor", "V5": "stop_minor"}
     p = {

@@ -1,5 +1,6 @@
-"""Ground surfaces (carriageways, junction areas, sidewalks, water, fields) and
-spawn points of the road network.
+"""Ground surfaces and spawn points of the road network.
+
+Surfaces: carriageways, junction areas, sidewalks, water and fields.
 """
 
 from __future__ import annotations
@@ -51,7 +52,7 @@ def build_surfaces(spec, nodes, roads, arms, junctions, junction_z) -> list[Surf
             side_pieces.append(
                 Surface(SIDEWALK, _ribbon(right, outer), "ribbon", SIDEWALK_HEIGHT)
             )
-    for j, z in zip(junctions, junction_z):
+    for j, z in zip(junctions, junction_z, strict=True):
         poly = np.column_stack([j.polygon, np.full(len(j.polygon), z)])
         out.append(Surface(ROAD, np.round(poly, 3), "fan", 0.0))
     out.extend(side_pieces)
