@@ -31,7 +31,7 @@ from worlds.meshmerge import MergedMesh, merge
 from worlds.roadmap import RoadMap
 from worlds.scenery import Prim, Scenery, TownStyle
 
-BUILDER_VERSION = "4"  # bump whenever dressing or building output changes
+BUILDER_VERSION = "5"  # bump whenever dressing or building output changes
 ZNEAR = 0.1  # [m]
 ZFAR_MIN = 600.0  # [m]
 FOG = (30.0, 120.0)  # [m] fog start / end (drawn only when fog is enabled)
