@@ -22,7 +22,6 @@ from __future__ import annotations
 
 import logging
 import math
-import re
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -36,6 +35,7 @@ from sim.car import Car, CarHandle
 from sim.config import SimConfig
 from sim.sensors import GroundLabeler, SensorSpec, SensorSuite, mount_sensors
 from sim.sensors.rayscene import RayScene
+from sim.town_xml import TownXml, compile_xml, town_text
 from sim.types import Control, Pose2D, VehicleState
 from worlds import catalog
 from worlds.errors import EpisodeFinishedError, PhysicsDivergedError, SimError
@@ -44,6 +44,8 @@ from worlds.roadmap import RoadMap
 log = logging.getLogger(__name__)
 
 EGO = "ego"
+# Parse only the town's skeleton into PyMJCF (sim.town_xml); False: the whole town.
+SPLIT_TOWN = True
 EGO_COLOURS = ((0.15, 0.3, 0.8, 1.0), (0.8, 0.2, 0.15, 1.0), (0.15, 0.6, 0.25, 1.0))
 
 
@@ -69,23 +71,32 @@ class Observation:
 def load_town_mjcf(xml_path: Path) -> mjcf.RootElement:
     """Parse a built town XML into PyMJCF, ready for attaching cars.
 
-    PyMJCF writes its root default class as "/" and unnamed elements as
-    "//unnamed_geom_N", which its own parser refuses; both are renamed here. The
-    elements keep a name: PyMJCF names unnamed elements at export with a tree search
-    each, which is quadratic in the element count.
+    The whole town (``World`` parses only its skeleton: ``sim.town_xml``); class
+    and element names are made acceptable to PyMJCF (``town_xml.town_text``).
     """
-    text = Path(xml_path).read_text(encoding="utf-8")
-    text = text.replace('class="/"', 'class="town"')
-    text = re.sub(r' name="//unnamed_([a-z]+)_(\d+)"', r' name="town_\1_\2"', text)
+    text = town_text(xml_path)
     return mjcf.from_xml_string(text, model_dir=str(Path(xml_path).parent))
 
 
 def compile_model(root: mjcf.RootElement) -> mujoco.MjModel:
     """Compile a PyMJCF model (with its assets) into an ``MjModel``."""
-    try:
-        return mujoco.MjModel.from_xml_string(root.to_xml_string(), root.get_assets())
-    except ValueError as exc:
-        raise SimError(f"MJCF of {root.model!r} failed to compile: {exc}") from exc
+    return compile_xml(root.to_xml_string(), root.get_assets(), root.model)
+
+
+_ROAD_MAPS: dict[tuple, RoadMap] = {}
+
+
+def _road_map(xml_path: Path, town: str, world_seed: int) -> RoadMap:
+    """The town's road map, read once per process per built town.
+
+    Worlds rebuilt for another weather or scenario share it (road maps are not
+    changed after loading); a rebuilt town (new XML) is read again.
+    """
+    key = (str(xml_path), Path(xml_path).stat().st_mtime_ns, world_seed)
+    rm = _ROAD_MAPS.get(key)
+    if rm is None:
+        rm = _ROAD_MAPS[key] = catalog.load_roadmap(town, world_seed)
+    return rm
 
 
 def _static_kinematics_once(model: mujoco.MjModel) -> None:
@@ -144,9 +155,10 @@ class World:
         self.config = config = config if config is not None else SimConfig()
         self.specs = tuple(sensors)
         xml_path = catalog.ensure_built(town, world_seed)
-        self.road_map: RoadMap = catalog.load_roadmap(town, world_seed)
+        self.road_map: RoadMap = _road_map(xml_path, town, world_seed)
         self.town = self.road_map.town
-        root = load_town_mjcf(xml_path)
+        town_xml = TownXml.split(xml_path) if SPLIT_TOWN else None
+        root = town_xml.root() if town_xml is not None else load_town_mjcf(xml_path)
         self.ego_names = [f"{EGO}_{i}" for i in range(n_egos)]
         for i, name in enumerate(self.ego_names):
             car = Car(name, rgba=EGO_COLOURS[i % len(EGO_COLOURS)])
@@ -166,8 +178,13 @@ class World:
 
             self.weather = weather
             wx.apply_to_mjcf(self.weather, root, self.road_map, seed=world_seed)
+        # Without the town's static geoms and meshes when split (sim.town_xml).
         self.mjcf_root = root
-        self.model = compile_model(root)
+        if town_xml is not None:
+            xml, assets = town_xml.xml(root)
+        else:
+            xml, assets = root.to_xml_string(), root.get_assets()
+        self.model = compile_xml(xml, assets, root.model)
         self.model.opt.timestep = config.physics_dt
         _static_kinematics_once(self.model)
         self.data = mujoco.MjData(self.model)
@@ -186,9 +203,7 @@ class World:
         self._ground = GroundLabeler(self.road_map.surfaces)
         self._ray_scene = None
         if any(s.type.startswith("sensor.lidar") for s in self.specs):
-            self._ray_scene = RayScene(
-                self.model, root.to_xml_string(), root.get_assets()
-            )
+            self._ray_scene = RayScene(self.model, xml, assets)
         self._cull = cull_distance
         self._warn_key = None
         self._state_cache: dict[int, tuple] = {}
@@ -203,9 +218,7 @@ class World:
         if self.traffic is not None:  # walkers step around the static props
             snap = self.actors()
             still = snap.where(~snap.moving)
-            self.traffic.set_static_obstacles(
-                still.pos, still.yaw, still.half_extent
-            )
+            self.traffic.set_static_obstacles(still.pos, still.yaw, still.half_extent)
 
     # ------------------------------------------------------------------ episode
     def _spawn_pose(self, spawn: int | Pose2D) -> Pose2D:
