@@ -390,3 +390,37 @@ def test_the_ego_collides_with_a_static_prop_and_reads_its_class(scenarios, worl
     from sim.car_constants import LENGTH
 
     assert ahead + 0.5 * LENGTH == pytest.approx(-4.0, abs=0.1)  # front at the rear
+
+
+def _at(pose, x: float, y: float) -> np.ndarray:
+    """World (x, y) of a placement-frame point."""
+    px, py, _, yaw = pose
+    c, s = math.cos(yaw), math.sin(yaw)
+    return np.array([px + c * x - s * y, py + s * x + c * y])
+
+
+def test_the_new_examples_lie_on_their_routes():
+    from scenarios.routes.planner import plan_route, road_map_for
+    from scenarios.routes.route_file import read_routes
+
+    rm = road_map_for("Town05")
+    routes = read_routes(EXAMPLES.parents[0] / "data" / "routes" / "town05_tiny.xml")
+    ped = load_scenario(EXAMPLES / "pedestrian_behind_car.xml")
+    closure = load_scenario(EXAMPLES / "lane_closure.xml")
+    # Pedestrian: route 9 drives lane 86; the car is parked in lane 87 on its right,
+    # the walker crosses lane 86 into the oncoming lane 84.
+    pose, lane = resolve(ped.placement, rm, "ped", EXAMPLES)
+    dense = plan_route(routes[9])
+    assert lane == 86 == int(dense.lanes[np.searchsorted(dense.s_cum, 35.0)])
+    assert rm.locate(_at(pose, 0.0, -3.5))[0] == 87
+    assert rm.locate(_at(pose, 3.1, 0.0))[0] == 86
+    assert rm.locate(_at(pose, 3.1, 3.2))[0] == 84
+    # Lane closure: route 185 drives lane 45, closed from s = 15 to 37 m; the
+    # left lane 44 stays open.
+    pose, lane = resolve(closure.placement, rm, "closure", EXAMPLES)
+    dense = plan_route(routes[185])
+    assert lane == 45 == int(dense.lanes[np.searchsorted(dense.s_cum, 25.0)])
+    for x in (-10.0, 0.0, 7.0, 12.0):
+        lid, _, r = rm.locate(_at(pose, x, 0.0))
+        assert lid == 45 and abs(r) < 0.01
+    assert rm.locate(_at(pose, 0.0, 3.5))[0] == 44

@@ -104,7 +104,7 @@ def test_clean_mjcf_and_examples_have_no_problems(tmp_path):
     assert lint.check(_write(tmp_path, "clean.xml", MJCF)) == []
     for path in EXAMPLES:
         assert lint.check(path) == [], path
-    assert len(EXAMPLES) == 2
+    assert len(EXAMPLES) == 4
 
 
 @pytest.mark.parametrize(("case", "old", "new", "line", "field"), MJCF_CASES)
