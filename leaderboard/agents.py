@@ -157,7 +157,7 @@ def sensor_specs(items: Sequence[dict | SensorSpec]) -> list[SensorSpec]:
 
 
 def validate_sensors(specs: Sequence[SensorSpec], track: str) -> None:
-    """Check a sensor suite against a track's rules (STYLE.md rule 12).
+    """Check a sensor suite against a track's rules.
 
     Rules: types allowed on the track (``ALLOWED_TYPES``), unique ids, every mount
     within ``MAX_SENSOR_RADIUS`` of the car origin, at most ``SENSOR_LIMITS`` of a

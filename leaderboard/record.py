@@ -1,6 +1,6 @@
 """The episode record: what the simulator logged, one row per control step.
 
-"The simulator records; the leaderboard judges" (STYLE.md rule 19). The runner appends
+The simulator records, the leaderboard judges. The runner appends
 one row after each ``world.advance(...)``; the criteria and the scoring read the frozen
 log (``leaderboard.criteria.detect_all``), and a saved log can be re-scored offline.
 
