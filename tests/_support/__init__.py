@@ -4,5 +4,6 @@
 * ``sensor_worlds``: tiny scenes with known geometry for camera and LiDAR checks.
 * ``lb_cli``: run ``python -m leaderboard`` for real and read its results files.
 * ``lb_episodes``: episode logs built from the JSON fixtures of tests/leaderboard.
+* ``lb_report``: a hand-built recorded run (results, log, video) for the reports.
 * ``carla_stats``: CARLA leaderboard 1.0's statistics, restated for re-scoring.
 """
