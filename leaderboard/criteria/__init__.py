@@ -63,9 +63,16 @@ class OnlineMonitor:
         if reason is not None:
             break  # mon.fired lists every criterion that fired on this step
 
+    CARLA's four (completion, deviation, blocked, timeout) are stepped here
+    directly; a registered criterion with ``terminating = True`` and a
+    ``tracker(route, road_map)`` method joins them: its tracker's
+    ``update(t, pos, vel) -> bool`` is called on every row after the four, and
+    when it returns True the criterion's ``stop_reason`` (any enum member) is
+    added to ``fired``, after CARLA's reasons.
+
     Args:
         route: the dense route.
-        road_map: the town's road map (unused by these criteria; kept for symmetry).
+        road_map: the town's road map (unused by CARLA's four; given to trackers).
         timeout_s: the time budget [s]; default ``route_timeout_seconds(route)``.
             The route times out on the first row more than ``timeout_s`` after
             the first row it sees (CARLA's ``TimeOut`` node).
@@ -85,6 +92,11 @@ class OnlineMonitor:
         self.indices: list[int] = []  # dense-route index after each step
         self.fired: tuple[StopReason, ...] = ()
         self.stop: StopReason | None = None
+        self._extra = [
+            (c.stop_reason, c.tracker(route, road_map))
+            for c in criteria()
+            if c.terminating and callable(getattr(c, "tracker", None))
+        ]
 
     @property
     def rc(self) -> float:
@@ -130,8 +142,11 @@ class OnlineMonitor:
             fired.append(StopReason.BLOCKED)
         if timed_out(t, self.t_first, self.timeout_s):
             fired.append(StopReason.TIMEOUT)
-        if fired:
-            self.fired = tuple(r for r in _PRIORITY if r in fired)
+        extra = []
+        if self._extra:
+            extra = [r for r, tr in self._extra if tr.update(t, pos, vel)]
+        if fired or extra:
+            self.fired = tuple(r for r in _PRIORITY if r in fired) + tuple(extra)
             self.stop = self.fired[0]
         return self.stop
 

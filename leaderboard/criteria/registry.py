@@ -6,8 +6,10 @@ A criterion says what it detects and how it is scored:
 * ``kinds``: the infraction types it reports (``Kind``: the type, its key in the
   results JSON's ``infractions`` or None for a summary that is not counted, and
   its infraction-penalty factor or None for none);
-* ``terminating``: whether it ends the route (the four route-ending criteria are
-  stepped online by ``OnlineMonitor``; ``detect`` then reports what fired);
+* ``terminating``: whether it ends the route (route-ending criteria are stepped
+  online by ``OnlineMonitor``: CARLA's four directly, a new one through its
+  ``tracker(route, road_map)`` and ``stop_reason``; ``detect`` then reports what
+  fired, from ``ctx.monitor.fired``);
 * ``ip_order``: its place in the infraction-penalty product (CARLA multiplies
   the factors criterion by criterion in its criteria order, each one's events by
   time; new criteria default after the built-in ones);

@@ -19,6 +19,7 @@ from leaderboard import evaluate, scoring
 from leaderboard.criteria import Infraction, Kind, register
 from leaderboard.criteria.base import at
 from leaderboard.criteria.registry import DEFAULT_IP_ORDER, unregister
+from leaderboard.record import EpisodeLog
 from leaderboard.types import RunConfig
 from tests._support.lb_cli import lb, load, records
 
@@ -30,6 +31,7 @@ class Toy(enum.Enum):
     """The toy criterion's infraction type (its own enum: no edit elsewhere)."""
 
     FAST = "TOY_FAST"
+    ENDED = "TOY_ENDED"
 
 
 class FirstTimeFast:
@@ -87,6 +89,70 @@ def test_a_registered_criterion_is_judged_scored_and_written(toy_criterion, tmp_
     assert rec["scores"]["score_composed"] == pytest.approx(ds, abs=1e-9)
     per_km = load(ckpt)["_checkpoint"]["global_record"]["infractions"]["toy_fast"]
     assert per_km > 0.0 and math.isfinite(per_km)
+
+
+class Reason(enum.Enum):
+    """The toy route-ending criterion's stop reason."""
+
+    TOO_FAST = "toy_too_fast"
+
+
+class _Above:
+    """Fires on the first row faster than ``limit`` [m/s]."""
+
+    def __init__(self, limit: float) -> None:
+        self.limit = limit
+
+    def update(self, t, pos, vel) -> bool:
+        return math.hypot(float(vel[0]), float(vel[1])) > self.limit
+
+
+class EndWhenFast:
+    """Ends the route on the first row above 2 m/s (a terminating criterion)."""
+
+    name = "toy_end_fast"
+    kinds = (Kind(Toy.ENDED, key="toy_end_fast"),)
+    terminating = True
+    ip_order = DEFAULT_IP_ORDER
+    stop_reason = Reason.TOO_FAST
+
+    def tracker(self, route, road_map):
+        """A fresh per-route tracker for the online monitor."""
+        return _Above(2.0)
+
+    def detect(self, ctx):
+        """One event on the last row, if this criterion ended the route."""
+        if ctx.end < 0 or self.stop_reason not in ctx.monitor.fired:
+            return []
+        e, log = ctx.end, ctx.log
+        msg = f"Agent exceeded 2 m/s at {at(log.pos[e])}"
+        return [Infraction.located(Toy.ENDED, e, float(log.t[e]), log.pos[e], msg)]
+
+
+def test_a_registered_terminating_criterion_ends_the_route(tmp_path):
+    register(EndWhenFast)
+    try:
+        ckpt, rec_dir = tmp_path / "r.json", tmp_path / "rec"
+        cfg = RunConfig(
+            routes="smoke",
+            routes_subset="0",
+            agent="constant",
+            agent_process=False,
+            checkpoint=str(ckpt),
+            record=str(rec_dir),
+        )
+        evaluate.run(cfg, show_progress=False)
+    finally:
+        unregister("toy_end_fast")
+    (rec,) = records(ckpt)
+    assert rec["status"] == "Failed"  # no CARLA status for the toy's reason
+    (msg,) = rec["infractions"]["toy_end_fast"]
+    assert msg.startswith("Agent exceeded 2 m/s at (x=")
+    (npz,) = rec_dir.glob("*.npz")
+    log = EpisodeLog.load(npz)
+    speed = np.hypot(log.vel[:, 0], log.vel[:, 1])
+    assert len(log) == rec["steps"] and speed[-1] > 2.0 >= speed[:-1].max()
+    assert 0.0 < rec["scores"]["score_route"] < 100.0
 
 
 def test_unregistering_restores_carlas_nine_keys(toy_criterion):
