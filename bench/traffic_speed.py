@@ -3,7 +3,8 @@
 Prints
 1. the real-time factor (median of ``--repeats`` runs) of physics alone, physics +
    vehicles and physics + vehicles + pedestrians (no cameras), the ego driven by the
-   lane follower (target: >= 50x with full traffic);
+   lane follower (target: >= 70x with full traffic), and the CPU time of the
+   process per simulated second (what other jobs on the machine skew least);
 2. the cost of ``Traffic.step`` per control step (mean, median, p99) [ms];
 3. the mean NPC speed in every 60 s window of a long run (ego parked at its spawn,
    braked), how many vehicles were respawned (target: never below 2 m/s) and how
@@ -32,18 +33,24 @@ from sim.types import Control  # noqa: E402
 from sim.world import World  # noqa: E402
 
 
-def realtime_factor(town: str, traffic, seconds: float) -> float:
-    """Simulated / wall time for physics (+ traffic), ego on the lane follower."""
+def realtime_factor(town: str, traffic, seconds: float) -> tuple[float, float]:
+    """Physics (+ traffic), ego on the lane follower.
+
+    Returns:
+        Simulated over wall time, and CPU time per simulated second [ms].
+    """
     with World(town, traffic=traffic) as world:
         world.reset(seed=0, spawn=0)
         driver = LaneFollower(world.road_map, np.random.default_rng(0))
         steps = int(seconds / world.config.control_dt)
         for _ in range(20):
             world.step_physics(driver(world.ego.state()))
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         for _ in range(steps):
             world.step_physics(driver(world.ego.state()))
-        return steps * world.config.control_dt / (time.perf_counter() - t0)
+        sim = steps * world.config.control_dt
+        cpu = time.process_time() - c0
+        return sim / (time.perf_counter() - t0), 1e3 * cpu / sim
 
 
 def long_run(town: str, minutes: float) -> dict:
@@ -111,8 +118,13 @@ def main() -> None:
             realtime_factor(args.town, cfg, args.rtf_seconds)
             for _ in range(args.repeats)
         ]
-        spread = " ".join(f"{x:.1f}" for x in runs)
-        print(f"real-time factor, {name:33s} {np.median(runs):7.1f}x  ({spread})")
+        rtf = [r[0] for r in runs]
+        cpu = float(np.median([r[1] for r in runs]))
+        spread = " ".join(f"{x:.1f}" for x in rtf)
+        print(
+            f"real-time factor, {name:33s} {np.median(rtf):7.1f}x  ({spread}); "
+            f"CPU {cpu:.2f} ms per simulated s ({1e3 / cpu:.1f}x)"
+        )
     r = long_run(args.town, args.minutes)
     print(
         f"{r['n_vehicles']} vehicles, {r['n_pedestrians']} pedestrians; "
