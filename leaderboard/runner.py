@@ -260,9 +260,9 @@ class RouteRunner:
 
         Returns ``(ScenarioEvents, Authored)``; ``NotDriven`` if they cannot be built.
         """
-        sset = ScenarioSet.parse(self.config.scenario_set)
         r_events = np.random.default_rng(job.seed).spawn(1)[0]
         try:
+            sset = ScenarioSet.parse(self.config.scenario_set)
             configs = scenario_file.resolve(sset.events, route.town)
             mode = "normal" if sset.events == "none" else "adversarial"
             events = ScenarioEvents.build(dense, configs, route.town, r_events, mode)
