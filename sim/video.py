@@ -105,7 +105,8 @@ _LIGHT_BGR = {0: (0, 0, 255), 1: (0, 200, 255), 2: (0, 255, 0)}
 
 def _draw_lights(img: np.ndarray, top: TopDown, world, junction: int) -> None:
     """Mark each stop line of the junction with its light's colour (BGR image)."""
-    rm, states = world.road_map, world.traffic.signals.states
+    sig = world.actors().signals
+    rm, states = world.road_map, sig.state
     for tl in rm.traffic_lights:
         if tl.junction_id != junction:
             continue
@@ -114,7 +115,7 @@ def _draw_lights(img: np.ndarray, top: TopDown, world, junction: int) -> None:
             ends = np.array([[*line.start, 0.2], [*line.end, 0.2]])
             (c0, r0), (c1, r1) = top.project(ends).astype(int)
             cv2.line(img, (c0, r0), (c1, r1), _LIGHT_BGR[int(states[tl.id])], 4)
-    walk = bool(world.traffic.signals.walk_open[junction])
+    walk = bool(sig.walk_open[junction])
     cv2.putText(
         img,
         f"t={world.time:5.1f}s  walk={'on' if walk else 'off'}",
