@@ -22,8 +22,10 @@ Example::
 Static props are attached at the placement frame as visuals (group 1) plus
 collision twins (group 3, ``OBSTACLE_BIT``) carrying their class; actors are mocap
 bodies (group 0) that ``step`` moves along their paths once their trigger fires.
-NPC traffic does not see static props yet: ``blocked_lanes`` says which lane
-stretches they block, for ``sim.traffic`` to use.
+Every agent sees them through ``World.actors()`` (``sim.actors``): NPC vehicles stop
+behind or pass the props, pedestrians step around them, the expert brakes for
+props and actors alike. ``blocked_lanes`` says which lane stretches the props
+block.
 """
 
 from __future__ import annotations
@@ -262,7 +264,7 @@ class AuthoredScenario:
 
     # ------------------------------------------------------------------ traffic
     def blocked_lanes(self, world) -> dict[int, tuple[float, float]]:
-        """Lane stretches the static props block, for NPC traffic.
+        """Lane stretches the static props block.
 
         A lane is blocked where a static collision geom's footprint (its world
         axis-aligned box in xy) reaches inside the lane's width.

@@ -2,7 +2,7 @@
   A car parked in the right lane of a four-lane two-way street of Town05 (road 32,
   the southbound lanes, south-west of the town centre); a pedestrian steps out
   from in front of it, hidden by it until then, and crosses the ego's lane when
-  the ego comes within 22 m of the car.
+  the ego comes within 16 m of the car.
 
   Route: town05_tiny.xml route 9 (suite town05_tiny, routes subset 9), which
   drives the left lane (lane 86) of this stretch, passes the car on its left and
@@ -21,7 +21,7 @@
   <custom>
     <text name="mjtown" data='{
       "name": "pedestrian_behind_car",
-      "description": "A pedestrian steps out from in front of a car parked in the right lane and crosses the ego lane when the ego is within 22 m.",
+      "description": "A pedestrian steps out from in front of a car parked in the right lane and crosses the ego lane when the ego is within 16 m.",
       "town": "Town05",
       "placement": {"route": "town05_tiny.xml", "id": 9, "s": 35.0, "offset": 0.0},
       "actors": [
@@ -29,7 +29,7 @@
           "body": "walker",
           "path": [[3.1, -2.6], [3.1, 3.2]],
           "speed": 1.5,
-          "trigger": {"distance": 22.0, "point": [0.0, -3.5]}
+          "trigger": {"distance": 16.0, "point": [0.0, -3.5]}
         }
       ]
     }'/>
