@@ -199,10 +199,10 @@ def test_npcs_change_lanes_on_multi_lane_towns(town):
 def test_five_minutes_of_town03():
     """Town03's full traffic for 5 min with lane changes: no overlaps, no red-light
     crossings, traffic flows (the Town05 run is test_traffic's)."""
-    from test_traffic import _simulate
+    from tests._support.traffic_run import simulate
 
     with World("Town03", traffic=TrafficConfig(n_pedestrians=0)) as w:
-        r = _simulate(w, 300.0, seed=0, checks=True)
+        r = simulate(w, 300.0, seed=0, checks=True)
         n = w.traffic.vehicles.lc.count
     print(
         f"Town03 5 min: {n} lane changes, {r['green_cross']} green crossings, "

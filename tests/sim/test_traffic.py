@@ -7,13 +7,11 @@ import pytest
 from sim.traffic import TrafficConfig, vehicle_count
 from sim.traffic.geometry import box_corners, boxes_overlap, overlapping_pairs
 from sim.traffic.manager import VEH_EVERY
-from sim.traffic.signals import RED
 from sim.traffic.spawning import _removable, _visible
 from sim.types import Control
 from sim.world import World
+from tests._support.traffic_run import DT, egos_of, simulate
 from worlds import catalog, semantics
-
-DT = 0.05
 
 
 @pytest.fixture(scope="module")
@@ -23,63 +21,9 @@ def town05():
     w.close()
 
 
-def _egos(world):
-    return [e.state() for e in world.egos]
-
-
-def _simulate(world, seconds, seed, checks=False):
-    """Drive the world's Traffic directly (the ego stays parked at its spawn)."""
-    tr = world.traffic
-    v, g, sig = tr.vehicles, tr.vehicles.graph, tr.signals
-    egos = _egos(world)
-    tr.reset(np.random.default_rng(seed), egos)
-    n_steps = int(round(seconds / DT))
-    pos = np.zeros((n_steps, v.n, 3))
-    out = dict(red_cross=0, green_cross=0, overlaps=0, max_r=0.0, red_stops=0)
-    speeds = []
-    front = g.length[v.lane] - v.s - 0.5 * v.length
-    lane = v.lane.copy()
-    waiting = np.zeros(v.n, dtype=bool)
-    for k in range(n_steps):
-        tr.step(k * DT, DT, egos)
-        pos[k] = v.pos
-        speeds.append(v.speed[v.active].mean())
-        if not checks:
-            continue
-        # Stop lines: the front passes the lane end while the light is red.
-        d = g.length[v.lane] - v.s - 0.5 * v.length
-        light = sig.lane_light[v.lane]
-        crossed = (v.lane == lane) & (front > 0) & (d <= 0) & (light >= 0)
-        red = crossed & (sig.states[np.maximum(light, 0)] == RED)
-        out["red_cross"] += int(red.sum())
-        out["green_cross"] += int((crossed & ~red).sum())
-        now_wait = (light >= 0) & (v.speed < 0.1) & (d < 3.0)
-        now_wait &= sig.states[np.maximum(light, 0)] == RED
-        out["red_stops"] += int((now_wait & ~waiting).sum())
-        waiting, front, lane = now_wait, d, v.lane.copy()
-        # No two NPCs overlap (oriented boxes, same level: not under a bridge).
-        pairs = overlapping_pairs(v.corners(), v.active)
-        if len(pairs):
-            dz = np.abs(v.pos[pairs[:, 0], 2] - v.pos[pairs[:, 1], 2])
-            out["overlaps"] += int((dz < 2.0).sum())
-        # On their lanes: lateral offset from the centre line, on a step where the
-        # vehicles were stepped (in between, poses move on along the heading:
-        # test_poses_between_vehicle_steps_stay_on_the_path).
-        if (k + 1) % (10 * VEH_EVERY) == 0:
-            for i in np.nonzero(v.active)[0]:
-                lane_i = world.road_map.lanes[v.lane[i]]
-                _, r = lane_i.local_coordinates(v.pos[i, :2])
-                # Off the centre line only by the drawn lane-change offset.
-                r = float(r) - float(v.lane_offset[i])
-                out["max_r"] = max(out["max_r"], abs(r))
-    out["mean_speed"] = float(np.mean(speeds))
-    out["pos"] = pos
-    return out
-
-
 @pytest.fixture(scope="module")
 def run5(town05):
-    return _simulate(town05, 300.0, seed=0, checks=True)
+    return simulate(town05, 300.0, seed=0, checks=True)
 
 
 def test_poses_between_vehicle_steps_stay_on_the_path(town05):
@@ -88,7 +32,7 @@ def test_poses_between_vehicle_steps_stay_on_the_path(town05):
     chord over the body span, as a vehicle step draws them."""
     tr = town05.traffic
     v, g = tr.vehicles, tr.vehicles.graph
-    egos = _egos(town05)
+    egos = egos_of(town05)
     tr.reset(np.random.default_rng(3), egos)
     worst, worst_yaw, n = 0.0, 0.0, 0
     for k in range(1200):
@@ -159,7 +103,7 @@ def test_mjcf_actors(town05):
 
 def test_spawn_keeps_clear_of_the_ego(town05):
     v = town05.traffic.vehicles
-    town05.traffic.reset(np.random.default_rng(4), _egos(town05))
+    town05.traffic.reset(np.random.default_rng(4), egos_of(town05))
     ego = town05.ego.state().position
     assert v.active.all()
     d = np.linalg.norm(v.pos[:, :2] - ego[:2], axis=1)
@@ -180,10 +124,10 @@ def test_five_minutes_of_town05(run5):
 
 
 def test_same_seed_same_trajectories(town05, run5):
-    again = _simulate(town05, 60.0, seed=0)
+    again = simulate(town05, 60.0, seed=0)
     n = len(again["pos"])
     assert np.array_equal(again["pos"], run5["pos"][:n])  # bit for bit
-    other = _simulate(town05, 60.0, seed=1)
+    other = simulate(town05, 60.0, seed=1)
     assert not np.array_equal(other["pos"], again["pos"])
     assert np.abs(other["pos"][-1] - again["pos"][-1]).max() > 10.0
 
@@ -249,20 +193,20 @@ def test_stop_sign_full_stop_then_go():
 
 def test_driven_npc_follows_its_action(town05):
     tr = town05.traffic
-    tr.reset(np.random.default_rng(0), _egos(town05))
+    tr.reset(np.random.default_rng(0), egos_of(town05))
     v = tr.vehicles
     for _ in range(VEH_EVERY * 34):  # whole vehicle periods: the next step is 1 dt
-        tr.step(0.0, DT, _egos(town05))
+        tr.step(0.0, DT, egos_of(town05))
     i = int(np.argmax(v.speed))
     v0 = v.speed[i]
     assert v0 > 1.0
-    tr.step(5.0, DT, _egos(town05), {v.names[i]: np.array([-20.0])})  # clipped to -8
+    tr.step(5.0, DT, egos_of(town05), {v.names[i]: np.array([-20.0])})  # clipped to -8
     assert v.speed[i] == pytest.approx(max(v0 - 8.0 * DT, 0.0))
 
 
 def test_stuck_vehicles_respawn_only_out_of_view(town05):
     tr = town05.traffic
-    egos = _egos(town05)
+    egos = egos_of(town05)
     tr.reset(np.random.default_rng(2), egos)
     v = tr.vehicles
     vis = _visible(v, v.pos[:, :2], egos)
@@ -309,7 +253,7 @@ def test_routes_avoid_a_parked_ego_and_keep_minute_speeds(town05):
     """
     tr = town05.traffic
     v = tr.vehicles
-    egos = _egos(town05)
+    egos = egos_of(town05)
     tr.reset(np.random.default_rng(0), egos)
     per = int(round(60.0 / DT))
     speeds = np.zeros(10 * per)
