@@ -5,5 +5,6 @@
 * ``lb_cli``: run ``python -m leaderboard`` for real and read its results files.
 * ``lb_episodes``: episode logs built from the JSON fixtures of tests/leaderboard.
 * ``lb_report``: a hand-built recorded run (results, log, video) for the reports.
+* ``traffic_run``: NPC traffic stepped without the ego, with per-step checks.
 * ``carla_stats``: CARLA leaderboard 1.0's statistics, restated for re-scoring.
 """
