@@ -23,11 +23,12 @@ from pathlib import Path
 
 from scenarios.authoring.loader import AuthoredScenario, load_scenario
 from scenarios.problems import Problem, ScenarioFileError
+from worlds.errors import MjtownError
 
 EVENT_SETS = ("none", "all")
 
 
-class ScenarioSetError(ValueError):
+class ScenarioSetError(MjtownError, ValueError):
     """A ``--scenarios`` argument the run cannot use (one line: file, field, fix)."""
 
 
