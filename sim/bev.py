@@ -8,9 +8,9 @@ top) and the horizontal centre. Channels (``CHANNELS``):
  0    ``road``        drivable area (road surfaces and every lane ribbon): 255
  1    ``lanes``       lane boundaries outside junctions: 255
  2    ``route``       the route ahead, a 1.5 m wide line: 255
- 3    ``vehicles``    NPC vehicle boxes now (255) and 0.25 s / 0.5 s / 0.75 s ago
-                      (fading: 191, 127, 63)
- 4    ``walkers``     pedestrians, the same history
+ 3    ``vehicles``    vehicle boxes (NPCs, scenario cars, other egos) now (255) and
+                      0.25 s / 0.5 s / 0.75 s ago (fading: 191, 127, 63)
+ 4    ``walkers``     pedestrians (the crowd's and scenarios'), the same history
  5    ``lights``      stop lines of traffic lights: red 255, yellow 170, green 85
  6    ``stops``       stop-sign trigger boxes: 255
 ====  ==============  ==========================================================
@@ -30,11 +30,15 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
+from sim.actors import Owner
 from worlds.semantics import SemanticClass
 
 CHANNELS = ("road", "lanes", "route", "vehicles", "walkers", "lights", "stops")
 HISTORY = (0, 5, 10, 15)  # control steps back (20 Hz) of the actor layers
 _FADE = (255, 191, 127, 63)
+_EGO = int(Owner.EGO)
+_VEHICLE = int(SemanticClass.VEHICLE)
+_PEDESTRIAN = int(SemanticClass.PEDESTRIAN)
 _LIGHT_VALUE = np.array([255, 170, 85], dtype=np.uint8)  # red, yellow, green
 _STATIC_CACHE: dict[tuple[int, float], tuple] = {}
 WALKER_SIZE = 0.8  # [m] side of a pedestrian's square
@@ -318,26 +322,25 @@ class BevRenderer:
 
 
 def world_actors(world) -> tuple[np.ndarray, np.ndarray]:
-    """This step's NPC vehicles ``(N, 5)`` and pedestrians ``(M, 3)`` of a World.
+    """This step's vehicles ``(N, 5)`` and pedestrians ``(M, 3)`` of a World.
 
-    Read from ``world.actors()``: vehicles: x, y [m], yaw [rad], length, width
-    [m] of the active traffic vehicles; pedestrians: x, y, yaw of the active
-    traffic pedestrians. Empty arrays without traffic.
+    Read from ``world.actors()``: every active actor but the egos, of any owner
+    (traffic, scenario events, authored scenarios), moving or parked. Vehicles
+    (class VEHICLE): x, y [m], yaw [rad], length, width [m]; pedestrians (class
+    PEDESTRIAN): x, y, yaw. Traffic rows come first, in their order. Empty arrays
+    in a town with neither.
     """
     tab = world.actor_table
-    if world.traffic is None or tab is None:
+    if tab is None:
         return np.zeros((0, 5)), np.zeros((0, 3))
     s = world.actors()
-    r = tab.vehicle_rows
-    act = np.flatnonzero(s.active[r]) + r.start
+    sel = s.active & (s.owner != _EGO)
+    act = np.flatnonzero(sel & (s.semantic == _VEHICLE))
     half = s.half_extent[act]
     veh = np.column_stack(
         [s.pos[act, 0], s.pos[act, 1], s.yaw[act], 2.0 * half[:, 0], 2.0 * half[:, 1]]
     )
-    r = tab.walker_rows
-    if r.stop == r.start:
-        return veh, np.zeros((0, 3))
-    pa = np.flatnonzero(s.active[r]) + r.start
+    pa = np.flatnonzero(sel & (s.semantic == _PEDESTRIAN))
     wlk = np.column_stack([s.pos[pa, 0], s.pos[pa, 1], s.yaw[pa]])
     return veh, wlk
 

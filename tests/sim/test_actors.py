@@ -200,3 +200,21 @@ def test_event_mocap_car_hidden_until_its_trigger():
         assert np.hypot(*v1) > 1.0
     finally:
         d.world.close()
+
+
+def test_bev_actors_include_scenario_vehicles_and_walkers(town):
+    from sim.bev import world_actors
+
+    w, _, _ = town
+    s = w.actors()
+    veh, wlk = world_actors(w)
+    # Active NPCs, then the event's parked car (4.5 x 1.9 m); no ego.
+    npc = np.flatnonzero(s.active[1:5]) + 1
+    assert len(veh) == len(npc) + 1
+    np.testing.assert_array_equal(veh[: len(npc), :2], s.pos[npc, :2])
+    car = s.index("event/Scenario3/car")
+    np.testing.assert_allclose(veh[-1], [*s.pos[car, :2], s.yaw[car], 4.5, 1.9])
+    # The crowd's walkers, then the event's and the authored walker.
+    walkers = [s.index(i) for i in ("event/Scenario3/walker", "authored/boxes/walker")]
+    assert len(wlk) == int(s.active[5:7].sum()) + 2
+    np.testing.assert_array_equal(wlk[-2:, :2], s.pos[walkers, :2])
