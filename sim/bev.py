@@ -30,6 +30,7 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
+from sim import car_constants as car
 from sim.actors import Owner
 from worlds.semantics import SemanticClass
 
@@ -365,7 +366,7 @@ def colorize(bev: np.ndarray, config: BevConfig | None = None) -> np.ndarray:
     img[lt == 255] = (230, 0, 0)
     if config is not None:
         ppm, cx, cy = config.px_per_m, 0.5 * w, config.ego_row * h
-        hl, hw = 2.45 * ppm, 1.05 * ppm
+        hl, hw = car.HALF_LENGTH * ppm, 0.5 * car.WIDTH * ppm
         p1 = (int(round(cx - hw)), int(round(cy - hl)))
         p2 = (int(round(cx + hw)), int(round(cy + hl)))
         cv2.rectangle(img, p1, p2, (255, 255, 255), 1)
