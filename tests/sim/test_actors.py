@@ -218,3 +218,31 @@ def test_bev_actors_include_scenario_vehicles_and_walkers(town):
     walkers = [s.index(i) for i in ("event/Scenario3/walker", "authored/boxes/walker")]
     assert len(wlk) == int(s.active[5:7].sum()) + 2
     np.testing.assert_array_equal(wlk[-2:, :2], s.pos[walkers, :2])
+
+
+def test_declared_and_undeclared_hook_bodies():
+    from sim.actors import declare
+
+    def hook(root, road_map):
+        b = root.worldbody.add("body", name="thing", mocap="true", pos=[5, 6, 0])
+        b.add("geom", name="thing_g", type="box", size=[0.5, 0.25, 0.5], user=[19])
+        declare(root, "thing", "event/Custom/thing", Owner.EVENT)
+        p = root.worldbody.add("body", name="post", pos=[1, 2, 0], euler=[0, 0, 90])
+        p.add("geom", name="post_g", type="box", size=[1.5, 0.1, 1.0], user=[5])
+
+    w = World("Tiny", mjcf_hooks=[hook])
+    try:
+        s = w.actors()
+        assert s.ids == ("ego/0", "event/Custom/thing", "authored/post")
+        assert s.owner.tolist() == [Owner.EGO, Owner.EVENT, Owner.AUTHORED]
+        assert s.semantic.tolist() == [10, 19, 5]
+        assert s.moving.tolist() == [True, True, False]
+        np.testing.assert_allclose(s.pos[1], [5, 6, 0], atol=1e-12)
+        np.testing.assert_allclose(
+            s.half_extent[1:], [[0.5, 0.25], [1.5, 0.1]], atol=1e-12
+        )
+        np.testing.assert_allclose(s.pos[2], [1, 2, -1.0], atol=1e-12)  # base z
+        assert s.yaw[2] == pytest.approx(math.pi / 2, abs=1e-12)
+        assert len(s.signals.state) == 0  # no traffic: no signal cycling
+    finally:
+        w.close()
