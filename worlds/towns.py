@@ -11,6 +11,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass, replace
+from pathlib import Path
 
 from worlds.errors import WorldNotFoundError
 from worlds.network import city_towns, highway_towns, small_towns
@@ -47,7 +48,8 @@ def register_town(town: Town) -> Town:
     """Add a town to ``TOWNS`` (after the built-in ones).
 
     Args:
-        town: the town; its name must not match a known one, ignoring case.
+        town: the town; its name must not match a known one, ignoring case, nor a
+            package of ``worlds`` (the built files go to ``worlds/<name lower>/``).
 
     Returns:
         ``town``, so a module can keep it.
@@ -56,6 +58,8 @@ def register_town(town: Town) -> Town:
         ValueError: the name is empty or already taken.
     """
     taken = [t for t in TOWNS if t.lower() == town.name.lower()]
+    if (Path(__file__).parent / town.name.lower() / "__init__.py").is_file():
+        taken.append(f"the package worlds.{town.name.lower()}")
     if not town.name or taken:
         raise ValueError(
             f"town name: expected a new name, got {town.name!r} (taken: {taken}); "

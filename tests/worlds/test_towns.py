@@ -55,6 +55,8 @@ def test_register_town_rejects_a_taken_name(monkeypatch):
     monkeypatch.setattr(towns, "TOWNS", dict(towns.TOWNS))
     with pytest.raises(ValueError, match=r"town name: expected a new name, got 'tiny'"):
         towns.register_town(towns.Town("tiny", toy_network, TownStyle()))
+    with pytest.raises(ValueError, match=r"taken: \['the package worlds.network'\]"):
+        towns.register_town(towns.Town("Network", toy_network, TownStyle()))
     with pytest.raises(ValueError, match="got ''"):
         towns.register_town(towns.Town("", toy_network, TownStyle()))
     assert len(towns.TOWNS) == 9
