@@ -12,13 +12,15 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import dataclass, replace
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from worlds.errors import WorldNotFoundError
 from worlds.network import city_towns, highway_towns, small_towns
-from worlds.network.build import build_roadmap
 from worlds.network.spec import NetworkSpec
-from worlds.roadmap import RoadMap
 from worlds.scenery import TownStyle
+
+if TYPE_CHECKING:
+    from worlds.roadmap import RoadMap
 
 GENERATOR_VERSION = "2"
 
@@ -230,6 +232,10 @@ def generate(name: str, seed: int = 0) -> tuple[RoadMap, TownStyle]:
     Raises:
         WorldNotFoundError: for an unknown town name.
     """
+    # Imported here, not at the top: the Gymnasium hook reads TOWN_NAMES when
+    # gymnasium is imported, and the road-map builder would add ~0.1 s to that.
+    from worlds.network.build import build_roadmap
+
     town = TOWNS[canonical_name(name)]
     net = town.network()
     if net.sidewalk_width != town.style.sidewalk_width:
