@@ -3,9 +3,12 @@
   north-west of the town centre), and a pedestrian who steps out from in front of it
   into the road when the ego comes within 20 m of the truck.
 
+  Route: town05_tiny.xml route 180 (suite town05_tiny, routes subset 180) drives
+  this lane and reaches the truck 37 m after its start.
+
   Frame: origin at the truck's centre on the lane's centre line, x along the
-  driving direction, y to the left, z up; metres. The truck is 8 m long: its rear
-  is at x = -4.
+  driving direction, y to the left, z up from the road surface; metres. The truck
+  is 8 m long: its rear is at x = -4.
 
   Classes: the truck is "vehicle" (10) and static (it does not move); the
   pedestrian is "pedestrian" (4), a scripted actor (a mocap body).

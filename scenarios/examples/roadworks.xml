@@ -2,9 +2,13 @@
   Road works closing the right lane of a two-lane street in Town05 (road 8, the
   eastbound lanes west of the town centre).
 
+  Route: town05_tiny.xml route 108 (suite town05_tiny, routes subset 108) drives
+  the closed lane and reaches the barrier 37 m after its start.
+
   Frame: origin on the closed lane's centre line, x along the driving direction,
-  y to the left (towards the open lane), z up; metres. The lane is 3.5 m wide, so
-  everything between y = -1.75 and y = 1.75 stays in the closed lane.
+  y to the left (towards the open lane), z up from the road surface; metres. The
+  lane is 3.5 m wide, so everything between y = -1.75 and y = 1.75 stays in the
+  closed lane.
 
   Classes: cones and the barrier are "static" (19), as CARLA tags its traffic
   cones and street barriers; the warning sign's plate is "traffic_sign" (12) on a
