@@ -130,6 +130,7 @@ class LaneChangeState:
         self.count_turn = 0
         self.n_changing = 0
         self.idx = np.zeros(0, dtype=np.int64)  # vehicles in a move
+        self.moving = (self.d0[:0], self.length[:0], self.odo0[:0], self.t0[:0])
         self.conns: dict[int, list] = {}  # lane -> (lane of its road, connector)
         self.t = 0.0  # time of the last vehicle step [s]
 
@@ -148,8 +149,9 @@ def clear(veh, i: np.ndarray) -> None:
 
 
 def _reindex(st) -> None:
-    st.idx = (st.from_lane >= 0).nonzero()[0]
-    st.n_changing = len(st.idx)
+    st.idx = i = (st.from_lane >= 0).nonzero()[0]
+    st.n_changing = len(i)
+    st.moving = (st.d0[i], st.length[i], st.odo0[i], st.t0[i])  # per move, fixed
 
 
 def changing(veh) -> np.ndarray:
@@ -295,13 +297,14 @@ def old_lane_obstacles(veh, first, last, gap: np.ndarray) -> None:
     gap[ch] = g
 
 
-def offsets(veh, pos: np.ndarray, yaw: np.ndarray, taus: np.ndarray) -> np.ndarray:
+def offsets(veh, xyz: np.ndarray, yaw: np.ndarray, taus: np.ndarray) -> np.ndarray:
     """Shift the drawn poses of changing vehicles onto their lateral path.
 
     Args:
         veh: the ``Vehicles``.
-        pos: ``(R, N, 3)`` centre-line positions [m], shifted in place.
-        yaw: ``(R, N)`` centre-line headings [rad], turned in place.
+        xyz: ``(R, 3, N, 3)`` C-contiguous centre, ahead and behind points [m]
+            (``sim.traffic.poses``); the centres are shifted in place.
+        yaw: ``(R, N)`` C-contiguous centre-line headings [rad], turned in place.
         taus: ``(R,)`` time of each row since the last vehicle step [s]
             (``draw_ahead``; 0 for the step's own poses).
 
@@ -309,29 +312,43 @@ def offsets(veh, pos: np.ndarray, yaw: np.ndarray, taus: np.ndarray) -> np.ndarr
         ``(R, C)`` lateral offsets [m] of the ``C`` changing vehicles
         (``changing``), left positive.
     """
-    st = veh.lc
+    st, p = veh.lc, veh.lc_params
     ch = st.idx
-    u = _progress(veh, ch, taus[:, None])
+    d0, length, odo0, t0 = st.moving
+    tau = taus[:, None]
+    # _progress, on the per-move values gathered when the moves changed.
+    u_d = (veh.odo[ch] + veh.speed[ch] * tau - odo0) / length
+    u_t = (st.t + tau - t0) / p.pull_out_time
+    u = np.clip(np.maximum(u_d, u_t), 0.0, 1.0)
     uu = u * u
     q = uu * u * (10.0 - 15.0 * u + 6.0 * uu)
     dq = 30.0 * uu * (1.0 - u) * (1.0 - u)
-    off = st.d0[ch] * (1.0 - q)
-    slope = -st.d0[ch] * dq / st.length[ch]
-    h = yaw[:, ch]
-    pos[:, ch, 0] -= off * np.sin(h)
-    pos[:, ch, 1] += off * np.cos(h)
-    yaw[:, ch] = h + np.arctan(slope)
+    off = d0 * (1.0 - q)
+    slope = -d0 * dq / length
+    if not (xyz.flags.c_contiguous and yaw.flags.c_contiguous):
+        raise ValueError("expected C-contiguous xyz and yaw (flat views)")
+    n = yaw.shape[1]
+    rows = np.arange(len(taus))[:, None]
+    iy = (rows * n + ch).ravel()  # flat indices of (row, vehicle) in yaw ...
+    ix = (rows * (9 * n) + 3 * ch).ravel()  # ... and of the centres' x in xyz
+    flat_y, flat_p = yaw.reshape(-1), xyz.reshape(-1)
+    h = flat_y[iy]
+    o = off.ravel()
+    flat_p[ix] = flat_p[ix] - o * np.sin(h)
+    flat_p[ix + 1] = flat_p[ix + 1] + o * np.cos(h)
+    flat_y[iy] = h + np.arctan(slope.ravel())
     return off
 
 
-def step(veh, t: float, gap_cur, v_cur, egos) -> None:
+def step(veh, t: float, lead, obs, egos) -> None:
     """End finished moves; every ``every`` steps decide, signal and start moves.
 
     Args:
         veh: the ``Vehicles`` (after this step's integration and lane advance).
         t: time at the end of the step [s].
-        gap_cur: ``(N,)`` gap to the nearest leader or obstacle ahead [m].
-        v_cur: ``(N,)`` its speed [m/s].
+        lead: ``(gap, speed)``, ``(N,)`` each: the leader ahead [m], [m/s].
+        obs: ``(gap, speed)`` of the nearest ego, pedestrian or static obstacle
+            ahead; MOBIL weighs the nearer of the two.
         egos: ``VehicleState`` of every ego.
     """
     st, p = veh.lc, veh.lc_params
@@ -346,6 +363,9 @@ def step(veh, t: float, gap_cur, v_cur, egos) -> None:
             _reindex(st)
     if not p.enabled or veh._tick % p.every != 3:
         return
+    obs_first = obs[0] < lead[0]
+    gap_cur = np.where(obs_first, obs[0], lead[0])
+    v_cur = np.where(obs_first, obs[1], lead[1])
     _decide(veh, t, gap_cur, v_cur, egos)
 
 

@@ -72,14 +72,19 @@ def draw_ahead(veh, tau: float) -> None:
     _apply(veh, row)
 
 
-def _ahead_points(veh, taus: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def _ahead_points(
+    veh, taus: np.ndarray, exact0: bool = False
+) -> tuple[np.ndarray, np.ndarray]:
     """Lanes and arc lengths ``(T, 3, N)`` of the centre, ahead and behind points.
 
     For each ``tau`` [s] of ``taus`` ``(T,)``: at ``s + speed * tau``, on this
-    lane or the next (``draw_ahead``).
+    lane or the next (``draw_ahead``). With ``exact0`` row 0 is at ``s`` itself
+    (``write``'s points when no vehicle is past its lane's end).
     """
     n, t = veh.n, len(taus)
     s = veh.s + veh.speed * taus[:, None]  # (T, N)
+    if exact0:
+        s[0] = veh.s
     lane, nxt, length = veh.lane, veh.path[:, 1], veh._lane_len
     dw = veh._dw
     sa, sb = s + dw, s - dw
@@ -109,7 +114,7 @@ def _rows(veh, xyz: np.ndarray, taus: np.ndarray) -> list[tuple]:
     pos = xyz[:, 0]
     off = None
     if veh.lc.n_changing:
-        off = lane_change.offsets(veh, pos, yaw, taus)
+        off = lane_change.offsets(veh, xyz, yaw, taus)
     if veh._n_parked:
         pos[:, ~veh.active] = _PARKED
     level = ~d[..., 2].any(1)  # (R,) no pitch anywhere: a rotation about z only
@@ -161,8 +166,11 @@ def write(veh, predict: bool = False) -> None:
     if predict and veh._taus_seen:
         veh._taus = tuple(veh._taus_seen)
         veh._taus_seen = []
-    g, s, lane, n = veh.graph, veh.s, veh.lane, veh.n
+    s, lane, n = veh.s, veh.lane, veh.n
     taus = np.array((0.0,) + veh._taus)
+    if not np.count_nonzero(s > veh._lane_len):  # the same points in one batch
+        _batch(veh, *_ahead_points(veh, taus, exact0=True), taus)
+        return
     dw = veh._dw
     sf, sr = s + dw, s - dw
     ahead = sf > veh._lane_len
@@ -177,7 +185,12 @@ def write(veh, predict: bool = False) -> None:
     ss[0, 2] = sr + behind * veh._prev_len
     if len(taus) > 1:
         ln[1:], ss[1:] = _ahead_points(veh, taus[1:])
-    rows = _rows(veh, g.xyz(ln, ss), taus)
+    _batch(veh, ln, ss, taus)
+
+
+def _batch(veh, ln: np.ndarray, ss: np.ndarray, taus: np.ndarray) -> None:
+    """Draw row 0 of the points ``(R, 3, N)`` now; keep the others for later."""
+    rows = _rows(veh, veh.graph.xyz(ln, ss), taus)
     _apply(veh, rows[0])
     veh._drawn = None
     if len(rows) > 1:

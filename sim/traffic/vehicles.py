@@ -529,14 +529,7 @@ class Vehicles:
         self.odo += dist
         if np.count_nonzero(self.s > self._lane_len):
             self._advance_lanes()
-        obs_first = gap_obs < gap_lead
-        lane_change.step(
-            self,
-            t + dt,
-            np.where(obs_first, gap_obs, gap_lead),
-            np.where(obs_first, v_obs, v_lead),
-            egos,
-        )
+        lane_change.step(self, t + dt, (gap_lead, v_lead), (gap_obs, v_obs), egos)
         routing.update(self, t + dt, egos, dt)
         spawning.maybe_respawn(self, t + dt, egos)
         self._write_poses(predict=True)
