@@ -514,9 +514,8 @@ class ActorTable:
         """The snapshot now (see ``ActorsState``)."""
         n, e = self._n, self.n_egos
         # pos, yaw and speed share one buffer, made read-only at once at the end.
-        buf = np.empty(5 * n)
+        buf = np.zeros(5 * n)
         pos, yaw, speed = buf[: 3 * n].reshape(n, 3), buf[3 * n : 4 * n], buf[4 * n :]
-        speed[:] = 0.0
         vel = np.zeros((n, 3))
         active = self._all_active.copy()
         for i in range(e):
@@ -559,8 +558,9 @@ class ActorTable:
                 mv = np.where(ok[:, None], (last - prev) / dt, 0.0)
                 vel[a:b] = mv
                 speed[a:b] = mv[:, 0] * np.cos(my) + mv[:, 1] * np.sin(my)
-        pos[self._s0 :] = self._static_pos
-        yaw[self._s0 :] = self._static_yaw
+        if self._s0 < n:
+            pos[self._s0 :] = self._static_pos
+            yaw[self._s0 :] = self._static_yaw
         r = self._off_rows
         if len(r):
             c, s = np.cos(yaw[r]), np.sin(yaw[r])
