@@ -1,8 +1,7 @@
 """Task-wise (offline) evaluation on recorded expert drives: ``policy evaluate``.
 
-The paper's "task-wise" tables (REFERENCE.md §1.10, the paper code's
-``predict_expert``) score each output of a model against the expert's recording,
-frame by frame, without closing the loop:
+The paper's "task-wise" tables (its code's ``predict_expert.py``) score each output
+of a model against the expert's recording, frame by frame, without closing the loop:
 
 * segmentation: IoU of the thresholded (> 0.5) sigmoid output against the one-hot
   ground truth, all 23 classes together (intersection and union summed over

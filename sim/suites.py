@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from sim.sensors import SensorSpec
 
-# The paper's front camera (REFERENCE.md §1.7): 400x300, horizontal fov 100 deg,
+# The paper's front camera (its code's x13 agent): 400x300, horizontal fov 100 deg,
 # mounted 1.3 m ahead of the vehicle origin and 2.3 m up.
 CAMERA_MOUNT = dict(x=1.3, y=0.0, z=2.3, roll=0.0, pitch=0.0, yaw=0.0)
 CAMERA_SIZE = dict(width=400, height=300, fov=100.0)

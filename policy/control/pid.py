@@ -1,8 +1,9 @@
 """PID controllers and the waypoint controller (PID agent) of x13 and TF21.
 
-``PIDController`` is TransFuser's (REFERENCE.md §1.8, §2.1), shared with the expert
-(``policy.expert.controllers``): a zero-filled window of ``n`` errors, integral = mean
-of the window, derivative = last error minus the previous one::
+``PIDController`` is TransFuser's (CVPR 2021, reused as is by the paper's code),
+shared with the expert (``policy.expert.controllers``): a zero-filled window of
+``n`` errors, integral = mean of the window, derivative = last error minus the
+previous one::
 
     u_k = kp e_k + ki mean(window_k) + kd (e_k - e_{k-1})
 
@@ -58,7 +59,7 @@ class PIDController(_WindowPID):
 
 @dataclass(frozen=True)
 class WaypointControlConfig:
-    """Gains and limits of the PID agent (REFERENCE.md §1.8, §2.1).
+    """Gains and limits of the PID agent (TransFuser 2021's values).
 
     Attributes:
         turn: lateral PID gains (kp, ki, kd, n).

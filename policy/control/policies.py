@@ -1,7 +1,8 @@
 """Control policies that fuse the MLP agent and the PID agent (x13, s13).
 
-REFERENCE.md §1.8 (E2E:x13/model.py ``mlp_pid_control``) and the paper's Algorithm 2.
-An agent is *active* when its throttle >= ``min_act_thrt`` (0.2). With the blends
+As the paper's Algorithm 2 and its code's ``mlp_pid_control`` (``x13/model.py`` of
+oskarnatan/end-to-end-driving). An agent is *active* when its throttle >=
+``min_act_thrt`` (0.2). With the blends
 ``s = clip(cw_pid[0] ps + cw_mlp[0] ms, -1, 1)`` and
 ``t = clip(cw_pid[1] pt + cw_mlp[1] mt, 0, max_throttle)``:
 
@@ -34,7 +35,7 @@ Triple = tuple[float, float, float]
 def controller_weights(
     loss_weights: Sequence[float] | Mapping[str, float],
 ) -> tuple[Triple, Triple]:
-    """Controller blend weights from the MGN loss weights (REFERENCE.md §1.5).
+    """Controller blend weights from the MGN loss weights (the paper code's x13 config).
 
     ``cw_pid = [w_wp/(w_wp+w_str), w_wp/(w_wp+w_thr), w_wp/(w_wp+w_brk)]``,
     ``cw_mlp = 1 - cw_pid`` (steer, throttle, brake).

@@ -2,7 +2,7 @@
 
 A sample is a frame ``t`` of a finished route folder (``done.json``) whose frames
 ``t + 1 .. t + pred_len`` exist. Inputs come from frame ``t``; labels
-(the policy contract, ``/work/notes/policy_api.md``):
+(the batch keys the ``policy.models`` models' ``forward`` and ``losses`` read):
 
 * ``rgb`` (3, S, S) float32 0..255, ``depth`` (1, S, S) float32 [m], ``seg`` (S, S)
   int64 (ids >= 23 -> -1): the front camera, centre crop 256 then resized to

@@ -18,7 +18,7 @@ Frames (the paper's and TransFuser's, CARLA 0.9.10):
 plan: the learned agents use ``RoutePlanner(4.0, 50.0)`` on the leaderboard's
 downsampled plan at test time; the collector records the far node of
 ``RoutePlanner(7.5, 25.0)`` on the same plan as ``x_command``/``y_command`` (TF's
-train/test mismatch, REFERENCE.md §1.8).
+train/test mismatch, which the paper's code inherits).
 """
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""The on-disk layout of ``policy collect`` (REFERENCE.md §1.6): paths, names, keys.
+"""The on-disk layout of ``policy collect`` (the paper code's): paths, names, keys.
 
 ::
 
@@ -53,7 +53,7 @@ CONFIG_FILE = "collect_config.json"
 FRAME_EVERY = 10  # simulator ticks per saved frame (20 Hz -> 2 Hz)
 FRAME_DT = 0.5  # [s] between saved frames
 
-# REFERENCE.md §1.6: the paper's / TF's measurement keys.
+# The measurement keys of the paper's and TransFuser's data recorder (base_agent.py).
 MEASUREMENT_KEYS: tuple[str, ...] = (
     "x",
     "y",

@@ -1,4 +1,4 @@
-"""TF21's LiDAR 2-bin histogram (REFERENCE.md §2.3, ``lidar_to_histogram_features``).
+"""TF21's LiDAR 2-bin histogram (TransFuser 2021's ``lidar_to_histogram_features``).
 
 Points come in the collector's LiDAR frame (x forward, y left, z up [m], the
 sensor at (1.3, 0, 2.5) m on the ego, yaw 0; ``policy.data.layout``). They are put

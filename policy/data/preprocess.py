@@ -1,4 +1,4 @@
-"""Camera preprocessing shared by the dataset and the agents (REFERENCE.md §1.7).
+"""Camera preprocessing shared by the dataset and the agents (the paper code's crop).
 
 ``prepare_camera``: the centre ``crop x crop`` window of a 400x300 frame (rows
 22..277, cols 72..327 for crop 256), then a resize to ``size x size``: INTER_AREA

@@ -1,7 +1,8 @@
 """A fixed camera on the ego: RGB + depth in one pass, segmentation in a second.
 
-Follows RENDERING.md: one ``mujoco.Renderer`` per distinct camera, built once; shadows
-and reflections off; geom groups ``RENDER_GEOMGROUP``; ``mjr_render`` then
+One ``mujoco.Renderer`` per distinct camera, built once (building one takes about
+0.3 s); shadows off (they re-render the scene from the light, about 5x slower) and
+reflections off; geom groups ``RENDER_GEOMGROUP``; ``mjr_render`` then
 ``mjr_readPixels(rgb, depth)`` with the reverse-Z depth linearised exactly; an IDCOLOR
 pass decoded to segment ids, mapped to classes through a lookup table built each frame
 from ``scene.geoms`` (read as a numpy view of the ``mjvGeom`` array, no Python loop);
@@ -187,7 +188,7 @@ class Camera:
             int32 class ids, sky 13. Top row first.
         """
         r = self.renderer
-        ctx = r._mjr_context  # raw mjr_* calls: see RENDERING.md §4
+        ctx = r._mjr_context  # raw mjr_*: RGB + depth in one render
         if ctx is None:
             raise RuntimeError("expected an open camera: got a closed one")
         self._update_scene()

@@ -35,7 +35,8 @@ CAMERA_TYPES = (CAMERA_RGB, CAMERA_DEPTH, CAMERA_SEG)
 LIDAR_TYPES = (LIDAR, LIDAR_SEMANTIC)
 SENSOR_TYPES = (*CAMERA_TYPES, *LIDAR_TYPES, GNSS, IMU, SPEEDOMETER)
 
-# Default mount positions [m] (the paper's rig, REFERENCE.md §1.7).
+# Default mount positions [m] in the vehicle frame: the paper's rig (its code's
+# x13 agent: cameras at (1.3, 0, 2.3), LiDAR at (1.3, 0, 2.5) as TransFuser's).
 _DEFAULT_POS = {
     **{t: (1.3, 0.0, 2.3) for t in CAMERA_TYPES},
     **{t: (1.3, 0.0, 2.5) for t in LIDAR_TYPES},

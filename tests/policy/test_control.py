@@ -1,4 +1,4 @@
-"""PID, waypoint controller and control-policy numbers (REFERENCE.md §1.8, §2.1)."""
+"""PID, waypoint controller and control-policy numbers (x13, TransFuser 2021 gains)."""
 
 import math
 

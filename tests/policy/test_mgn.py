@@ -1,4 +1,4 @@
-"""MGN (REFERENCE.md §1.5) on a small 7-task, two-shared-layer toy model."""
+"""MGN (the paper code's x13/train.py) on a small 7-task, two-shared-layer toy model."""
 
 import pytest
 

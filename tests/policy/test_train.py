@@ -1,4 +1,4 @@
-"""Trainer, checkpoints and ``policy train`` (REFERENCE.md §1.4, §1.5)."""
+"""Trainer, checkpoints and ``policy train`` (the paper code's losses, AdamW, MGN)."""
 
 import math
 
