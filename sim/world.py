@@ -30,7 +30,8 @@ import mujoco
 import numpy as np
 from dm_control import mjcf
 
-from sim.actors import ActorsState, ActorTable
+from sim.actor_table import ActorTable
+from sim.actors import ActorsState
 from sim.car import Car, CarHandle
 from sim.config import SimConfig
 from sim.sensors import GroundLabeler, SensorSpec, SensorSuite, mount_sensors
