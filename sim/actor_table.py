@@ -157,7 +157,8 @@ class ActorTable:
         geom_row: ``(ngeom,)`` int64 row of the actor each geom belongs to (-1:
             the town or a visual-only geom).
         mocap_rows: ``(M,)`` mocap ids of the scenario mocap actors.
-        n_egos, n_vehicles, n_walkers, n_mocap: rows of each group.
+        n_egos, n_vehicles, n_walkers, n_mocap, n_free: rows of each group (the
+            last two: scenario mocap bodies, free-jointed bodies).
         vehicle_rows, walker_rows: slices of the traffic vehicles' and
             pedestrians' rows (in ``Traffic.vehicle_names`` /
             ``pedestrian_names`` order).
@@ -203,12 +204,12 @@ class ActorTable:
             )
             if tr.pedestrians is None:  # bodies without a module: parked, static
                 del rows[self.n_egos + self.n_vehicles :]
-        mocap, static = self._scenario_rows(model, taken)
-        self.n_mocap = len(mocap)
+        mocap, free, static = self._scenario_rows(model, taken)
+        self.n_mocap, self.n_free = len(mocap), len(free)
         e, nv = self.n_egos, self.n_vehicles
         self.vehicle_rows = slice(e, e + nv)
         self.walker_rows = slice(e + nv, e + nv + self.n_walkers)
-        rows += mocap + static
+        rows += mocap + free + static
         self._rows = rows
         n = len(rows)
         self.ids = _unique([r.id for r in rows])
@@ -247,7 +248,8 @@ class ActorTable:
             half[a : a + self.n_vehicles, 0] = 0.5 * np.asarray(v.length, dtype=float)
             half[a : a + self.n_vehicles, 1] = 0.5 * np.asarray(v.width, dtype=float)
         self.half_extent = _frozen(half)
-        s0 = self.n_egos + self.n_vehicles + self.n_walkers + self.n_mocap
+        f0 = self.n_egos + self.n_vehicles + self.n_walkers + self.n_mocap
+        s0 = f0 + self.n_free
         self._static_pos, self._static_yaw = spos[s0:], syaw[s0:]
         self._n = n
         self._s0 = s0
@@ -255,8 +257,13 @@ class ActorTable:
         self._off_rows, self._off = dyn, off[dyn]
         m0 = self.n_egos + self.n_vehicles + self.n_walkers
         self.mocap_rows = np.array(
-            [int(model.body_mocapid[r.body]) for r in rows[m0:s0]], dtype=np.int64
+            [int(model.body_mocapid[r.body]) for r in rows[m0:f0]], dtype=np.int64
         )
+        jnt = [int(model.body_jntadr[r.body]) for r in rows[f0:s0]]
+        qadr = np.array([int(model.jnt_qposadr[j]) for j in jnt], dtype=np.int64)
+        vadr = np.array([int(model.jnt_dofadr[j]) for j in jnt], dtype=np.int64)
+        self._free_q = qadr[:, None] + np.arange(7)  # (F, 7): position, quaternion
+        self._free_v = vadr[:, None] + np.arange(3)  # (F, 3): linear velocity
         self._m0 = m0
         self._prev = self._last = None
         self._sig = None
@@ -277,7 +284,7 @@ class ActorTable:
     # ------------------------------------------------------------ discovery
     @staticmethod
     def _scenario_rows(model: mujoco.MjModel, taken: set[int]):
-        """Rows of the bodies scenarios added: (mocap rows, static rows)."""
+        """Rows of the bodies scenarios added: (mocap, free-jointed, static) rows."""
         decl = _declarations(model)
         roots = [
             b
@@ -286,21 +293,25 @@ class ActorTable:
         ]
         names = {b: _body_name(model, b) for b in roots}
         frames = {b: n[:-1] for b, n in names.items() if n.endswith("/")}
-        mocap, static = [], []
+        mocap, free, static = [], [], []
         for b in roots:
             name = names[b]
             tree = _subtree(model, b)
-            if b in frames and model.body_mocapid[b] < 0:
+            is_mocap = model.body_mocapid[b] >= 0
+            is_free = model.body_jntnum[b] > 0 and model.jnt_type[
+                model.body_jntadr[b]
+            ] == int(mujoco.mjtJoint.mjJNT_FREE)
+            if b in frames and not is_mocap and not is_free:
                 static += _fragment_props(model, b, decl.get(frames[b]), frames[b])
                 continue
             g = collision_geoms(model, tree)
             if not len(g):
                 continue
             aid, owner = decl.get(name) or _fallback_id(model, b, name, frames.values())
-            is_mocap = model.body_mocapid[b] >= 0
-            row = _Row(aid, owner, _class_of(model, g), g, b, bool(is_mocap))
-            (mocap if is_mocap else static).append(row)
-        return mocap, static
+            moves = bool(is_mocap or is_free)
+            row = _Row(aid, owner, _class_of(model, g), g, b, moves)
+            (mocap if is_mocap else free if is_free else static).append(row)
+        return mocap, free, static
 
     # ------------------------------------------------------------ per step
     def track(self) -> None:
@@ -364,6 +375,17 @@ class ActorTable:
                 mv = np.where(ok[:, None], (last - prev) / dt, 0.0)
                 vel[a:b] = mv
                 speed[a:b] = mv[:, 0] * np.cos(my) + mv[:, 1] * np.sin(my)
+            a = b
+        if self.n_free:  # free-jointed bodies: pose and velocity from the state
+            b, d = a + self.n_free, self.data
+            q = d.qpos[self._free_q]
+            pos[a:b] = q[:, :3]
+            fy = _yaw_of_quat(q[:, 3:])
+            yaw[a:b] = fy
+            fv = d.qvel[self._free_v]
+            vel[a:b] = fv
+            speed[a:b] = fv[:, 0] * np.cos(fy) + fv[:, 1] * np.sin(fy)
+            active[a:b] = q[:, 2] > HIDDEN_BELOW
         if self._s0 < n:
             pos[self._s0 :] = self._static_pos
             yaw[self._s0 :] = self._static_yaw

@@ -246,3 +246,27 @@ def test_declared_and_undeclared_hook_bodies():
         assert len(s.signals.state) == 0  # no traffic: no signal cycling
     finally:
         w.close()
+
+
+def test_free_jointed_prop_moves_with_the_physics():
+    def hook(root, road_map):
+        b = root.worldbody.add("body", name="crate", pos=[8, -6, 1.0])
+        b.add("freejoint", name="crate_free")
+        b.add("geom", name="crate_g", type="box", size=[0.4, 0.3, 0.3], user=[19])
+
+    w = World("Tiny", mjcf_hooks=[hook])
+    try:
+        for _ in range(4):  # falling
+            w.step_physics(Control(brake=1.0))
+        s = w.actors()
+        k = s.index("authored/crate")
+        assert bool(s.moving[k]) and s.owner[k] == Owner.AUTHORED
+        np.testing.assert_allclose(s.half_extent[k], [0.4, 0.3], atol=1e-12)
+        b = w.model.body("crate").id
+        q = w.model.jnt_qposadr[w.model.body_jntadr[b]]
+        v = w.model.jnt_dofadr[w.model.body_jntadr[b]]
+        np.testing.assert_array_equal(s.pos[k], w.data.qpos[q : q + 3])
+        np.testing.assert_array_equal(s.vel[k], w.data.qvel[v : v + 3])
+        assert s.vel[k, 2] < -1.0  # about g * 0.2 s down
+    finally:
+        w.close()
