@@ -281,6 +281,14 @@ class ActorTable:
         )
         self.track()
 
+    def rows_of_geoms(self, geoms) -> np.ndarray:
+        """``(K,)`` int64 actor row of each geom id (-1: the town, or visual only).
+
+        For collision attribution: ``table.ids[row]`` names the actor a contact
+        geom belongs to (``Observation.contacts[:, 0]``).
+        """
+        return self.geom_row[np.asarray(geoms, dtype=np.int64)]
+
     # ------------------------------------------------------------ discovery
     @staticmethod
     def _scenario_rows(model: mujoco.MjModel, taken: set[int]):

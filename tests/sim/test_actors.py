@@ -270,3 +270,21 @@ def test_free_jointed_prop_moves_with_the_physics():
         assert s.vel[k, 2] < -1.0  # about g * 0.2 s down
     finally:
         w.close()
+
+
+def test_contact_geoms_name_their_actor(town):
+    w, _, _ = town
+    tab = w.actor_table
+    import mujoco
+
+    g = [
+        mujoco.mj_name2id(w.model, mujoco.mjtObj.mjOBJ_GEOM, n)
+        for n in ("npc_2_g0", "ev0_scenario3_car_g1", "boxes/crate_col", "ground")
+    ]
+    rows = tab.rows_of_geoms(g)
+    assert [tab.ids[r] if r >= 0 else "" for r in rows] == [
+        "traffic/vehicle/2",
+        "event/Scenario3/car",
+        "authored/boxes/crate",
+        "",
+    ]
