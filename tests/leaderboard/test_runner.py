@@ -1,13 +1,26 @@
-"""RouteRunner through the real CLI: agent failures, rejection, set-up, privileged."""
+"""RouteRunner through the real CLI: agent failures, rejection, set-up, privileged.
+
+One runner keeps the world and the town's road map between routes (the criteria's
+lane index and light geometry are cached per road map object): nothing of one
+route may leak into the next one's record.
+"""
 
 import json
 
 import numpy as np
 
 from leaderboard.episode import actor_names, check_control
+from leaderboard.jobs import plan_jobs
 from leaderboard.runner import RouteRunner
 from leaderboard.types import RunConfig
-from tests._support.lb_cli import lb, load, records, run_smoke, write_agent
+from tests._support.lb_cli import (
+    lb,
+    load,
+    records,
+    run_smoke,
+    strip_wall,
+    write_agent,
+)
 
 FAILING = """
 ROUTES = [0]
@@ -177,8 +190,6 @@ def test_runner_in_process_contacts_name_actors():
     # The smoke town: NPC bodies are named actors, the rest is static.
     cfg = RunConfig(routes="smoke", agent="constant", routes_subset="2")
     runner = RouteRunner(cfg)
-    from leaderboard.jobs import plan_jobs
-
     job = plan_jobs(cfg, runner.suite)[0]
     res = runner.run_job(job)
     world = runner._world
@@ -190,6 +201,34 @@ def test_runner_in_process_contacts_name_actors():
     assert res.record["index"] == 0 and res.steps > 0
     assert np.isfinite(res.record["scores"]["score_composed"])
     runner.close()
+
+
+def test_a_reused_runner_gives_each_routes_fresh_record():
+    cfg = RunConfig(routes="smoke", agent="constant", agent_process=False)
+    runner = RouteRunner(cfg)
+    try:
+        jobs = plan_jobs(cfg, runner.suite)
+        assert len(jobs) == 3
+        reused = [runner.run_job(j) for j in jobs]
+        rm = runner.road_map("Tiny")
+        assert runner.road_map("Tiny") is rm  # one road map per town, loaded once
+    finally:
+        runner.close()
+    fresh = []
+    for j in jobs:
+        r = RouteRunner(cfg)
+        try:
+            fresh.append(r.run_job(j))
+        finally:
+            r.close()
+    hashes = [r.state_hash for r in reused]
+    assert hashes == [r.state_hash for r in fresh]
+    assert len(set(hashes)) == 3 and all(len(h) == 64 for h in hashes)
+    assert [r.steps for r in reused] == [r.steps for r in fresh]
+    assert all(r.steps > 100 for r in reused)
+    assert [strip_wall(r.record) for r in reused] == [
+        strip_wall(r.record) for r in fresh
+    ]
 
 
 def test_expert_scores_the_smoke_suite(tmp_path):
