@@ -279,7 +279,6 @@ class ActorTable:
             _frozen(np.zeros(0, dtype=np.int8)),
             _frozen(np.zeros(0, dtype=bool)),
         )
-        self.track()
 
     def rows_of_geoms(self, geoms) -> np.ndarray:
         """``(K,)`` int64 actor row of each geom id (-1: the town, or visual only).
@@ -331,9 +330,13 @@ class ActorTable:
         self._last = now
 
     def reset(self) -> None:
-        """Forget the previous positions (a new episode: velocities start at 0)."""
+        """Forget the previous positions (a new episode).
+
+        Velocities of scenario mocap bodies are 0 until the end of the first
+        step (positions set between ``reset`` and the first step, by an event's
+        or a scenario's setup, make no jump).
+        """
         self._prev = self._last = None
-        self.track()
 
     def build(self, world) -> ActorsState:
         """The snapshot now (see ``ActorsState``)."""

@@ -213,7 +213,7 @@ class World:
         self._done = False
         self._tick = 0  # control steps and resets since construction
         self._actor_table: ActorTable | None = None
-        self._actors: tuple[int, ActorsState] | None = None
+        self._actors: tuple[tuple, ActorsState] | None = None
         self.reset(seed=0)
         self._actor_table = ActorTable(self)
         if self.traffic is not None:  # walkers step around the static props
@@ -358,14 +358,18 @@ class World:
     def actors(self) -> ActorsState:
         """Every actor of the town now (``sim.actors``), built once per control step.
 
-        Later calls in the same control step return the same object; a pose set by
-        hand between two steps (``set_pose``, ``park``) shows from the next step.
+        Later calls in the same control step return the same object, unless a pose
+        was set in between (an ego's ``set_pose``, an NPC's ``park``, a scenario's
+        setup writing its mocap bodies): the cache key is the step counter with
+        ``qpos`` and ``mocap_pos``.
         """
+        d = self.data
+        key = (self._tick, d.qpos.tobytes(), d.mocap_pos.tobytes())
         hit = self._actors
-        if hit is not None and hit[0] == self._tick:
+        if hit is not None and hit[0] == key:
             return hit[1]
         snap = self._actor_table.build(self)
-        self._actors = (self._tick, snap)
+        self._actors = (key, snap)
         return snap
 
     def _check_divergence(self) -> None:

@@ -244,6 +244,11 @@ def test_declared_and_undeclared_hook_bodies():
         np.testing.assert_allclose(s.pos[2], [1, 2, -1.0], atol=1e-12)  # base z
         assert s.yaw[2] == pytest.approx(math.pi / 2, abs=1e-12)
         assert len(s.signals.state) == 0  # no traffic: no signal cycling
+        assert w.actors() is s
+        w.data.mocap_pos[0] = [7.0, 8.0, 0.0]  # moved by hand between two steps
+        s2 = w.actors()
+        assert s2 is not s and s2.pos[1].tolist() == [7.0, 8.0, 0.0]
+        assert s2.vel[1].tolist() == [0.0, 0.0, 0.0]  # no step yet
     finally:
         w.close()
 
