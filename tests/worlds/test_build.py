@@ -11,6 +11,7 @@ import math
 import mujoco
 import numpy as np
 import pytest
+from dm_control import mjcf
 
 from worlds import builder, catalog, towns
 from worlds import semantics as S
@@ -631,3 +632,13 @@ def test_city_buildings_stay_off_roads_and_sidewalks(town):
         yaw = 2 * math.atan2(b.quat[3], b.quat[0])
         fp = dressing.g.rect(b.pos, yaw, (b.size[0] - 0.3, b.size[1] - 0.3))
         assert not ras.hits(fp, R.ROAD | R.SIDEWALK), b
+
+
+def test_a_built_town_loads_standalone_in_pymjcf(tmp_path):
+    xml, _ = catalog.build("Tiny", 0, tmp_path)
+    root = mjcf.from_path(str(xml))
+    assert 'class="/"' not in xml.read_text()
+    geoms = root.find_all("geom")
+    assert len(geoms) > 100
+    model = mujoco.MjModel.from_xml_string(root.to_xml_string(), root.get_assets())
+    assert model.ngeom == len(geoms)
