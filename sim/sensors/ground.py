@@ -1,9 +1,9 @@
 """Ground labels from the road map: which class (road, sidewalk, ...) lies at (x, y).
 
 LiDAR rays see the flat ground plane, not the visual-only road and sidewalk meshes
-drawn on it (see ``worlds.semantics``: those are in group 1). ``GroundLabeler`` rasterises
-the road map's ``Surface`` polygons once onto a grid, so a ground hit gets the class of
-the surface under it in one table lookup.
+drawn on it (see ``worlds.semantics``: those are in group 1). ``GroundLabeler``
+rasterises the road map's ``Surface`` polygons once onto a grid, so a ground hit gets
+the class of the surface under it in one table lookup.
 """
 
 from __future__ import annotations

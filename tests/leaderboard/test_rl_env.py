@@ -138,7 +138,10 @@ def test_final_score_equals_leaderboard_run(tmp_path):
     ctrl = tmp_path / "controls.json"
     ctrl.write_text(json.dumps(controls))
     out = tmp_path / "results.json"
-    agent = str(lb_cli.REPO / "tests/leaderboard/fixtures/rl_replay_agent.py") + ":ReplayAgent"
+    agent = (
+        str(lb_cli.REPO / "tests/leaderboard/fixtures/rl_replay_agent.py")
+        + ":ReplayAgent"
+    )
     p = lb_cli.lb(
         "run", "--routes", "town05_tiny", "--routes-subset", "10", "--seed", "0",
         "--agent", agent, "--agent-config", str(ctrl), "--agent-in-process",
