@@ -23,6 +23,7 @@ from sim.traffic import lane_change
 from sim.traffic.actors import PARK_Z
 
 _PARKED = np.array([0.0, 0.0, PARK_Z])
+_MAX_TAUS = 4  # draw-ahead poses prepared per vehicle step, at most
 
 
 class _Drawn:
@@ -164,7 +165,7 @@ def write(veh, predict: bool = False) -> None:
     if veh.n == 0:
         return
     if predict and veh._taus_seen:
-        veh._taus = tuple(veh._taus_seen)
+        veh._taus = tuple(dict.fromkeys(veh._taus_seen))[:_MAX_TAUS]
         veh._taus_seen = []
     s, lane, n = veh.s, veh.lane, veh.n
     taus = np.array((0.0,) + veh._taus)
