@@ -293,3 +293,14 @@ def test_contact_geoms_name_their_actor(town):
         "authored/boxes/crate",
         "",
     ]
+
+
+def test_snapshot_pickles_with_its_velocities(town):
+    import pickle
+
+    w, _, _ = town
+    s = w.actors()
+    back = pickle.loads(pickle.dumps(s))
+    assert back.ids == s.ids
+    np.testing.assert_array_equal(back.vel, s.vel)
+    np.testing.assert_array_equal(back.pos, s.pos)
