@@ -5,6 +5,8 @@ And refused when no route of the run is in their town.
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import pytest
 
 from tests._support.lb_cli import lb, records
@@ -105,8 +107,11 @@ def test_an_authored_scenario_of_another_town_is_refused_before_any_route(tmp_pa
     )  # fmt: skip
     assert p.returncode == 2
     line = p.stderr.strip().splitlines()[-1]
+    truck = Path(__file__).resolve().parents[2] / "scenarios/examples/broken_truck.xml"
+    text = truck.read_text().splitlines()
+    at = 1 + next(i for i, s in enumerate(text) if '"placement"' in s)
     assert line.startswith(
-        "leaderboard: error: scenarios/examples/broken_truck.xml:19: metadata "
+        f"leaderboard: error: scenarios/examples/broken_truck.xml:{at}: metadata "
         "town: the scenario is written for Town05: the run's routes are in Tiny; "
         "to fix, run it on routes in Town05"
     ), line
