@@ -124,7 +124,7 @@ def snapshot_ids(world, geoms: np.ndarray, actors: list[str]) -> list[str]:
     table = getattr(world, "actor_table", None)
     if table is None:
         return list(actors)
-    rows = table.geom_row[np.asarray(geoms, dtype=np.int64)]
+    rows = table.rows_of_geoms(geoms)
     ids = table.ids
     return [ids[r] if r >= 0 else a for r, a in zip(rows.tolist(), actors, strict=True)]
 
