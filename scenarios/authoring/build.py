@@ -21,7 +21,7 @@ import mujoco
 import numpy as np
 from dm_control import mjcf
 
-from scenarios.authoring.parsed import GeomInfo, Parsed, _elements
+from scenarios.authoring.parsed import GeomInfo, Parsed, child_elements
 from scenarios.problems import Problem
 from worlds import semantics
 
@@ -97,7 +97,7 @@ class _Builder:
             self.add(frag.asset, el.tag, self.auto_name(el), el.sourceline, attrs)
 
     def children(self, src, dst, actor: bool) -> None:
-        for el in _elements(src):
+        for el in child_elements(src):
             if (
                 el.tag == "body"
                 and el.get("name") in self.parsed.actor_bodies

@@ -19,7 +19,7 @@ from lxml import etree
 from scenarios.authoring.build import compile_check
 from scenarios.authoring.classes import CLASSES, ClassInfo, by_id, names
 from scenarios.authoring.meta import Meta, MetaReader
-from scenarios.authoring.parsed import GeomInfo, Parsed, _elements
+from scenarios.authoring.parsed import GeomInfo, Parsed, child_elements
 from scenarios.problems import Problem, read
 
 META_NAME = "mjtown"
@@ -85,7 +85,7 @@ class _Checker:
     # -- structure -------------------------------------------------------------
     def top(self, root: etree._Element) -> tuple[etree._Element | None, list]:
         wb, assets = None, []
-        for el in _elements(root):
+        for el in child_elements(root):
             if el.tag == "worldbody":
                 if wb is not None:
                     self.bad(el.sourceline, "<worldbody>", "given twice", "merge them")
@@ -124,7 +124,7 @@ class _Checker:
 
     def assets(self, asset: etree._Element) -> list:
         out = []
-        for el in _elements(asset):
+        for el in child_elements(asset):
             if el.tag == "material":
                 out.append(el)
             elif el.tag == "texture" and el.get("builtin") and not el.get("file"):
@@ -141,7 +141,7 @@ class _Checker:
     def worldbody(self, wb: etree._Element) -> tuple[list[GeomInfo], dict]:
         geoms: list[GeomInfo] = []
         top_bodies = {}
-        for el in _elements(wb):
+        for el in child_elements(wb):
             if el.tag == "body" and el.get("name"):
                 top_bodies[el.get("name")] = el
         self._walk(wb, None, "", geoms, top=True)
@@ -151,7 +151,7 @@ class _Checker:
         self, parent, cls: ClassInfo | None, actor: str, geoms, top=False
     ) -> None:
         allowed = {"body", "geom", "site"} if top else _BODY_CHILDREN
-        for el in _elements(parent):
+        for el in child_elements(parent):
             name = el.get("name")
             if name is not None and not _NAME_RE.match(name):
                 self.bad(

@@ -53,6 +53,6 @@ class Parsed:
     actor_bodies: dict[str, etree._Element] = field(default_factory=dict)
 
 
-def _elements(parent):
+def child_elements(parent):
     """Child elements, without comments and processing instructions."""
     return [c for c in parent if isinstance(c.tag, str)]
