@@ -17,7 +17,9 @@ A criterion says what it detects and how it is scored:
 
 ``criteria.judge`` runs every registered criterion in registration order;
 ``leaderboard.scoring`` reads the penalties, results keys and product order from
-here, so a new criterion is one ``register`` call::
+here. Other packages declare theirs as entry points of group ``mjtown.criteria``
+(loaded on the registry's first use in every process). A new criterion is one
+``register`` call::
 
     class Honk(enum.Enum):
         HONKED = "HONKED"
@@ -36,6 +38,7 @@ here, so a new criterion is one ``register`` call::
 from __future__ import annotations
 
 import enum
+import importlib.metadata
 from collections.abc import Callable, Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any, Protocol, runtime_checkable
@@ -45,6 +48,7 @@ import numpy as np
 from leaderboard.criteria.lanes import lane_index
 
 DEFAULT_IP_ORDER = 7  # after CARLA's seven criteria (completion ... blocked)
+CRITERIA_GROUP = "mjtown.criteria"  # entry points of criteria in other packages
 
 
 @dataclass(frozen=True)
@@ -118,6 +122,41 @@ class Criterion(Protocol):
 
 _CRITERIA: list[Criterion] = []
 _generation = [0]  # bumped by every change: the derived tables are rebuilt
+_plugins = [False]  # the entry points were loaded
+
+
+def load_entry_points() -> None:
+    """Register the criteria other packages declare (once per process).
+
+    Every entry point of group ``CRITERIA_GROUP`` of the installed distributions
+    names a criterion class or instance (``name = "package.module:Class"``);
+    importing it may register it already (``@register``), else it is registered
+    here. Called on the first use of the registry, so every process (worker
+    processes, Ray actors) judges with the same criteria.
+
+    Raises:
+        ValueError: an entry point that does not load, naming it and the fix.
+    """
+    if _plugins[0]:
+        return
+    _plugins[0] = True
+    seen = set()
+    for dist in importlib.metadata.distributions():
+        for ep in dist.entry_points:
+            if ep.group != CRITERIA_GROUP or ep.name in seen:
+                continue
+            seen.add(ep.name)
+            try:
+                obj = ep.load()
+            except Exception as exc:
+                raise ValueError(
+                    f"criterion entry point {ep.name} = {ep.value!r}: expected an "
+                    f"importable criterion: {type(exc).__name__}: {exc}; to fix, "
+                    "correct the entry point or the module"
+                ) from exc
+            name = getattr(obj, "name", None)
+            if not any(c.name == name for c in _CRITERIA):
+                register(obj)
 
 
 def register(criterion):
@@ -165,6 +204,7 @@ def unregister(name: str) -> None:
 
 def criteria() -> tuple[Criterion, ...]:
     """The registered criteria, in registration (judging) order."""
+    load_entry_points()
     return tuple(_CRITERIA)
 
 
@@ -177,6 +217,7 @@ class _Derived(Mapping):
         self._data: dict = {}
 
     def _get(self) -> dict:
+        load_entry_points()
         if self._gen != _generation[0]:
             self._data, self._gen = self._build(), _generation[0]
         return self._data
@@ -202,7 +243,7 @@ class _Derived(Mapping):
 
 
 def _kinds() -> Iterator[tuple[Criterion, Kind]]:
-    for c in _CRITERIA:
+    for c in criteria():
         for k in c.kinds:
             yield c, k
 

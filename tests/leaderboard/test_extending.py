@@ -217,6 +217,67 @@ def test_a_built_in_agent_from_an_entry_point_runs_by_name(tmp_path, monkeypatch
     assert load(tmp_path / "toy.json")["run"]["agent"] == "toy"
 
 
+TOY_CRITERION = """
+import enum
+
+import numpy as np
+
+from leaderboard.criteria import Infraction, Kind
+from leaderboard.criteria.registry import DEFAULT_IP_ORDER
+
+
+class Toy(enum.Enum):
+    FAST = "TOY_FAST"
+
+
+class FirstTimeFast:
+    name = "toy_fast"
+    kinds = (Kind(Toy.FAST, key="toy_fast", penalty=0.9),)
+    terminating = False
+    ip_order = DEFAULT_IP_ORDER
+
+    def detect(self, ctx):
+        speed = np.linalg.norm(ctx.log.vel[: ctx.end + 1, :2], axis=1)
+        rows = np.flatnonzero(speed > 1.0)
+        if not len(rows):
+            return []
+        i = int(rows[0])
+        p = ctx.log.pos[i]
+        return [Infraction.located(Toy.FAST, i, float(ctx.log.t[i]), p, "fast")]
+"""
+
+
+def test_a_criterion_from_an_entry_point_is_judged_in_every_worker(tmp_path):
+    site = tmp_path / "site"
+    info = site / "toy_criteria-0.1.dist-info"
+    info.mkdir(parents=True)
+    (site / "toy_criteria.py").write_text(TOY_CRITERION)
+    (info / "METADATA").write_text("Metadata-Version: 2.1\nName: toy-criteria\n")
+    (info / "entry_points.txt").write_text(
+        "[mjtown.criteria]\ntoy_fast = toy_criteria:FirstTimeFast\n"
+    )
+    env = os.environ.get("PYTHONPATH", "")
+    os.environ["PYTHONPATH"] = str(site) + os.pathsep + env
+    try:
+        p = lb(
+            "run", "--routes", "smoke", "--routes-subset", "0-1", "--agent",
+            "constant", "--workers", "2", "--checkpoint", str(tmp_path / "r.json"),
+            "-q",
+        )  # fmt: skip
+    finally:
+        os.environ["PYTHONPATH"] = env
+    assert p.returncode == 0, p.stderr
+    recs = records(tmp_path / "r.json")
+    assert len(recs) == 2
+    for rec in recs:  # each judged in its own worker process
+        assert rec["infractions"]["toy_fast"] == ["fast"]
+        ip = PENALTY
+        for key, kind in scoring.INFRACTION_KEYS.items():
+            if kind in scoring.PENALTIES:
+                ip *= scoring.PENALTIES[kind] ** len(rec["infractions"][key])
+        assert rec["scores"]["score_penalty"] == pytest.approx(ip, abs=1e-12)
+
+
 def test_an_unknown_agent_lists_the_built_ins(tmp_path):
     p = lb("run", "--routes", "smoke", "--agent", "nosuch", "--checkpoint",
            str(tmp_path / "r.json"))  # fmt: skip
