@@ -409,7 +409,35 @@ class _Parser:
                     f"got {abs(r):.1f} m from the nearest in {town}",
                     "move it onto a lane centre line",
                 )
+            elif path[-1] == "transform":
+                self.trigger_heading(town, tf, path)
         return tf
+
+    def trigger_heading(self, town: str, tf: Transform, path: tuple) -> None:
+        """A trigger no route can match: no lane near it runs along its yaw."""
+        rm = _road_map(town)
+        xy = np.array([tf.x, tf.y])
+        headings = []
+        for lid in rm.nearest_lanes(xy, k=8):
+            lane = rm.lanes[lid]
+            s, r = lane.local_coordinates(xy)
+            if abs(r) > MAX_LANE_OFFSET:
+                continue
+            h = math.degrees(lane.heading_at(s))
+            dh = (h - tf.yaw + 180.0) % 360.0 - 180.0
+            if abs(dh) <= MATCH_YAW:
+                return
+            headings.append(h)
+        if headings:
+            near = ", ".join(f"{h:.0f}" for h in headings)
+            self.bad(
+                (*path, "yaw"),
+                f"expected the heading of a lane within {MAX_LANE_OFFSET:.0f} m "
+                f"(+-{MATCH_YAW:.0f} deg), so that a route can match the trigger: got "
+                f"{tf.yaw:g} deg, lanes there head {near} deg",
+                "set yaw to the heading of the lane the ego drives (deg, "
+                "counter-clockwise from east)",
+            )
 
 
 def non_finite_values(v, path: tuple):
@@ -476,8 +504,9 @@ def check(path: str | os.PathLike) -> list[Problem]:
     """Lint a scenario file: every problem, with its line (empty list: clean).
 
     Finds invalid JSON, a wrong shape, unknown towns and scenario types, missing or
-    non-numeric transform fields, unknown ``other_actors`` sides, and triggers or
-    actors more than ``MAX_LANE_OFFSET`` from every lane of their town.
+    non-numeric transform fields, unknown ``other_actors`` sides, triggers or
+    actors more than ``MAX_LANE_OFFSET`` from every lane of their town, and
+    triggers no route can match (no lane there within ``MATCH_YAW`` of their yaw).
     """
     path = Path(path)
     try:

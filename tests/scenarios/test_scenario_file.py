@@ -110,6 +110,8 @@ MALFORMED = [
     (('"y": 2.4', '"y": true'), 5, CFG + ".transform.y", "finite number"),
     (('"Tiny"', '"Town99"'), 2, "available_scenarios[0].Town99", "'Town99'"),
     (('"x": 30.19', '"x": 900.0'), 5, CFG + ".transform", "within 3 m of a lane"),
+    # Against the lane: no route point can match the trigger (15 deg tolerance).
+    (('"yaw": -179.5', '"yaw": 0.5'), 5, CFG + ".transform.yaw", "lanes there head"),
     (('"transform"', '"transfrom"'), 5, CFG, "missing 'transform'"),
     (
         ('"scenario_type": "Scenario3",', ""),
