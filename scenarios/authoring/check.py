@@ -357,20 +357,20 @@ def check_text(
 
 
 def _placement_problems(parsed: Parsed) -> list[Problem]:
-    """Resolve the placement on its town's road map (the file names the town)."""
-    from scenarios.authoring.place import PlacementError, resolve
+    """The placement's problems on its town's road map (the file names the town).
+
+    Also the distance triggers that could never fire there.
+    """
+    from scenarios.authoring.place import PlacementError, resolve, unreachable_triggers
     from scenarios.routes.planner import road_map_for
 
+    rm = road_map_for(parsed.meta.town)
+    file, base = str(parsed.path), parsed.path.parent
     try:
-        resolve(
-            parsed.meta.placement,
-            road_map_for(parsed.meta.town),
-            str(parsed.path),
-            parsed.path.parent,
-        )
+        pose, _ = resolve(parsed.meta.placement, rm, file, base)
+        return unreachable_triggers(parsed.meta, pose, rm, file, base)
     except PlacementError as exc:
         return [exc.problem]
-    return []
 
 
 def check_file(path: str | os.PathLike) -> tuple[Parsed | None, list[Problem]]:

@@ -122,6 +122,27 @@ def _frame(
 
 
 def _resolve_route(p: Placement, road_map: RoadMap, file: str, base_dir: Path | None):
+    dense = route_of(p, road_map, file, base_dir)
+    if not 0.0 <= p.s <= dense.length:
+        raise _fail(
+            file,
+            p,
+            "s",
+            f"expected s within the route's {dense.length:.1f} m: got {p.s:g}",
+            f"give s between 0 and {dense.length:.0f}",
+        )
+    i = int(np.clip(np.searchsorted(dense.s_cum, p.s), 0, len(dense) - 1))
+    return _frame(dense.points[i], float(dense.yaw[i]), p), int(dense.lanes[i])
+
+
+def route_of(p: Placement, road_map: RoadMap, file: str = "<scenario>", base_dir=None):
+    """The dense route a "route" placement names, planned on ``road_map``.
+
+    Returns a ``scenarios.routes.planner.DenseRoute``.
+
+    Raises:
+        PlacementError: no such routes file or route, another town, or unplannable.
+    """
     from scenarios.routes.planner import GlobalRoutePlanner, RoutePlanningError
     from scenarios.routes.route_file import RouteFileError, read_routes
 
@@ -177,13 +198,52 @@ def _resolve_route(p: Placement, road_map: RoadMap, file: str, base_dir: Path | 
             f"route {p.route_id} cannot be planned: {exc}",
             "fix the routes file",
         ) from exc
-    if not 0.0 <= p.s <= dense.length:
-        raise _fail(
-            file,
-            p,
-            "s",
-            f"expected s within the route's {dense.length:.1f} m: got {p.s:g}",
-            f"give s between 0 and {dense.length:.0f}",
-        )
-    i = int(np.clip(np.searchsorted(dense.s_cum, p.s), 0, len(dense) - 1))
-    return _frame(dense.points[i], float(dense.yaw[i]), p), int(dense.lanes[i])
+    return dense
+
+
+def unreachable_triggers(
+    meta, pose: tuple, road_map: RoadMap, file: str, base_dir=None
+) -> list[Problem]:
+    """Distance triggers that can never fire, one problem each.
+
+    An ego drives on lane centre lines (on its route's, for a "route" placement):
+    a trigger point farther than its ``distance`` from all of them never fires.
+
+    Args:
+        meta: the scenario's ``Meta``.
+        pose: the resolved placement frame ``(x, y, z, yaw)`` [m, rad].
+        road_map: the town.
+        file: the scenario file, for messages.
+        base_dir: its directory (a routes file may lie beside it).
+    """
+    x, y, _, yaw = pose
+    c, s = math.cos(yaw), math.sin(yaw)
+    p = meta.placement
+    route = None
+    if p.kind == "route":
+        route = route_of(p, road_map, file, base_dir).points[:, :2]
+    out = []
+    for i, a in enumerate(meta.actors):
+        t = a.trigger
+        if t.kind != "distance":
+            continue
+        px, py = t.point
+        xy = np.array([x + c * px - s * py, y + s * px + c * py])
+        if route is not None:
+            d = float(np.min(np.linalg.norm(route - xy, axis=1)))
+            where = f"route {p.route_id} of {p.route}"
+        else:
+            d = abs(road_map.locate(xy)[2])
+            where = "every lane centre line"
+        if d > t.distance:
+            out.append(
+                Problem(
+                    file,
+                    a.line,
+                    f"metadata actors[{i}].trigger",
+                    f"a trigger that can never fire: its point is {d:.1f} m from "
+                    f"{where}, beyond its distance {t.distance:g} m",
+                    "move the point towards where the ego drives or raise distance",
+                )
+            )
+    return out

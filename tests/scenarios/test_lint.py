@@ -107,6 +107,37 @@ def test_clean_mjcf_and_examples_have_no_problems(tmp_path):
     assert len(EXAMPLES) == 4
 
 
+@pytest.mark.parametrize(
+    "name,old,new,where",
+    [
+        (
+            "pedestrian_behind_car.xml",
+            '"point": [0.0, -3.5]',
+            '"point": [-30.0, -30.0]',
+            "from route 9 of town05_tiny.xml, beyond its distance 16 m",
+        ),
+        (
+            "broken_truck.xml",
+            '"point": [0.0, 0.0]',
+            '"point": [0.0, 400.0]',
+            "from every lane centre line, beyond its distance 20 m",
+        ),
+    ],
+)
+def test_a_trigger_that_can_never_fire_is_reported(tmp_path, name, old, new, where):
+    src = ROOT / "scenarios" / "examples" / name
+    text = src.read_text()
+    assert text.count(old) == 1
+    path = _write(tmp_path, name, text.replace(old, new))
+    (prob,) = lint.check(path)
+    line = next(i for i, s in enumerate(text.splitlines()) if '"body"' in s)
+    assert (prob.line, prob.field) == (line, "metadata actors[0].trigger")
+    assert prob.message.startswith("a trigger that can never fire: its point is ")
+    assert prob.message.endswith(where)
+    d = float(re.search(r"its point is ([0-9.]+) m", prob.message).group(1))
+    assert d > 16.0
+
+
 @pytest.mark.parametrize(("case", "old", "new", "line", "field"), MJCF_CASES)
 def test_each_malformed_mjcf_gives_one_clear_problem(
     tmp_path, capsys, case, old, new, line, field
