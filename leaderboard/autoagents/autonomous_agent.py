@@ -92,7 +92,8 @@ class AutonomousAgent:
             also set ``self.track`` in ``setup`` as CARLA agents do.
         config_path: what ``--agent-config`` named ("" if nothing).
         world: the ``sim.world.World`` (privileged agents only, else None).
-        route: the dense route (``scenarios.routes.planner.DenseRoute``; privileged only).
+        route: the dense route (``scenarios.routes.planner.DenseRoute``;
+            privileged only).
         _global_plan: ``[(GpsPoint, RoadOption), ...]`` downsampled plan.
         _global_plan_world_coord: ``[((x, y, z, yaw), RoadOption), ...]``
             downsampled plan in the world frame [m, rad].
@@ -147,7 +148,10 @@ class AutonomousAgent:
         self.world = world
 
     def set_route(self, route) -> None:
-        """Privileged track: the dense route (``scenarios.routes.planner.DenseRoute``)."""
+        """Privileged track: the dense route (``planner.DenseRoute``).
+
+        ``planner`` is ``scenarios.routes.planner``.
+        """
         self.route = route
 
     @staticmethod
