@@ -10,14 +10,16 @@ as it goes. Every step, all in numpy over all vehicles:
 2. rules (``sim.traffic.rules``): red and yellow lights, stop signs, and the
    junction admission test (a vehicle may enter a connector only when it holds a
    grant, given first-come first-served among conflicting connectors);
-3. obstacles: egos and pedestrians on or stepping onto the path ahead;
+3. obstacles: egos and pedestrians on or stepping onto the path ahead, and the
+   static props of the world (``set_static_obstacles``, fed by ``World``);
 4. IDM acceleration against the most restrictive of those, integration, and a hard
    clamp so that no step carries a front past a leader, a closed stop line or an
    obstacle;
 5. lane advance, lane changes (``sim.traffic.lane_change``: MOBIL, signalled,
    a smooth lateral path), stuck detection and out-of-view respawns; poses to the
    mocap bodies (heading from the chord between points ahead and behind on the
-   path, shifted onto the lateral path during a lane change).
+   path, shifted onto the lateral path during a lane change), together with the
+   poses the traffic manager draws ahead before the next step (``poses``).
 
 Multi-rate, for speed (every number of steps staggered): the leader search runs
 every ``LEADER_EVERY`` steps and the ego/pedestrian look-ups every
