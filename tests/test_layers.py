@@ -12,7 +12,8 @@ ROOT = Path(__file__).resolve().parent.parent
 
 
 def _layers():
-    spec = importlib.util.spec_from_file_location("layers", ROOT / "tools" / "layers.py")
+    path = ROOT / "tools" / "layers.py"
+    spec = importlib.util.spec_from_file_location("layers", path)
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
     return module
