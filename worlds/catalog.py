@@ -135,7 +135,20 @@ def ensure_built(name: str, seed: int = 0, force: bool = False) -> Path:
     return xml
 
 
+_ROAD_MAPS: dict[tuple, RoadMap] = {}
+
+
 def load_roadmap(name: str, seed: int = 0) -> RoadMap:
-    """The road map of a town, building the world if needed."""
+    """The road map of a town, building the world if needed.
+
+    Read once per process per built world: later calls return the same object
+    (road maps are not changed after loading), so the route planner, the World and
+    the leaderboard's criteria share one road map; a rebuilt world is read again.
+    """
     xml = ensure_built(name, seed)
-    return RoadMap.load(xml.with_name(xml.name.replace(".xml", ".roadmap.json")))
+    key = (str(xml), xml.stat().st_mtime_ns)
+    rm = _ROAD_MAPS.get(key)
+    if rm is None:
+        path = xml.with_name(xml.name.replace(".xml", ".roadmap.json"))
+        rm = _ROAD_MAPS[key] = RoadMap.load(path)
+    return rm

@@ -212,6 +212,7 @@ def test_a_reused_runner_gives_each_routes_fresh_record():
         reused = [runner.run_job(j) for j in jobs]
         rm = runner.road_map("Tiny")
         assert runner.road_map("Tiny") is rm  # one road map per town, loaded once
+        assert runner._world.road_map is rm  # the World's too (the catalogue's)
     finally:
         runner.close()
     fresh = []
