@@ -47,7 +47,7 @@ from policy.expert.hazards.lights import LightRule
 from policy.expert.hazards.obstacles import ObstacleRule
 from policy.expert.hazards.scene import Scene, SceneReader
 from policy.expert.hazards.stop_signs import StopSignRule
-from policy.expert.hazards.walkers import WalkerRule
+from policy.expert.hazards.walkers import WalkerRule, walker_reach
 from policy.expert.overtake import Overtaker
 from policy.expert.planner import RoutePlanner, smooth_lane_changes
 from policy.expert.route_events import RouteEvents, route_events
@@ -172,8 +172,6 @@ class ExpertAgent(AutonomousAgent):
             route.points[:, :2], route.options, self.config.lane_change_length
         )
         self.near_planner.set_route(self._pts, route.options)
-        self._px = self._pts[:, 0].tolist()  # Python floats for _localise
-        self._py = self._pts[:, 1].tolist()
         self._idx = 0
         self._events = None
         self.overtake.reset()
@@ -216,12 +214,10 @@ class ExpertAgent(AutonomousAgent):
         pts = self._pts
         n = len(pts)
         lo, hi = max(self._idx - 5, 0), min(self._idx + 60, n)
-        px, py = self._px, self._py
-        best, i = math.inf, lo
-        for k in range(lo, hi):  # a 65-point window: a Python loop is cheaper
-            d2 = (px[k] - x) ** 2 + (py[k] - y) ** 2
-            if d2 < best:
-                best, i = d2, k
+        win = pts[lo:hi]  # a 65-point window
+        d2 = (win[:, 0] - x) ** 2 + (win[:, 1] - y) ** 2
+        k = int(np.argmin(d2))
+        best, i = float(d2[k]), lo + k
         if best > 64.0:  # far from the window (pushed, teleported): search all
             d2 = (pts[:, 0] - x) ** 2 + (pts[:, 1] - y) ** 2
             i = int(np.argmin(d2))
@@ -255,7 +251,8 @@ class ExpertAgent(AutonomousAgent):
 
         vc = cfg.vehicles
         s1 = max(vc.min_range, vc.speed_gain * abs(speed))
-        self.scene = scene = self._scenes.read(self.world)
+        reach = walker_reach(s1)  # the farthest any rule looks from the ego
+        self.scene = scene = self._scenes.read(self.world, (x, y, yaw), reach)
         veh = self.vehicle_rule.hazard(self, x, y, yaw, s1, s_ego)
         veh = self.overtake.step(self, x, y, yaw, speed, s_ego, s1, veh, t, dt)
         ped = self.walker_rule.hazard(self, x, y, yaw, s1, s_ego, float(st.position[2]))

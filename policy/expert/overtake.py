@@ -457,8 +457,6 @@ def _route_s(agent, i: int):
 def set_points(agent, pts: np.ndarray) -> None:
     """Give the expert new dense route points (same count; planners keep heads)."""
     agent._pts = pts
-    agent._px = pts[:, 0].tolist()
-    agent._py = pts[:, 1].tolist()
     agent.near_planner.replace_points(pts)
 
 

@@ -216,3 +216,17 @@ def test_config_rules_accepted(rule):
     assert ExpertConfig(vehicles=VehicleRuleConfig(rule=rule)).vehicles.rule == rule
     with pytest.raises(ValueError, match="vehicles.rule"):
         VehicleRuleConfig(rule="cone")
+
+
+def test_box_distance_to_oriented_boxes():
+    from policy.expert.hazards.scene import box_distance
+
+    pts = np.array([[0.0, 0.0], [3.0, 0.0], [0.0, 2.0], [3.0, 2.0]])
+    pos = np.array([[0.0, 0.0], [0.0, 0.0]])
+    yaw = np.array([0.0, math.pi / 2])
+    half = np.array([[2.0, 1.0], [2.0, 1.0]])
+    d = box_distance(pts, pos, yaw, half)
+    # Box 0 along x: inside, 1 m beyond its end, on its side, at a corner's
+    # diagonal; box 1 (turned 90 deg): 2 m beyond its side, on its end.
+    np.testing.assert_allclose(d[0], [0.0, 1.0, 1.0, math.sqrt(2.0)], atol=1e-12)
+    np.testing.assert_allclose(d[1], [0.0, 2.0, 0.0, 2.0], atol=1e-12)

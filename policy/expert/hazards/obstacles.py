@@ -21,8 +21,6 @@ centres.
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
 from policy.expert.config import ExpertConfig
@@ -55,53 +53,52 @@ class ObstacleRule:
             s_ego: ego route arc length [m].
             ignore: a snapshot row to skip (-1: none).
         """
-        scene = agent.scene
-        rows = scene.obstacles
-        if not len(rows):
-            return -1
+        ix = agent.scene.index
+        scene = agent.scene.at((x, y, yaw), s1 + ix.max_reach + 1.0)
         snap = scene.snap
-        pos = snap.pos[rows]
-        dx, dy = pos[:, 0] - x, pos[:, 1] - y
-        dist = np.hypot(dx, dy)
         if self.config.rule == "tf":
-            hit = G.vehicle_cone(np.array([x, y]), yaw, s1, pos, snap.yaw[rows])
-            hit &= rows != ignore
+            rows = np.flatnonzero(ix.obstacle & scene.active)
+            rows = rows[rows != ignore]
+            hit = G.vehicle_cone(
+                np.array([x, y]), yaw, s1, snap.pos[rows], snap.yaw[rows]
+            )
             if not hit.any():
                 return -1
+            dist = np.hypot(snap.pos[rows, 0] - x, snap.pos[rows, 1] - y)
             return int(rows[np.flatnonzero(hit)[np.argmin(dist[hit])]])
-        along = dx * math.cos(yaw) + dy * math.sin(yaw)
-        npc = scene.is_traffic[rows]
-        reach = np.where(npc, 0.0, snap.half_extent[rows, 0])
-        cand = np.flatnonzero(
-            (dist <= s1 + reach) & (along > -reach) & (rows != ignore)
-        )
-        if not len(cand):
+        near = scene.near
+        m = ix.obstacle[near]
+        m &= scene.dist <= s1 + ix.reach[near]
+        m &= scene.along > ix.neg_reach[near]
+        if ignore >= 0:
+            m &= near != ignore
+        k = np.flatnonzero(m)
+        if not len(k):
             return -1
+        cand, cdist = near[k], scene.dist[k]
         path = agent.corridor_path(s_ego + 1.0, s_ego + s1 + 1.0)
         half = 0.5 * cc.WIDTH + self.config.corridor_margin
         hit = np.zeros(len(cand), dtype=bool)
-        tv = npc[cand]
+        tv = ix.traffic[cand]
         if tv.any():
-            c = cand[tv]
-            r = rows[c]
+            r = cand[tv]
             he = snap.half_extent[r]
             samples = G.footprint_samples(
-                pos[c], snap.yaw[r], 2.0 * he[:, 0], 2.0 * he[:, 1]
+                snap.pos[r], snap.yaw[r], 2.0 * he[:, 0], 2.0 * he[:, 1]
             )
             hit[tv] = G.in_corridor(samples, path, half)
-        if (~tv).any() and len(path):
-            c = cand[~tv]
-            r = rows[c]
-            he, yw = snap.half_extent[r], snap.yaw[r]
-            near = (box_distance(path, pos[c], yw, he) <= half).any(1)
+        if not tv.all() and len(path):
+            r = cand[~tv]
+            he, yw, pos = snap.half_extent[r], snap.yaw[r], snap.pos[r]
+            close = (box_distance(path, pos, yw, he) <= half).any(1)
             vel = snap.vel[r, :2]
             mv = np.flatnonzero(np.hypot(vel[:, 0], vel[:, 1]) > 0.1)
             if len(mv):
-                ahead = pos[c[mv], :2] + PREDICT * vel[mv]
+                ahead = pos[mv, :2] + PREDICT * vel[mv]
                 later = box_distance(path, ahead, yw[mv], he[mv]) <= half
-                near[mv] |= later.any(1)
-            hit[~tv] = near
-        sel = cand[hit]  # ascending rows, as before
-        if not len(sel):
+                close[mv] |= later.any(1)
+            hit[~tv] = close
+        if not hit.any():
             return -1
-        return int(rows[sel[np.argmin(dist[sel])]])
+        sel = cand[hit]  # ascending rows
+        return int(sel[np.argmin(cdist[hit])])

@@ -50,33 +50,77 @@ class _WorldIndex:
         self.obstacle = others & ~self.walker
         self.walker &= others
         self.traffic = self.traffic_k >= 0
+        # Obstacles count from this far beyond the look-ahead range (their half
+        # length; 0 for NPC vehicles, whose centre must be within range).
+        self.reach = np.where(self.traffic, 0.0, np.asarray(snap.half_extent)[:, 0])
+        self.neg_reach = -self.reach
+        self.max_reach = float(self.reach.max()) if n else 0.0
 
 
 class Scene:
     """One control step's obstacles and walkers (module docstring).
 
+    The rows near the ego (centre within ``radius``, in play) and their offsets
+    from it are found once here, over the whole snapshot, for all the rules; a
+    rule then tests its own exact conditions on those few rows.
+
     Attributes:
         snap: the ``ActorsState``.
         own: the expert's ego row (-1: not listed).
-        obstacles: ``(K,)`` rows of active non-pedestrian actors (ascending).
-        walkers: ``(M,)`` rows of active pedestrians (ascending).
+        index: the per-world lookups (``obstacle``, ``walker``, ``traffic`` masks,
+            ``reach`` (N,) [m]).
+        pose: ``(x, y, yaw)`` of the ego the offsets are from [m, m, rad].
+        radius: the near rows' centres are closer than this [m].
+        near: ``(K,)`` those rows (ascending).
+        dx, dy: ``(K,)`` offsets of their centres from the ego [m].
+        dist: ``(K,)`` their length [m]; along: ``(K,)`` along the ego heading [m].
         traffic_k: ``(N,)`` NPC vehicle index of each row (-1: not an NPC vehicle).
         is_traffic: ``(N,)`` bool, the row is an NPC vehicle.
     """
 
-    def __init__(self, snap: ActorsState, index: _WorldIndex) -> None:
+    def __init__(
+        self, snap: ActorsState, index: _WorldIndex, pose, radius: float
+    ) -> None:
         self.snap = snap
         self.own = index.own
-        self._index = index
-        act = np.asarray(snap.active)
-        self.obstacles = np.flatnonzero(index.obstacle & act)
-        self.walkers = np.flatnonzero(index.walker & act)
+        self.index = index
         self.traffic_k = index.traffic_k
         self.is_traffic = index.traffic
+        self.active = snap.active
+        self.pose, self.radius = pose, radius
+        x, y, yaw = pose
+        pos = snap.pos
+        dx = pos[:, 0] - x
+        dy = pos[:, 1] - y
+        dist = np.hypot(dx, dy)
+        self.near = near = np.flatnonzero((dist < radius) & self.active)
+        self.dx, self.dy, self.dist = dx[near], dy[near], dist[near]
+        self.along = self.dx * math.cos(yaw) + self.dy * math.sin(yaw)
+        self._obstacles = self._walkers = None
+
+    def at(self, pose, radius: float) -> Scene:
+        """This scene, or one from ``pose`` reaching ``radius`` where this does not."""
+        if pose == self.pose and radius <= self.radius:
+            return self
+        return Scene(self.snap, self.index, pose, max(radius, self.radius))
+
+    @property
+    def obstacles(self) -> np.ndarray:
+        """``(K,)`` rows of every active non-pedestrian actor (ascending)."""
+        if self._obstacles is None:
+            self._obstacles = np.flatnonzero(self.index.obstacle & self.active)
+        return self._obstacles
+
+    @property
+    def walkers(self) -> np.ndarray:
+        """``(M,)`` rows of every active pedestrian (ascending)."""
+        if self._walkers is None:
+            self._walkers = np.flatnonzero(self.index.walker & self.active)
+        return self._walkers
 
     def vehicle_row(self, k: int) -> int:
         """Row of NPC vehicle ``k``."""
-        return int(self._index.vehicle_row[k])
+        return int(self.index.vehicle_row[k])
 
     def speed(self, row: int, traffic=None) -> float:
         """Speed of a row [m/s] (an NPC vehicle's own speed where it is one)."""
@@ -97,8 +141,15 @@ class SceneReader:
     def __init__(self) -> None:
         self._index: _WorldIndex | None = None
 
-    def read(self, world) -> Scene:
-        """The scene of ``world`` now (its ``actors()`` snapshot)."""
+    def read(self, world, pose, radius: float) -> Scene:
+        """The scene of ``world`` now (its ``actors()`` snapshot).
+
+        Args:
+            world: the ``sim.world.World``.
+            pose: ``(x, y, yaw)`` of the expert's ego [m, m, rad].
+            radius: the farthest the rules look (``walkers.walker_reach``) [m];
+                the obstacles' half lengths are added.
+        """
         snap = world.actors()
         idx = self._index
         if idx is None or idx.ids is not snap.ids:
@@ -108,7 +159,7 @@ class SceneReader:
             if f"ego/{k}" in snap.ids:
                 own = snap.ids.index(f"ego/{k}")
             idx = self._index = _WorldIndex(snap, own)
-        return Scene(snap, idx)
+        return Scene(snap, idx, pose, radius + idx.max_reach + 1.0)
 
 
 def box_distance(

@@ -12,8 +12,6 @@ play) and authored walkers, standing or moving, with the snapshot's velocities.
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
 from policy.expert.config import ExpertConfig
@@ -43,33 +41,33 @@ class WalkerRule:
             s_ego: ego route arc length [m].
             z_ego: the ego's height [m] (read from the world when None).
         """
-        scene = agent.scene
-        rows = scene.walkers
-        if not len(rows):
-            return -1
-        snap = scene.snap
-        pos = snap.pos[rows]
+        scene = agent.scene.at((x, y, yaw), walker_reach(s1))
+        snap, near = scene.snap, scene.near
         if z_ego is None:
             z_ego = float(agent.world.ego.state().position[2])
-        active = np.abs(pos[:, 2] - z_ego) < 3.0
-        dx, dy = pos[:, 0] - x, pos[:, 1] - y
-        reach = max(s1, 10.0) + 8.0  # TF's segments reach 10 m + 5 m
-        near = (dx * dx + dy * dy < reach * reach) & (
-            dx * math.cos(yaw) + dy * math.sin(yaw) > -5.0
-        )
-        idx = np.flatnonzero(near & active)
-        if len(idx) == 0:
+        dx, dy = scene.dx, scene.dy
+        reach = walker_reach(s1)
+        m = scene.index.walker[near]
+        m &= np.abs(snap.pos[near, 2] - z_ego) < 3.0
+        m &= dx * dx + dy * dy < reach * reach
+        m &= scene.along > -5.0
+        k = np.flatnonzero(m)
+        if len(k) == 0:
             return -1
-        dist = np.hypot(dx, dy)
-        vel = snap.vel[rows[idx], :2]
+        idx = near[k]
+        p2 = snap.pos[idx, :2]
+        vel = snap.vel[idx, :2]
         spd = np.hypot(vel[:, 0], vel[:, 1])
-        hit = G.walker_segments(
-            np.array([x, y]), yaw, pos[idx], snap.yaw[rows[idx]], spd
-        )
+        hit = G.walker_segments(np.array([x, y]), yaw, p2, snap.yaw[idx], spd)
         path = agent.corridor_path(s_ego + 1.0, s_ego + s1)
-        samples = np.stack([pos[idx, :2], pos[idx, :2] + vel], axis=1)  # (C, 2, 2)
+        samples = np.stack([p2, p2 + vel], axis=1)  # (C, 2, 2)
         half = 0.5 * cc.WIDTH + self.config.radius + self.config.corridor_margin
         hit |= G.in_corridor(samples, path, half)
         if not hit.any():
             return -1
-        return int(rows[idx[hit][np.argmin(dist[idx][hit])]])
+        return int(idx[hit][np.argmin(scene.dist[k][hit])])
+
+
+def walker_reach(s1: float) -> float:
+    """How far from the ego walkers are looked at [m], for the range ``s1`` [m]."""
+    return max(s1, 10.0) + 8.0  # TF's segments reach 10 m + 5 m
