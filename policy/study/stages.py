@@ -40,6 +40,10 @@ from policy.study.presets import (
 from sim.fileio import atomic_write
 
 BEST = "best_model.pth"
+# x13 / s13's ReLU output units trained through their pre-activations where the
+# ReLU is dead (``policy.train.brake``); part of every training job's config, so
+# checkpoints trained before this fix are never taken for new ones.
+MLP_LOSS = "preact"
 # Statuses that say the agent or the simulator never drove: a bug, not a score.
 _NOT_A_SCORE = (
     "Failed - Agent couldn't be set up",
@@ -128,7 +132,7 @@ def _train(model: str, preset: StudyPreset, train_dir: str, val_dir: str):
         tc = {"seed": preset.seed, "epochs": preset.epochs, "tensorboard": False,
               "progress": False, "max_batches": preset.max_batches,
               "stationary_keep": preset.stationary_keep,
-              "brake_loss": preset.brake_loss}  # fmt: skip
+              "brake_loss": preset.brake_loss, "mlp_loss": MLP_LOSS}  # fmt: skip
         if preset.batch_size is not None:
             tc["batch_size"] = preset.batch_size
         cfg = train_config(preset.model_preset, **tc)
@@ -164,7 +168,8 @@ def train_jobs(preset: StudyPreset, root: Path, collected: dict[str, Job]) -> li
         train_dir = str(jdir(root, tj) / "data")
         val_dir = str(jdir(root, vj) / "data")
         for m in MODELS:
-            cfg = {**base, "model": m, "dataset": ds, "data": [tj.hash, vj.hash]}
+            cfg = {**base, "model": m, "dataset": ds, "data": [tj.hash, vj.hash],
+                   "mlp_loss": MLP_LOSS}  # fmt: skip
             jobs.append(
                 Job(
                     f"train-{m}-{ds}",

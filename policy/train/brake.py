@@ -27,6 +27,23 @@ learns that decision directly. ``brake_loss = "l1"`` keeps the paper code's L1.
 Validation also reports ``brk_l1`` (the paper's L1 of ``ReLU(z2)``),
 ``brk_acc`` (accuracy of the rounded brake) and ``brk_std`` (std of ``ReLU(z2)``
 over the set: 0 means a collapsed head); they are not part of the total.
+
+The same dead zone kills the other ReLU outputs: steer ``2 ReLU(z0) - 1``,
+throttle ``ReLU(z1) max_throttle`` and the traffic-light / stop-sign head
+``ReLU(Linear(1536, 2))``. At initialisation ``z`` varies little between frames
+(the GRU state is nearly the same for every input), so a unit whose
+pre-activation starts below 0 is below 0 on *every* frame: its output is constant
+(steer -1 on every frame with the study's seed 0) and its L1 passes no gradient.
+With ``TrainConfig.mlp_loss = "preact"`` (the default) training reads those
+outputs through ``live(z, t)``: ``ReLU(z)``, except ``z`` itself where ``z < 0``
+and the unit's target ``t`` is above 0 (steer: ``(steer + 1) / 2``, throttle:
+``throttle / max_throttle``, tls: the 0/1 label). Where the ReLU is active, and
+on frames whose target is the dead value 0, that is exactly the paper's L1 (same
+value, same gradient); in the dead zone with a positive target the L1 is larger
+and its gradient points back to the active side, so a unit can no longer die.
+Validation (``model.eval()``) reports the paper's L1 of the real outputs, so val
+losses stay comparable with the paper's. ``mlp_loss = "l1"`` keeps the paper
+code's losses.
 """
 
 from __future__ import annotations
@@ -41,6 +58,7 @@ from torch import nn
 from torch.utils.data import Dataset, Subset
 
 BRAKE_LOSSES = ("bce", "l1")
+MLP_LOSSES = ("preact", "l1")
 EXTRA_METRICS = ("brk_l1", "brk_acc", "brk_std")
 
 
@@ -74,6 +92,21 @@ def balanced_pos_weight(labels: np.ndarray | None) -> float:
     return float(np.clip(neg / pos, 0.1, 10.0))
 
 
+def _tls_linear(model: nn.Module) -> nn.Linear | None:
+    """x13 / s13's ``Linear(1536, 2)`` before the tls head's ReLU (None: no such)."""
+    tls = getattr(model, "tls_predictor", None)
+    if (
+        isinstance(tls, nn.Sequential)
+        and len(tls) >= 2
+        and isinstance(tls[-1], nn.ReLU)
+        and isinstance(tls[-2], nn.Linear)
+        and tls[-2].out_features == 2
+        and {"redl", "stops"} <= set(getattr(model, "TASKS", ()))
+    ):
+        return tls[-2]
+    return None
+
+
 def _brake_linear(model: nn.Module) -> nn.Linear | None:
     ctrl = getattr(model, "controller", None)
     if (
@@ -89,57 +122,105 @@ def _brake_linear(model: nn.Module) -> nn.Linear | None:
 
 
 class LossFn:
-    """``model.losses(model(batch), batch)``, with the brake fix where it applies.
+    """``model.losses(model(batch), batch)``, with the head fixes where they apply.
 
     Args:
         model: a policy model.
         brake_loss: "bce" (module docstring) or "l1" (the paper code's).
         pos_weight: BCE weight of braking frames.
+        mlp_loss: "preact" (steer, throttle and tls L1 on the pre-activations
+            while the model trains; module docstring) or "l1" (the paper code's).
 
     Attributes:
         active: the BCE brake loss is in use (x13 / s13 with ``brake_loss="bce"``).
+        preact: the pre-activation L1 is in use (x13 / s13 with
+            ``mlp_loss="preact"``).
     """
 
-    def __init__(self, model: nn.Module, brake_loss: str = "bce", pos_weight=1.0):
+    def __init__(
+        self,
+        model: nn.Module,
+        brake_loss: str = "bce",
+        pos_weight=1.0,
+        mlp_loss: str = "preact",
+    ):
         if brake_loss not in BRAKE_LOSSES:
             raise ValueError(
                 f"TrainConfig.brake_loss: expected one of {BRAKE_LOSSES}: got "
                 f"{brake_loss!r}; to fix, pass bce or l1"
             )
+        if mlp_loss not in MLP_LOSSES:
+            raise ValueError(
+                f"TrainConfig.mlp_loss: expected one of {MLP_LOSSES}: got "
+                f"{mlp_loss!r}; to fix, pass preact or l1"
+            )
         self.model = model
         self.pos_weight = float(pos_weight)
         self._z: torch.Tensor | None = None
-        self._handle = None
-        lin = _brake_linear(model)
+        self._t: torch.Tensor | None = None
+        self._handles: list = []
+        lin, tls = _brake_linear(model), _tls_linear(model)
         self.measured = lin is not None
         self.active = self.measured and brake_loss == "bce"
+        self.preact = self.measured and mlp_loss == "preact"
         if lin is not None:
-            self._handle = lin.register_forward_hook(self._hook)
+            self._handles.append(lin.register_forward_hook(self._hook))
+        if tls is not None and self.preact:
+            self._handles.append(tls.register_forward_hook(self._tls_hook))
 
     def _hook(self, module, inputs, output) -> None:
-        self._z = output[:, 2]
+        self._z = output
+
+    def _tls_hook(self, module, inputs, output) -> None:
+        self._t = output
 
     def __call__(
         self, batch: Mapping[str, Any]
     ) -> tuple[dict[str, torch.Tensor], torch.Tensor | None]:
         """(task -> scalar loss, brake pre-activation (B,) or None)."""
-        self._z = None
+        self._z = self._t = None
         out = self.model(batch)
         losses = self.model.losses(out, batch)
         z = self._z
-        if self.active and z is not None:
-            target = batch["brake"].float().reshape(z.shape)
-            w = torch.tensor(self.pos_weight, dtype=z.dtype, device=z.device)
+        if self.preact and self.model.training and z is not None:
+            mt = float(self.model.config.max_throttle)
+            steer = batch["steer"].float().reshape(-1)
+            throttle = batch["throttle"].float().reshape(-1)
+            o0 = _live(z[:, 0], (steer + 1.0) / 2.0)
+            losses["str"] = F.l1_loss(2.0 * o0 - 1.0, steer)
+            losses["thr"] = F.l1_loss(_live(z[:, 1], throttle / mt) * mt, throttle)
+            t = self._t
+            if t is not None:
+                for i, (task, key) in enumerate(
+                    (("redl", "red_light"), ("stops", "stop_sign"))
+                ):
+                    y = batch[key].float().reshape(-1)
+                    losses[task] = F.l1_loss(_live(t[:, i], y), y)
+        zb = None if z is None else z[:, 2]
+        if self.active and zb is not None:
+            target = batch["brake"].float().reshape(zb.shape)
+            w = torch.tensor(self.pos_weight, dtype=zb.dtype, device=zb.device)
             losses["brk"] = F.binary_cross_entropy_with_logits(
-                z - 0.5, target, pos_weight=w
+                zb - 0.5, target, pos_weight=w
             )
-        return losses, z
+        return losses, zb
 
     def close(self) -> None:
-        """Remove the hook."""
-        if self._handle is not None:
-            self._handle.remove()
-            self._handle = None
+        """Remove the hooks."""
+        for h in self._handles:
+            h.remove()
+        self._handles = []
+
+
+def _live(z: torch.Tensor, target: torch.Tensor) -> torch.Tensor:
+    """``ReLU(z)``, but ``z`` itself where ``z < 0`` and the target is above 0.
+
+    The paper's ``|ReLU(z) - t|`` everywhere except in the dead zone with a
+    target the ReLU cannot reach from there: there the pre-activation's L1 (its
+    gradient points back up). A frame whose target is the dead value (0) keeps
+    the paper's zero loss for any ``z <= 0``.
+    """
+    return torch.where((z >= 0) | (target > 0), z, torch.zeros_like(z))
 
 
 class BrakeStats:

@@ -38,6 +38,9 @@ class TrainConfig:
             ``policy.train.brake``) or "l1" (the paper code's L1 on ReLU output).
         brake_pos_weight: BCE weight of braking frames (None = n_no_brake /
             n_brake of the training set).
+        mlp_loss: "preact" (x13 / s13 steer, throttle and traffic-light / stop-sign
+            L1 on the pre-activations of their ReLU units while training, so a unit
+            cannot die; ``policy.train.brake``) or "l1" (the paper code's).
         stationary_keep: ``policy train`` keeps 1 in N redundant frames of a
             stationary wait in the training set (``DrivingDataset``; 1 = all).
     """
@@ -63,6 +66,7 @@ class TrainConfig:
     device: str | None = None
     brake_loss: str = "bce"
     brake_pos_weight: float | None = None
+    mlp_loss: str = "preact"
     stationary_keep: int = 1
 
     def __post_init__(self) -> None:
@@ -80,6 +84,11 @@ class TrainConfig:
             raise ValueError(
                 f"TrainConfig.brake_loss: expected 'bce' or 'l1': got "
                 f"{self.brake_loss!r}; to fix, pass one of those"
+            )
+        if self.mlp_loss not in ("preact", "l1"):
+            raise ValueError(
+                f"TrainConfig.mlp_loss: expected 'preact' or 'l1': got "
+                f"{self.mlp_loss!r}; to fix, pass one of those"
             )
         if self.stationary_keep < 1:
             raise ValueError(

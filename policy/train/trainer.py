@@ -344,7 +344,7 @@ def train(
     pos_weight = cfg.brake_pos_weight
     if pos_weight is None:
         pos_weight = balanced_pos_weight(brake_labels(train_set))
-    loss_fn = LossFn(model, cfg.brake_loss, pos_weight)
+    loss_fn = LossFn(model, cfg.brake_loss, pos_weight, cfg.mlp_loss)
     extra_cols = EXTRA_METRICS if loss_fn.measured else ()
 
     def save(path: Path, ep: int, weights_only: bool = False) -> None:

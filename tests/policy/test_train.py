@@ -366,7 +366,9 @@ def _train_brake(tmp_path, mode):
 
     torch.manual_seed(0)
     model = build_model("x13", "cpu", image_size=32, sdc_cells=32)
-    cfg = _cfg(lr=1e-3, epochs=2, batch_size=8, brake_loss=mode)
+    # 4 epochs: with the steer unit alive (mlp_loss "preact") its loss shares the
+    # MLP's first layer with brake, and 2 epochs give brake std 0.05 (4: 0.15)
+    cfg = _cfg(lr=1e-3, epochs=4, batch_size=8, brake_loss=mode)
     held_out = _brake_data(10, 1)  # 4 of 10 brake
     res = train(model, _brake_data(24, 0), held_out, cfg, tmp_path / mode)
     model.eval()
@@ -379,7 +381,7 @@ def _train_brake(tmp_path, mode):
 def test_brake_head_learns_to_brake(tmp_path, one_thread):
     # x13's MLP ends in ReLU: at initialisation (and under the paper's L1) the
     # brake output is 0 on every frame. A perfect 0/1 head on a 40 % braking batch
-    # has std sqrt(0.4 * 0.6) = 0.49; we require > 0.1 (a fifth of that) after two
+    # has std sqrt(0.4 * 0.6) = 0.49; we require > 0.1 (a fifth of that) after four
     # short epochs, and the held-out braking frames must get more brake than the
     # driving ones.
     res, brake, gt = _train_brake(tmp_path, "bce")
@@ -398,7 +400,7 @@ def test_brake_head_collapses_under_the_paper_l1(tmp_path, one_thread):
     res, brake, gt = _train_brake(tmp_path, "l1")
     # the defect: brake L1 stays at the share of braking frames, output constant 0
     assert float(brake.std(unbiased=False)) == 0.0
-    assert [float(r["val_brk_loss"]) for r in res.history] == pytest.approx([0.4] * 3)
+    assert [float(r["val_brk_loss"]) for r in res.history] == pytest.approx([0.4] * 5)
 
 
 def test_best_checkpoint_holds_weights_only_recent_holds_resume(tmp_path):
