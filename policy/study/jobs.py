@@ -29,6 +29,7 @@ from sim.fileio import atomic_write
 from worlds.errors import MjtownError
 
 DONE = "done.json"
+STARTED = "started.json"
 LOG = "jobs.log"
 
 
@@ -115,9 +116,12 @@ class JobRunner:
             self._log("skip", job)
             return d["result"]
         folder = self.folder(job.id)
-        if folder.exists() and not job.keep_partial:
+        if folder.exists() and not (job.keep_partial and _started(folder) == job.hash):
+            # a half-done folder is resumed only by the job that started it: one
+            # of another config (changed code or preset) starts from scratch
             shutil.rmtree(folder)
         folder.mkdir(parents=True, exist_ok=True)
+        atomic_write(folder / STARTED, json.dumps({"hash": job.hash}) + "\n")
         self._log("start", job)
         if self.echo:
             print(f"study: {job.id} ...", flush=True)
@@ -139,3 +143,11 @@ def read_log(root: str | Path) -> list[dict[str, Any]]:
     if not p.is_file():
         return []
     return [json.loads(x) for x in p.read_text(encoding="utf-8").splitlines() if x]
+
+
+def _started(folder: Path) -> str | None:
+    """The config hash of the job that started ``folder`` (None if unreadable)."""
+    try:
+        return json.loads((folder / STARTED).read_text())["hash"]
+    except (OSError, ValueError, KeyError, TypeError):
+        return None

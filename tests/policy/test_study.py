@@ -47,6 +47,30 @@ def test_jobs_run_once_resume_and_refuse_changed_inputs(tmp_path):
     assert done["hash"] == _job("a", 1, []).hash and len(done["hash"]) == 16
 
 
+def test_a_half_done_job_resumes_only_under_its_own_inputs(tmp_path):
+    r = JobRunner(tmp_path, echo=False)
+    job = _job("t", 1, [], fail=True)
+    job = Job(job.id, job.stage, job.config, job.run, keep_partial=True)
+    with pytest.raises(RuntimeError):
+        r.run(job)
+    folder = tmp_path / "jobs" / "t"
+    (folder / "recent_model.pth").write_text("epoch 3")
+    seen = []
+
+    def resume(f):
+        seen.append((f / "recent_model.pth").exists())
+        return {"ok": 1}
+
+    # the same inputs: the partial folder is kept (training resumes in it)
+    with pytest.raises(RuntimeError):
+        r.run(job)
+    assert (folder / "recent_model.pth").read_text() == "epoch 3"
+    # other inputs (changed code or preset): the old partial state is dropped
+    other = Job("t", "test", {"value": 2}, resume, keep_partial=True)
+    assert r.run(other) == {"ok": 1} and seen == [False]
+    assert json.loads((folder / "started.json").read_text())["hash"] == other.hash
+
+
 def test_a_changed_preset_is_refused_in_one_line(tmp_path):
     check_folder(get_preset("tiny"), tmp_path)
     check_folder(get_preset("tiny"), tmp_path)  # the same preset continues
