@@ -7,7 +7,7 @@ PSTAMP := $(VENV)/.installed-policy
 export MUJOCO_GL ?= egl
 export PYOPENGL_PLATFORM ?= egl
 
-.PHONY: setup setup-policy gl run test test-slow bench bench-models demo smoke worlds clean
+.PHONY: setup setup-policy gl run lint test test-slow bench bench-models demo smoke worlds clean
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -49,7 +49,14 @@ demo: setup
 	$(PY) -m scenarios weather-sheet --town Town05 --out out/weather
 	$(PY) -m scenarios event-sheet --out out/events
 
-test: setup-policy
+# Style and the layer contract: ruff (pinned in the test extra), then imports that
+# point down only, no module cycles, no module over 600 lines (tools/layers.py).
+lint: setup
+	$(VENV)/bin/ruff check .
+	$(VENV)/bin/ruff format --check .
+	$(PY) tools/layers.py
+
+test: setup-policy lint
 	$(PY) -m pytest
 
 test-slow: setup-policy
