@@ -8,10 +8,10 @@ steering input rate limit and speed-dependent steering curve as CARLA's (UE4) ve
 throttle and brake in [0, 1], a hand brake on the rear wheels and a reverse gear. Brake
 damping rises steeply as the car comes to rest, so a braked car holds on slopes.
 
-Geom conventions (``worlds.semantics``): every geom carries class 10 (VEHICLE) in ``user``;
-chassis collision boxes are in group 3 with contype = conaffinity = GROUND_BIT |
-OBSTACLE_BIT, wheel collision spheres in group 4 with GROUND_BIT only, visual shell
-geoms in group 2 without contacts.
+Geom conventions (``worlds.semantics``): every geom carries class 10 (VEHICLE) in
+``user``; chassis collision boxes are in group 3 with contype = conaffinity =
+GROUND_BIT | OBSTACLE_BIT, wheel collision spheres in group 4 with GROUND_BIT only,
+visual shell geoms in group 2 without contacts.
 """
 
 from __future__ import annotations
