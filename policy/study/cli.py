@@ -30,6 +30,9 @@ def register(subparsers) -> argparse.ArgumentParser:
     p.add_argument("--out", required=True, help="study folder")
     p.add_argument("--workers", type=int, default=1, help="route processes per run")
     p.add_argument("--backend", choices=("process", "ray"), default="process")
+    p.add_argument("--lanes", type=int, default=4,
+                   help="lockstep lanes per process: the evaluations of one "
+                   "checkpoint share the network's batch (1: off)")  # fmt: skip
     p.add_argument("--threads", type=int, default=None, help="torch CPU threads")
     p.set_defaults(func=_main)
     return p
@@ -52,7 +55,9 @@ def _main(args: argparse.Namespace) -> int:
     try:
         preset = get_preset(args.preset)
         res = run_study(
-            preset, args.out, {"workers": args.workers, "backend": args.backend}
+            preset,
+            args.out,
+            {"workers": args.workers, "backend": args.backend, "lanes": args.lanes},
         )
     except (StudyError, JobError, ValueError) as err:
         print(f"policy study: {err}", file=sys.stderr)

@@ -53,6 +53,8 @@ class Job:
         config: JSON-able inputs of the job.
         run: ``run(folder) -> result dict`` (JSON-able); writes under ``folder``.
         keep_partial: a half-done folder is kept (the job resumes in it).
+        group: jobs with the same non-empty group run together, in lockstep
+            lanes (``policy.study.run``); not part of the hash.
     """
 
     id: str
@@ -60,6 +62,7 @@ class Job:
     config: dict[str, Any]
     run: Callable[[Path], dict[str, Any]]
     keep_partial: bool = False
+    group: str = ""
     hash: str = field(init=False, default="")
 
     def __post_init__(self) -> None:

@@ -71,7 +71,9 @@ def run_study(
     Args:
         preset: the preset.
         out: the study folder.
-        runtime: {"workers": n, "backend": "process" | "ray"} (speed only).
+        runtime: {"workers": n, "backend": "process" | "ray", "lanes": k}
+            (speed only; ``lanes`` > 1 with the process backend runs the
+            evaluations of each checkpoint in lockstep, ``run_group``).
         stop_after: stop after the job with this id (tests: a kill between jobs).
 
     Returns:
@@ -88,7 +90,12 @@ def run_study(
     runner = JobRunner(out)
     results: dict[str, dict] = {}
     jobs = plan(preset, out, runtime)
+    grouped: set[str] = set()
     for job in jobs:
+        if job.group and job.group not in grouped and lanes_of(runtime) > 1:
+            grouped.add(job.group)
+            run_group(preset, out, runtime, runner,
+                      [j for j in jobs if j.group == job.group])  # fmt: skip
         results[job.id] = runner.run(job)
         if stop_after is not None and job.id == stop_after:
             return {"ran": runner.ran, "skipped": runner.skipped, "results": results}
@@ -96,3 +103,54 @@ def run_study(
     paths = report.write_all(preset, out, results, hashes)
     return {"ran": runner.ran, "skipped": runner.skipped, "results": results,
             "report": paths}  # fmt: skip
+
+
+def lanes_of(runtime: dict | None) -> int:
+    """Lockstep lanes per process (1: none; the Ray backend never uses them)."""
+    rt = runtime or {}
+    if rt.get("backend", "process") != "process":
+        return 1
+    return max(1, int(rt.get("lanes", 1)))
+
+
+def _group_child(preset: StudyPreset, out: str, runtime: dict, ids: list[str]) -> None:
+    from policy.agents.lockstep import Lockstep
+
+    by = {j.id: j for j in plan(preset, Path(out), runtime)}
+    runner = JobRunner(out)
+    Lockstep(lanes_of(runtime)).run([lambda j=by[i]: runner.run(j) for i in ids])
+
+
+def run_group(
+    preset: StudyPreset,
+    out: Path,
+    runtime: dict,
+    runner: JobRunner,
+    group: list[Job],
+) -> None:
+    """Run the unfinished jobs of a lockstep group (``Job.group``) together.
+
+    The evaluations of one checkpoint go to ``runtime["workers"]`` spawned
+    processes (round robin), each running its share in ``lanes`` lockstep lanes
+    (``policy.agents.lockstep``): the agents of every lane share one network
+    call per tick. Each job still writes its own ``done.json`` when it finishes
+    (a kill loses only the running ones); a job that failed in a lane is left
+    undone, and the caller's ordinary ``runner.run`` runs it again alone (and
+    raises what it raises). Job ids, configs and hashes are the ungrouped ones.
+    """
+    import multiprocessing as mp
+
+    from policy.agents.lockstep import Lockstep
+
+    todo = [j for j in group if runner.done(j) is None]
+    if len(todo) < 2:
+        return
+    procs = max(1, min(int(runtime.get("workers", 1)), len(todo)))
+    if procs == 1:
+        Lockstep(lanes_of(runtime)).run([lambda j=j: runner.run(j) for j in todo])
+        return
+    shares = [[j.id for j in todo[i::procs]] for i in range(procs)]
+    ctx = mp.get_context("spawn")
+    args = [(preset, str(out), dict(runtime), ids) for ids in shares]
+    with ctx.Pool(procs) as pool:
+        pool.starmap(_group_child, args)

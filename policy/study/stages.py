@@ -196,6 +196,8 @@ def _eval(agent: str, ckpt: str | None, opts: dict[str, Any], runtime: dict):
             agent_config = str(
                 atomic_write(folder / "agent_config.json", json.dumps(ac, indent=1))
             )
+        from policy.agents.lockstep import current_lane, in_lane
+
         cfg = RunConfig(
             routes=opts["routes"],
             routes_subset=opts["subset"],
@@ -210,9 +212,10 @@ def _eval(agent: str, ckpt: str | None, opts: dict[str, Any], runtime: dict):
             agent_process=False,
             workers=int(runtime.get("workers", 1)),
         )
-        out = evaluate.run(
-            cfg, show_progress=False, backend=runtime.get("backend", "process")
-        )
+        backend = runtime.get("backend", "process")
+        if current_lane() is not None:  # a lockstep lane: here, one worker
+            cfg, backend = in_lane(cfg), "process"
+        out = evaluate.run(cfg, show_progress=False, backend=backend)
         bad = [r.status.value for r in out.results.records
                if r.status.value in _NOT_A_SCORE]  # fmt: skip
         if out.fatal or bad:
@@ -259,7 +262,11 @@ def eval_jobs(
             opts["checkpoint_job"] = ckpt_job.hash
             ckpt = ckpt_of(root, ckpt_job)
         cfg = {k2: v for k2, v in opts.items() if k2 != "routes"}
-        jobs.append(Job(jid, "eval", cfg, _eval(agent, ckpt, opts, runtime)))
+        # the runs of one checkpoint share the network's batch (lockstep lanes)
+        group = f"lockstep-{ckpt_job.hash}" if ckpt_job is not None else ""
+        jobs.append(
+            Job(jid, "eval", cfg, _eval(agent, ckpt, opts, runtime), group=group)
+        )
 
     for scenario in SCENARIOS:
         ds = dataset_of(scenario)
