@@ -106,7 +106,7 @@ def test_stops_behind_a_stopped_car(world, grp):
     lane = world.road_map.lanes[3]
     route = grp.plan([lane.position_at(30.0), lane.position_at(100.0)])
     v = world.traffic.vehicles
-    rows = []
+    rows, ids = [], []
 
     def setup(w):
         w.traffic.pedestrians.park(0)
@@ -114,6 +114,7 @@ def test_stops_behind_a_stopped_car(world, grp):
 
     def log(step, agent, w):
         rows.append((_lane_s(w, 3)[0], w.ego.state().speed, agent.is_vehicle_present))
+        ids.append(agent.hazard_ids[0])
 
     res = drive_route(
         world,
@@ -129,6 +130,7 @@ def test_stops_behind_a_stopped_car(world, grp):
     assert v.speed[0] == 0.0 and res.collisions == ()
     assert abs(a[-1, 1]) < 0.1 and 2.0 < gap[-1] < 8.0
     assert gap.min() > 2.0 and a[-40:, 2].all()
+    assert ids[-1] == "traffic/vehicle/0"  # the snapshot's row of the NPC
 
 
 def test_creeps_when_blocked_for_long_but_never_touches(world, grp):
