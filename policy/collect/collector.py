@@ -1,7 +1,8 @@
 """``CollectorAgent``: the privileged expert that also records TF-style training data.
 
 It drives exactly as ``policy.expert.ExpertAgent`` (privileged track, ground truth)
-and additionally asks for the paper's data rig (REFERENCE.md §1.7, §2.4):
+and additionally asks for the paper's data rig (its code's and TransFuser's
+``base_agent.py``):
 
 * ``rgb_front``, ``depth_front``, ``seg_front``: 400x300, fov 100, at (1.3, 0, 2.3) m,
 * ``lidar``: CARLA-like 64 channels, +10/-30 deg, 85 m, 938 points per channel

@@ -1,7 +1,7 @@
 """Building blocks shared by the x13/s13 models (and usable by the baselines).
 
 - `ConvBNRelu`, `ConvBlock`: the paper code's U-Net decoder blocks
-  (E2E:x13/model.py), Kaiming-normal (relu) initialised like there.
+  (``x13/model.py``), Kaiming-normal (relu) initialised like there.
 - `RGBNormalize`: ImageNet normalisation of a 0..255 RGB tensor inside the model.
 - `one_hot_ignore`, `bce_dice_loss`: the segmentation target and loss (BCE +
   Dice over all pixels and classes).

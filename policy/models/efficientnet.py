@@ -1,6 +1,6 @@
 """EfficientNet encoders with torchvision-style stage taps f0..f8.
 
-The paper code (E2E:x13/model.py) taps torchvision's `efficientnet_b3().features[0..8]`:
+The paper code (``x13/model.py``) taps torchvision's `efficientnet_b3().features[0..8]`:
 f0 = stem (conv s2 + BN + SiLU), f1..f7 = the seven MBConv stages, f8 = the 1x1 head
 conv + BN + SiLU. torchvision is not installed here, so this wraps
 `efficientnet_pytorch.EfficientNet.from_name` (same blocks, same parameter shapes and

@@ -1,9 +1,9 @@
 """s13: the paper's ablation of x13 without the depth / SDC branch ("No SDC").
 
-Identical to x13 (E2E:s13/model.py) except: no depth input, no SDC and no B1 encoder,
-and the fusion 1x1 conv takes the RGB features only (1536 -> 384). Trainable
-parameters: 13,975,470 (x13's 20,985,934 - B1 6,518,944 - 491,520 fusion weights);
-the paper does not list s13's count.
+Identical to x13 (the paper code's ``s13/model.py``) except: no depth input, no SDC
+and no B1 encoder, and the fusion 1x1 conv takes the RGB features only (1536 -> 384).
+Trainable parameters: 13,975,470 (x13's 20,985,934 - B1 6,518,944 - 491,520 fusion
+weights); the paper does not list s13's count.
 """
 
 from __future__ import annotations

@@ -14,7 +14,7 @@ label (< 0 or >= n_classes) are dropped. Two cell rules:
 - "highest" (the paper, default): each cell keeps the class of its highest point, the
   height being Y_up = depth * (H/2 - v) / fy with fy = fx (v = pixel row), then one-hot.
   Ties at the same height go to the lowest class id (deterministic).
-- "multi_hot" (the paper code, E2E:x13/model.py `gen_top_view_sc`): every class that
+- "multi_hot" (the paper code, ``x13/model.py`` `gen_top_view_sc`): every class that
   lands in a cell is set to 1.
 
 `torch.round` rounds half to even, as the paper code. Everything is batched and

@@ -1,6 +1,6 @@
 """x13: the paper's model (RGB + depth -> segmentation, SDC, waypoints, MLP controls).
 
-Architecture (paper §III, E2E:x13/model.py):
+Architecture (paper §III; the paper code's ``x13/model.py``):
 
 - RGB encoder EfficientNet-B3 (taps f0..f8), U-Net decoder to 23 sigmoid classes.
 - tls head GAP(f8) -> Linear(1536, 2) -> ReLU = [red_light, stop_sign];

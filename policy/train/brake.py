@@ -17,7 +17,7 @@ the architecture and parameter count untouched:
 * ``pos_weight`` balances the classes: ``n_no_brake / n_brake`` of the training
   set (clamped to [0.1, 10]), or ``TrainConfig.brake_pos_weight``;
 * the 0.5 shift makes the classifier's boundary the agent's: the agent rounds
-  ``ReLU(z2)`` to 0/1 (REFERENCE: mlp_brake rounded), i.e. brakes iff
+  ``ReLU(z2)`` to 0/1 (the paper code rounds ``mlp_brake``), i.e. brakes iff
   ``z2 >= 0.5`` iff ``sigmoid(z2 - 0.5) >= 0.5``; ``forward`` is unchanged, so
   checkpoints and agents need nothing new.
 

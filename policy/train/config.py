@@ -1,4 +1,4 @@
-"""Training configuration (REFERENCE.md §1.4, §1.5) and its presets."""
+"""Training configuration (the paper code's x13 config) and its presets."""
 
 from __future__ import annotations
 

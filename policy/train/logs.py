@@ -1,6 +1,7 @@
 """Training logs: ``trainval_log.csv`` (the paper code's columns) and TensorBoard.
 
-Columns, for x13 (E2E:x13/train.py; ``seg`` is written ``ss`` as there)::
+Columns, for x13 (the paper code's ``x13/train.py``; ``seg`` is written ``ss`` as
+there)::
 
     epoch, best_model, val_loss, val_ss_loss, ..., val_stops_loss, train_loss,
     train_ss_loss, ..., lrate, stop_counter, lgrad_loss, lw_ss, ..., lw_stops,

@@ -1,4 +1,4 @@
-"""Generic losses of the paper (REFERENCE.md §1.4): BCE + Dice and L1 helpers.
+"""Generic losses of the paper (its code's ``x13/train.py``): BCE + Dice and L1 helpers.
 
 Models may define their own ``losses``; these are the shared building blocks.
 """

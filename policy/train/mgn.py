@@ -1,6 +1,6 @@
 """Modified gradient normalisation (MGN), the paper's adaptive loss weighting.
 
-REFERENCE.md §1.5 (E2E:x13/train.py). Per epoch:
+As in the paper code's ``x13/train.py``. Per epoch:
 
 1. first batch: store ``L_i(0)`` (the losses of that batch; reset every epoch);
 2. every batch: the model is trained on ``sum_i w_i L_i``;

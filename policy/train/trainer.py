@@ -1,4 +1,4 @@
-"""The training loop of the paper (REFERENCE.md §1.4, §1.5), for any policy model.
+"""The training loop of the paper (its code's ``x13/train.py``), for any policy model.
 
 A model follows the policy contract: ``TASKS``, ``forward(batch)``,
 ``losses(outputs, batch)`` -> task -> scalar, and optionally
@@ -268,7 +268,8 @@ def train(
     """Train ``model`` (in place) and write the run folder.
 
     Args:
-        model: a policy model (contract in ``notes/policy_api.md``).
+        model: a policy model (``forward(batch)`` and ``losses(out, batch)``, as
+            in policy/models).
         train_set: Dataset of Batch items (no batch dim).
         val_set: validation Dataset.
         cfg: training settings.
