@@ -138,6 +138,8 @@ def evaluate_run(model, dataset, batch_size: int = 8) -> dict[str, np.ndarray]:
                 p = out["waypoints"].shape[1]
                 err = np.abs(out["waypoints"] - truth["waypoints"][:, :p])
                 got["wp_mae"] += err.mean(axis=(1, 2)).tolist()
+            if not {"mlp", "controls", "waypoints"} & out.keys():
+                continue  # a task-specific comparator: no controls to score
             for j, i in enumerate(idx):
                 key = keys[i] if keys is not None else None
                 if key != prev_key:

@@ -12,7 +12,7 @@ their taskwise.json and checkpoint. Tables put the paper's own numbers
   both_must, expert, under 1W-N and 1W-A;
 * ``taskwise.md|csv``: seg IoU, red-light / stop-sign accuracy, waypoint MAE,
   steer / throttle / brake MAE per model and scenario, the task-specific
-  comparators (DeepLabV3+, EfficientNet-B7) marked "not run";
+  comparators (DeepLabV3+, EfficientNet-B7; ``policy.study.comparator_jobs``);
 * ``models.md|csv``: parameters, checkpoint size, CPU latency;
 * ``plots/ds.png`` (DS per model per scenario, error bars = DS_std, the paper's
   DS as black ticks) and ``plots/rc_ip.png`` (RC against IP).
@@ -27,6 +27,7 @@ import statistics
 from pathlib import Path
 from typing import Any
 
+from policy.study import comparator_jobs
 from policy.study.presets import ABLATION_POLICIES, MODELS, SCENARIOS, StudyPreset
 from sim.fileio import atomic_write
 
@@ -34,9 +35,9 @@ PAPER_FILE = Path(__file__).with_name("paper_numbers.json")
 PER_KM = ("collisions_pedestrian", "collisions_vehicle", "collisions_layout",
           "red_light", "stop_infraction", "outside_route_lanes")  # fmt: skip
 ROWS = (*MODELS, "expert")
-COMPARATORS = {
-    "deeplabv3plus": "not run: no in-repo DeepLabV3+ segmenter",
-    "efficientnet_b7": "not run: no in-repo EfficientNet-B7 TL/SS classifier",
+COMPARATORS = {  # the status of a comparator cell whose job has no result
+    "deeplabv3plus": "not run: no DeepLabV3+ result in this study",
+    "efficientnet_b7": "not run: no EfficientNet-B7 TL/SS result in this study",
 }
 TASK_METRICS = ("seg_iou", "redl_acc", "stops_acc", "wp_mae", "steer_mae",
                 "throttle_mae", "brake_mae")  # fmt: skip
@@ -101,7 +102,15 @@ def build(
                 "source": r["taskwise"], "checkpoint": r["checkpoint"],
             }  # fmt: skip
         for c, why in COMPARATORS.items():
-            taskwise[sc][c] = {"status": why}
+            r = results.get(f"taskwise-{c}-{sc}")
+            if r is None:
+                taskwise[sc][c] = {"status": why}
+                continue
+            taskwise[sc][c] = {
+                **{k: [r["mean"][k], r["std"].get(k, 0.0)] for k in r["mean"]},
+                "runs": r["runs"], "std_over": r["std_over"],
+                "source": r["taskwise"], "checkpoint": r["checkpoint"],
+            }  # fmt: skip
     specs = results["specs"]
     return {
         "format": 1,
@@ -111,7 +120,12 @@ def build(
         "driving": driving,
         "ablation": ablation,
         "taskwise": taskwise,
-        "comparators": dict(COMPARATORS),
+        "comparators": {
+            "models": {"deeplabv3plus": "DeepLabV3+, dilated ResNet-34 (27.2 M)",
+                       "efficientnet_b7": "EfficientNet-B7, 2-way head (63.8 M)"},
+            "settings": comparator_jobs.SETTINGS[preset.name],
+            "reduction": comparator_jobs.REDUCTIONS[preset.name],
+        },  # fmt: skip
         "models": specs["models"],
         "models_note": specs["memory"],
         "training": {

@@ -13,7 +13,7 @@ import json
 from pathlib import Path
 from typing import Any
 
-from policy.study import stages
+from policy.study import comparator_jobs, stages
 from policy.study.jobs import Job, JobRunner
 from policy.study.presets import StudyPreset
 from sim.fileio import atomic_write
@@ -57,7 +57,10 @@ def plan(preset: StudyPreset, out: Path, runtime: dict | None = None) -> list[Jo
     dby = {j.id: j for j in drives}
     evals = stages.eval_jobs(preset, out, by, runtime)
     task = stages.taskwise_jobs(preset, out, by, dby)
-    return [*collect, *train, *evals, *drives, *task, stages.specs_job(out, by)]
+    comp = comparator_jobs.train_jobs(preset, out, by)
+    comp_task = comparator_jobs.taskwise_jobs(preset, out, {j.id: j for j in comp}, dby)
+    return [*collect, *train, *evals, *drives, *task, *comp, *comp_task,
+            stages.specs_job(out, by)]  # fmt: skip
 
 
 def run_study(

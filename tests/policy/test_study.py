@@ -95,7 +95,9 @@ def test_plan_covers_every_stage_and_cell(tmp_path):
         n1, naw = preset.runs_1w, len(preset.weathers_aw)
         stages = {s: sum(1 for j in jobs if j.stage == s) for s in
                   ("collect", "train", "eval", "taskwise", "specs")}  # fmt: skip
-        assert stages["train"] == 14 and stages["taskwise"] == 28
+        # 7 policies + 2 task-specific comparators on each data set; each model
+        # scored task-wise per scenario
+        assert stages["train"] == 18 and stages["taskwise"] == 36
         # models + expert per run, ablation 3 policies on the 1W runs
         assert stages["eval"] == 2 * (n1 + naw) * 8 + 2 * n1 * 3
         assert stages["collect"] == 4 + 2 * (n1 + naw)  # data sets + task-wise drives
@@ -167,7 +169,9 @@ def test_tiny_study_end_to_end_and_resume(tiny_study):
         tw = study["taskwise"][sc]
         assert 0.0 <= tw["x13"]["seg_iou"][0] <= 1.0 and "wp_mae" in tw["aim"]
         assert "steer_mae" in tw["cilrs"]
-        assert tw["deeplabv3plus"]["status"].startswith("not run")
+        assert 0.0 <= tw["deeplabv3plus"]["seg_iou"][0] <= 1.0
+        assert "wp_mae" not in tw["deeplabv3plus"]
+        assert 0.0 <= tw["efficientnet_b7"]["redl_acc"][0] <= 1.0
     assert study["models"]["x13"]["params"] == 20_985_934
     assert len(study["findings"]) == 7
     assert {f["verdict"] for f in study["findings"]} <= {HOLDS, FAILS, OPEN}
@@ -209,6 +213,15 @@ def _fake_results(preset, root, ds_of):
                         "ds": ds, "rc": rc, "ip": ds / max(rc, 1.0),
                         "per_km": {"red_light": 0.1}, "routes": 2, "statuses": [],
                         "duration_game": 1.0}  # fmt: skip
+        elif job.stage == "taskwise" and job.config["model"] == "deeplabv3plus":
+            out[jid] = {"checkpoint": "ck", "taskwise": "t.json", "runs": 3,
+                        "std_over": "runs", "mean": {"seg_iou": 0.5},
+                        "std": {"seg_iou": 0.01}}  # fmt: skip
+        elif job.stage == "taskwise" and job.config["model"] == "efficientnet_b7":
+            out[jid] = {"checkpoint": "ck", "taskwise": "t.json", "runs": 3,
+                        "std_over": "runs",
+                        "mean": {"redl_acc": 0.9, "stops_acc": 0.95},
+                        "std": {"redl_acc": 0.01, "stops_acc": 0.01}}  # fmt: skip
         elif job.stage == "taskwise":
             m = job.config["model"]
             good = m == "x13"
@@ -262,7 +275,10 @@ def test_report_tables_plots_and_verdicts_on_known_numbers(tmp_path):
     first = rows[1].split(",")
     assert first[:5] == ["1W-N", "x13", "50.500", "0.500", "3"]
     assert first[-4:] == ["48.428", "1.467", "84.270", "0.625"]  # the paper's
-    assert "not run" in (tmp_path / "taskwise.md").read_text()
+    tw_md = (tmp_path / "taskwise.md").read_text()
+    assert "| 1W-N | deeplabv3plus | 0.500 ± 0.010 [0.888] |" in tw_md
+    assert "| AW-A | efficientnet_b7 | — | 0.900 ± 0.010 [0.979] |" in tw_md
+    assert study["comparators"]["settings"]["image_size"] == 64
     assert any(p.endswith("ds.png") for p in paths)
     assert (tmp_path / "plots" / "rc_ip.png").read_bytes()[:4] == b"\x89PNG"
     assert "**Verdict: holds**" in (tmp_path / "findings.md").read_text()
