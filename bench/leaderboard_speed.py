@@ -23,10 +23,13 @@ and its real-time factor are printed too, with the load average before and after
 
     python bench/leaderboard_speed.py [--routes town05_long] [--subset 0-9] [--cpu 0]
         [--repeats 1] [--steps 2000] [--no-expert] [--no-rgbd] [--workers 1,2]
-        [--learned x13 [--learned-ckpt CKPT] [--model-every 1]]
+        [--learned x13 [--learned-ckpt CKPT] [--model-every 1] [--lanes 4]]
 
-``--learned x13`` also runs that learned agent with one worker per core and
-prints "x13 (cpu preset) closed loop: N x real time" for the whole machine.
+``--learned x13`` also runs that learned agent on the whole machine and prints
+"x13 (cpu preset) closed loop: N x real time": one process per core, each
+running ``--lanes`` routes in lockstep so that the network runs on a batch
+(``policy.agents.lockstep``; ``--lanes 1``: the plain leaderboard run with one
+worker per core).
 
 ``--workers 1,2`` runs the expert once per count (N workers pinned to N cores from
 ``--cpu``) and prints the wall-clock speed-up over the first count; on a loaded
@@ -115,6 +118,9 @@ def main() -> None:
     p.add_argument("--learned-ckpt", default=None,
                    help="its checkpoint (default: untrained cpu preset)")  # fmt: skip
     p.add_argument("--model-every", type=int, default=1, help="learned agent cadence")
+    p.add_argument("--lanes", type=int, default=4,
+                   help="learned agent: lockstep lanes per process (1: the "
+                   "unbatched leaderboard run)")  # fmt: skip
     args = p.parse_args()
     print(f"{os.cpu_count()} cores, runs pinned to core {args.cpu}; {_load()}")
     with tempfile.TemporaryDirectory() as tmp:
@@ -151,14 +157,60 @@ def learned(args, tmp: Path, extra: list[str]) -> None:
     cfg.write_text(json.dumps({"checkpoint": ckpt, "model_every": args.model_every,
                                "threads": 1}))  # fmt: skip
     n = len(os.sched_getaffinity(0))
-    wall, cpu_s, game, system, res = run(
-        ["--routes", args.routes, "--agent", name, "--agent-config", str(cfg),
-         *extra], tmp / f"{name}.json", args.cpu, n,
-    )  # fmt: skip
-    print(f"{name} (cpu preset) closed loop: {game / wall:.2f} x real time with {n} "
-          f"workers ({game:.0f} s simulated in {wall:.1f} s wall, {cpu_s:.1f} s "
+    if args.lanes <= 1:
+        wall, cpu_s, game, system, res = run(
+            ["--routes", args.routes, "--agent", name, "--agent-config", str(cfg),
+             *extra], tmp / f"{name}.json", args.cpu, n,
+        )  # fmt: skip
+        how = f"{n} workers, unbatched"
+    else:
+        wall, cpu_s, game = lockstep(args, name, cfg, tmp, n)
+        how = f"{n} processes x {args.lanes} lockstep lanes"
+    print(f"{name} (cpu preset) closed loop: {game / wall:.2f} x real time with "
+          f"{how} ({game:.0f} s simulated in {wall:.1f} s wall, {cpu_s:.1f} s "
           f"CPU, {game / cpu_s:.2f}x per CPU second, network every "
           f"{args.model_every} tick(s)); {_load()}")  # fmt: skip
+
+
+def lockstep(args, name: str, cfg: Path, tmp: Path, n: int) -> tuple:
+    """The learned agent in ``n`` processes of ``--lanes`` lockstep lanes.
+
+    One leaderboard run per route of the suite (``--subset``), run ``k`` in
+    process ``k % n`` (``policy.agents.lockstep``): the lanes of a process share
+    the network's batch.
+
+    Returns:
+        ``(wall s, CPU s of this process and its children, summed game s)``.
+    """
+    from leaderboard.jobs import load_suite, parse_subset
+    from leaderboard.types import RunConfig
+    from policy.agents.lockstep import evaluate_runs_in_processes
+
+    os.environ.setdefault("MUJOCO_GL", "egl")
+    n_routes = len(load_suite(args.routes).routes)
+    pos = parse_subset(args.subset, n_routes) if args.subset else range(n_routes)
+    configs = [
+        RunConfig(routes=args.routes, routes_subset=str(p), agent=name,
+                  agent_config=str(cfg), checkpoint=str(tmp / f"{name}_r{p}.json"),
+                  agent_process=False)
+        for p in pos
+    ]  # fmt: skip
+    r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    s0 = resource.getrusage(resource.RUSAGE_SELF)
+    t0 = time.perf_counter()
+    evaluate_runs_in_processes(configs, processes=n, lanes=args.lanes)
+    wall = time.perf_counter() - t0
+    r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    s1 = resource.getrusage(resource.RUSAGE_SELF)
+    cpu_s = sum(
+        (b.ru_utime - a.ru_utime) + (b.ru_stime - a.ru_stime)
+        for a, b in ((r0, r1), (s0, s1))
+    )
+    game = 0.0
+    for c in configs:
+        recs = json.loads(Path(c.checkpoint).read_text())["_checkpoint"]["records"]
+        game += sum(r["meta"]["duration_game"] for r in recs)
+    return wall, cpu_s, game
 
 
 def expert(args, tmp: Path, extra: list[str]) -> None:
