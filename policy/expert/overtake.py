@@ -32,6 +32,17 @@ clear:
   point no sooner than the manoeuvre takes at ``pass_speed`` plus
   ``oncoming_time`` s.
 
+A static blocker (an obstacle that cannot move: an authored broken-down truck,
+a barrier, a cone) is passed as a closure (``policy.expert.closure``): with every
+static obstacle chained to it in the ego's lane (a taper of cones, a barrier, a
+works truck), without the junction and queue tests; the offset is the lane
+centres' distance or, if less, what keeps ``side_gap`` between the ego's side and
+the closure's widest member; it is held until ``static_past`` beyond the
+closure's front, the route is off junctions up to ``return_clear`` beyond that
+(the return may end on a straight junction lane), the closure's own members do
+not count as obstacles in the target lane, and the ego's footprint along the
+shifted path keeps ``clearance`` from every static obstacle.
+
 A moving blocker pushes the return ramp ahead (``past`` beyond its front) while
 the road allows. Until the return ramp the blocker itself is not a vehicle
 hazard (the shifted corridor keeps every other rule: vehicles, walkers,
@@ -48,6 +59,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from policy.expert import closure as C
 from policy.expert.hazards import geometry as G
 from policy.expert.hazards.scene import box_distance
 from sim import car_constants as cc
@@ -77,6 +89,15 @@ class OvertakeConfig:
         junction_clear: no junction within the manoeuvre plus this [m].
         queue_gap: a blocker with another vehicle this close ahead queues [m].
         cooldown: after an abort, wait this long again [s].
+        static_past: a static closure's held offset beyond its front [m] ...
+        return_clear: ... and the route is off junctions this far beyond the
+            start of the return (instead of ``junction_clear`` beyond its end;
+            the rest of the return may run on a straight junction lane) [m].
+        closure_gap: static obstacles closer than this along the route form
+            one closure (``policy.expert.closure``) [m].
+        clearance: the passing path keeps this from every static obstacle [m].
+        side_gap: a static closure is passed with the ego's side this far from
+            its widest member, or by the lane centres' distance if less [m].
     """
 
     enabled: bool = True
@@ -94,6 +115,11 @@ class OvertakeConfig:
     junction_clear: float = 25.0
     queue_gap: float = 12.0
     cooldown: float = 2.0
+    static_past: float = 2.0
+    return_clear: float = 3.0
+    closure_gap: float = 12.0
+    clearance: float = 0.3
+    side_gap: float = 0.8
 
 
 def _smooth(u: np.ndarray) -> np.ndarray:
@@ -127,6 +153,7 @@ class Overtaker:
         self._span = (0.0, 0.0, 0.0)  # (start, blocker rear, end) route arc [m]
         self._offset = 0.0  # [m] left positive
         self._t_ok = -math.inf
+        self._closure = None  # (rows, s_rear, s_front) of a static blocker
 
     # ------------------------------------------------------------------ step
     def step(self, agent, x, y, yaw, speed, s_ego, s1, veh: int, t: float, dt: float):
@@ -156,7 +183,7 @@ class Overtaker:
                 cand = self.blocker
         kind = 0 if cand < 0 or t < self._t_ok else self._blocks(agent, cand)
         if not kind:
-            self._wait, self.blocker = 0.0, -1
+            self._wait, self.blocker, self._closure = 0.0, -1, None
             return veh
         if cand != self.blocker:
             self._wait, self.blocker = 0.0, cand
@@ -172,7 +199,7 @@ class Overtaker:
                 if self._clear(agent, plan, s_ego, cand):
                     self._start(agent, plan, side)
                     return agent.vehicle_rule.hazard(
-                        agent, x, y, yaw, s1, s_ego, ignore=cand
+                        agent, x, y, yaw, s1, s_ego, ignore=self._ignored(cand)
                     )
         return veh
 
@@ -219,6 +246,18 @@ class Overtaker:
         j = min(int(np.searchsorted(r.s_cum, s_blk)), len(r.lanes) - 1)
         if rm.lanes[int(r.lanes[j])].junction_id >= 0:
             return 0
+        self._closure = None
+        if C.is_static(agent, i):
+            # A static closure waits for nothing: no junction or queue test (the
+            # plan keeps the manoeuvre off junctions).
+            g = agent.world.traffic.vehicles.graph
+            lane_half = 0.5 * float(g.width[int(r.lanes[agent._idx])])
+            base = self._base if self._base is not None else agent._pts
+            found = C.closure(agent, i, base, lane_half, cfg.closure_gap)
+            if found is None:
+                return 0
+            self._closure = found
+            return 1
         front = s_blk + float(snap.half_extent[i, 0])
         ent = agent._events.entry_s
         if ((ent >= s_blk) & (ent < front + cfg.junction_clear)).any():
@@ -259,10 +298,19 @@ class Overtaker:
             return None
         half = float(agent.scene.snap.half_extent[i, 0])
         s_a = s_ego
-        s_b = s_blk + half + cfg.past
+        s_rear, s_front, past = s_blk - half, s_blk + half, cfg.past
+        if self._closure is not None:
+            _, s_rear, s_front = self._closure
+            past = cfg.static_past
+        s_b = s_front + past
         s_end = s_b + cfg.ramp
-        # Off junctions and nearly straight over the span (+ junction_clear).
-        sel = (r.s_cum >= s_a) & (r.s_cum <= s_end + cfg.junction_clear)
+        # Off junctions (a static closure: up to return_clear beyond the start of
+        # the return, which may end on a straight junction lane) and nearly
+        # straight over the span (+ junction_clear).
+        off_to = s_end + cfg.junction_clear
+        if self._closure is not None:
+            off_to = s_b + cfg.return_clear
+        sel = (r.s_cum >= s_a) & (r.s_cum <= off_to)
         lanes = np.unique(r.lanes[sel])
         if any(rm.lanes[int(ln)].junction_id >= 0 for ln in lanes):
             return None
@@ -290,7 +338,16 @@ class Overtaker:
             x0, y0 = agent._pts[idx]
             s_o, _ = rm.lanes[ref[0]].local_coordinates(np.array([x0, y0]))
             ref = (ref[0], float(s_o))
-        return dict(s_a=s_a, s_rear=s_blk - half, s_b=s_b, s_end=s_end, w=w, ref=ref)
+        lane_w = w
+        if self._closure is not None:
+            base = self._base if self._base is not None else agent._pts
+            _, lat, _, e_lat, _ = C.route_frame(agent, self._closure[0], base)
+            sgn = 1.0 if w > 0 else -1.0
+            need = float((sgn * lat + e_lat).max()) + 0.5 * cc.WIDTH + cfg.side_gap
+            w = sgn * min(abs(w), max(need, 0.0))
+        return dict(
+            s_a=s_a, s_rear=s_rear, s_b=s_b, s_end=s_end, w=w, lane_w=lane_w, ref=ref
+        )
 
     def _shifted(self, agent, plan) -> np.ndarray:
         r = agent.route
@@ -322,7 +379,7 @@ class Overtaker:
         dx, dy = v.pos[:, 0] - x, v.pos[:, 1] - y
         along = dx * c + dy * s
         lat = -dx * s + dy * c
-        w = plan["w"]
+        w = plan["lane_w"]
         in_lane = v.active & (np.abs(lat - w) < 0.5 * abs(w) + 0.6)
         if k_blk >= 0:
             in_lane[k_blk] = False
@@ -351,7 +408,7 @@ class Overtaker:
                 return False
         # Other obstacles (not NPC vehicles) reaching the target lane's band.
         o = scene.obstacles[~scene.is_traffic[scene.obstacles]]
-        o = o[o != i]
+        o = o[~np.isin(o, self._ignored(i))]
         if len(o):
             odx, ody = snap.pos[o, 0] - x, snap.pos[o, 1] - y
             o_along = odx * c + ody * s
@@ -365,10 +422,15 @@ class Overtaker:
             hi = span if plan["side"] == "opposite" else span + cfg.ahead_clear
             if (band & (o_along + e_lon > lo) & (o_along - e_lon < hi)).any():
                 return False
-        # Walkers on the shifted path.
+        # Walkers on the shifted path; the ego's footprint along it clear of
+        # every static obstacle (a closure's own members included).
         pts = self._shifted(agent, plan)
         r = agent.route
         sel = (r.s_cum >= s_ego) & (r.s_cum <= plan["s_end"] + 5.0)
+        if self._closure is not None and sel.any():
+            p = pts[sel]
+            if not C.path_clear(agent, p, C.heading_of(p), cfg.clearance):
+                return False
         k = scene.walkers
         if len(k) and sel.any():
             pos, vel = snap.pos[k], snap.vel[k, :2]
@@ -391,7 +453,11 @@ class Overtaker:
             set_points(agent, self._base)
         self._base = None
         self.phase, self.side = IDLE, ""
-        self._wait, self.blocker = 0.0, -1
+        self._wait, self.blocker, self._closure = 0.0, -1, None
+
+    def _ignored(self, i: int):
+        """The rows not braked for while passing: the closure's members, or ``i``."""
+        return self._closure[0] if self._closure is not None else i
 
     def _passing(self, agent, x, y, yaw, s_ego, s1, t):
         plan = self._plan_now
@@ -401,7 +467,7 @@ class Overtaker:
             return agent.vehicle_rule.hazard(agent, x, y, yaw, s1, s_ego)
         if s_ego < plan["s_b"]:
             self._follow(agent, plan, i)
-        ign = i if s_ego < plan["s_b"] else -1  # then passed: it is behind
+        ign = self._ignored(i) if s_ego < plan["s_b"] else -1  # then behind
         hz = agent.vehicle_rule.hazard(agent, x, y, yaw, s1, s_ego, ignore=ign)
         front = s_ego + 0.5 * cc.LENGTH
         if front < plan["s_rear"] - 1.0:

@@ -41,7 +41,7 @@ class ObstacleRule:
     def __init__(self, config: ExpertConfig) -> None:
         self.config = config.vehicles
 
-    def hazard(self, agent, x, y, yaw, s1, s_ego, ignore: int = -1) -> int:
+    def hazard(self, agent, x, y, yaw, s1, s_ego, ignore=-1) -> int:
         """Snapshot row of the nearest obstacle to brake for (not ``ignore``), or -1.
 
         Args:
@@ -51,14 +51,14 @@ class ObstacleRule:
             yaw: ego heading [rad].
             s1: look-ahead range [m].
             s_ego: ego route arc length [m].
-            ignore: a snapshot row to skip (-1: none).
+            ignore: a snapshot row to skip (-1: none), or an array of rows.
         """
         ix = agent.scene.index
         scene = agent.scene.at((x, y, yaw), s1 + ix.max_reach + 1.0)
         snap = scene.snap
         if self.config.rule == "tf":
             rows = np.flatnonzero(ix.obstacle & scene.active)
-            rows = rows[rows != ignore]
+            rows = rows[~np.isin(rows, ignore)]
             hit = G.vehicle_cone(
                 np.array([x, y]), yaw, s1, snap.pos[rows], snap.yaw[rows]
             )
@@ -70,8 +70,8 @@ class ObstacleRule:
         m = ix.obstacle[near]
         m &= scene.dist <= s1 + ix.reach[near]
         m &= scene.along > ix.neg_reach[near]
-        if ignore >= 0:
-            m &= near != ignore
+        if np.any(np.asarray(ignore) >= 0):
+            m &= ~np.isin(near, ignore)
         k = np.flatnonzero(m)
         if not len(k):
             return -1
