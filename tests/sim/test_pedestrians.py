@@ -640,3 +640,41 @@ def test_step_cost_report():
         f"Pedestrians.step, 40 pedestrians: {ms:.3f} ms with 120 vehicles, "
         f"{ms0:.3f} ms without"
     )
+
+
+def test_a_walker_facing_a_standing_car_turns_back():
+    """A stand-off (the car waits for the walker, the walker for the car) ends."""
+    from sim.traffic.pedestrians.params import TURN_BACK_TIME
+
+    rm = _rm("Tiny")
+    p = _peds("Tiny", 1, seed=2)
+    p.step(0.0, DT, _signals(rm), None, [], None)
+    g = p.graph
+    w0 = int(p.walkway[0])
+    yaw = p.yaw[0]
+    fwd = np.array([np.cos(yaw), np.sin(yaw)])
+    start = p.pos[0].copy()
+    centre = start[:2] + fwd * (1.0 + 0.95)  # its side 1 m ahead, standing
+    car = _cars([[*centre, start[2]]], [yaw + np.pi / 2], [0.0])
+    co, si = np.cos(yaw + np.pi / 2), np.sin(yaw + np.pi / 2)
+
+    def clearance(q):  # walker centre to the car box [m]
+        d = q[:2] - centre
+        lx, ly = abs(co * d[0] + si * d[1]), abs(co * d[1] - si * d[0])
+        return float(np.hypot(max(lx - 2.25, 0.0), max(ly - 0.95, 0.0)))
+
+    held, worst, rejoined = 0.0, np.inf, -1
+    for k in range(int(12.0 / DT)):
+        before = p.pos[0].copy()
+        p.step((k + 1) * DT, DT, _signals(rm), car, [], None)
+        worst = min(worst, clearance(p.pos[0]))
+        if np.linalg.norm(p.pos[0, :2] - before[:2]) < 1e-9:
+            held += DT  # standing
+        if p.free[0]:
+            rejoined = -2
+        elif rejoined == -2:
+            rejoined = int(p.walkway[0])  # the walkway it rejoined
+    assert TURN_BACK_TIME - 0.5 <= held <= TURN_BACK_TIME + 0.5  # waited, then went
+    assert worst > RADIUS  # never touched the car
+    assert clearance(p.pos[0]) > 4.0  # walked away from it
+    assert rejoined == g.twin[w0]  # back on the graph, the other way

@@ -17,6 +17,10 @@ GAP_MARGIN = 5.0  # [m] plus this much
 P_UTURN = 0.05  # chance to turn back at a walkway end with other ways on
 TURN_RATE = 6.0  # [rad/s] yaw follows the walking direction this fast
 REJOIN_TOL = 0.1  # [m]
+# [s] a walker stopped this long for a vehicle or ego turns back (a vehicle
+# waiting for it would otherwise wait for ever), and walks TURN_BACK_STEP [m] back
+TURN_BACK_TIME = 5.0
+TURN_BACK_STEP = 1.5
 # Interaction candidates are recomputed once a pedestrian moved this much or an
 # obstacle (vehicle, ego) this much (see ``neighbours.Candidates``).
 PED_MARGIN = 1.5  # [m]

@@ -18,7 +18,11 @@ of them:
 5. overrides: ``actions["ped_i"] = (vx, vy)`` drives a pedestrian off the graph for
    that step (world-frame velocity, clipped to ``MAX_ACTION_SPEED``); without an
    action it walks back to the nearest walkway point and resumes its script. The
-   same off-graph mode carries jaywalkers (``allow_jaywalk``, off by default).
+   same off-graph mode carries jaywalkers (``allow_jaywalk``, off by default);
+6. stand-offs: a walker stopped ``TURN_BACK_TIME`` for a vehicle or ego (one that
+   in turn waits for it: face to face on a crossing) turns back, in the same
+   off-graph mode: it walks ``TURN_BACK_STEP`` back onto its walkway's twin
+   (the reverse direction) and goes on from there.
 
 Unused bodies park at ``PARK_Z``.
 
@@ -47,6 +51,8 @@ from sim.traffic.pedestrians.params import (
     RADIUS,
     REJOIN_TOL,
     SPEED_RANGE,
+    TURN_BACK_STEP,
+    TURN_BACK_TIME,
     TURN_INTERVAL,
     TURN_RATE,
 )
@@ -146,6 +152,7 @@ class Pedestrians:
         self._periods: dict = {}  # dt -> steps per decision, per heading turn
         self._turned = False
         self._blk: np.ndarray | None = None  # held decisions, (M,) each
+        self._stood = np.zeros(m)  # how long each has stopped for a vehicle [s]
         self._cap: np.ndarray | None = None
         self._obuf: dict = {}
         nj = len(road_map.junctions)
@@ -168,6 +175,7 @@ class Pedestrians:
         self.waiting[:] = False
         self.candidates = None
         self._tick, self._blk, self._cap = 0, None, None
+        self._stood[:] = 0.0
         self.vel[:] = 0.0
         if g is None or m == 0 or len(g.sidewalk_ids) == 0:
             self.active[:] = False
@@ -264,6 +272,9 @@ class Pedestrians:
         drive, vact = self._actions(actions) if actions else (None, None)
         ob = Obstacles(vehicles, egos, self._obuf)
         self.waiting[:] = False
+        back = self._stood >= TURN_BACK_TIME
+        if np.count_nonzero(back):
+            self._turn_back((back & self.active & ~self.free).nonzero()[0])
         # Scripted pedestrians on the graph (a slice when that is all of them).
         n_free = np.count_nonzero(self.free)
         if n_act == m and n_free == 0 and drive is None:
@@ -311,7 +322,13 @@ class Pedestrians:
         phase = tick % period
         judge_gaps = phase == 0 or first
         if judge_gaps:
-            self._blk = blocked(self, ob)
+            self._blk = blk = blocked(self, ob)
+            stood = self._stood
+            if blk is None:
+                stood[rows] = 0.0
+            else:
+                el = dt * (1 if first else period)
+                stood[rows] = np.where(blk[rows], stood[rows] + el, 0.0)
         if phase == period // 2 or first:
             self._cap = follow_cap(self, mask, dt, ob)
         turn_dt = tp * dt if tick % tp == 0 or first else None
@@ -446,6 +463,31 @@ class Pedestrians:
             self.free[rejoin] = False
             self.walkway[rejoin] = self._tw[rejoin]
             self.s[rejoin] = self._ts[rejoin]
+
+    def _turn_back(self, rows: np.ndarray) -> None:
+        """Send scripted walkers ``rows`` back the way they came (off the graph).
+
+        Each walks to the point ``TURN_BACK_STEP`` behind it on its walkway's twin
+        (with its lateral offset there, so the rejoin is seamless) and resumes
+        its script on the twin.
+        """
+        self._stood[rows] = 0.0
+        if len(rows) == 0:
+            return
+        g = self.graph
+        tw = g.twin[self.walkway[rows]]
+        ts = np.minimum(g.length[tw] - self.s[rows] + TURN_BACK_STEP, g.length[tw])
+        keep = self.pos[rows].copy(), self.direction[rows].copy()
+        pose(self, rows, w=tw, s=ts)  # the rejoin point (pos only kept as target)
+        self.target[rows] = self.pos[rows]
+        self.pos[rows], self.direction[rows] = keep
+        self._tw[rows], self._ts[rows] = tw, ts
+        self._has_target[rows] = True
+        self._jay[rows] = False
+        self.free[rows] = True
+        self.walkway[rows] = -1
+        self.on_crosswalk[rows] = False
+        self._turned = True
 
     def _start_jaywalk(self, rows: np.ndarray, w: np.ndarray) -> np.ndarray:
         """Send pedestrians straight across the road; ``(K,)`` True where started."""
