@@ -25,7 +25,8 @@ clear:
   ``rear_time`` s at its speed, found along the lane graph) behind the ego to
   ``ahead_clear`` beyond the return, except vehicles ahead faster than the
   expert's cruise speed; no other obstacle (props, event cars) reaching the
-  target lane over that window; no pedestrian on the shifted path;
+  target lane over that window; no pedestrian within ``walker_gap`` of the
+  ego's side along the shifted path;
 * clear long enough (opposite lane, as CARLA 2.0's reference drivers): no
   vehicle in the lane over the manoeuvre, and every oncoming vehicle (found
   along the lane graph, around bends and out of junctions) reaches the return
@@ -98,6 +99,9 @@ class OvertakeConfig:
         clearance: the passing path keeps this from every static obstacle [m].
         side_gap: a static closure is passed with the ego's side this far from
             its widest member, or by the lane centres' distance if less [m].
+        walker_gap: no pedestrian (now or in 2 s at its velocity) this close to
+            the ego's side along the shifted path (the ego overshoots the
+            offset by up to ~0.9 m) [m].
     """
 
     enabled: bool = True
@@ -120,6 +124,7 @@ class OvertakeConfig:
     closure_gap: float = 12.0
     clearance: float = 0.3
     side_gap: float = 0.8
+    walker_gap: float = 1.3
 
 
 def _smooth(u: np.ndarray) -> np.ndarray:
@@ -435,7 +440,7 @@ class Overtaker:
         if len(k) and sel.any():
             pos, vel = snap.pos[k], snap.vel[k, :2]
             samples = np.stack([pos[:, :2], pos[:, :2] + 2.0 * vel], axis=1)
-            half = 0.5 * cc.WIDTH + 0.8
+            half = 0.5 * cc.WIDTH + cfg.walker_gap
             if G.in_corridor(samples, pts[sel], half).any():
                 return False
         return True
