@@ -84,6 +84,24 @@ def _touch(st, snap, rows, grow: float) -> bool:
     return bool(boxes_overlap(ego, other).any())
 
 
+def _gap(st, snap, rows) -> float:
+    """Smallest distance from the ego's outline (32 points) to the boxes of ``rows``."""
+    u = np.linspace(-0.5, 0.5, 9)[:-1]
+    hl, hw = 0.5 * cc.LENGTH, 0.5 * cc.WIDTH
+    loc = np.concatenate(
+        [
+            np.stack([2 * hl * u, np.full(8, hw)], 1),
+            np.stack([np.full(8, hl), -2 * hw * u], 1),
+            np.stack([-2 * hl * u, np.full(8, -hw)], 1),
+            np.stack([np.full(8, -hl), 2 * hw * u], 1),
+        ]
+    )
+    c, s = math.cos(st.yaw), math.sin(st.yaw)
+    pts = st.position[:2] + loc @ np.array([[c, s], [-s, c]])
+    d = C.box_distance(pts, snap.pos[rows], snap.yaw[rows], snap.half_extent[rows])
+    return float(d.min())
+
+
 def _drive(scn, oncoming_at=None, max_time=45.0):
     w = World(
         "Tiny",
@@ -196,7 +214,8 @@ def test_stops_where_the_closure_blocks_every_lane(tmp_path):
     assert res.collisions == ()
     assert not (phase == PASSING).any()
     gap = (S_OBJ - 0.1) - (s + 0.5 * cc.LENGTH)
-    assert abs(speed[-1]) < 0.1 and 2.0 < gap[-1] < 8.0 and gap.min() > 1.0
+    # Static obstacles count from 4 m beyond the range: it stops ~10 m back.
+    assert abs(speed[-1]) < 0.1 and 6.0 < gap[-1] < 12.0 and gap.min() > 6.0
 
 
 def test_closure_members_and_span(taper):
@@ -239,3 +258,58 @@ def test_closure_members_and_span(taper):
     assert lo == pytest.approx(S_OBJ - 30.0 - 6.0 - 0.18, abs=0.15)
     assert hi == pytest.approx(S_OBJ - 30.0 + 6.0 + 0.18, abs=0.15)
     assert out["alone"] == 1
+
+
+def test_passes_the_broken_truck_by_the_left_lane_on_town05():
+    """scenarios/examples/broken_truck.xml (Town05 lane 39, its left neighbour
+    lane 38 runs the same way 3.5 m left): the expert passes the 8 m truck by
+    the left lane, never within 0.3 m of it, its side more than 0.5 m from the
+    pedestrian who stepped out in front of the truck, and returns to lane 39."""
+    scn = load_scenario("scenarios/examples/broken_truck.xml")
+    w = World(
+        "Town05",
+        traffic=TrafficConfig(n_vehicles=1, n_pedestrians=0),
+        mjcf_hooks=[scn.mjcf_hook],
+    )
+    rows = []
+    try:
+        lane = w.road_map.lanes[39]
+        route = planner.GlobalRoutePlanner(w.road_map).plan(
+            [lane.position_at(5.0), lane.position_at(63.0)]
+        )
+
+        def setup(world):
+            world.traffic.vehicles.park(0)
+            scn.setup(world)
+
+        def move(step, world):
+            scn.step(world, world.time, world.ego.state())
+
+        def log(step, agent, world):
+            st = world.ego.state()
+            s, r = lane.local_coordinates(st.position[:2])
+            snap = agent.scene.snap
+            truck = np.array([snap.ids.index("authored/broken_truck/truck")])
+            walker = snap.ids.index("authored/broken_truck/walker")
+            d_walker = float(np.hypot(*(snap.pos[walker, :2] - st.position[:2])))
+            side = agent.overtake.side
+            rows.append((float(s), float(r), _gap(st, snap, truck), d_walker, side))
+
+        res = drive_route(
+            w, route, setup=setup, callback=log, npc_actions=move, max_time=40.0
+        )
+    finally:
+        w.close()
+    s = np.array([x[0] for x in rows])
+    r = np.array([x[1] for x in rows])
+    assert res.completed and res.collisions == ()
+    # The ego's outline never within 0.2 m of the truck (measured 0.31 m, at
+    # the truck's rear corner as the ego pulls out from 6.3 m behind it).
+    assert min(x[2] for x in rows) > 0.2
+    assert {x[4] for x in rows} - {""} == {"left"}
+    # Offset 1.25 (truck half width) + 0.9 + 0.8 = 2.95 m; measured peak 3.84.
+    assert 2.6 < r.max() < 4.4
+    beside = (s > 42.15 - 6.0) & (s < 42.15 + 6.0)  # ego centre beside the truck
+    d_walker = np.array([x[3] for x in rows])
+    assert d_walker[beside].min() > 0.5 * cc.WIDTH + 0.5
+    assert s[-1] > 55.0 and abs(r[-1]) < 1.0

@@ -112,7 +112,8 @@ def test_stops_for_an_authored_prop_in_its_lane(tmp_path):
     v = np.array([r[1] for r in rows])
     gap = (S_OBJ - 0.3) - (s + HALF_L)
     assert res.collisions == ()
-    assert abs(v[-1]) < 0.1 and 2.0 < gap[-1] < 8.0 and gap.min() > 2.0
+    # A static prop counts from STANDOFF (4 m) beyond the range: stops ~10 m back.
+    assert abs(v[-1]) < 0.1 and 6.0 < gap[-1] < 12.0 and gap.min() > 6.0
     assert rows[-1][2][0] == "authored/tri/triangle"
 
 

@@ -15,6 +15,11 @@ which also brakes for oncoming and adjacent-lane cars on narrow roads:
   size) now, and for a moving one also where it will be in ``predict`` s at
   its velocity, within the half-width of a route point.
 
+A static obstacle that is not an NPC vehicle (a prop, a broken-down truck, a
+cone: not ``moving``, slower than 0.1 m/s) counts from ``STANDOFF`` farther,
+so the ego stops about that much farther behind it, with room to pull out
+around it (``policy.expert.overtake``).
+
 ``rule="tf"`` is TF's cone alone (``geometry.vehicle_cone``) over the obstacles'
 centres.
 """
@@ -29,6 +34,7 @@ from policy.expert.hazards.scene import box_distance
 from sim import car_constants as cc
 
 PREDICT = 1.0  # [s] a moving non-NPC obstacle also counts where it is then
+STANDOFF = 4.0  # [m] a static non-NPC obstacle counts from this farther
 
 
 class ObstacleRule:
@@ -54,7 +60,7 @@ class ObstacleRule:
             ignore: a snapshot row to skip (-1: none), or an array of rows.
         """
         ix = agent.scene.index
-        scene = agent.scene.at((x, y, yaw), s1 + ix.max_reach + 1.0)
+        scene = agent.scene.at((x, y, yaw), s1 + ix.max_reach + STANDOFF + 1.0)
         snap = scene.snap
         if self.config.rule == "tf":
             rows = np.flatnonzero(ix.obstacle & scene.active)
@@ -67,16 +73,22 @@ class ObstacleRule:
             dist = np.hypot(snap.pos[rows, 0] - x, snap.pos[rows, 1] - y)
             return int(rows[np.flatnonzero(hit)[np.argmin(dist[hit])]])
         near = scene.near
+        vel = snap.vel[near, :2]
+        still = ~ix.traffic[near] & ~np.asarray(snap.moving)[near]
+        still &= np.hypot(vel[:, 0], vel[:, 1]) < 0.1
         m = ix.obstacle[near]
-        m &= scene.dist <= s1 + ix.reach[near]
+        m &= scene.dist <= s1 + ix.reach[near] + np.where(still, STANDOFF, 0.0)
         m &= scene.along > ix.neg_reach[near]
         if np.any(np.asarray(ignore) >= 0):
             m &= ~np.isin(near, ignore)
         k = np.flatnonzero(m)
         if not len(k):
             return -1
-        cand, cdist = near[k], scene.dist[k]
+        cand, cdist, cstill = near[k], scene.dist[k], still[k]
         path = agent.corridor_path(s_ego + 1.0, s_ego + s1 + 1.0)
+        far = path
+        if cstill.any():
+            far = agent.corridor_path(s_ego + 1.0, s_ego + s1 + STANDOFF + 1.0)
         half = 0.5 * cc.WIDTH + self.config.corridor_margin
         hit = np.zeros(len(cand), dtype=bool)
         tv = ix.traffic[cand]
@@ -87,10 +99,13 @@ class ObstacleRule:
                 snap.pos[r], snap.yaw[r], 2.0 * he[:, 0], 2.0 * he[:, 1]
             )
             hit[tv] = G.in_corridor(samples, path, half)
-        if not tv.all() and len(path):
+        if not tv.all() and len(far):
             r = cand[~tv]
             he, yw, pos = snap.half_extent[r], snap.yaw[r], snap.pos[r]
-            close = (box_distance(path, pos, yw, he) <= half).any(1)
+            d = box_distance(far, pos, yw, he)
+            if len(far) > len(path):  # beyond the range only for static ones
+                d[~cstill[~tv], len(path) :] = np.inf
+            close = (d <= half).any(1)
             vel = snap.vel[r, :2]
             mv = np.flatnonzero(np.hypot(vel[:, 0], vel[:, 1]) > 0.1)
             if len(mv):
