@@ -180,7 +180,7 @@ def test_passes_a_closure_by_the_opposite_lane_and_returns(taper):
     k0 = int(np.argmax(phase == PASSING))
     assert k0 > 0 and (speed[:k0] < 1.0).sum() * DT >= 3.0 - 1e-9  # waited 3 s
     # Offset: the widest member reaches 1.53 m left, + half the ego + 0.8 m
-    # = 3.23 m (the lane centres are 3.5 m apart); measured peak 4.05 m.
+    # = 3.23 m (the lane centres are 3.5 m apart); measured peak 4.07 m.
     assert 2.9 < r.max() < 4.4
     back = (s > S_OBJ + 25.0) & (s < 110.0)
     assert back.any() and np.abs(r[back]).max() < 0.7  # back in its lane
@@ -263,8 +263,8 @@ def test_closure_members_and_span(taper):
 def test_passes_the_broken_truck_by_the_left_lane_on_town05():
     """scenarios/examples/broken_truck.xml (Town05 lane 39, its left neighbour
     lane 38 runs the same way 3.5 m left): the expert passes the 8 m truck by
-    the left lane, never within 0.3 m of it, its side more than 0.5 m from the
-    pedestrian who stepped out in front of the truck, and returns to lane 39."""
+    the left lane, never within 0.2 m of it, more than 0.5 m from the pedestrian
+    who stepped out in front of the truck, and returns to lane 39."""
     scn = load_scenario("scenarios/examples/broken_truck.xml")
     w = World(
         "Town05",
@@ -291,7 +291,7 @@ def test_passes_the_broken_truck_by_the_left_lane_on_town05():
             snap = agent.scene.snap
             truck = np.array([snap.ids.index("authored/broken_truck/truck")])
             walker = snap.ids.index("authored/broken_truck/walker")
-            d_walker = float(np.hypot(*(snap.pos[walker, :2] - st.position[:2])))
+            d_walker = _gap(st, snap, np.array([walker]))
             side = agent.overtake.side
             rows.append((float(s), float(r), _gap(st, snap, truck), d_walker, side))
 
@@ -303,13 +303,12 @@ def test_passes_the_broken_truck_by_the_left_lane_on_town05():
     s = np.array([x[0] for x in rows])
     r = np.array([x[1] for x in rows])
     assert res.completed and res.collisions == ()
-    # The ego's outline never within 0.2 m of the truck (measured 0.31 m, at
-    # the truck's rear corner as the ego pulls out from 6.3 m behind it).
+    # The ego's outline never within 0.2 m of the truck (measured 1.00 m: it
+    # pulls out from ~10 m behind it).
     assert min(x[2] for x in rows) > 0.2
     assert {x[4] for x in rows} - {""} == {"left"}
-    # Offset 1.25 (truck half width) + 0.9 + 0.8 = 2.95 m; measured peak 3.84.
+    # Offset 1.25 (truck half width) + 0.9 + 0.8 = 2.95 m; measured peak 3.72.
     assert 2.6 < r.max() < 4.4
-    beside = (s > 42.15 - 6.0) & (s < 42.15 + 6.0)  # ego centre beside the truck
-    d_walker = np.array([x[3] for x in rows])
-    assert d_walker[beside].min() > 0.5 * cc.WIDTH + 0.5
+    # The ego's outline keeps 0.5 m from the pedestrian's box (measured 0.86 m).
+    assert min(x[3] for x in rows) > 0.5
     assert s[-1] > 55.0 and abs(r[-1]) < 1.0
