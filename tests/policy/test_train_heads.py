@@ -74,9 +74,13 @@ def test_steer_unit_dead_at_init_learns_with_the_preact_loss(tmp_path, one_threa
     assert res.history[-1]["val_str_loss"] == pytest.approx(
         float((steer - gt).abs().mean()), abs=1e-5
     )
-    # the tls unit (red light on 1 frame in 4, 4 of the 14 held out) stays alive
-    # (under the paper's L1 it dies after the first epoch: the test below)
-    assert float(out["tls"][:, 0].min()) > 0.0
+    # the tls unit (red light on 1 frame in 4, 4 of the 14 held out) keeps a
+    # gradient: its val L1 still moves after the first epoch (measured 0.2857,
+    # 0.3022, 0.2954, 0.2857), where under the paper's L1 it dies and stays at the
+    # red-light share 4/14 (the test below). Its labels are random here, so the
+    # L1-optimal output is the median, 0: an output of 0 at the end is no defect.
+    redl = [round(r["val_redl_loss"], 6) for r in res.history[1:]]
+    assert len(set(redl)) > 1, redl
 
 
 @pytest.mark.slow
