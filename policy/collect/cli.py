@@ -33,6 +33,9 @@ def register(subparsers) -> argparse.ArgumentParser:
     p.add_argument("--routes-subset", default=None, help="route positions, e.g. 0,3-5")
     p.add_argument("--max-frames", type=int, default=None,
                    help="stop once OUT holds this many finished frames")  # fmt: skip
+    p.add_argument("--route-frames", type=int, default=None,
+                   help="frames of one route at most; routes then run round-robin "
+                        "over the towns")  # fmt: skip
     p.add_argument("--repetitions", type=int, default=1)
     p.add_argument("--no-traffic", action="store_true", help="no background traffic")
     p.add_argument("--no-lidar", action="store_true", help="do not record the LiDAR")
@@ -58,6 +61,7 @@ def _main(args: argparse.Namespace) -> int:
         seed=args.seed,
         routes_subset=args.routes_subset,
         max_frames=args.max_frames,
+        route_frames=args.route_frames,
         repetitions=args.repetitions,
         traffic=not args.no_traffic,
         lidar=not args.no_lidar,

@@ -146,6 +146,13 @@ class CollectorAgent(ExpertAgent):
         self.with_lidar = bool(o.get("lidar", True))
         cap = o.get("max_frames")
         self.remaining = None if cap is None else int(cap) - frames_done(self.out)
+        per_route = o.get("route_frames")
+        if per_route is not None:
+            self.remaining = (
+                int(per_route)
+                if self.remaining is None
+                else min(self.remaining, int(per_route))
+            )
         self.info: dict = {}
         self.writer: FrameWriter | None = None
         self.tick = 0
@@ -234,7 +241,8 @@ class CollectorAgent(ExpertAgent):
         if self.remaining is not None and self.writer.frames >= self.remaining:
             self.end = "max_frames"
             raise FrameBudgetReached(
-                f"max_frames reached ({self.options['max_frames']})"
+                f"frame cap reached (max_frames {self.options.get('max_frames')}, "
+                f"route_frames {self.options.get('route_frames')})"
             )
         control = super().run_step(input_data, timestamp)
         gps = np.asarray(input_data["gps"][1], dtype=np.float64)

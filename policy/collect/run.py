@@ -73,6 +73,10 @@ class CollectOptions:
         seed: base seed (episode seeds derive from it, ``leaderboard.jobs``).
         routes_subset: CARLA's "0,3-5" selection of route positions, or None.
         max_frames: stop once this many frames exist under ``out`` (None: all).
+        route_frames: frames of one route at most (None: the whole route); with
+            it set, routes run round-robin over the towns (the first route of
+            every town, then the second, ...), so a ``max_frames`` budget spreads
+            over every town of the suite instead of filling up on the first one.
         repetitions: runs of every route.
         traffic: spawn background traffic.
         lidar: record the LiDAR.
@@ -93,6 +97,7 @@ class CollectOptions:
     seed: int = 0
     routes_subset: str | None = None
     max_frames: int | None = None
+    route_frames: int | None = None
     repetitions: int = 1
     traffic: bool = True
     lidar: bool = True
@@ -111,6 +116,11 @@ class CollectOptions:
             )
         if self.max_frames is not None and self.max_frames < 1:
             raise ValueError(f"--max-frames: expected >= 1: got {self.max_frames}")
+        if self.route_frames is not None and self.route_frames < 1:
+            raise ValueError(
+                f"--route-frames: expected >= 1: got {self.route_frames}; to fix, "
+                "pass a positive frame count or leave it out"
+            )
 
 
 @dataclass
@@ -170,6 +180,7 @@ def run_config(opts: CollectOptions) -> RunConfig:
     agent_cfg = {
         "out": str(out.resolve()),
         "max_frames": opts.max_frames,
+        "route_frames": opts.route_frames,
         "lidar": opts.lidar,
         "steer_noise": opts.steer_noise,
         "frame_every": layout.FRAME_EVERY,
@@ -285,6 +296,17 @@ class _Ui:
             self._p.stop()
 
 
+def _round_robin(jobs: list[Job]) -> list[Job]:
+    """``jobs`` (sorted by town) reordered: every town's first, then second, ..."""
+    rank: dict[str, int] = {}
+    keyed = []
+    for pos, job in enumerate(jobs):
+        k = rank.get(job.town, 0)
+        rank[job.town] = k + 1
+        keyed.append((k, job.town, pos, job))
+    return [job for *_, job in sorted(keyed, key=lambda t: t[:3])]
+
+
 def collect(opts: CollectOptions) -> CollectSummary:
     """Run (or continue) a collection; see the module docstring.
 
@@ -307,6 +329,8 @@ def collect(opts: CollectOptions) -> CollectSummary:
         todo.append(job)
         folders[job.index] = folder
     todo.sort(key=lambda j: (j.town, j.weather, j.index))
+    if opts.route_frames is not None:
+        todo = _round_robin(todo)
     total = frames_done(opts.out)
     cap = opts.max_frames
     summary.frames_total = total

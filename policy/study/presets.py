@@ -48,6 +48,9 @@ class StudyPreset:
         train_suite, train_subset, train_frames: the training data (suite, CARLA
             route subset or None, frame cap per data set or None).
         val_suite, val_subset, val_frames: the validation data.
+        train_route_frames, val_route_frames: frames of one route at most (None:
+            whole routes); set, the routes run round-robin over the towns so
+            the frame budget covers every town of the split.
         model_preset: the models' config preset ("cpu": 128 px, "paper": 256 px).
         image_size: input side override [px] (None: the preset's).
         epochs: training epochs (None: until early stop).
@@ -73,6 +76,8 @@ class StudyPreset:
     val_suite: str = "validation"
     val_subset: str | None = None
     val_frames: int | None = None
+    train_route_frames: int | None = None
+    val_route_frames: int | None = None
     model_preset: str = "paper"
     image_size: int | None = None
     epochs: int | None = None
@@ -148,6 +153,8 @@ CPU = StudyPreset(
     name="cpu",
     train_frames=2000,
     val_frames=300,
+    train_route_frames=100,
+    val_route_frames=50,
     model_preset="cpu",
     epochs=6,
     stationary_keep=5,
@@ -159,7 +166,9 @@ CPU = StudyPreset(
     reductions=(
         "data: the paper's split (train: every town but Town05; validation: "
         "Town05 short + tiny) capped at 2,000 training and 300 validation frames "
-        "per data set (1W, AW)",
+        "per data set (1W, AW), at most 100 (training) / 50 (validation) frames "
+        "a route, routes taken round-robin over the towns (20 training routes "
+        "over all 7 training towns, 6 validation routes)",
         "models at the cpu preset: 128 px input, 128-cell SDC, batch 8",
         "6 epochs (the paper: until 15 epochs without improvement)",
         "stationary waits thinned to 1 in 5 frames in training",

@@ -106,6 +106,9 @@ def collect_jobs(preset: StudyPreset) -> list[Job]:
                 "seed": preset.seed + (0 if split == "train" else 1000),
                 "traffic": True,
             }
+            route_frames = getattr(preset, f"{split}_route_frames")
+            if route_frames is not None:  # absent when unset: unchanged job hashes
+                opts["route_frames"] = route_frames
             jobs.append(
                 Job(f"collect-{ds}-{split}", "collect", opts, _collect(opts), True)
             )

@@ -176,3 +176,27 @@ def test_weather_changes_within_a_route(tmp_path):
     dusk = [b for a, b in pairs if a <= 30]
     # smoke route 0: presets at altitude 15 and 75 deg; measured 82-112 vs 151-154
     assert noon and dusk and min(noon) - max(dusk) > 20.0, pairs
+
+
+def test_route_frames_caps_every_route_and_spreads_the_budget_over_towns(tmp_path):
+    from types import SimpleNamespace
+
+    from policy.collect.run import _round_robin
+
+    _gl_or_skip()
+    s = collect(_opts(tmp_path, routes_subset="0-1", route_frames=3, max_frames=100))
+    assert (s.routes_run, s.frames, s.frames_total) == (2, 6, 6)
+    for r in (0, 1):
+        done = json.loads(
+            (
+                tmp_path / "Tiny_smoke" / f"smoke_route{r}_rep0" / layout.DONE_FILE
+            ).read_text()
+        )
+        assert done["frames"] == 3 and done["end"] == "max_frames"
+    # round-robin: every town's first route, then every town's second, ...
+    jobs = [SimpleNamespace(town=t, i=i) for i, t in enumerate("AAABBC")]
+    assert [(j.town, j.i) for j in _round_robin(jobs)] == [
+        ("A", 0), ("B", 3), ("C", 5), ("A", 1), ("B", 4), ("A", 2)
+    ]  # fmt: skip
+    with pytest.raises(ValueError, match="--route-frames: expected >= 1"):
+        _opts(tmp_path, route_frames=0)
