@@ -16,6 +16,13 @@ from sim.traffic import geometry, lane_change
 
 OBSTACLE_RANGE = 80.0  # egos and pedestrians farther ahead on the path are ignored [m]
 EGO_LENGTH, EGO_WIDTH = 4.9, 2.1  # sim.car_constants
+# An ego about to enter a junction holds the connectors after its lane: moving
+# faster than ENTRY_SPEED [m/s] with its front within v^2 / (2 ENTRY_DECEL) +
+# ENTRY_MARGIN [m] of the lane end (its braking distance, and a little).
+ENTRY_SPEED = 1.0
+ENTRY_DECEL = 3.0  # [m/s^2]
+ENTRY_MARGIN = 2.0  # [m]
+_ALIGN = np.cos(np.radians(35.0))  # lane heading within this of the ego's yaw
 
 
 def set_static(veh, xyz, yaw, length, width) -> None:
@@ -75,7 +82,10 @@ def table(veh, egos, peds) -> None:
             )
             veh._ego_hits = (pt, d, q)
             lanes = g.pt_lane[pt[d <= 0.0]]
-            veh.ego_connectors = np.unique(lanes[g.is_conn[lanes]])
+            under = lanes[g.is_conn[lanes]]
+            veh.ego_connectors = np.unique(
+                np.concatenate([under, _entering(g, egos, q, pt, d, yaw)])
+            )
         else:
             veh._ego_hits = None
             veh.ego_connectors = np.zeros(0, dtype=np.int64)
@@ -92,6 +102,47 @@ def table(veh, egos, peds) -> None:
         veh._table = None
     if veh._table is None:
         veh._table = _build(veh, egos)
+
+
+def _entering(g, egos, q, pt, d, yaw) -> np.ndarray:
+    """Connectors after the lane of each ego about to enter a junction.
+
+    An ego moving faster than ``ENTRY_SPEED`` whose box covers a lane into a
+    junction (heading within 35 degrees of the lane's) with its front within
+    its braking distance (``ENTRY_DECEL``) plus ``ENTRY_MARGIN`` of the lane end
+    holds every connector from that lane end (which one its route takes is
+    not known here).
+
+    Args:
+        g: the ``LaneGraph``.
+        egos: ``VehicleState`` of every ego.
+        q: ``(H,)`` ego index of each covered point (``geometry.ego_points``).
+        pt: ``(H,)`` the points (indices into ``g.pts``).
+        d: ``(H,)`` their distance to the ego's box [m] (<= 0: under it).
+        yaw: ``(E,)`` ego headings [rad].
+
+    Returns:
+        ``(K,)`` connector lane ids (may repeat).
+    """
+    speed = np.array([abs(float(e.speed)) for e in egos])
+    on = (d <= 0.0) & (speed[q] > ENTRY_SPEED)
+    if not np.count_nonzero(on):
+        return np.zeros(0, dtype=np.int64)
+    q, pt = q[on], pt[on]
+    lane = g.pt_lane[pt]
+    v = speed[q]
+    # A covered point within braking distance of its lane's end: then so is
+    # the front (the farthest covered point).
+    near = g.length[lane] - g.pt_s[pt] <= v * v / (2.0 * ENTRY_DECEL) + ENTRY_MARGIN
+    near &= g.enters_junction[lane]
+    if not np.count_nonzero(near):
+        return np.zeros(0, dtype=np.int64)
+    q, pt, lane = q[near], pt[near], lane[near]
+    dp = g._dp[pt, :2]
+    along = dp[:, 0] * np.cos(yaw[q]) + dp[:, 1] * np.sin(yaw[q])
+    ok = along > _ALIGN * np.hypot(dp[:, 0], dp[:, 1])
+    succ = g.succ[np.unique(lane[ok])].ravel()
+    return succ[succ >= 0]
 
 
 def _ped_points(veh, pp: np.ndarray, peds):

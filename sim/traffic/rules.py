@@ -69,8 +69,11 @@ class RuleState:
 def claims(veh) -> tuple[np.ndarray, np.ndarray]:
     """Connector lanes held by vehicles (occupied by body or tail, or granted).
 
-    The connectors under an ego's box count as held too (owner -1), so no NPC is
-    granted a connector that crosses the path of an ego already in the junction.
+    The connectors under an ego's box count as held too (owner -1), and those
+    after its lane once it is about to enter (``obstacles._entering``: faster
+    than 1 m/s, front within its braking distance of the line), so no NPC is
+    granted a connector that crosses the path of an ego in or entering the
+    junction.
 
     Returns:
         ``(lanes, owners)``, both ``(C,)`` int.

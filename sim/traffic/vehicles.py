@@ -200,7 +200,8 @@ class Vehicles:
         self._tick = 0
         self._ego_key = None
         self._ego_hits = self._ped_hits = self._ped_pos = self._table = None
-        # Junction connectors under an ego's box: held for the grant rule.
+        # Junction connectors under an ego's box or about to be entered by it:
+        # held for the grant rule (obstacles.table).
         self.ego_connectors = np.zeros(0, dtype=np.int64)
         self._ego_still: list[float] = []
         self.blocked = np.zeros(g.n, dtype=bool)  # lanes held by a parked ego

@@ -407,3 +407,30 @@ def test_empty_town_without_traffic():
         assert res.completed and res.collisions == ()
     finally:
         w.close()
+
+
+def test_does_not_yield_to_its_own_junction_claim(world, grp):
+    """Into unsignalised junction 2 from lane 7 (connector 30), an empty town.
+
+    Once about to enter, the ego holds connectors 30 and 31 for the NPCs'
+    grants (owner -1 in ``rules.claims``); the expert must not stop for them
+    (its junction rule skips the ego's own claims; siblings of its connector
+    do not conflict with it either).
+    """
+    g = world.traffic.vehicles.graph
+    lane = world.road_map.lanes[7]
+    out = world.road_map.lanes[int(g.succ[30, 0])]
+    route = grp.plan([lane.position_at(lane.length - 45.0), out.position_at(15.0)])
+    rows = []
+
+    def log(step, agent, w):
+        s, _ = _lane_s(w, 7)
+        held = 30 in w.traffic.vehicles.ego_connectors.tolist()
+        rows.append((lane.length - s - HALF_L, w.ego.state().speed, held))
+
+    res = drive_route(world, route, setup=_park_all, callback=log)
+    a = np.array(rows)
+    near = (a[:, 0] > 0.5) & (a[:, 0] < 10.0)  # front 0.5-10 m before the line
+    assert res.completed and res.collisions == ()
+    assert a[near, 2].any()  # its claim was there
+    assert a[near, 1].min() > 3.0  # and it drove on at turn speed

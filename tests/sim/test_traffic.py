@@ -1,6 +1,7 @@
 """NPC traffic: densities, MJCF actors, a 5-minute Town05 run, braking, stop signs.
 
-NPC junction grants treat an ego already inside the junction as a user.
+NPC junction grants treat an ego inside the junction, or about to enter it, as a
+user.
 """
 
 import mujoco
@@ -394,3 +395,72 @@ def test_npc_yields_to_pedestrians_on_or_stepping_onto_its_path(lateral, vy, sto
     else:
         assert v.lane[0] != lane or v.s[0] > 60.0  # drove past
     w.close()
+
+
+def _ego_through_junction_2():
+    """Tiny junction 2 (no lights, no signs): a stand-in ego (it yields to
+    nobody) drives lane 7 -> connector 30 at 6 m/s from its front 7.55 m before
+    the line (inside its braking distance); an NPC on lane 4 bound for the
+    crossing connector 29 arrives from 25.75 m at 8 m/s.
+
+    Returns:
+        ``(entered, cleared, held, overlaps, (v, d))``: when the NPC entered its
+        connector and the ego's tail left its own [s], whether connector 30 was
+        held (owner -1) while the ego's front was over 1 m short of its line
+        (its box over no connector), steps with the
+        boxes overlapping, and the NPC's speed [m/s] and front-to-line distance
+        [m] when the ego had cleared.
+    """
+    w = _tiny(1)
+    tr, v, g = w.traffic, w.traffic.vehicles, w.traffic.vehicles.graph
+    npc_lane, npc_conn, ego_lane, ego_conn = 4, 29, 7, 30
+    assert g.conflict[npc_conn, ego_conn]
+    tr.reset(np.random.default_rng(0), [])
+    v.place(0, npc_lane, g.length[npc_lane] - 28.0, speed=8.0, path=(npc_conn,))
+    route = [ego_lane, ego_conn, int(g.succ[ego_conn, 0])]
+    k, s, t, v_ego = 0, g.length[ego_lane] - 10.0, 0.0, 6.0
+    overlaps, entered, cleared, held, at_clear = 0, None, None, False, None
+    z = np.zeros(3)
+    for _ in range(int(15.0 / DT)):
+        while s > g.length[route[k]] and k < 2:
+            s -= g.length[route[k]]
+            k += 1
+        p0 = g.xyz(np.array([route[k]]), np.array([s]))[0]
+        p1 = g.xyz(np.array([route[k]]), np.array([s + 0.5]))[0]
+        yaw = float(np.arctan2(p1[1] - p0[1], p1[0] - p0[0]))
+        vel = np.array([v_ego * np.cos(yaw), v_ego * np.sin(yaw), 0.0])
+        ego = VehicleState(p0, yaw, 0.0, 0.0, vel, z, z, v_ego, 0.0)
+        tr.step(t, DT, [ego])
+        t += DT
+        s += v_ego * DT
+        box = box_corners(
+            p0[None, :2], np.array([yaw]), np.array([4.9]), np.array([2.1])
+        )
+        overlaps += int(boxes_overlap(box, v.corners()[:1])[0])
+        if k == 0 and g.length[ego_lane] - s - 2.45 > 1.0:  # front 1 m short
+            lanes, owners = claims(v)
+            held |= ego_conn in set(lanes[owners < 0].tolist())
+        if entered is None and v.lane[0] != npc_lane:
+            entered = t
+        if cleared is None and k == 2 and s > 2.5:  # its tail off the connector
+            cleared = t
+            d_line = g.length[npc_lane] - v.s[0] - 0.5 * v.length[0]
+            at_clear = (float(v.speed[0]), float(d_line))
+    w.close()
+    return entered, cleared, held, overlaps, at_clear
+
+
+def test_npc_waits_for_an_ego_about_to_enter_a_crossing_connector(monkeypatch):
+    from sim.traffic import obstacles
+
+    entered, cleared, held, overlaps, (v, d) = _ego_through_junction_2()
+    assert held  # claimed before the ego's box was over a connector
+    assert overlaps == 0
+    assert entered > cleared  # the NPC entered only after the ego had cleared
+    assert entered - cleared < 3.0  # and then soon (measured 2.25 s)
+    assert v < 1.0 and 0.0 < d < 2.0  # stopping at its line when it cleared
+    # Without the claim (the old rule) it took its grant at once and entered
+    # before the ego had cleared (measured 4.35 s vs 6.45 s).
+    monkeypatch.setattr(obstacles, "ENTRY_SPEED", np.inf)
+    entered, cleared, held, _, _ = _ego_through_junction_2()
+    assert not held and entered < cleared

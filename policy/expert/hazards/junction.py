@@ -1,10 +1,12 @@
 """Junction yield: yield to NPCs on or granted a connector crossing the ego's own.
 
-The NPCs' own admission rule (``sim.traffic.rules``) does not know the ego:
+The NPCs' own admission rule (``sim.traffic.rules``) holds back NPCs from
+connectors the ego is on or about to enter, but not those already granted:
 entering while a crossing NPC holds its grant ends with both stopped in the
-box. Claims count for ``patience`` s of waiting, occupants always. The stop
-point is the NPCs' setback before the entry, which keeps the front corners
-clear of crossing connectors.
+box. Claims count for ``patience`` s of waiting, occupants always. The ego's
+own claims (owner -1 in ``rules.claims``) are not yielded to. The stop point is
+the NPCs' setback before the entry, which keeps the front corners clear of
+crossing connectors.
 """
 
 from __future__ import annotations
@@ -63,7 +65,7 @@ class JunctionYieldRule:
             return -1, False, None
         v = tr.vehicles
         lanes, owners = rules.claims(v)
-        hit = ev.entry_conf[k][lanes]
+        hit = ev.entry_conf[k][lanes] & (owners >= 0)  # not the ego's own
         if self._yield_t > cfg.patience:  # occupants only
             hit &= (v.lane[owners] == lanes) | (v.prev[owners] == lanes)
         if not hit.any():
