@@ -121,8 +121,10 @@ def build(
         "ablation": ablation,
         "taskwise": taskwise,
         "comparators": {
-            "models": {"deeplabv3plus": "DeepLabV3+, dilated ResNet-34 (27.2 M)",
-                       "efficientnet_b7": "EfficientNet-B7, 2-way head (63.8 M)"},
+            "models": {
+                "deeplabv3plus": "DeepLabV3+, dilated ResNet-34 (27.2 M)",
+                "efficientnet_b7": "EfficientNet-B7, 2-way head (63.8 M)",
+            },
             "settings": comparator_jobs.SETTINGS[preset.name],
             "reduction": comparator_jobs.REDUCTIONS[preset.name],
         },  # fmt: skip
