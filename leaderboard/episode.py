@@ -78,24 +78,28 @@ def check_control(control: Any) -> Control:
     )
 
 
-def actor_names(model: mujoco.MjModel) -> list[str]:
-    """Stable actor id of every geom (the ``EpisodeLog`` contact actor).
+def actor_names(world) -> list[str]:
+    """Stable actor id of every geom of a ``World`` (the ``EpisodeLog`` contact actor).
 
-    Moving bodies (NPCs, pedestrians, event actors: mocap or free-jointed) give
-    their body name ("npc_3", "ped_7"); the static world gives ``"static:<geom>"``.
+    A geom of an actor in the world's snapshot (``sim.actors``: egos, NPC vehicles
+    and pedestrians, scenario event actors, authored actors and props) gives that
+    actor's id (``"traffic/vehicle/3"``, ``"event/Scenario3/walker"``,
+    ``"authored/broken_truck/truck"``); the town's own geometry gives
+    ``"static:<geom id>"``.
+
+    Args:
+        world: the ``World`` (its ``actor_table``).
+
+    Returns:
+        ``model.ngeom`` ids, in geom order.
     """
-    root = model.body_rootid
-    out = []
-    for g in range(model.ngeom):
-        b = int(model.geom_bodyid[g])
-        r = int(root[b])
-        moving = model.body_mocapid[b] >= 0 or (r > 0 and model.body_jntnum[r] > 0)
-        if moving:
-            top = b if model.body_mocapid[b] >= 0 else r
-            out.append(model.body(top).name or f"body:{top}")
-        else:
-            out.append(f"static:{g}")
-    return out
+    ngeom = world.model.ngeom
+    table = getattr(world, "actor_table", None)
+    if table is None:
+        return [f"static:{g}" for g in range(ngeom)]
+    rows = table.rows_of_geoms(np.arange(ngeom)).tolist()
+    ids = table.ids
+    return [ids[r] if r >= 0 else f"static:{g}" for g, r in enumerate(rows)]
 
 
 def contact_positions(data: mujoco.MjData, ego_geoms: np.ndarray, others: np.ndarray):

@@ -19,10 +19,11 @@ Columns (T rows, one per 20 Hz control step):
 
 Contacts are a ragged table (C rows): ``contact_step``, ``contact_geom``,
 ``contact_class`` (``worlds.semantics.SemanticClass``), ``contact_actor`` (a stable id:
-``"npc_3"``, ``"ped_7"`` or ``"static:<geom id>"``), ``contact_other`` (the other
-party's id in the world's actor snapshot, ``sim.actors``: ``"traffic/vehicle/3"``,
-``"authored/broken_truck/truck"``, ...; the ``contact_actor`` id for the town's own
-geometry) and ``contact_pos`` (C, 3) [m].
+the other party's id in the world's actor snapshot, ``sim.actors``:
+``"traffic/vehicle/3"``, ``"authored/broken_truck/truck"``, ..., or
+``"static:<geom id>"`` for the town's own geometry; logs written before held body
+names such as ``"npc_3"``), ``contact_other`` (the snapshot id too, kept for such
+logs) and ``contact_pos`` (C, 3) [m].
 Events are ``(step, name)`` pairs (scenario events triggered, for the report).
 """
 

@@ -134,7 +134,7 @@ class RouteRunner:
         self.close_world()
         self._world = build()
         self._world_key = key
-        self._actors = actor_names(self._world.model)
+        self._actors = actor_names(self._world)
         return self._world
 
     def close_world(self) -> None:

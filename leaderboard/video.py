@@ -460,20 +460,7 @@ class RouteVideo:
         img[: crop.shape[0], : crop.shape[1]] = crop
         view = copy.copy(td)  # the same transform, shifted to the crop
         view.x0, view.y1 = td.x0 + u0 / td.scale, td.y1 - v0 / td.scale
-        tr = world.traffic
-        if tr is not None:
-            veh = tr.vehicles
-            near = np.flatnonzero(
-                (veh.pos[:, 2] > -10.0)  # parked ones wait at z = -50
-                & (np.abs(veh.pos[:, :2] - st.position[:2]).max(axis=1) < MAP_SPAN)
-            )
-            for i in near:
-                x, y = veh.pos[i, :2]
-                ln, wd = float(veh.length[i]), float(veh.width[i])
-                view.box(img, x, y, float(veh.yaw[i]), ln, wd, topdown.NPC_BGR)
-            if tr.pedestrians is not None:
-                for p in view.px(tr.pedestrians.pos[:, :2]):
-                    cv2.circle(img, (int(p[0]), int(p[1])), 3, topdown.PED_BGR, -1)
+        _draw_actors(view, img, world, st.position[:2])
         white = (255, 255, 255)
         x, y = st.position[0], st.position[1]
         view.box(img, x, y, st.yaw, 4.9, 2.1, topdown.EGO_BGR, outline=white)
@@ -486,6 +473,47 @@ class RouteVideo:
             w = self._writer
             write_frames_meta(out, self._times, self.fps, w.codec, w.size, self._panels)
         return out
+
+
+_VEHICLE = int(semantics.SemanticClass.VEHICLE)
+_PEDESTRIAN = int(semantics.SemanticClass.PEDESTRIAN)
+_PROP_BGR = topdown.STATIC_STYLE[int(semantics.SemanticClass.STATIC)][1]
+
+
+def _draw_actors(view, img: np.ndarray, world, centre: np.ndarray) -> None:
+    """Draw every active actor but the egos within the map panel.
+
+    Read from the world's actor snapshot (``world.actors()``), so the NPCs, the
+    scenario events' actors and the authored scenarios' actors and props show
+    alike: vehicles as boxes, pedestrians as discs, any other class (a cone, a
+    barrier, a broken-down prop) as its footprint box in its class colour.
+
+    Args:
+        view: the panel's ``topdown.TopDown`` transform.
+        img: ``(n, n, 3)`` uint8 BGR panel, drawn in place.
+        world: the ``World`` (``actor_table`` None: nothing is drawn).
+        centre: ``(2,)`` [m] the ego's position (the panel's centre).
+    """
+    if getattr(world, "actor_table", None) is None:
+        return
+    s = world.actors()
+    near = np.abs(s.pos[:, :2] - centre).max(axis=1) < MAP_SPAN
+    rows = np.flatnonzero(s.active & (s.owner != 0) & near)  # 0: Owner.EGO
+    peds = []
+    for i in rows.tolist():
+        cls = int(s.semantic[i])
+        if cls == _PEDESTRIAN:
+            peds.append(i)
+            continue
+        bgr = topdown.NPC_BGR if cls == _VEHICLE else _PROP_BGR
+        if cls != _VEHICLE and cls in topdown.STATIC_STYLE:
+            bgr = topdown.STATIC_STYLE[cls][1]
+        x, y = s.pos[i, :2]
+        ln, wd = 2.0 * s.half_extent[i]
+        view.box(img, x, y, float(s.yaw[i]), float(ln), float(wd), bgr)
+    if peds:
+        for p in view.px(s.pos[peds, :2]):
+            cv2.circle(img, (int(p[0]), int(p[1])), 3, topdown.PED_BGR, -1)
 
 
 def _fit(img: np.ndarray, h: int) -> np.ndarray:

@@ -165,7 +165,7 @@ class WorldCache:
                 mjcf_hooks=hooks, n_egos=self.n_egos,
             )  # fmt: skip
             self.key = key
-            self.actors = actor_names(self.world.model)
+            self.actors = actor_names(self.world)
         return self.world
 
     def close(self) -> None:

@@ -187,17 +187,23 @@ def test_check_control_rejects_nan_and_out_of_range():
 
 
 def test_runner_in_process_contacts_name_actors():
-    # The smoke town: NPC bodies are named actors, the rest is static.
+    # The smoke town: geoms of snapshot actors carry the actor's id, the rest
+    # (the town's own geometry) is static.
     cfg = RunConfig(routes="smoke", agent="constant", routes_subset="2")
     runner = RouteRunner(cfg)
     job = plan_jobs(cfg, runner.suite)[0]
     res = runner.run_job(job)
     world = runner._world
-    names = actor_names(world.model)
+    names = actor_names(world)
     assert len(names) == world.model.ngeom
-    npc = [n for n in names if n.startswith("npc_")]
+    npc = [n for n in names if n.startswith("traffic/vehicle/")]
     assert len(set(npc)) == world.traffic.n_vehicles
-    assert all(n.startswith(("npc_", "ped_", "static:", "ego")) for n in names)
+    tab = world.actor_table
+    for g in (int(tab.vehicle_rows.start), int(tab.vehicle_rows.stop) - 1):
+        geoms = np.flatnonzero(tab.geom_row == g)
+        assert len(geoms) and {names[k] for k in geoms} == {tab.ids[g]}
+    assert all(n in tab.ids or n.startswith("static:") for n in names)
+    assert "ego/0" in names
     assert res.record["index"] == 0 and res.steps > 0
     assert np.isfinite(res.record["scores"]["score_composed"])
     runner.close()

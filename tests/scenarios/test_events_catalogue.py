@@ -324,7 +324,10 @@ def test_event_vehicles_lists_the_overtaker_with_its_state():
     try:
         cars = EventVehicles(w)
         assert cars.names == (ev.car,)  # not the traffic NPCs, not the walkers
-        assert cars.length[0] == pytest.approx(4.5) and cars.width[0] == 1.9
+        assert cars.length[0] == pytest.approx(4.5)
+        assert cars.width[0] == pytest.approx(1.9)
+        assert cars.ids == (w.actors().ids[int(cars.rows[0])],)
+        assert cars.ids[0].startswith("event/")
         seen = []
         for _ in range(int(20.0 / DT)):
             d.step()
