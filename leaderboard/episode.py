@@ -232,7 +232,7 @@ class Episode:
         self.n_lights = ep.n_lights
         # Without traffic the signals do not cycle: every light logs green.
         self._lights_off = np.full(self.n_lights, 2, dtype=np.int8)
-        self._signals = world.traffic.signals if world.traffic is not None else None
+        self._signals = world.traffic is not None and self.n_lights > 0
         self._ego_geoms = world.ego.geom_ids
         self._has_events = bool(events.events)
         self._marks = EventMarks(events) if self._has_events else None
@@ -270,8 +270,8 @@ class Episode:
         self.frame += 1
         obs = self.obs = world.observe()
         st = obs.ego
-        signals = self._signals
-        lights = signals.states if signals is not None else self._lights_off
+        # The light states from the world's actor snapshot (built once a step).
+        lights = world.actors().signals.state if self._signals else self._lights_off
         contacts = obs.contacts
         actors = cpos = others = None
         if len(contacts):

@@ -253,7 +253,8 @@ class MultiRouteEnv(ParallelEnv):
         from sim.bev import colorize
 
         tiles = []
-        lights = self.world.traffic.signals.states if self.world.traffic else None
+        w = self.world
+        lights = w.actors().signals.state if w.traffic is not None else None
         for i, a in enumerate(self.possible_agents[: self.render_egos]):
             b = self.builders[a]
             st = self.world.ego_state(i)

@@ -99,7 +99,7 @@ class RouteObservation:
             self.renderer.push(veh, wlk)
             k = int(max(route_index, 0))
             ahead = self.points[k : k + self.bev.route_points, :2]
-            lights = world.traffic.signals.states if world.traffic is not None else None
+            lights = world.actors().signals.state if world.traffic is not None else None
             out["bev"] = self.renderer.render(
                 state.position[:2], state.yaw, ahead, lights
             )

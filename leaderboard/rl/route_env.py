@@ -354,7 +354,7 @@ class RouteEnv(gym.Env):
         obs = self._obs_builder.renderer.render(
             st.position[:2], st.yaw,
             self._obs_builder.points[max(self.task.monitor.index, 0):][:80, :2],
-            world.traffic.signals.states if world.traffic is not None else None,
+            world.actors().signals.state if world.traffic is not None else None,
         )  # fmt: skip
         return colorize(obs, self.bev)
 

@@ -189,7 +189,7 @@ class RouteTask:
         """
         st = world.ego_state(ego_index)
         lights = (
-            world.traffic.signals.states if world.traffic is not None
+            world.actors().signals.state if world.traffic is not None
             else self.lights_off
         )  # fmt: skip
         actors = None
