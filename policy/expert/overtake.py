@@ -376,19 +376,21 @@ class Overtaker:
         cfg, scene = self.config, agent.scene
         snap = scene.snap
         k_blk = int(scene.traffic_k[i])
-        v = agent.world.traffic.vehicles
+        v = agent.world.traffic.vehicles  # its lane graph: the ones coming
+        vr = scene.index.vehicle_row  # NPC k -> its snapshot row
+        v_pos, v_yaw, v_speed = snap.pos[vr], snap.yaw[vr], snap.speed[vr]
         base = self._base if self._base is not None else agent._pts
         x, y = float(base[agent._idx, 0]), float(base[agent._idx, 1])
         yaw = float(agent.route.yaw[agent._idx])
         c, s = math.cos(yaw), math.sin(yaw)
-        dx, dy = v.pos[:, 0] - x, v.pos[:, 1] - y
+        dx, dy = v_pos[:, 0] - x, v_pos[:, 1] - y
         along = dx * c + dy * s
         lat = -dx * s + dy * c
         w = plan["lane_w"]
-        in_lane = v.active & (np.abs(lat - w) < 0.5 * abs(w) + 0.6)
+        in_lane = snap.active[vr] & (np.abs(lat - w) < 0.5 * abs(w) + 0.6)
         if k_blk >= 0:
             in_lane[k_blk] = False
-        head = np.cos(v.yaw - yaw)
+        head = np.cos(v_yaw - yaw)
         span = plan["s_end"] - s_ego
         if plan["side"] == "opposite":
             t_man = span / cfg.pass_speed
@@ -398,18 +400,18 @@ class Overtaker:
             reach = _upstream(v, *plan["ref"], 200.0)
             if k_blk >= 0:
                 reach[k_blk] = np.inf
-            if (reach < v.speed * (t_man + cfg.oncoming_time) + 5.0).any():
+            if (reach < v_speed * (t_man + cfg.oncoming_time) + 5.0).any():
                 return False
         else:
             same = in_lane & (head > 0.5)
             ahead = same & (along > -cc.LENGTH) & (along < span + cfg.ahead_clear)
-            ahead &= ~((along > cc.LENGTH) & (v.speed > agent.config.cruise_speed))
+            ahead &= ~((along > cc.LENGTH) & (v_speed > agent.config.cruise_speed))
             if ahead.any():
                 return False
             dist = _upstream(v, *plan["ref"], 150.0) - cc.LENGTH
             if k_blk >= 0:
                 dist[k_blk] = np.inf
-            if ((dist < cfg.rear_min) | (dist < v.speed * cfg.rear_time)).any():
+            if ((dist < cfg.rear_min) | (dist < v_speed * cfg.rear_time)).any():
                 return False
         # Other obstacles (not NPC vehicles) reaching the target lane's band.
         o = scene.obstacles[~scene.is_traffic[scene.obstacles]]
