@@ -361,10 +361,12 @@ class World:
         Later calls in the same control step return the same object, unless a pose
         was set in between (an ego's ``set_pose``, an NPC's ``park``, a scenario's
         setup writing its mocap bodies): the cache key is the step counter with
-        ``qpos`` and ``mocap_pos``.
+        ``qpos``, ``mocap_pos`` and the traffic's pose generation (bumped by every
+        ``place`` and ``park``, which move NPCs only at the next step).
         """
         d = self.data
-        key = (self._tick, d.qpos.tobytes(), d.mocap_pos.tobytes())
+        gen = -1 if self.traffic is None else self.traffic.vehicles.pose_generation
+        key = (self._tick, gen, d.qpos.tobytes(), d.mocap_pos.tobytes())
         hit = self._actors
         if hit is not None and hit[0] == key:
             return hit[1]

@@ -339,6 +339,11 @@ class Vehicles:
         """
         obstacles.set_static(self, xyz, yaw, length, width)
 
+    @property
+    def pose_generation(self) -> int:
+        """A counter bumped by every ``place`` and ``park`` (cache keys of poses)."""
+        return self._pose_gen
+
     def park(self, i: int) -> None:
         """Deactivate vehicle ``i`` (parked out of sight at z = -50)."""
         self._pose_gen += 1

@@ -304,3 +304,19 @@ def test_snapshot_pickles_with_its_velocities(town):
     assert back.ids == s.ids
     np.testing.assert_array_equal(back.vel, s.vel)
     np.testing.assert_array_equal(back.pos, s.pos)
+
+
+def test_a_park_between_steps_shows_at_once():
+    w = World("Tiny", traffic=TrafficConfig(n_vehicles=2, n_pedestrians=0))
+    try:
+        w.reset(seed=0, spawn=0)
+        w.advance([Control(throttle=0.3)])
+        s0 = w.actors()
+        row = s0.index("traffic/vehicle/0")
+        assert bool(s0.active[row])
+        w.traffic.vehicles.park(0)  # moves the NPC only at the next step
+        s1 = w.actors()
+        assert s1 is not s0 and not bool(s1.active[row])
+        assert w.actors() is s1  # nothing changed since: cached again
+    finally:
+        w.close()
