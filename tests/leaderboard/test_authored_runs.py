@@ -91,10 +91,10 @@ def test_a_collision_names_the_authored_prop_it_hit(tmp_path):
         "owner": "authored",
         "class": 10,
     }
-    # CARLA's message is unchanged: the van is static geometry to it.
+    # CARLA's message names the van by its snapshot id
     (msg,) = rec["infractions"]["collisions_vehicle"]
     assert msg.startswith(
-        "Agent collided against object with type=vehicle and id=static:"
+        "Agent collided against object with type=vehicle and id=authored/tinybox/van "
     )
     assert rec["scores"]["score_penalty"] == 0.6
 
