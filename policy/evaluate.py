@@ -182,6 +182,40 @@ def summarise(runs: dict[str, dict[str, np.ndarray]]) -> dict:
     return table
 
 
+def evaluate_drives(
+    net, ckpt: str, drives: Sequence[str], out_dir: Path, name: str
+) -> dict:
+    """Task-wise metrics of ``net`` on each expert drive, reports in ``out_dir``.
+
+    Args:
+        net: a loaded model (its ``config.image_size`` and ``INPUTS`` decide the
+            inputs read; LiDAR only if it lists ``"lidar"``).
+        ckpt: the checkpoint path the model came from (recorded in the result).
+        drives: data folders of collected drives, one run each.
+        out_dir: where ``taskwise.json`` and its tables go.
+        name: the model's name in the reports.
+
+    Returns:
+        ``checkpoint``, ``taskwise`` (the JSON path), ``mean``, ``std``, ``runs``
+        and ``std_over`` of the summary.
+    """
+    from policy.data.dataset import DrivingDataset
+
+    runs: dict[str, dict[str, np.ndarray]] = {}
+    for d in drives:
+        ds = DrivingDataset(
+            [d], image_size=int(getattr(net.config, "image_size", 256)),
+            pred_len=4, with_lidar="lidar" in getattr(net, "INPUTS", ()),
+            cache=False,
+        )  # fmt: skip
+        runs[Path(d).parent.name] = evaluate_run(net, ds, 8)
+    table = summarise(runs)
+    write_reports(table, out_dir, name)
+    return {"checkpoint": ckpt, "taskwise": str(out_dir / "taskwise.json"),
+            "mean": table["mean"], "std": table["std"],
+            "runs": len(runs), "std_over": table["std_over"]}  # fmt: skip
+
+
 def write_reports(table: dict, out_dir: Path, model_name: str) -> list[Path]:
     """Write ``taskwise.json`` and ``taskwise.csv`` (the paper code's layout)."""
     out_dir.mkdir(parents=True, exist_ok=True)

@@ -75,23 +75,10 @@ def train_jobs(preset: StudyPreset, root: Path, collected: dict[str, Job]) -> li
 
 def _taskwise(name: str, ckpt: str, drives: list[str]):
     def run(folder: Path) -> dict[str, Any]:
-        import numpy as np
-
         from policy.comparators import load_comparator
-        from policy.data.dataset import DrivingDataset
-        from policy.evaluate import evaluate_run, summarise, write_reports
+        from policy.evaluate import evaluate_drives
 
-        net = load_comparator(ckpt)
-        runs: dict[str, dict[str, np.ndarray]] = {}
-        for d in drives:
-            ds = DrivingDataset([d], image_size=net.config.image_size, pred_len=4,
-                                cache=False)  # fmt: skip
-            runs[Path(d).parent.name] = evaluate_run(net, ds, 8)
-        table = summarise(runs)
-        write_reports(table, folder, name)
-        return {"checkpoint": ckpt, "taskwise": str(folder / "taskwise.json"),
-                "mean": table["mean"], "std": table["std"],
-                "runs": len(runs), "std_over": table["std_over"]}  # fmt: skip
+        return evaluate_drives(load_comparator(ckpt), ckpt, drives, folder, name)
 
     return run
 

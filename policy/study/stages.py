@@ -310,26 +310,11 @@ def drive_jobs(preset: StudyPreset, root: Path) -> list[Job]:
 
 def _taskwise(model: str, ckpt: str, drives: list[str]):
     def run(folder: Path) -> dict[str, Any]:
-        import numpy as np
-
-        from policy.data.dataset import DrivingDataset
-        from policy.evaluate import evaluate_run, summarise, write_reports
+        from policy.evaluate import evaluate_drives
         from policy.train.checkpoint import load_checkpoint
 
         net, _ = load_checkpoint(ckpt)
-        runs: dict[str, dict[str, np.ndarray]] = {}
-        for d in drives:
-            ds = DrivingDataset(
-                [d], image_size=int(getattr(net.config, "image_size", 256)),
-                pred_len=4, with_lidar="lidar" in getattr(net, "INPUTS", ()),
-                cache=False,
-            )  # fmt: skip
-            runs[Path(d).parent.name] = evaluate_run(net, ds, 8)
-        table = summarise(runs)
-        write_reports(table, folder, model)
-        return {"checkpoint": ckpt, "taskwise": str(folder / "taskwise.json"),
-                "mean": table["mean"], "std": table["std"],
-                "runs": len(runs), "std_over": table["std_over"]}  # fmt: skip
+        return evaluate_drives(net, ckpt, drives, folder, model)
 
     return run
 
